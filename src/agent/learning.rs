@@ -1,0 +1,232 @@
+//! Tabular Q-learning with ε-greedy exploration, shared by the vehicle and the city.
+
+use crate::error::{Error, Result};
+use rand::Rng;
+use rand_pcg::Pcg64Mcg;
+use serde::{Deserialize, Serialize};
+
+/// When ε is multiplied by `epsilon_decay`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DecayEvery {
+    /// After every action the agent takes (the default).
+    Step,
+    /// After every training run.
+    Run,
+}
+
+/// Learner parameters (paper §3: ε = 1, decay 0.9995, ε_min = 0.001, learning rate 0.01).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LearningConfig {
+    /// Initial exploration probability (default 1.0).
+    pub epsilon_start: f64,
+    /// Factor applied to ε at each decay (default 0.9995).
+    pub epsilon_decay: f64,
+    /// Floor of ε (default 0.001).
+    pub epsilon_min: f64,
+    /// When ε decays (default "step").
+    pub decay_every: DecayEvery,
+    /// Learning rate α (default 0.01).
+    pub learning_rate: f64,
+    /// Discount γ (default 0.9). The paper gives none. With per-step rewards a long horizon
+    /// would reward a slow EV for staying on the road longer; 0.9 (a horizon of about ten
+    /// steps) ranks actions by their immediate consequences, which is what Tables 1–3 describe.
+    pub discount: f64,
+    /// Initial Q-value of every state-action pair (default 0.0).
+    pub initial_q: f64,
+}
+
+impl Default for LearningConfig {
+    fn default() -> Self {
+        LearningConfig {
+            epsilon_start: 1.0,
+            epsilon_decay: 0.9995,
+            epsilon_min: 0.001,
+            decay_every: DecayEvery::Step,
+            learning_rate: 0.01,
+            discount: 0.9,
+            initial_q: 0.0,
+        }
+    }
+}
+
+impl LearningConfig {
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        let unit = |key: &str, x: f64| -> Result<()> {
+            if x.is_nan() || !(0.0..=1.0).contains(&x) {
+                return Err(Error::input(format!("config key learning.{key}"), format!("{x} is not in [0, 1]")));
+            }
+            Ok(())
+        };
+        unit("epsilon_start", self.epsilon_start)?;
+        unit("epsilon_decay", self.epsilon_decay)?;
+        unit("epsilon_min", self.epsilon_min)?;
+        unit("learning_rate", self.learning_rate)?;
+        unit("discount", self.discount)?;
+        if !self.initial_q.is_finite() {
+            return Err(Error::input("config key learning.initial_q", "must be a finite number"));
+        }
+        if self.discount >= 1.0 {
+            return Err(Error::input("config key learning.discount", "must be below 1"));
+        }
+        Ok(())
+    }
+}
+
+/// Anything that picks an action for a state, and may learn from what followed.
+pub trait Policy {
+    /// The action for `state`.
+    fn act(&mut self, state: usize) -> usize;
+    /// Learns from reward `r` after `action` in `state`, with the next state (None: terminal).
+    fn learn(&mut self, _state: usize, _action: usize, _r: f64, _next: Option<usize>) {}
+    /// Called at the end of each run.
+    fn end_run(&mut self) {}
+}
+
+/// A fixed state → action table (a greedy learned policy or a baseline rule).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TablePolicy(pub Vec<usize>);
+
+impl Policy for TablePolicy {
+    #[inline]
+    fn act(&mut self, state: usize) -> usize {
+        self.0[state]
+    }
+}
+
+/// A tabular Q-learner.
+#[derive(Clone, Debug)]
+pub struct QLearner {
+    /// Q-values, row-major: `q[state * actions + action]`.
+    pub q: Vec<f64>,
+    /// Times each (state, action) was taken.
+    pub visits: Vec<u64>,
+    actions: usize,
+    /// Current exploration probability.
+    pub epsilon: f64,
+    cfg: LearningConfig,
+    rng: Pcg64Mcg,
+}
+
+impl QLearner {
+    /// A learner with all Q-values 0.
+    pub fn new(states: usize, actions: usize, cfg: &LearningConfig, rng: Pcg64Mcg) -> Self {
+        QLearner {
+            q: vec![cfg.initial_q; states * actions],
+            visits: vec![0; states * actions],
+            actions,
+            epsilon: cfg.epsilon_start,
+            cfg: cfg.clone(),
+            rng,
+        }
+    }
+
+    /// The greedy action of `state` (lowest index on ties).
+    pub fn greedy(&self, state: usize) -> usize {
+        argmax(&self.q[state * self.actions..(state + 1) * self.actions])
+    }
+
+    /// The greedy table over all states.
+    pub fn greedy_table(&self) -> TablePolicy {
+        TablePolicy((0..self.q.len() / self.actions).map(|s| self.greedy(s)).collect())
+    }
+
+    fn decay(&mut self) {
+        self.epsilon = (self.epsilon * self.cfg.epsilon_decay).max(self.cfg.epsilon_min);
+    }
+}
+
+/// Index of the largest value (first on ties).
+pub fn argmax(row: &[f64]) -> usize {
+    let mut best = 0;
+    for (i, &v) in row.iter().enumerate().skip(1) {
+        if v > row[best] {
+            best = i;
+        }
+    }
+    best
+}
+
+impl Policy for QLearner {
+    #[inline]
+    fn act(&mut self, state: usize) -> usize {
+        let a = if self.rng.random::<f64>() < self.epsilon {
+            self.rng.random_range(0..self.actions)
+        } else {
+            self.greedy(state)
+        };
+        self.visits[state * self.actions + a] += 1;
+        if self.cfg.decay_every == DecayEvery::Step {
+            self.decay();
+        }
+        a
+    }
+
+    #[inline]
+    fn learn(&mut self, state: usize, action: usize, r: f64, next: Option<usize>) {
+        let future = match next {
+            Some(n) => {
+                let row = &self.q[n * self.actions..(n + 1) * self.actions];
+                self.cfg.discount * row.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            }
+            None => 0.0,
+        };
+        let q = &mut self.q[state * self.actions + action];
+        *q += self.cfg.learning_rate * (r + future - *q);
+    }
+
+    fn end_run(&mut self) {
+        if self.cfg.decay_every == DecayEvery::Run {
+            self.decay();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn learns_the_better_arm_of_a_bandit() {
+        let cfg = LearningConfig { learning_rate: 0.1, ..LearningConfig::default() };
+        let mut l = QLearner::new(1, 2, &cfg, Pcg64Mcg::seed_from_u64(1));
+        for _ in 0..20_000 {
+            let a = l.act(0);
+            let r = if a == 1 { 1.0 } else { 0.5 };
+            l.learn(0, a, r, None);
+        }
+        assert_eq!(l.greedy(0), 1);
+        assert!((l.q[1] - 1.0).abs() < 0.05, "{:?}", l.q);
+        assert!(l.epsilon <= cfg.epsilon_min + 1e-12);
+    }
+
+    #[test]
+    fn bootstraps_from_the_next_state() {
+        let cfg = LearningConfig { learning_rate: 1.0, discount: 0.5, ..LearningConfig::default() };
+        let mut l = QLearner::new(2, 1, &cfg, Pcg64Mcg::seed_from_u64(1));
+        l.learn(1, 0, 4.0, None);
+        l.learn(0, 0, 1.0, Some(1));
+        assert_eq!(l.q, vec![3.0, 4.0]);
+    }
+
+    #[test]
+    fn epsilon_decays_per_step_to_the_floor() {
+        let cfg = LearningConfig::default();
+        let mut l = QLearner::new(1, 3, &cfg, Pcg64Mcg::seed_from_u64(2));
+        l.act(0);
+        assert!((l.epsilon - 0.9995).abs() < 1e-12);
+        for _ in 0..100_000 {
+            l.act(0);
+        }
+        assert_eq!(l.epsilon, 0.001);
+    }
+
+    #[test]
+    fn argmax_takes_first_on_ties() {
+        assert_eq!(argmax(&[0.0, 0.0, 0.0]), 0);
+        assert_eq!(argmax(&[1.0, 3.0, 3.0]), 1);
+    }
+}

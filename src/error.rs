@@ -1,0 +1,47 @@
+//! Library errors: each names the input that was wrong and what is wrong with it.
+
+use std::path::PathBuf;
+
+/// Every error the library returns. The binary prints it on one line.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// An input (a flag, a config key, a file's content) has a bad value.
+    #[error("{input}: {problem}")]
+    Input { input: String, problem: String },
+    /// Reading or writing a file failed.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl Error {
+    /// A bad value of a named input.
+    pub fn input(input: impl Into<String>, problem: impl Into<String>) -> Self {
+        Error::Input {
+            input: input.into(),
+            problem: problem.into(),
+        }
+    }
+
+    /// A failed file operation on `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}
+
+/// The library's result type.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `p` is a probability: finite and in [0, 1].
+pub fn check_probability(input: &str, p: f64) -> Result<()> {
+    if p.is_nan() || !(0.0..=1.0).contains(&p) {
+        return Err(Error::input(input, format!("{p} is not a probability in [0, 1]")));
+    }
+    Ok(())
+}

@@ -1,0 +1,10 @@
+//! goalcom: goal-oriented ("effective") communication for cooperative driving.
+//!
+//! A smart city and an ego vehicle learn, by tabular Q-learning on a semantic picture of the
+//! road, to drive fast and safely while the city sends almost nothing. See ARCHITECTURE.md.
+
+pub mod agent;
+pub mod error;
+pub mod io;
+pub mod road;
+pub mod seed;

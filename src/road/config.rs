@@ -1,0 +1,329 @@
+//! Configuration of the cell road (paper §3). Defaults are the paper's values; every field's
+//! doc gives its unit and default. `goalcom config show line` prints this as TOML.
+
+use super::chain::Initial;
+use crate::agent::learning::LearningConfig;
+use crate::error::{check_probability, Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// Everything that defines a cell-road experiment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct LineConfig {
+    /// The road, its sensors and its pedestrians.
+    pub road: RoadConfig,
+    /// The ego vehicle: speeds, state thresholds and rewards (Tables 1 and 2).
+    pub vehicle: VehicleConfig,
+    /// The smart city: what it sees, its states and rewards (Table 3 and the team objective).
+    pub city: CityConfig,
+    /// The tabular Q-learner shared by both agents.
+    pub learning: LearningConfig,
+    /// The training protocol.
+    pub training: TrainingConfig,
+}
+
+/// The 1D road.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoadConfig {
+    /// Number of cells (default 10000). The EV starts at cell 0 and arrives at the last cell.
+    pub cells: u32,
+    /// First cell the city sensors see (default 2000).
+    pub city_first: u32,
+    /// Last cell the city sensors see, inclusive (default 7500).
+    pub city_last: u32,
+    /// Cells ahead of the EV its onboard sensor sees (default 2).
+    pub onboard_range: u32,
+    /// Minimum safe distance D_min in cells (default 1): a pedestrian ahead closer than this
+    /// after the move is a violation.
+    pub d_min: u32,
+    /// Law of the cells at time 0 (default "stationary"; or "empty").
+    pub initial: Initial,
+    /// Steps after which a run that has not arrived is truncated (default 50000).
+    pub step_cap: u32,
+    /// Seconds per step, for the `time` column (default 1.0).
+    pub step_seconds: f64,
+}
+
+impl Default for RoadConfig {
+    fn default() -> Self {
+        RoadConfig {
+            cells: 10_000,
+            city_first: 2_000,
+            city_last: 7_500,
+            onboard_range: 2,
+            d_min: 1,
+            initial: Initial::Stationary,
+            step_cap: 50_000,
+            step_seconds: 1.0,
+        }
+    }
+}
+
+/// The ego vehicle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleConfig {
+    /// Cells per step of the action "slow" (default 1).
+    pub slow_speed: u32,
+    /// Cells per step of the action "fast" (default 5).
+    pub fast_speed: u32,
+    /// S1 is min(D_EV) ≤ this, in cells (default 1).
+    pub near: u32,
+    /// S2 is near < min(D_EV) ≤ this; S3 is beyond it (default 5).
+    pub far: u32,
+    /// Table 2 rewards.
+    pub rewards: VehicleRewards,
+}
+
+impl Default for VehicleConfig {
+    fn default() -> Self {
+        VehicleConfig {
+            slow_speed: 1,
+            fast_speed: 5,
+            near: 1,
+            far: 5,
+            rewards: VehicleRewards::default(),
+        }
+    }
+}
+
+/// Vehicle reward terms (paper Table 2); each is a column of the traces.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleRewards {
+    /// A step that ends with a pedestrian ahead closer than D_min (default −50).
+    pub collision: f64,
+    /// Choosing idle (default −2).
+    pub idle: f64,
+    /// Choosing slow (default +5).
+    pub slow: f64,
+    /// Choosing fast (default +15).
+    pub fast: f64,
+}
+
+impl Default for VehicleRewards {
+    fn default() -> Self {
+        VehicleRewards {
+            collision: -50.0,
+            idle: -2.0,
+            slow: 5.0,
+            fast: 15.0,
+        }
+    }
+}
+
+/// What the city optimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CityObjective {
+    /// Eq. (1) as a joint objective: Table 3 terms plus the vehicle's progress terms
+    /// (idle/slow/fast) times `vehicle_progress_weight`.
+    Team,
+    /// Table 3 alone (the city never has a reason to send: see the README).
+    Table3,
+}
+
+/// The smart city.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CityConfig {
+    /// Objective (default "team").
+    pub objective: CityObjective,
+    /// May the city send while the EV is outside its sensor range (default true)? The paper
+    /// sends only in range; with `true` that restraint has to be learned.
+    pub may_send_outside_range: bool,
+    /// Distance buckets of the city state, in cells, increasing (default [1, 2, 5]):
+    /// the nearest pedestrian ahead is "none", ≤ 1, ≤ 2, ≤ 5 or > 5.
+    pub buckets: Vec<u32>,
+    /// Table 3 rewards and the team weight.
+    pub rewards: CityRewards,
+}
+
+impl Default for CityConfig {
+    fn default() -> Self {
+        CityConfig {
+            objective: CityObjective::Team,
+            may_send_outside_range: true,
+            buckets: vec![1, 2, 5],
+            rewards: CityRewards::default(),
+        }
+    }
+}
+
+/// City reward terms (paper Table 3) and the weight of the vehicle's progress in the team
+/// return; each is a column of the traces.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CityRewards {
+    /// A step that ends with a pedestrian ahead closer than D_min (default −20).
+    pub collision: f64,
+    /// A step in which nothing is sent (default +1).
+    pub no_transmission: f64,
+    /// Per pedestrian sent (default −2).
+    pub per_object: f64,
+    /// Weight of the vehicle's idle/slow/fast reward in the team return (default 1.0; used
+    /// only with objective "team").
+    pub vehicle_progress_weight: f64,
+}
+
+impl Default for CityRewards {
+    fn default() -> Self {
+        CityRewards {
+            collision: -20.0,
+            no_transmission: 1.0,
+            per_object: -2.0,
+            vehicle_progress_weight: 1.0,
+        }
+    }
+}
+
+/// The training protocol.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrainingConfig {
+    /// Number of runs (default 1000).
+    pub runs: u32,
+    /// P_enter of each run is drawn uniformly from this interval (default [0, 0.5]).
+    pub p_enter: [f64; 2],
+    /// P_exit of each run is drawn uniformly from this interval (default [0, 0.5]).
+    pub p_exit: [f64; 2],
+}
+
+impl Default for TrainingConfig {
+    fn default() -> Self {
+        TrainingConfig {
+            runs: 1000,
+            p_enter: [0.0, 0.5],
+            p_exit: [0.0, 0.5],
+        }
+    }
+}
+
+fn bad(key: &str, problem: impl Into<String>) -> Error {
+    Error::input(format!("config key {key}"), problem)
+}
+
+impl LineConfig {
+    /// Parses a TOML config; unknown keys and bad values are errors naming `source`.
+    pub fn from_toml(text: &str, source: &str) -> Result<LineConfig> {
+        let cfg: LineConfig = toml::from_str(text)
+            .map_err(|e| Error::input(source, one_line(&e.to_string())))?;
+        cfg.validate()
+            .map_err(|e| Error::input(source, e.to_string()))?;
+        Ok(cfg)
+    }
+
+    /// The config as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("config serialises")
+    }
+
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        let r = &self.road;
+        if r.cells < 2 {
+            return Err(bad("road.cells", format!("{} is fewer than 2 cells", r.cells)));
+        }
+        if r.city_first > r.city_last || r.city_last >= r.cells {
+            return Err(bad(
+                "road.city_first/city_last",
+                format!(
+                    "[{}, {}] is not a range of cells inside [0, {}]",
+                    r.city_first,
+                    r.city_last,
+                    r.cells - 1
+                ),
+            ));
+        }
+        if r.d_min == 0 {
+            return Err(bad("road.d_min", "must be at least 1 cell"));
+        }
+        if r.step_cap == 0 || r.step_cap == u32::MAX {
+            return Err(bad("road.step_cap", format!("{} is not a usable step cap", r.step_cap)));
+        }
+        if !(r.step_seconds.is_finite() && r.step_seconds > 0.0) {
+            return Err(bad("road.step_seconds", format!("{} is not a positive duration", r.step_seconds)));
+        }
+        let v = &self.vehicle;
+        if v.slow_speed == 0 || v.fast_speed <= v.slow_speed {
+            return Err(bad(
+                "vehicle.slow_speed/fast_speed",
+                format!("need 0 < slow ({}) < fast ({})", v.slow_speed, v.fast_speed),
+            ));
+        }
+        if v.near == 0 || v.far <= v.near {
+            return Err(bad("vehicle.near/far", format!("need 0 < near ({}) < far ({})", v.near, v.far)));
+        }
+        let vr = &v.rewards;
+        finite("vehicle.rewards", &[vr.collision, vr.idle, vr.slow, vr.fast])?;
+        let c = &self.city;
+        if c.buckets.is_empty() || c.buckets.windows(2).any(|w| w[0] >= w[1]) || c.buckets[0] == 0 {
+            return Err(bad("city.buckets", format!("{:?} is not a strictly increasing list of positive distances", c.buckets)));
+        }
+        let cr = &c.rewards;
+        finite(
+            "city.rewards",
+            &[cr.collision, cr.no_transmission, cr.per_object, cr.vehicle_progress_weight],
+        )?;
+        self.learning.validate()?;
+        let t = &self.training;
+        if t.runs == 0 {
+            return Err(bad("training.runs", "0 runs: need at least 1"));
+        }
+        for (key, range) in [("training.p_enter", t.p_enter), ("training.p_exit", t.p_exit)] {
+            check_probability(key, range[0])?;
+            check_probability(key, range[1])?;
+            if range[0] > range[1] {
+                return Err(bad(key, format!("[{}, {}] is not an interval", range[0], range[1])));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Fails if any of `values` is not finite.
+pub(crate) fn finite(key: &str, values: &[f64]) -> Result<()> {
+    if values.iter().any(|x| !x.is_finite()) {
+        return Err(bad(key, "every reward must be a finite number"));
+    }
+    Ok(())
+}
+
+/// Collapses a multi-line parser message to one line.
+pub(crate) fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_round_trips_through_toml() {
+        let cfg = LineConfig::default();
+        let back = LineConfig::from_toml(&cfg.to_toml(), "test").unwrap();
+        assert_eq!(cfg, back);
+    }
+
+    #[test]
+    fn unknown_key_is_an_error() {
+        let e = LineConfig::from_toml("[road]\ncels = 5\n", "x.toml").unwrap_err();
+        assert!(e.to_string().contains("cels"), "{e}");
+        assert!(e.to_string().starts_with("x.toml"), "{e}");
+    }
+
+    #[test]
+    fn bad_probability_is_an_error() {
+        let e = LineConfig::from_toml("[training]\np_enter = [0.0, 1.5]\n", "x.toml").unwrap_err();
+        assert!(e.to_string().contains("training.p_enter"), "{e}");
+    }
+
+    #[test]
+    fn partial_file_keeps_defaults() {
+        let cfg = LineConfig::from_toml("[road]\ncells = 500\ncity_first = 10\ncity_last = 400\n", "x").unwrap();
+        assert_eq!(cfg.road.cells, 500);
+        assert_eq!(cfg.road.d_min, 1);
+        assert_eq!(cfg.vehicle, VehicleConfig::default());
+    }
+}
