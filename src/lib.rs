@@ -4,7 +4,10 @@
 //! road, to drive fast and safely while the city sends almost nothing. See ARCHITECTURE.md.
 
 pub mod agent;
+pub mod cmd;
 pub mod error;
 pub mod io;
+pub mod metrics;
+pub mod policy;
 pub mod road;
 pub mod seed;

@@ -1,18 +1,171 @@
-fn main() {
-    let mut cfg = goalcom::road::config::LineConfig::default();
-    if let Ok(v) = std::env::var("IQ") { cfg.learning.initial_q = v.parse().unwrap(); }
-    if let Ok(v) = std::env::var("CAP") { cfg.road.step_cap = v.parse().unwrap(); }
-    if let Ok(v) = std::env::var("OUT") { cfg.city.may_send_outside_range = v == "1"; }
-    if let Ok(v) = std::env::var("G") { cfg.learning.discount = v.parse().unwrap(); }
-    let seed: u64 = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(1);
-    let t0 = std::time::Instant::now();
-    let tr = goalcom::road::train::train(&cfg, seed).unwrap();
-    let dt = t0.elapsed().as_secs_f64();
-    println!("steps {} in {:.2}s = {:.1} M/s", tr.steps, dt, tr.steps as f64 / dt / 1e6);
-    println!("vehicle greedy {:?}", tr.vehicle.greedy_table());
-    println!("vehicle q {:?}", tr.vehicle.q);
-    let names = goalcom::agent::city::CityStates::new(vec![1.0,2.0,5.0]).names();
-    let g = tr.city.greedy_table();
-    for (i,n) in names.iter().enumerate() { println!("{n}: {} q={:?} visits={:?}", g.0[i], &tr.city.q[i*3..i*3+3], &tr.city.visits[i*3..i*3+3]); }
-    println!("truncated {}", tr.rows.iter().filter(|r| r.truncated).count());
+//! The `goalcom` binary: parses the command line and dispatches to `goalcom::cmd`.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use goalcom::cmd;
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "goalcom", version, about = "Goal-oriented communication for cooperative driving: a smart city and an ego vehicle learn to drive fast and safely while sending almost nothing")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Environments.
+#[derive(Clone, Copy, ValueEnum)]
+enum Env {
+    /// The paper's 1D cell road (§3).
+    Line,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Train the vehicle and city policies; writes DIR/policy.json and DIR/training.csv.
+    Train {
+        env: Env,
+        /// Training runs (default: the config's, 1000).
+        #[arg(long)]
+        runs: Option<u32>,
+        /// Seed of every random stream.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// TOML config (see `goalcom config show line`).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Evaluate a policy file against the baselines, or one baseline alone.
+    Eval {
+        env: Env,
+        /// A policy.json, or one of optimal, full, silent.
+        #[arg(long)]
+        policy: String,
+        /// Comma list of P_enter.
+        #[arg(long, default_value = "0.01,0.05")]
+        p_enter: String,
+        /// Comma list of P_exit.
+        #[arg(long, default_value = "0.5")]
+        p_exit: String,
+        /// Seeds: A..B (inclusive) or a comma list.
+        #[arg(long, default_value = "1..10")]
+        seeds: String,
+        /// TOML config, for baselines (a policy file carries its own).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Configuration.
+    Config {
+        #[command(subcommand)]
+        action: ConfigAction,
+    },
+    /// Train, evaluate and report on the embedded defaults.
+    Demo {
+        /// Output directory.
+        #[arg(long, default_value = "out/demo")]
+        out: PathBuf,
+    },
+    /// Measure training speed (steps per second), lazy vs dense pedestrian sampling.
+    Bench {
+        env: Env,
+        /// Runs with the lazy sampler (the whole protocol by default).
+        #[arg(long, default_value_t = 1000)]
+        runs: u32,
+        /// Runs with the dense reference sampler.
+        #[arg(long, default_value_t = 3)]
+        dense_runs: u32,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+}
+
+#[derive(Subcommand)]
+enum ConfigAction {
+    /// Print the full default config (TOML) that --config accepts.
+    Show { env: Env },
+}
+
+/// Writes to stdout; a closed pipe is not a failure.
+fn print(text: &str) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => Ok(r?),
+    }
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Train { env: Env::Line, runs, seed, config, out } => {
+            let o = cmd::train::run_line(config.as_deref(), runs, seed, &out)?;
+            let greedy: Vec<String> = o
+                .policy
+                .vehicle
+                .greedy
+                .iter()
+                .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
+                .collect();
+            print(&format!(
+                "trained {} runs ({} steps) in {:.2} s; vehicle: {}; wrote {}\n",
+                o.policy.runs,
+                o.trained.steps,
+                o.seconds,
+                greedy.join(" "),
+                out.join("policy.json").display()
+            ))
+        }
+        Command::Eval { env: Env::Line, policy, p_enter, p_exit, seeds, config, out } => {
+            let rows = cmd::eval::run_line(&cmd::eval::EvalArgs {
+                policy: &policy,
+                config: config.as_deref(),
+                p_enter: &p_enter,
+                p_exit: &p_exit,
+                seeds: &seeds,
+                out: &out,
+            })?;
+            let table = goalcom::metrics::markdown_table(&goalcom::metrics::aggregate(&rows));
+            print(&format!("{table}wrote {}\n", out.join("summary.csv").display()))
+        }
+        Command::Config { action: ConfigAction::Show { env: Env::Line } } => print(&cmd::config::show_line()),
+        Command::Demo { out } => {
+            let report = cmd::demo::run(&out)?;
+            print(&format!("{report}\nwrote {}\n", out.join("REPORT.md").display()))
+        }
+        Command::Bench { env: Env::Line, runs, dense_runs, seed } => {
+            let timings = cmd::bench::line(runs, dense_runs, seed)?;
+            let mut s = String::new();
+            for t in &timings {
+                s.push_str(&format!(
+                    "{:>5} sampler: {} runs, {} steps in {:.3} s = {:.0} steps/s\n",
+                    t.sampler,
+                    t.runs,
+                    t.steps,
+                    t.seconds,
+                    t.rate()
+                ));
+            }
+            if let [lazy, dense] = &timings[..] {
+                s.push_str(&format!("lazy / dense speed ratio: {:.0}x\n", lazy.rate() / dense.rate()));
+            }
+            print(&s)
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("goalcom: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
 }

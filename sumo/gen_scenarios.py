@@ -219,6 +219,7 @@ def sumocfg_xml(route_file, add_file):
             "    <processing>\n"
             '        <collision.check-junctions value="true"/>\n'
             '        <collision.action value="warn"/>\n'
+            '        <intermodal-collision.action value="warn"/>\n'
             '        <time-to-teleport value="-1"/>\n'
             '        <pedestrian.striping.dawdling value="0"/>\n'
             "    </processing>\n"

@@ -29,11 +29,16 @@ pub struct LearningConfig {
     pub decay_every: DecayEvery,
     /// Learning rate α (default 0.01).
     pub learning_rate: f64,
-    /// Discount γ (default 0.9). The paper gives none. With per-step rewards a long horizon
-    /// would reward a slow EV for staying on the road longer; 0.9 (a horizon of about ten
-    /// steps) ranks actions by their immediate consequences, which is what Tables 1–3 describe.
+    /// Discount γ (default 0.5). The paper gives none. Rewards are paid per step and there is
+    /// no arrival bonus, so a long horizon mostly measures how long the EV stays on the road;
+    /// with γ = 0.9 the S2 choice (slow vs idle) becomes a near tie in dense runs. γ = 0.5
+    /// (a horizon of about two steps) ranks actions by their near consequences, which is what
+    /// Tables 1–3 describe. README: "Learning choices" gives the numbers.
     pub discount: f64,
-    /// Initial Q-value of every state-action pair (default 0.0).
+    /// Initial Q-value of every state-action pair (default 50.0: optimistic, above any
+    /// discounted return, so every action is tried before it is judged). With ε decaying per
+    /// step, ε reaches its floor within the first run; from zero the pair can lock into a
+    /// city that never sends and a vehicle that never goes fast (README: "Learning choices").
     pub initial_q: f64,
 }
 
@@ -45,8 +50,8 @@ impl Default for LearningConfig {
             epsilon_min: 0.001,
             decay_every: DecayEvery::Step,
             learning_rate: 0.01,
-            discount: 0.9,
-            initial_q: 0.0,
+            discount: 0.5,
+            initial_q: 50.0,
         }
     }
 }
@@ -169,7 +174,7 @@ impl Policy for QLearner {
         let future = match next {
             Some(n) => {
                 let row = &self.q[n * self.actions..(n + 1) * self.actions];
-                self.cfg.discount * row.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                self.cfg.discount * row[argmax(row)]
             }
             None => 0.0,
         };

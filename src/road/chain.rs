@@ -28,7 +28,13 @@ pub struct Chain {
     pub initial: f64,
     ln_stay_empty: f64,
     ln_stay_occupied: f64,
+    /// λ, λ², …, λ^POWERS for short gaps.
+    powers: [f64; POWERS],
+    ln_abs_lambda: f64,
 }
+
+/// Number of precomputed powers of λ.
+const POWERS: usize = 32;
 
 impl Chain {
     /// Builds the chain, checking both probabilities.
@@ -37,11 +43,20 @@ impl Chain {
         check_probability("p_exit", p_exit)?;
         let sum = p_enter + p_exit;
         let stationary = if sum > 0.0 { p_enter / sum } else { 0.0 };
+        let lambda = 1.0 - sum;
+        let mut powers = [0.0; POWERS];
+        let mut x = 1.0;
+        for p in powers.iter_mut() {
+            x *= lambda;
+            *p = x;
+        }
         Ok(Chain {
+            powers,
+            ln_abs_lambda: lambda.abs().ln(),
             p_enter,
             p_exit,
             stationary,
-            lambda: 1.0 - sum,
+            lambda,
             initial: match initial {
                 Initial::Stationary => stationary,
                 Initial::Empty => 0.0,
@@ -57,12 +72,34 @@ impl Chain {
         if n == 0 {
             return s;
         }
-        self.stationary + (s - self.stationary) * pow_n(self.lambda, n)
+        self.stationary + (s - self.stationary) * self.pow_n(n)
     }
 
     /// P(occupied at time t) for a cell nobody has looked at since time 0.
     pub fn marginal(&self, t: u32) -> f64 {
-        self.stationary + (self.initial - self.stationary) * pow_n(self.lambda, t)
+        self.stationary + (self.initial - self.stationary) * self.pow_n(t)
+    }
+
+    /// λⁿ (λ⁰ = 1): a table for short gaps, exp(n ln|λ|) with the sign of λⁿ beyond, and 0
+    /// once that underflows. Exact for λ = 0 and λ = ±1.
+    #[inline]
+    pub fn pow_n(&self, n: u32) -> f64 {
+        if n == 0 {
+            return 1.0;
+        }
+        if (n as usize) <= POWERS {
+            return self.powers[n as usize - 1];
+        }
+        let e = n as f64 * self.ln_abs_lambda;
+        if e < -745.0 {
+            return 0.0;
+        }
+        let m = e.exp();
+        if self.lambda < 0.0 && n % 2 == 1 {
+            -m
+        } else {
+            m
+        }
     }
 
     /// Draws the number of steps K ≥ 1 until a cell in state `occupied` changes state:
@@ -80,26 +117,12 @@ impl Chain {
         if ln_stay == f64::NEG_INFINITY {
             return 1; // p = 1: the state changes every step
         }
-        let k = (u.ln() / ln_stay).floor();
-        if k >= (u32::MAX - 1) as f64 {
-            u32::MAX
-        } else {
-            k as u32 + 1
-        }
+        // `as` truncates toward zero (= floor for this non-negative value) and saturates.
+        let k = (u.ln() / ln_stay) as u32;
+        k.saturating_add(1)
     }
 }
 
-/// λⁿ for n ≥ 1, exact for λ = 0 and λ = ±1.
-fn pow_n(lambda: f64, n: u32) -> f64 {
-    if lambda == 0.0 {
-        return 0.0;
-    }
-    if n <= i32::MAX as u32 {
-        lambda.powi(n as i32)
-    } else {
-        lambda.powf(n as f64)
-    }
-}
 
 #[cfg(test)]
 mod tests {
@@ -114,6 +137,18 @@ mod tests {
         assert!((c.n_step(true, 1) - 0.7).abs() < 1e-12);
         assert!((c.n_step(false, 1) - 0.2).abs() < 1e-12);
         assert!((c.n_step(true, 10_000) - 0.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn pow_n_agrees_with_powi() {
+        for lambda_sum in [0.01, 0.3, 0.999, 1.0, 1.5, 1.99, 2.0] {
+            let c = Chain::new(lambda_sum / 2.0, lambda_sum / 2.0, Initial::Empty).unwrap();
+            for n in [0u32, 1, 2, 31, 32, 33, 100, 1000, 100_000] {
+                let want = c.lambda.powi(n as i32);
+                let got = c.pow_n(n);
+                assert!((got - want).abs() <= 1e-12 * want.abs().max(1e-300), "λ={} n={n}: {got} vs {want}", c.lambda);
+            }
+        }
     }
 
     #[test]

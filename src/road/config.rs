@@ -39,7 +39,8 @@ pub struct RoadConfig {
     pub d_min: u32,
     /// Law of the cells at time 0 (default "stationary"; or "empty").
     pub initial: Initial,
-    /// Steps after which a run that has not arrived is truncated (default 50000).
+    /// Steps after which a run that has not arrived is truncated (default 20000: twice the
+    /// slowest clear-road trip).
     pub step_cap: u32,
     /// Seconds per step, for the `time` column (default 1.0).
     pub step_seconds: f64,
@@ -54,7 +55,7 @@ impl Default for RoadConfig {
             onboard_range: 2,
             d_min: 1,
             initial: Initial::Stationary,
-            step_cap: 50_000,
+            step_cap: 20_000,
             step_seconds: 1.0,
         }
     }

@@ -5,5 +5,6 @@ pub mod cells;
 pub mod chain;
 pub mod config;
 pub mod env;
+pub mod eval;
 pub mod run;
 pub mod train;

@@ -1,6 +1,6 @@
 //! The training protocol on the cell road.
 
-use super::cells::LazyCells;
+use super::cells::{CellField, LazyCells};
 use super::config::LineConfig;
 use super::env::LineEnv;
 use super::run::{run_episode, Rules};
@@ -61,6 +61,11 @@ fn uniform(rng: &mut Pcg64Mcg, [lo, hi]: [f64; 2]) -> f64 {
 
 /// Trains both agents for `cfg.training.runs` runs from `seed`.
 pub fn train(cfg: &LineConfig, seed: u64) -> crate::error::Result<Trained> {
+    train_with(cfg, seed, LazyCells::new())
+}
+
+/// [`train`] over any pedestrian sampler (the benchmark compares the lazy and dense ones).
+pub fn train_with<F: CellField>(cfg: &LineConfig, seed: u64, cells: F) -> crate::error::Result<Trained> {
     cfg.validate()?;
     let rules = Rules::new(cfg);
     let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
@@ -76,7 +81,7 @@ pub fn train(cfg: &LineConfig, seed: u64) -> crate::error::Result<Trained> {
         &cfg.learning,
         Pcg64Mcg::seed_from_u64(derive(seed, &[2])),
     );
-    let mut env = LineEnv::new(&cfg.road, LazyCells::new());
+    let mut env = LineEnv::new(&cfg.road, cells);
     let mut rows = Vec::with_capacity(cfg.training.runs as usize);
     let mut steps = 0u64;
     for run in 0..cfg.training.runs {

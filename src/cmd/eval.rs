@@ -1,0 +1,68 @@
+//! `goalcom eval line`: runs the learned pair and the baselines, writes `summary.csv` and one
+//! trace per run.
+
+use super::args;
+use crate::agent::{city, vehicle};
+use crate::error::{Error, Result};
+use crate::metrics::{PolicyKind, SummaryRow};
+use crate::policy::PolicyFile;
+use crate::road::config::LineConfig;
+use crate::road::eval::evaluate;
+use crate::road::run::Rules;
+use std::path::Path;
+
+/// Flags of `eval line`.
+pub struct EvalArgs<'a> {
+    /// A policy file, or the name of one baseline.
+    pub policy: &'a str,
+    /// A config file (baselines only; a policy file carries its own).
+    pub config: Option<&'a Path>,
+    /// Comma list of P_enter.
+    pub p_enter: &'a str,
+    /// Comma list of P_exit.
+    pub p_exit: &'a str,
+    /// Seeds.
+    pub seeds: &'a str,
+    /// Output directory.
+    pub out: &'a Path,
+}
+
+/// Loads a cell-road policy file: its config and greedy tables.
+pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (crate::agent::learning::TablePolicy, crate::agent::learning::TablePolicy))> {
+    let file = PolicyFile::load(path, "line")?;
+    let what = format!("policy file {}", path.display());
+    let cfg: LineConfig = serde_json::from_value(file.config.clone())
+        .map_err(|e| Error::input(&what, format!("config: {e}")))?;
+    cfg.validate().map_err(|e| Error::input(&what, e.to_string()))?;
+    let rules = Rules::new(&cfg);
+    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
+    let pair = file.greedy(
+        path,
+        (&vehicle_states, &vehicle::ACTIONS),
+        (&rules.city_states.names(), &city::ACTIONS),
+    )?;
+    Ok((cfg, pair))
+}
+
+/// Runs `eval line` and returns the summary rows (also written to `out/summary.csv`).
+pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+    let p_enters = args::probabilities("--p-enter", a.p_enter)?;
+    let p_exits = args::probabilities("--p-exit", a.p_exit)?;
+    let seeds = args::seeds("--seeds", a.seeds)?;
+    let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
+        Some(kind) => (args::line_config(a.config)?, None, vec![kind]),
+        None => {
+            if a.config.is_some() {
+                return Err(Error::input("--config", "a policy file carries its own config; give --config only with a baseline"));
+            }
+            let (cfg, pair) = load_line_policy(Path::new(a.policy))?;
+            let mut all = vec![PolicyKind::Learned];
+            all.extend(PolicyKind::BASELINES);
+            (cfg, Some(pair), all)
+        }
+    };
+    crate::io::ensure_dir(a.out)?;
+    let rows = evaluate(&cfg, learned.as_ref(), &policies, &p_enters, &p_exits, &seeds, a.out)?;
+    crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
+    Ok(rows)
+}

@@ -1,0 +1,8 @@
+//! One file per subcommand; `main.rs` only parses and dispatches.
+
+pub mod args;
+pub mod bench;
+pub mod config;
+pub mod demo;
+pub mod eval;
+pub mod train;

@@ -1,0 +1,58 @@
+//! `goalcom train line`: trains the vehicle and the city, writes `policy.json` and
+//! `training.csv`.
+
+use super::args;
+use crate::agent::{city, vehicle};
+use crate::error::{Error, Result};
+use crate::policy::{AgentTable, PolicyFile, FORMAT, VERSION};
+use crate::road::config::LineConfig;
+use crate::road::run::Rules;
+use crate::road::train::{train, Trained};
+use std::path::Path;
+
+/// What was trained, for the caller to report.
+pub struct Outcome {
+    /// The trained learners and per-run rows.
+    pub trained: Trained,
+    /// The policy file written.
+    pub policy: PolicyFile,
+    /// Wall seconds of training.
+    pub seconds: f64,
+}
+
+/// Builds the policy file of a trained pair.
+pub fn policy_file(cfg: &LineConfig, seed: u64, t: &Trained) -> PolicyFile {
+    let rules = Rules::new(cfg);
+    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
+    PolicyFile {
+        format: FORMAT.into(),
+        version: VERSION,
+        env: "line".into(),
+        seed,
+        runs: cfg.training.runs,
+        goalcom_version: env!("CARGO_PKG_VERSION").into(),
+        config: serde_json::to_value(cfg).expect("config serialises"),
+        vehicle: AgentTable::from_learner(&t.vehicle, &vehicle_states, &vehicle::ACTIONS),
+        city: AgentTable::from_learner(&t.city, &rules.city_states.names(), &city::ACTIONS),
+    }
+}
+
+/// Trains on the cell road and writes `out/policy.json` and `out/training.csv`.
+pub fn run_line(config: Option<&Path>, runs: Option<u32>, seed: u64, out: &Path) -> Result<Outcome> {
+    let mut cfg = args::line_config(config)?;
+    if let Some(r) = runs {
+        if r == 0 {
+            return Err(Error::input("--runs", "0 runs: need at least 1"));
+        }
+        cfg.training.runs = r;
+    }
+    cfg.validate()?;
+    let start = std::time::Instant::now();
+    let trained = train(&cfg, seed)?;
+    let seconds = start.elapsed().as_secs_f64();
+    crate::io::ensure_dir(out)?;
+    let policy = policy_file(&cfg, seed, &trained);
+    crate::io::write_csv(&out.join("training.csv"), &trained.rows)?;
+    policy.save(&out.join("policy.json"))?;
+    Ok(Outcome { trained, policy, seconds })
+}

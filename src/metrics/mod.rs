@@ -1,0 +1,235 @@
+//! What every environment reports: the policy kinds, trace rows and summary rows. The column
+//! order of [`SummaryRow`] and [`TraceRow`] is a public contract (README: "Output files").
+
+use serde::Serialize;
+
+/// The policies an evaluation can run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PolicyKind {
+    /// The greedy policies of a policy file.
+    Learned,
+    /// Table 1 vehicle; the city sends the nearest pedestrian ahead while the EV is in range.
+    Optimal,
+    /// Table 1 vehicle; the city sends every pedestrian it sees ahead while the EV is in range.
+    Full,
+    /// Table 1 vehicle; the city sends nothing.
+    Silent,
+}
+
+impl PolicyKind {
+    /// The three baselines.
+    pub const BASELINES: [PolicyKind; 3] = [PolicyKind::Optimal, PolicyKind::Full, PolicyKind::Silent];
+
+    /// Name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            PolicyKind::Learned => "learned",
+            PolicyKind::Optimal => "optimal",
+            PolicyKind::Full => "full",
+            PolicyKind::Silent => "silent",
+        }
+    }
+
+    /// A baseline by name.
+    pub fn baseline(name: &str) -> Option<PolicyKind> {
+        Self::BASELINES.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// One row of `summary.csv`: one run.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SummaryRow {
+    /// learned, optimal, full or silent.
+    pub policy: String,
+    /// Evaluation seed.
+    pub seed: u64,
+    /// P_enter.
+    pub p_enter: f64,
+    /// P_exit (empty where it has no meaning).
+    pub p_exit: Option<f64>,
+    /// Steps taken.
+    pub steps: u32,
+    /// Seconds to arrive (empty if the EV did not arrive).
+    pub travel_time: Option<f64>,
+    /// The EV arrived.
+    pub arrived: bool,
+    /// Objects the city sent.
+    pub tx_objects: u64,
+    /// Objects full transmission would have sent.
+    pub full_objects: u64,
+    /// Smallest distance to a known pedestrian after a move (empty: none known).
+    pub min_observed_distance: Option<f64>,
+    /// Smallest distance to any pedestrian after a move (empty: none).
+    pub min_true_distance: Option<f64>,
+    /// Steps with an observed D_min violation.
+    pub observed_violations: u32,
+    /// Steps with a true D_min violation.
+    pub true_violations: u32,
+    /// Extension: the run hit the step cap.
+    pub truncated: bool,
+    /// Extension: sum of vehicle rewards.
+    pub return_vehicle: f64,
+    /// Extension: sum of city rewards.
+    pub return_city: f64,
+}
+
+/// One row of a trace: one step.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct TraceRow<'a> {
+    /// Step index, from 0.
+    pub step: u32,
+    /// Seconds at the start of the step.
+    pub time: f64,
+    /// EV position when it decided (cells or metres along its path).
+    pub position: f64,
+    /// Distance moved this step (cells or metres per step).
+    pub speed: f64,
+    /// Vehicle state (S0–S3).
+    pub state: &'a str,
+    /// Vehicle action (idle, slow, fast).
+    pub action: &'a str,
+    /// The EV was inside the city's sensor range.
+    pub in_city_range: bool,
+    /// Objects the city sent.
+    pub tx_objects: u32,
+    /// Objects full transmission would have sent.
+    pub full_objects: u32,
+    /// Distance after the move to the nearest known pedestrian that was ahead (empty: none).
+    pub min_observed_distance: Option<f64>,
+    /// Same against every pedestrian (empty: none).
+    pub min_true_distance: Option<f64>,
+    /// Pedestrians inside the camera range (grid and SUMO; empty on the cell road).
+    pub pedestrians_in_range: Option<u32>,
+    /// City state.
+    pub city_state: &'a str,
+    /// City action (none, nearest, all).
+    pub city_action: &'a str,
+    /// A known pedestrian ended closer than D_min.
+    pub observed_violation: bool,
+    /// Any pedestrian ended closer than D_min.
+    pub true_violation: bool,
+    /// Vehicle reward of the step.
+    pub reward_vehicle: f64,
+    /// City reward of the step.
+    pub reward_city: f64,
+}
+
+/// Mean over seeds of one policy at one density.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Aggregate {
+    /// Policy name.
+    pub policy: String,
+    /// P_enter.
+    pub p_enter: f64,
+    /// P_exit, where it has a meaning.
+    pub p_exit: Option<f64>,
+    /// Runs aggregated.
+    pub runs: usize,
+    /// Runs that arrived.
+    pub arrived: usize,
+    /// Mean travel time of the runs that arrived (seconds).
+    pub travel_time: Option<f64>,
+    /// Objects sent per step.
+    pub tx_per_step: f64,
+    /// Objects full transmission would send per step.
+    pub full_per_step: f64,
+    /// Smallest observed distance over the runs.
+    pub min_observed_distance: Option<f64>,
+    /// Smallest true distance over the runs.
+    pub min_true_distance: Option<f64>,
+    /// Observed violations, summed.
+    pub observed_violations: u64,
+    /// True violations, summed.
+    pub true_violations: u64,
+}
+
+fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+/// Groups summary rows by (policy, p_enter, p_exit), in order of first appearance.
+pub fn aggregate(rows: &[SummaryRow]) -> Vec<Aggregate> {
+    let mut out: Vec<(Aggregate, f64, u64)> = Vec::new();
+    for r in rows {
+        let i = match out.iter().position(|(a, _, _)| {
+            a.policy == r.policy && a.p_enter == r.p_enter && a.p_exit == r.p_exit
+        }) {
+            Some(i) => i,
+            None => {
+                out.push((
+                    Aggregate {
+                        policy: r.policy.clone(),
+                        p_enter: r.p_enter,
+                        p_exit: r.p_exit,
+                        runs: 0,
+                        arrived: 0,
+                        travel_time: None,
+                        tx_per_step: 0.0,
+                        full_per_step: 0.0,
+                        min_observed_distance: None,
+                        min_true_distance: None,
+                        observed_violations: 0,
+                        true_violations: 0,
+                    },
+                    0.0,
+                    0,
+                ));
+                out.len() - 1
+            }
+        };
+        let (a, time_sum, steps) = &mut out[i];
+        a.runs += 1;
+        if let Some(t) = r.travel_time {
+            a.arrived += 1;
+            *time_sum += t;
+        }
+        *steps += r.steps as u64;
+        a.tx_per_step += r.tx_objects as f64;
+        a.full_per_step += r.full_objects as f64;
+        a.min_observed_distance = fmin(a.min_observed_distance, r.min_observed_distance);
+        a.min_true_distance = fmin(a.min_true_distance, r.min_true_distance);
+        a.observed_violations += r.observed_violations as u64;
+        a.true_violations += r.true_violations as u64;
+    }
+    out.into_iter()
+        .map(|(mut a, time_sum, steps)| {
+            a.travel_time = (a.arrived > 0).then(|| time_sum / a.arrived as f64);
+            a.tx_per_step /= steps.max(1) as f64;
+            a.full_per_step /= steps.max(1) as f64;
+            a
+        })
+        .collect()
+}
+
+fn cell(x: Option<f64>) -> String {
+    x.map(|v| format!("{v:.1}")).unwrap_or_else(|| "–".into())
+}
+
+/// A markdown table of aggregates.
+pub fn markdown_table(aggs: &[Aggregate]) -> String {
+    let mut s = String::from(
+        "| policy | p_enter | p_exit | runs | arrived | mean travel time (s) | tx objects/step | full objects/step | min observed distance | min true distance | observed violations | true violations |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for a in aggs {
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |\n",
+            a.policy,
+            a.p_enter,
+            a.p_exit.map(|p| p.to_string()).unwrap_or_else(|| "–".into()),
+            a.runs,
+            a.arrived,
+            cell(a.travel_time),
+            a.tx_per_step,
+            a.full_per_step,
+            cell(a.min_observed_distance),
+            cell(a.min_true_distance),
+            a.observed_violations,
+            a.true_violations
+        ));
+    }
+    s
+}

@@ -1,0 +1,145 @@
+//! `policy.json`: both learned Q-tables with their state and action names, the config and the
+//! seed they were trained with, and each agent's greedy map.
+
+use crate::agent::learning::{argmax, QLearner, TablePolicy};
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+use std::path::Path;
+
+/// The `format` field of every policy file.
+pub const FORMAT: &str = "goalcom-policy";
+/// The current `version` of the policy file format.
+pub const VERSION: u32 = 1;
+
+/// One agent's learned table.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AgentTable {
+    /// State names, by index.
+    pub states: Vec<String>,
+    /// Action names, by index.
+    pub actions: Vec<String>,
+    /// Q-values, one row per state.
+    pub q: Vec<Vec<f64>>,
+    /// Times each action was taken in each state during training.
+    pub visits: Vec<Vec<u64>>,
+    /// State name → greedy action name.
+    pub greedy: Map<String, Value>,
+}
+
+impl AgentTable {
+    /// The table of a trained learner.
+    pub fn from_learner(l: &QLearner, states: &[String], actions: &[&str]) -> Self {
+        let n = actions.len();
+        let q: Vec<Vec<f64>> = l.q.chunks(n).map(|r| r.to_vec()).collect();
+        let visits = l.visits.chunks(n).map(|r| r.to_vec()).collect();
+        let greedy = states
+            .iter()
+            .zip(&q)
+            .map(|(s, row)| (s.clone(), Value::String(actions[argmax(row)].to_string())))
+            .collect();
+        AgentTable {
+            states: states.to_vec(),
+            actions: actions.iter().map(|a| a.to_string()).collect(),
+            q,
+            visits,
+            greedy,
+        }
+    }
+
+    /// Checks the table against the names the environment expects and returns its greedy
+    /// policy. `who` is "vehicle" or "city".
+    fn greedy_policy(&self, who: &str, states: &[String], actions: &[&str], path: &Path) -> Result<TablePolicy> {
+        let bad = |problem: String| Error::input(format!("policy file {}", path.display()), format!("{who}: {problem}"));
+        if self.states != states {
+            return Err(bad(format!("states {:?} differ from this config's {:?}", self.states, states)));
+        }
+        if self.actions.iter().map(String::as_str).ne(actions.iter().copied()) {
+            return Err(bad(format!("actions {:?} differ from {:?}", self.actions, actions)));
+        }
+        if self.q.len() != states.len() || self.q.iter().any(|r| r.len() != actions.len()) {
+            return Err(bad(format!("q-table is not {} × {}", states.len(), actions.len())));
+        }
+        if self.q.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(bad("q-table holds a value that is not a finite number".into()));
+        }
+        let mut table = Vec::with_capacity(states.len());
+        for (s, row) in states.iter().zip(&self.q) {
+            let a = argmax(row);
+            match self.greedy.get(s).and_then(Value::as_str) {
+                Some(name) if name == actions[a] => table.push(a),
+                other => {
+                    return Err(bad(format!(
+                        "greedy action of {s} is {other:?} but its q-row picks {:?}",
+                        actions[a]
+                    )))
+                }
+            }
+        }
+        Ok(TablePolicy(table))
+    }
+}
+
+/// A whole policy file.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PolicyFile {
+    /// Always "goalcom-policy".
+    pub format: String,
+    /// Format version (1).
+    pub version: u32,
+    /// The environment it was trained in: "line" or "grid".
+    pub env: String,
+    /// Training seed.
+    pub seed: u64,
+    /// Training runs.
+    pub runs: u32,
+    /// goalcom version that wrote it.
+    pub goalcom_version: String,
+    /// The full config it was trained with.
+    pub config: Value,
+    /// The vehicle's table.
+    pub vehicle: AgentTable,
+    /// The city's table.
+    pub city: AgentTable,
+}
+
+impl PolicyFile {
+    /// Reads and parses a policy file; checks the format and the environment.
+    pub fn load(path: &Path, env: &str) -> Result<PolicyFile> {
+        let text = crate::io::read_text(path)?;
+        let what = || format!("policy file {}", path.display());
+        let p: PolicyFile = serde_json::from_str(&text)
+            .map_err(|e| Error::input(what(), format!("not a goalcom policy file ({e})")))?;
+        if p.format != FORMAT || p.version != VERSION {
+            return Err(Error::input(what(), format!("format {:?} version {} is not {FORMAT:?} version {VERSION}", p.format, p.version)));
+        }
+        if p.env != env {
+            return Err(Error::input(what(), format!("trained for the {:?} environment, not {env:?}", p.env)));
+        }
+        Ok(p)
+    }
+
+    /// The greedy vehicle and city policies, checked against the expected names.
+    pub fn greedy(
+        &self,
+        path: &Path,
+        vehicle: (&[String], &[&str]),
+        city: (&[String], &[&str]),
+    ) -> Result<(TablePolicy, TablePolicy)> {
+        Ok((
+            self.vehicle.greedy_policy("vehicle", vehicle.0, vehicle.1, path)?,
+            self.city.greedy_policy("city", city.0, city.1, path)?,
+        ))
+    }
+
+    /// Writes the file atomically.
+    pub fn save(&self, path: &Path) -> Result<()> {
+        let text = serde_json::to_string_pretty(self).expect("policy serialises");
+        crate::io::write_atomic(path, |w| {
+            w.write_all(text.as_bytes())?;
+            w.write_all(b"\n")
+        })
+    }
+}
