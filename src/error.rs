@@ -41,7 +41,10 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// Checks that `p` is a probability: finite and in [0, 1].
 pub fn check_probability(input: &str, p: f64) -> Result<()> {
     if p.is_nan() || !(0.0..=1.0).contains(&p) {
-        return Err(Error::input(input, format!("{p} is not a probability in [0, 1]")));
+        return Err(Error::input(
+            input,
+            format!("{p} is not a probability in [0, 1]"),
+        ));
     }
     Ok(())
 }

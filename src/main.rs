@@ -7,7 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "goalcom", version, about = "Goal-oriented communication for cooperative driving: a smart city and an ego vehicle learn to drive fast and safely while sending almost nothing")]
+#[command(
+    name = "goalcom",
+    version,
+    about = "Goal-oriented communication for cooperative driving: a smart city and an ego vehicle learn to drive fast and safely while sending almost nothing"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -103,7 +107,13 @@ fn print(text: &str) -> anyhow::Result<()> {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Train { env: Env::Line, runs, seed, config, out } => {
+        Command::Train {
+            env: Env::Line,
+            runs,
+            seed,
+            config,
+            out,
+        } => {
             let o = cmd::train::run_line(config.as_deref(), runs, seed, &out)?;
             let greedy: Vec<String> = o
                 .policy
@@ -121,7 +131,15 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 out.join("policy.json").display()
             ))
         }
-        Command::Eval { env: Env::Line, policy, p_enter, p_exit, seeds, config, out } => {
+        Command::Eval {
+            env: Env::Line,
+            policy,
+            p_enter,
+            p_exit,
+            seeds,
+            config,
+            out,
+        } => {
             let rows = cmd::eval::run_line(&cmd::eval::EvalArgs {
                 policy: &policy,
                 config: config.as_deref(),
@@ -131,14 +149,27 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 out: &out,
             })?;
             let table = goalcom::metrics::markdown_table(&goalcom::metrics::aggregate(&rows));
-            print(&format!("{table}wrote {}\n", out.join("summary.csv").display()))
+            print(&format!(
+                "{table}wrote {}\n",
+                out.join("summary.csv").display()
+            ))
         }
-        Command::Config { action: ConfigAction::Show { env: Env::Line } } => print(&cmd::config::show_line()),
+        Command::Config {
+            action: ConfigAction::Show { env: Env::Line },
+        } => print(&cmd::config::show_line()),
         Command::Demo { out } => {
             let report = cmd::demo::run(&out)?;
-            print(&format!("{report}\nwrote {}\n", out.join("REPORT.md").display()))
+            print(&format!(
+                "{report}\nwrote {}\n",
+                out.join("REPORT.md").display()
+            ))
         }
-        Command::Bench { env: Env::Line, runs, dense_runs, seed } => {
+        Command::Bench {
+            env: Env::Line,
+            runs,
+            dense_runs,
+            seed,
+        } => {
             let timings = cmd::bench::line(runs, dense_runs, seed)?;
             let mut s = String::new();
             for t in &timings {
@@ -152,7 +183,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 ));
             }
             if let [lazy, dense] = &timings[..] {
-                s.push_str(&format!("lazy / dense speed ratio: {:.0}x\n", lazy.rate() / dense.rate()));
+                s.push_str(&format!(
+                    "lazy / dense speed ratio: {:.0}x\n",
+                    lazy.rate() / dense.rate()
+                ));
             }
             print(&s)
         }

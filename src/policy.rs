@@ -50,19 +50,47 @@ impl AgentTable {
 
     /// Checks the table against the names the environment expects and returns its greedy
     /// policy. `who` is "vehicle" or "city".
-    fn greedy_policy(&self, who: &str, states: &[String], actions: &[&str], path: &Path) -> Result<TablePolicy> {
-        let bad = |problem: String| Error::input(format!("policy file {}", path.display()), format!("{who}: {problem}"));
+    fn greedy_policy(
+        &self,
+        who: &str,
+        states: &[String],
+        actions: &[&str],
+        path: &Path,
+    ) -> Result<TablePolicy> {
+        let bad = |problem: String| {
+            Error::input(
+                format!("policy file {}", path.display()),
+                format!("{who}: {problem}"),
+            )
+        };
         if self.states != states {
-            return Err(bad(format!("states {:?} differ from this config's {:?}", self.states, states)));
+            return Err(bad(format!(
+                "states {:?} differ from this config's {:?}",
+                self.states, states
+            )));
         }
-        if self.actions.iter().map(String::as_str).ne(actions.iter().copied()) {
-            return Err(bad(format!("actions {:?} differ from {:?}", self.actions, actions)));
+        if self
+            .actions
+            .iter()
+            .map(String::as_str)
+            .ne(actions.iter().copied())
+        {
+            return Err(bad(format!(
+                "actions {:?} differ from {:?}",
+                self.actions, actions
+            )));
         }
         if self.q.len() != states.len() || self.q.iter().any(|r| r.len() != actions.len()) {
-            return Err(bad(format!("q-table is not {} × {}", states.len(), actions.len())));
+            return Err(bad(format!(
+                "q-table is not {} × {}",
+                states.len(),
+                actions.len()
+            )));
         }
         if self.q.iter().flatten().any(|x| !x.is_finite()) {
-            return Err(bad("q-table holds a value that is not a finite number".into()));
+            return Err(bad(
+                "q-table holds a value that is not a finite number".into()
+            ));
         }
         let mut table = Vec::with_capacity(states.len());
         for (s, row) in states.iter().zip(&self.q) {
@@ -113,10 +141,19 @@ impl PolicyFile {
         let p: PolicyFile = serde_json::from_str(&text)
             .map_err(|e| Error::input(what(), format!("not a goalcom policy file ({e})")))?;
         if p.format != FORMAT || p.version != VERSION {
-            return Err(Error::input(what(), format!("format {:?} version {} is not {FORMAT:?} version {VERSION}", p.format, p.version)));
+            return Err(Error::input(
+                what(),
+                format!(
+                    "format {:?} version {} is not {FORMAT:?} version {VERSION}",
+                    p.format, p.version
+                ),
+            ));
         }
         if p.env != env {
-            return Err(Error::input(what(), format!("trained for the {:?} environment, not {env:?}", p.env)));
+            return Err(Error::input(
+                what(),
+                format!("trained for the {:?} environment, not {env:?}", p.env),
+            ));
         }
         Ok(p)
     }
@@ -129,7 +166,8 @@ impl PolicyFile {
         city: (&[String], &[&str]),
     ) -> Result<(TablePolicy, TablePolicy)> {
         Ok((
-            self.vehicle.greedy_policy("vehicle", vehicle.0, vehicle.1, path)?,
+            self.vehicle
+                .greedy_policy("vehicle", vehicle.0, vehicle.1, path)?,
             self.city.greedy_policy("city", city.0, city.1, path)?,
         ))
     }

@@ -69,7 +69,10 @@ impl CityStates {
             for b in &self.buckets {
                 names.push(format!("{zone}:d<={}", fmt(*b)));
             }
-            names.push(format!("{zone}:d>{}", fmt(*self.buckets.last().expect("non-empty"))));
+            names.push(format!(
+                "{zone}:d>{}",
+                fmt(*self.buckets.last().expect("non-empty"))
+            ));
         }
         names
     }
@@ -77,7 +80,13 @@ impl CityStates {
     /// A baseline city: `action` while the EV is in range, nothing otherwise.
     pub fn in_range_rule(&self, action: usize) -> Vec<usize> {
         (0..self.len())
-            .map(|s| if self.zone_of(s) == IN_RANGE { action } else { NONE })
+            .map(|s| {
+                if self.zone_of(s) == IN_RANGE {
+                    action
+                } else {
+                    NONE
+                }
+            })
             .collect()
     }
 }

@@ -61,7 +61,10 @@ impl LearningConfig {
     pub fn validate(&self) -> Result<()> {
         let unit = |key: &str, x: f64| -> Result<()> {
             if x.is_nan() || !(0.0..=1.0).contains(&x) {
-                return Err(Error::input(format!("config key learning.{key}"), format!("{x} is not in [0, 1]")));
+                return Err(Error::input(
+                    format!("config key learning.{key}"),
+                    format!("{x} is not in [0, 1]"),
+                ));
             }
             Ok(())
         };
@@ -71,10 +74,16 @@ impl LearningConfig {
         unit("learning_rate", self.learning_rate)?;
         unit("discount", self.discount)?;
         if !self.initial_q.is_finite() {
-            return Err(Error::input("config key learning.initial_q", "must be a finite number"));
+            return Err(Error::input(
+                "config key learning.initial_q",
+                "must be a finite number",
+            ));
         }
         if self.discount >= 1.0 {
-            return Err(Error::input("config key learning.discount", "must be below 1"));
+            return Err(Error::input(
+                "config key learning.discount",
+                "must be below 1",
+            ));
         }
         Ok(())
     }
@@ -135,7 +144,11 @@ impl QLearner {
 
     /// The greedy table over all states.
     pub fn greedy_table(&self) -> TablePolicy {
-        TablePolicy((0..self.q.len() / self.actions).map(|s| self.greedy(s)).collect())
+        TablePolicy(
+            (0..self.q.len() / self.actions)
+                .map(|s| self.greedy(s))
+                .collect(),
+        )
     }
 
     fn decay(&mut self) {
@@ -196,7 +209,10 @@ mod tests {
 
     #[test]
     fn learns_the_better_arm_of_a_bandit() {
-        let cfg = LearningConfig { learning_rate: 0.1, ..LearningConfig::default() };
+        let cfg = LearningConfig {
+            learning_rate: 0.1,
+            ..LearningConfig::default()
+        };
         let mut l = QLearner::new(1, 2, &cfg, Pcg64Mcg::seed_from_u64(1));
         for _ in 0..20_000 {
             let a = l.act(0);
@@ -210,7 +226,11 @@ mod tests {
 
     #[test]
     fn bootstraps_from_the_next_state() {
-        let cfg = LearningConfig { learning_rate: 1.0, discount: 0.5, ..LearningConfig::default() };
+        let cfg = LearningConfig {
+            learning_rate: 1.0,
+            discount: 0.5,
+            ..LearningConfig::default()
+        };
         let mut l = QLearner::new(2, 1, &cfg, Pcg64Mcg::seed_from_u64(1));
         l.learn(1, 0, 4.0, None);
         l.learn(0, 0, 1.0, Some(1));

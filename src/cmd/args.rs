@@ -7,7 +7,11 @@ use std::path::Path;
 /// Parses `--seeds`: `A..B` (inclusive), a comma list, or one number.
 pub fn seeds(flag: &str, text: &str) -> Result<Vec<u64>> {
     let bad = |why: &str| Error::input(flag, format!("{text:?} {why} (use e.g. 1..10 or 1,2,5)"));
-    let num = |s: &str| s.trim().parse::<u64>().map_err(|_| bad("is not a list of seeds"));
+    let num = |s: &str| {
+        s.trim()
+            .parse::<u64>()
+            .map_err(|_| bad("is not a list of seeds"))
+    };
     let list = if let Some((a, b)) = text.split_once("..") {
         let (a, b) = (num(a)?, num(b.trim_start_matches('='))?);
         if a > b {
@@ -37,7 +41,10 @@ pub fn probabilities(flag: &str, text: &str) -> Result<Vec<f64>> {
 /// The cell-road config: from `path` if given, else the paper's defaults.
 pub fn line_config(path: Option<&Path>) -> Result<LineConfig> {
     match path {
-        Some(p) => LineConfig::from_toml(&crate::io::read_text(p)?, &format!("config {}", p.display())),
+        Some(p) => LineConfig::from_toml(
+            &crate::io::read_text(p)?,
+            &format!("config {}", p.display()),
+        ),
         None => Ok(LineConfig::default()),
     }
 }
@@ -57,7 +64,10 @@ mod tests {
 
     #[test]
     fn probability_lists() {
-        assert_eq!(probabilities("--p-enter", "0.01, 0.05").unwrap(), vec![0.01, 0.05]);
+        assert_eq!(
+            probabilities("--p-enter", "0.01, 0.05").unwrap(),
+            vec![0.01, 0.05]
+        );
         assert!(probabilities("--p-enter", "1.5").is_err());
         assert!(probabilities("--p-enter", "NaN").is_err());
         assert!(probabilities("--p-enter", "x").is_err());

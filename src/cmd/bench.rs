@@ -33,12 +33,22 @@ pub fn line(runs: u32, dense_runs: u32, seed: u64) -> Result<Vec<Timing>> {
     cfg.training.runs = runs;
     let t = Instant::now();
     let lazy = train_with(&cfg, seed, LazyCells::new())?;
-    out.push(Timing { sampler: "lazy", runs, steps: lazy.steps, seconds: t.elapsed().as_secs_f64() });
+    out.push(Timing {
+        sampler: "lazy",
+        runs,
+        steps: lazy.steps,
+        seconds: t.elapsed().as_secs_f64(),
+    });
     if dense_runs > 0 {
         cfg.training.runs = dense_runs;
         let t = Instant::now();
         let dense = train_with(&cfg, seed, DenseCells::new())?;
-        out.push(Timing { sampler: "dense", runs: dense_runs, steps: dense.steps, seconds: t.elapsed().as_secs_f64() });
+        out.push(Timing {
+            sampler: "dense",
+            runs: dense_runs,
+            steps: dense.steps,
+            seconds: t.elapsed().as_secs_f64(),
+        });
     }
     Ok(out)
 }

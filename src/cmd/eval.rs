@@ -28,12 +28,21 @@ pub struct EvalArgs<'a> {
 }
 
 /// Loads a cell-road policy file: its config and greedy tables.
-pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (crate::agent::learning::TablePolicy, crate::agent::learning::TablePolicy))> {
+pub fn load_line_policy(
+    path: &Path,
+) -> Result<(
+    LineConfig,
+    (
+        crate::agent::learning::TablePolicy,
+        crate::agent::learning::TablePolicy,
+    ),
+)> {
     let file = PolicyFile::load(path, "line")?;
     let what = format!("policy file {}", path.display());
     let cfg: LineConfig = serde_json::from_value(file.config.clone())
         .map_err(|e| Error::input(&what, format!("config: {e}")))?;
-    cfg.validate().map_err(|e| Error::input(&what, e.to_string()))?;
+    cfg.validate()
+        .map_err(|e| Error::input(&what, e.to_string()))?;
     let rules = Rules::new(&cfg);
     let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
     let pair = file.greedy(
@@ -53,7 +62,10 @@ pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
         Some(kind) => (args::line_config(a.config)?, None, vec![kind]),
         None => {
             if a.config.is_some() {
-                return Err(Error::input("--config", "a policy file carries its own config; give --config only with a baseline"));
+                return Err(Error::input(
+                    "--config",
+                    "a policy file carries its own config; give --config only with a baseline",
+                ));
             }
             let (cfg, pair) = load_line_policy(Path::new(a.policy))?;
             let mut all = vec![PolicyKind::Learned];
@@ -62,7 +74,15 @@ pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
         }
     };
     crate::io::ensure_dir(a.out)?;
-    let rows = evaluate(&cfg, learned.as_ref(), &policies, &p_enters, &p_exits, &seeds, a.out)?;
+    let rows = evaluate(
+        &cfg,
+        learned.as_ref(),
+        &policies,
+        &p_enters,
+        &p_exits,
+        &seeds,
+        a.out,
+    )?;
     crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
     Ok(rows)
 }

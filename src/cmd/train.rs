@@ -38,7 +38,12 @@ pub fn policy_file(cfg: &LineConfig, seed: u64, t: &Trained) -> PolicyFile {
 }
 
 /// Trains on the cell road and writes `out/policy.json` and `out/training.csv`.
-pub fn run_line(config: Option<&Path>, runs: Option<u32>, seed: u64, out: &Path) -> Result<Outcome> {
+pub fn run_line(
+    config: Option<&Path>,
+    runs: Option<u32>,
+    seed: u64,
+    out: &Path,
+) -> Result<Outcome> {
     let mut cfg = args::line_config(config)?;
     if let Some(r) = runs {
         if r == 0 {
@@ -54,5 +59,9 @@ pub fn run_line(config: Option<&Path>, runs: Option<u32>, seed: u64, out: &Path)
     let policy = policy_file(&cfg, seed, &trained);
     crate::io::write_csv(&out.join("training.csv"), &trained.rows)?;
     policy.save(&out.join("policy.json"))?;
-    Ok(Outcome { trained, policy, seconds })
+    Ok(Outcome {
+        trained,
+        policy,
+        seconds,
+    })
 }

@@ -18,7 +18,8 @@ pub enum PolicyKind {
 
 impl PolicyKind {
     /// The three baselines.
-    pub const BASELINES: [PolicyKind; 3] = [PolicyKind::Optimal, PolicyKind::Full, PolicyKind::Silent];
+    pub const BASELINES: [PolicyKind; 3] =
+        [PolicyKind::Optimal, PolicyKind::Full, PolicyKind::Silent];
 
     /// Name used in files and on the command line.
     pub fn name(self) -> &'static str {
@@ -219,7 +220,9 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
             "| {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |\n",
             a.policy,
             a.p_enter,
-            a.p_exit.map(|p| p.to_string()).unwrap_or_else(|| "–".into()),
+            a.p_exit
+                .map(|p| p.to_string())
+                .unwrap_or_else(|| "–".into()),
             a.runs,
             a.arrived,
             cell(a.travel_time),

@@ -122,7 +122,11 @@ impl CellField for DenseCells {
         let chain = self.chain.as_ref().expect("reset before use");
         for o in self.occupied.iter_mut() {
             let u: f64 = rng.random();
-            *o = if *o { u >= chain.p_exit } else { u < chain.p_enter };
+            *o = if *o {
+                u >= chain.p_exit
+            } else {
+                u < chain.p_enter
+            };
         }
     }
 }

@@ -123,7 +123,6 @@ impl Chain {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,7 +145,11 @@ mod tests {
             for n in [0u32, 1, 2, 31, 32, 33, 100, 1000, 100_000] {
                 let want = c.lambda.powi(n as i32);
                 let got = c.pow_n(n);
-                assert!((got - want).abs() <= 1e-12 * want.abs().max(1e-300), "λ={} n={n}: {got} vs {want}", c.lambda);
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.abs().max(1e-300),
+                    "λ={} n={n}: {got} vs {want}",
+                    c.lambda
+                );
             }
         }
     }

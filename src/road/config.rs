@@ -208,8 +208,8 @@ fn bad(key: &str, problem: impl Into<String>) -> Error {
 impl LineConfig {
     /// Parses a TOML config; unknown keys and bad values are errors naming `source`.
     pub fn from_toml(text: &str, source: &str) -> Result<LineConfig> {
-        let cfg: LineConfig = toml::from_str(text)
-            .map_err(|e| Error::input(source, one_line(&e.to_string())))?;
+        let cfg: LineConfig =
+            toml::from_str(text).map_err(|e| Error::input(source, one_line(&e.to_string())))?;
         cfg.validate()
             .map_err(|e| Error::input(source, e.to_string()))?;
         Ok(cfg)
@@ -224,7 +224,10 @@ impl LineConfig {
     pub fn validate(&self) -> Result<()> {
         let r = &self.road;
         if r.cells < 2 {
-            return Err(bad("road.cells", format!("{} is fewer than 2 cells", r.cells)));
+            return Err(bad(
+                "road.cells",
+                format!("{} is fewer than 2 cells", r.cells),
+            ));
         }
         if r.city_first > r.city_last || r.city_last >= r.cells {
             return Err(bad(
@@ -241,10 +244,16 @@ impl LineConfig {
             return Err(bad("road.d_min", "must be at least 1 cell"));
         }
         if r.step_cap == 0 || r.step_cap == u32::MAX {
-            return Err(bad("road.step_cap", format!("{} is not a usable step cap", r.step_cap)));
+            return Err(bad(
+                "road.step_cap",
+                format!("{} is not a usable step cap", r.step_cap),
+            ));
         }
         if !(r.step_seconds.is_finite() && r.step_seconds > 0.0) {
-            return Err(bad("road.step_seconds", format!("{} is not a positive duration", r.step_seconds)));
+            return Err(bad(
+                "road.step_seconds",
+                format!("{} is not a positive duration", r.step_seconds),
+            ));
         }
         let v = &self.vehicle;
         if v.slow_speed == 0 || v.fast_speed <= v.slow_speed {
@@ -254,29 +263,52 @@ impl LineConfig {
             ));
         }
         if v.near == 0 || v.far <= v.near {
-            return Err(bad("vehicle.near/far", format!("need 0 < near ({}) < far ({})", v.near, v.far)));
+            return Err(bad(
+                "vehicle.near/far",
+                format!("need 0 < near ({}) < far ({})", v.near, v.far),
+            ));
         }
         let vr = &v.rewards;
-        finite("vehicle.rewards", &[vr.collision, vr.idle, vr.slow, vr.fast])?;
+        finite(
+            "vehicle.rewards",
+            &[vr.collision, vr.idle, vr.slow, vr.fast],
+        )?;
         let c = &self.city;
         if c.buckets.is_empty() || c.buckets.windows(2).any(|w| w[0] >= w[1]) || c.buckets[0] == 0 {
-            return Err(bad("city.buckets", format!("{:?} is not a strictly increasing list of positive distances", c.buckets)));
+            return Err(bad(
+                "city.buckets",
+                format!(
+                    "{:?} is not a strictly increasing list of positive distances",
+                    c.buckets
+                ),
+            ));
         }
         let cr = &c.rewards;
         finite(
             "city.rewards",
-            &[cr.collision, cr.no_transmission, cr.per_object, cr.vehicle_progress_weight],
+            &[
+                cr.collision,
+                cr.no_transmission,
+                cr.per_object,
+                cr.vehicle_progress_weight,
+            ],
         )?;
         self.learning.validate()?;
         let t = &self.training;
         if t.runs == 0 {
             return Err(bad("training.runs", "0 runs: need at least 1"));
         }
-        for (key, range) in [("training.p_enter", t.p_enter), ("training.p_exit", t.p_exit)] {
+        for (key, range) in [
+            ("training.p_enter", t.p_enter),
+            ("training.p_exit", t.p_exit),
+        ] {
             check_probability(key, range[0])?;
             check_probability(key, range[1])?;
             if range[0] > range[1] {
-                return Err(bad(key, format!("[{}, {}] is not an interval", range[0], range[1])));
+                return Err(bad(
+                    key,
+                    format!("[{}, {}] is not an interval", range[0], range[1]),
+                ));
             }
         }
         Ok(())
@@ -322,7 +354,11 @@ mod tests {
 
     #[test]
     fn partial_file_keeps_defaults() {
-        let cfg = LineConfig::from_toml("[road]\ncells = 500\ncity_first = 10\ncity_last = 400\n", "x").unwrap();
+        let cfg = LineConfig::from_toml(
+            "[road]\ncells = 500\ncity_first = 10\ncity_last = 400\n",
+            "x",
+        )
+        .unwrap();
         assert_eq!(cfg.road.cells, 500);
         assert_eq!(cfg.road.d_min, 1);
         assert_eq!(cfg.vehicle, VehicleConfig::default());

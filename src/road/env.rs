@@ -110,7 +110,9 @@ impl<F: CellField> LineEnv<F> {
     /// Distance to the first occupied cell in `from ..= to`, from the EV.
     #[inline]
     fn first_occupied(&mut self, from: u32, to: u32) -> Option<u32> {
-        (from..=to).find(|&c| self.occupied(c)).map(|c| c - self.pos)
+        (from..=to)
+            .find(|&c| self.occupied(c))
+            .map(|c| c - self.pos)
     }
 
     /// Distance to the nearest pedestrian the onboard sensor sees.

@@ -14,13 +14,26 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The pair of fixed tables a policy kind runs with.
-pub fn tables(kind: PolicyKind, rules: &Rules, learned: Option<&(TablePolicy, TablePolicy)>) -> (TablePolicy, TablePolicy) {
+pub fn tables(
+    kind: PolicyKind,
+    rules: &Rules,
+    learned: Option<&(TablePolicy, TablePolicy)>,
+) -> (TablePolicy, TablePolicy) {
     let cs = &rules.city_states;
     match kind {
         PolicyKind::Learned => learned.expect("learned tables given").clone(),
-        PolicyKind::Optimal => (TablePolicy(vehicle::table1()), TablePolicy(cs.in_range_rule(city::NEAREST))),
-        PolicyKind::Full => (TablePolicy(vehicle::table1()), TablePolicy(cs.in_range_rule(city::ALL))),
-        PolicyKind::Silent => (TablePolicy(vehicle::table1()), TablePolicy(vec![city::NONE; cs.len()])),
+        PolicyKind::Optimal => (
+            TablePolicy(vehicle::table1()),
+            TablePolicy(cs.in_range_rule(city::NEAREST)),
+        ),
+        PolicyKind::Full => (
+            TablePolicy(vehicle::table1()),
+            TablePolicy(cs.in_range_rule(city::ALL)),
+        ),
+        PolicyKind::Silent => (
+            TablePolicy(vehicle::table1()),
+            TablePolicy(vec![city::NONE; cs.len()]),
+        ),
     }
 }
 
@@ -39,14 +52,29 @@ pub struct RunKey {
 
 /// The trace file name of a run: `trace_<policy>_<p_enter>_<p_exit>_<seed>.csv`.
 pub fn trace_name(k: &RunKey) -> String {
-    format!("trace_{}_{}_{}_{}.csv", k.policy.name(), k.p_enter, k.p_exit, k.seed)
+    format!(
+        "trace_{}_{}_{}_{}.csv",
+        k.policy.name(),
+        k.p_enter,
+        k.p_exit,
+        k.seed
+    )
 }
 
 /// Runs one evaluation run, returning its stats and trace. The pedestrian stream depends on
 /// the seed and the probabilities only, so two policies that act alike see the same road.
-pub fn run_one(cfg: &LineConfig, rules: &Rules, key: &RunKey, pair: &(TablePolicy, TablePolicy)) -> Result<(RunStats, Vec<StepRecord>)> {
+pub fn run_one(
+    cfg: &LineConfig,
+    rules: &Rules,
+    key: &RunKey,
+    pair: &(TablePolicy, TablePolicy),
+) -> Result<(RunStats, Vec<StepRecord>)> {
     let mut env = LineEnv::new(&cfg.road, LazyCells::new());
-    env.reset(key.p_enter, key.p_exit, derive(key.seed, &[key.p_enter.to_bits(), key.p_exit.to_bits()]))?;
+    env.reset(
+        key.p_enter,
+        key.p_exit,
+        derive(key.seed, &[key.p_enter.to_bits(), key.p_exit.to_bits()]),
+    )?;
     let (mut v, mut c) = pair.clone();
     let mut trace = Vec::new();
     let stats = run_episode(&mut env, rules, &mut c, &mut v, true, |r| trace.push(*r));
@@ -95,7 +123,12 @@ pub fn evaluate(
         for &p_enter in p_enters {
             for &p_exit in p_exits {
                 for &seed in seeds {
-                    keys.push(RunKey { policy, p_enter, p_exit, seed });
+                    keys.push(RunKey {
+                        policy,
+                        p_enter,
+                        p_exit,
+                        seed,
+                    });
                 }
             }
         }
@@ -113,7 +146,9 @@ pub fn evaluate(
                 p_enter: key.p_enter,
                 p_exit: Some(key.p_exit),
                 steps: stats.steps,
-                travel_time: stats.arrived.then(|| stats.steps as f64 * cfg.road.step_seconds),
+                travel_time: stats
+                    .arrived
+                    .then(|| stats.steps as f64 * cfg.road.step_seconds),
                 arrived: stats.arrived,
                 tx_objects: stats.tx_objects,
                 full_objects: stats.full_objects,

@@ -151,13 +151,21 @@ where
         }
         // The city decides only when it has something to send and is allowed to send it.
         let city_acts = seen.is_some() && (zone == IN || rules.may_send_outside_range);
-        let city_action = if city_acts { city.act(city_state) } else { city::NONE };
+        let city_action = if city_acts {
+            city.act(city_state)
+        } else {
+            city::NONE
+        };
         let (tx, received) = match (city_action, seen) {
             (_, None) | (city::NONE, _) => (0, None),
             (city::NEAREST, Some(d)) => (1, Some(d)),
             (_, Some(d)) => (env.city_count(), Some(d)),
         };
-        let full = if measure && zone == IN { env.city_count() } else { 0 };
+        let full = if measure && zone == IN {
+            env.city_count()
+        } else {
+            0
+        };
         // 3. the vehicle acts
         let known = match (onboard, received) {
             (Some(a), Some(b)) => Some(a.min(b)),
@@ -175,10 +183,21 @@ where
         let out = env.step(rules.speeds[action], known, measure);
         // 7. rewards
         let progress = rules.progress[action];
-        let r_vehicle = progress + if out.true_violation { rules.vehicle_collision } else { 0.0 };
-        let r_city = if out.true_violation { rules.city_collision } else { 0.0 }
-            + if tx == 0 { rules.no_transmission } else { rules.per_object * tx as f64 }
-            + rules.progress_weight * progress;
+        let r_vehicle = progress
+            + if out.true_violation {
+                rules.vehicle_collision
+            } else {
+                0.0
+            };
+        let r_city = if out.true_violation {
+            rules.city_collision
+        } else {
+            0.0
+        } + if tx == 0 {
+            rules.no_transmission
+        } else {
+            rules.per_object * tx as f64
+        } + rules.progress_weight * progress;
         stats.steps += 1;
         stats.return_vehicle += r_vehicle;
         stats.return_city += r_city;
@@ -186,7 +205,8 @@ where
         stats.full_objects += full as u64;
         stats.observed_violations += out.observed_violation as u32;
         stats.true_violations += out.true_violation as u32;
-        stats.min_observed_distance = min_opt(stats.min_observed_distance, out.min_observed_distance);
+        stats.min_observed_distance =
+            min_opt(stats.min_observed_distance, out.min_observed_distance);
         stats.min_true_distance = min_opt(stats.min_true_distance, out.min_true_distance);
         on_step(&StepRecord {
             step,

@@ -65,7 +65,11 @@ pub fn train(cfg: &LineConfig, seed: u64) -> crate::error::Result<Trained> {
 }
 
 /// [`train`] over any pedestrian sampler (the benchmark compares the lazy and dense ones).
-pub fn train_with<F: CellField>(cfg: &LineConfig, seed: u64, cells: F) -> crate::error::Result<Trained> {
+pub fn train_with<F: CellField>(
+    cfg: &LineConfig,
+    seed: u64,
+    cells: F,
+) -> crate::error::Result<Trained> {
     cfg.validate()?;
     let rules = Rules::new(cfg);
     let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
@@ -104,5 +108,10 @@ pub fn train_with<F: CellField>(cfg: &LineConfig, seed: u64, cells: F) -> crate:
             true_violations: stats.true_violations,
         });
     }
-    Ok(Trained { vehicle, city, rows, steps })
+    Ok(Trained {
+        vehicle,
+        city,
+        rows,
+        steps,
+    })
 }

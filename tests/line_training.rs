@@ -1,0 +1,152 @@
+//! What training on the cell road must show (issue 2), learned from the paper's protocol
+//! (1,000 runs, P_enter and P_exit from U[0, 0.5]) for seeds 1–5.
+
+use goalcom::agent::city;
+use goalcom::agent::vehicle;
+use goalcom::metrics::{aggregate, PolicyKind};
+use goalcom::road::config::LineConfig;
+use goalcom::road::eval::evaluate;
+use goalcom::road::run::Rules;
+use goalcom::road::train::{train, Trained};
+
+fn trained_seeds() -> Vec<(u64, Trained)> {
+    let cfg = LineConfig::default();
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (1..=5u64)
+            .map(|seed| {
+                let cfg = &cfg;
+                s.spawn(move || (seed, train(cfg, seed).unwrap()))
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    })
+}
+
+#[test]
+fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
+    let cfg = LineConfig::default();
+    let rules = Rules::new(&cfg);
+    let names = rules.city_states.names();
+    for (seed, t) in trained_seeds() {
+        // Table 1, learned.
+        assert_eq!(
+            t.vehicle.greedy_table().0,
+            vehicle::table1(),
+            "seed {seed}: vehicle greedy {:?}",
+            t.vehicle.greedy_table()
+        );
+        // The city never chooses "all" where it acted, and sends only while the EV is in range.
+        let greedy = t.city.greedy_table().0;
+        for (s, &a) in greedy.iter().enumerate() {
+            let acted: u64 = t.city.visits[s * 3..s * 3 + 3].iter().sum();
+            if acted == 0 {
+                continue;
+            }
+            assert_ne!(
+                a,
+                city::ALL,
+                "seed {seed}: city sends everything in {}",
+                names[s]
+            );
+            if rules.city_states.zone_of(s) != city::IN_RANGE {
+                assert_eq!(
+                    a,
+                    city::NONE,
+                    "seed {seed}: city sends outside its range in {}",
+                    names[s]
+                );
+            }
+        }
+        // Eval: zero observed violations, travel time within 2% of optimal, far faster than silent.
+        let dir = tempfile::tempdir().unwrap();
+        let pair = (t.vehicle.greedy_table(), t.city.greedy_table());
+        let policies = [PolicyKind::Learned, PolicyKind::Optimal, PolicyKind::Silent];
+        let seeds: Vec<u64> = (1..=10).collect();
+        let rows = evaluate(
+            &cfg,
+            Some(&pair),
+            &policies,
+            &[0.01, 0.05],
+            &[0.5],
+            &seeds,
+            dir.path(),
+        )
+        .unwrap();
+        assert!(
+            rows.iter().all(|r| r.arrived),
+            "seed {seed}: a run did not arrive"
+        );
+        let aggs = aggregate(&rows);
+        for p_enter in [0.01, 0.05] {
+            let get = |name: &str| {
+                aggs.iter()
+                    .find(|a| a.policy == name && a.p_enter == p_enter)
+                    .unwrap()
+            };
+            let (learned, optimal, silent) = (get("learned"), get("optimal"), get("silent"));
+            assert_eq!(
+                learned.observed_violations, 0,
+                "seed {seed} p_enter {p_enter}"
+            );
+            let (tl, to, ts) = (
+                learned.travel_time.unwrap(),
+                optimal.travel_time.unwrap(),
+                silent.travel_time.unwrap(),
+            );
+            assert!(
+                (tl - to).abs() <= 0.02 * to,
+                "seed {seed} p_enter {p_enter}: learned {tl} vs optimal {to}"
+            );
+            assert!(
+                ts > 1.3 * tl,
+                "seed {seed} p_enter {p_enter}: silent {ts} is not far slower than learned {tl}"
+            );
+        }
+        // Traces: at most one pedestrian per step, only in range, never "all".
+        for entry in std::fs::read_dir(dir.path()).unwrap() {
+            let path = entry.unwrap().path();
+            if !path
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("trace_learned")
+            {
+                continue;
+            }
+            let mut r = csv::Reader::from_path(&path).unwrap();
+            let h = r.headers().unwrap().clone();
+            let col = |n: &str| h.iter().position(|x| x == n).unwrap();
+            let (tx, inr, act) = (col("tx_objects"), col("in_city_range"), col("city_action"));
+            for rec in r.records() {
+                let rec = rec.unwrap();
+                let sent: u32 = rec[tx].parse().unwrap();
+                assert!(sent <= 1, "{}: {sent} objects in one step", path.display());
+                if sent > 0 {
+                    assert_eq!(&rec[inr], "true", "{}: sent outside range", path.display());
+                    assert_eq!(&rec[act], "nearest", "{}", path.display());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn table3_only_city_never_sends() {
+    let mut cfg = LineConfig::default();
+    cfg.city.objective = goalcom::road::config::CityObjective::Table3;
+    cfg.training.runs = 300;
+    let t = train(&cfg, 1).unwrap();
+    let greedy = t.city.greedy_table().0;
+    let rules = Rules::new(&cfg);
+    for (s, &a) in greedy.iter().enumerate() {
+        let acted: u64 = t.city.visits[s * 3..s * 3 + 3].iter().sum();
+        if acted > 0 {
+            assert_eq!(
+                a,
+                city::NONE,
+                "a Table-3-only city sends in {}",
+                rules.city_states.names()[s]
+            );
+        }
+    }
+}
