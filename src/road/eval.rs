@@ -148,7 +148,7 @@ pub fn evaluate(
                 steps: stats.steps,
                 travel_time: stats
                     .arrived
-                    .then(|| stats.steps as f64 * cfg.road.step_seconds),
+                    .then_some(stats.steps as f64 * cfg.road.step_seconds),
                 arrived: stats.arrived,
                 tx_objects: stats.tx_objects,
                 full_objects: stats.full_objects,
