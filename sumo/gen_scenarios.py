@@ -32,7 +32,7 @@ CAM_Y = -5.0  # beside the road, 1.4 m beyond the south sidewalk edge (-3.6)
 CAM_RANGE = 31.0  # m; together the discs cover the lane centre line for x in [59.4, 180.6]
 
 # ---------------------------------------------------------------- demand
-SIM_END = 300
+SIM_END = 600  # long enough for a slow (1 m/s) EV that also waits: 30 + 250 + idling
 # total pedestrian demand in persons/hour per density
 DENSITY_PPH = {"sparse": 120, "normal": 600, "dense": 2400}
 MARKED_SHARE = 0.8  # 80 % use the two zebra crossings, 20 % jaywalk

@@ -7,70 +7,70 @@
     <!-- jaywalkers: ignore approaching vehicles (up to 50 m/s) at unprioritised crossings -->
     <vType id="jayType" vClass="pedestrian" desiredMaxSpeed="0.75" speedFactor="normc(1.0,0.2,0.6667,1.3333)" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" color="255,0,255"/>
     <vType id="evType" vClass="passenger" accel="5" decel="9" emergencyDecel="9" maxSpeed="5" speedFactor="1" speedDev="0" sigma="0" length="4.5" width="1.8" minGap="2.5" color="255,0,0"/>
-    <personFlow id="jay030_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="23">
+    <personFlow id="jay030_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="23">
         <walk from="r000" to="f030" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay030_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay030_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f030" to="r000" arrivalPos="25"/>
     </personFlow>
-    <personFlow id="jay050_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay050_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r030" to="f050" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay050_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay050_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f050" to="r030" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay070_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay070_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r050" to="f070" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay070_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="11">
+    <personFlow id="jay070_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="11">
         <walk from="f070" to="r050" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="zebra090_sn" type="pedType" begin="0" end="300" probability="0.006667" departPos="11">
+    <personFlow id="zebra090_sn" type="pedType" begin="0" end="600" probability="0.006667" departPos="11">
         <walk from="r070" to="f090" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="zebra090_ns" type="pedType" begin="0" end="300" probability="0.006667" departPos="11">
+    <personFlow id="zebra090_ns" type="pedType" begin="0" end="600" probability="0.006667" departPos="11">
         <walk from="f090" to="r070" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay110_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="11">
+    <personFlow id="jay110_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="11">
         <walk from="r090" to="f110" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay110_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay110_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f110" to="r090" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay130_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay130_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r110" to="f130" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay130_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="11">
+    <personFlow id="jay130_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="11">
         <walk from="f130" to="r110" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="zebra150_sn" type="pedType" begin="0" end="300" probability="0.006667" departPos="11">
+    <personFlow id="zebra150_sn" type="pedType" begin="0" end="600" probability="0.006667" departPos="11">
         <walk from="r130" to="f150" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="zebra150_ns" type="pedType" begin="0" end="300" probability="0.006667" departPos="11">
+    <personFlow id="zebra150_ns" type="pedType" begin="0" end="600" probability="0.006667" departPos="11">
         <walk from="f150" to="r130" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay170_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="11">
+    <personFlow id="jay170_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="11">
         <walk from="r150" to="f170" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay170_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay170_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f170" to="r150" arrivalPos="13"/>
     </personFlow>
-    <personFlow id="jay190_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay190_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r170" to="f190" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay190_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay190_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f190" to="r170" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay210_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay210_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r190" to="f210" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay210_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay210_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="f210" to="r190" arrivalPos="14"/>
     </personFlow>
-    <personFlow id="jay230_sn" type="jayType" begin="0" end="300" probability="0.00037" departPos="12">
+    <personFlow id="jay230_sn" type="jayType" begin="0" end="600" probability="0.00037" departPos="12">
         <walk from="r210" to="f230" arrivalPos="15"/>
     </personFlow>
-    <personFlow id="jay230_ns" type="jayType" begin="0" end="300" probability="0.00037" departPos="13">
+    <personFlow id="jay230_ns" type="jayType" begin="0" end="600" probability="0.00037" departPos="13">
         <walk from="f230" to="r210" arrivalPos="14"/>
     </personFlow>
     <!-- the ego vehicle; must come after the flows (sorted departures) -->
