@@ -6,8 +6,12 @@
 pub mod agent;
 pub mod cmd;
 pub mod error;
+pub mod frame;
+pub mod geometry;
+pub mod grid;
 pub mod io;
 pub mod metrics;
 pub mod policy;
 pub mod road;
 pub mod seed;
+pub mod sumo;

@@ -22,6 +22,8 @@ struct Cli {
 enum Env {
     /// The paper's 1D cell road (§3).
     Line,
+    /// The paper's 2D semantic grid (§4).
+    Grid,
 }
 
 #[derive(Subcommand)]
@@ -48,10 +50,10 @@ enum Command {
         /// A policy.json, or one of optimal, full, silent.
         #[arg(long)]
         policy: String,
-        /// Comma list of P_enter.
-        #[arg(long, default_value = "0.01,0.05")]
-        p_enter: String,
-        /// Comma list of P_exit.
+        /// Comma list of P_enter (default: line 0.01,0.05; grid 0.35,0.45).
+        #[arg(long)]
+        p_enter: Option<String>,
+        /// Comma list of P_exit (line only; the grid has none).
         #[arg(long, default_value = "0.5")]
         p_exit: String,
         /// Seeds: A..B (inclusive) or a comma list.
@@ -108,6 +110,30 @@ fn print(text: &str) -> anyhow::Result<()> {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Train {
+            env: Env::Grid,
+            runs,
+            seed,
+            config,
+            out,
+        } => {
+            let o = cmd::train::run_grid(config.as_deref(), runs, seed, &out)?;
+            let greedy: Vec<String> = o
+                .policy
+                .vehicle
+                .greedy
+                .iter()
+                .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
+                .collect();
+            print(&format!(
+                "trained {} grid runs ({} steps) in {:.3} s; vehicle: {}; wrote {}\n",
+                o.policy.runs,
+                o.trained.steps,
+                o.seconds,
+                greedy.join(" "),
+                out.join("policy.json").display()
+            ))
+        }
+        Command::Train {
             env: Env::Line,
             runs,
             seed,
@@ -132,7 +158,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             ))
         }
         Command::Eval {
-            env: Env::Line,
+            env,
             policy,
             p_enter,
             p_exit,
@@ -140,14 +166,21 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             config,
             out,
         } => {
-            let rows = cmd::eval::run_line(&cmd::eval::EvalArgs {
+            let a = cmd::eval::EvalArgs {
                 policy: &policy,
                 config: config.as_deref(),
-                p_enter: &p_enter,
+                p_enter: p_enter.as_deref().unwrap_or(match env {
+                    Env::Line => "0.01,0.05",
+                    Env::Grid => "0.35,0.45",
+                }),
                 p_exit: &p_exit,
                 seeds: &seeds,
                 out: &out,
-            })?;
+            };
+            let rows = match env {
+                Env::Line => cmd::eval::run_line(&a)?,
+                Env::Grid => cmd::eval::run_grid(&a)?,
+            };
             let table = goalcom::metrics::markdown_table(&goalcom::metrics::aggregate(&rows));
             print(&format!(
                 "{table}wrote {}\n",
@@ -157,11 +190,29 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Config {
             action: ConfigAction::Show { env: Env::Line },
         } => print(&cmd::config::show_line()),
+        Command::Config {
+            action: ConfigAction::Show { env: Env::Grid },
+        } => print(&cmd::config::show_grid()),
         Command::Demo { out } => {
             let report = cmd::demo::run(&out)?;
             print(&format!(
                 "{report}\nwrote {}\n",
                 out.join("REPORT.md").display()
+            ))
+        }
+        Command::Bench {
+            env: Env::Grid,
+            runs,
+            seed,
+            ..
+        } => {
+            let t = cmd::bench::grid(runs, seed)?;
+            print(&format!(
+                "grid: {} runs, {} steps in {:.3} s = {:.0} steps/s\n",
+                t.runs,
+                t.steps,
+                t.seconds,
+                t.rate()
             ))
         }
         Command::Bench {

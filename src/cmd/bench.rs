@@ -1,4 +1,4 @@
-//! `goalcom bench line`: times the training protocol with the lazy sampler and, over a few
+//! `goalcom bench line|grid`: times the training protocol. Line: with the lazy sampler and, over a few
 //! runs, with the dense reference sampler; prints steps per second and the ratio.
 
 use crate::error::Result;
@@ -51,4 +51,18 @@ pub fn line(runs: u32, dense_runs: u32, seed: u64) -> Result<Vec<Timing>> {
         });
     }
     Ok(out)
+}
+
+/// Times `runs` runs of the semantic-grid training protocol.
+pub fn grid(runs: u32, seed: u64) -> Result<Timing> {
+    let mut cfg = crate::grid::config::GridConfig::default();
+    cfg.training.runs = runs;
+    let t = Instant::now();
+    let trained = crate::grid::train::train(&cfg, seed)?;
+    Ok(Timing {
+        sampler: "grid",
+        runs,
+        steps: trained.steps,
+        seconds: t.elapsed().as_secs_f64(),
+    })
 }

@@ -9,3 +9,11 @@ pub fn show_line() -> String {
         LineConfig::default().to_toml()
     )
 }
+
+/// The default config of the semantic grid, as TOML.
+pub fn show_grid() -> String {
+    format!(
+        "# goalcom semantic-grid config (paper §4 defaults). Unknown keys are errors.\n{}",
+        crate::grid::config::GridConfig::default().to_toml()
+    )
+}

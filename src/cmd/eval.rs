@@ -1,9 +1,13 @@
-//! `goalcom eval line`: runs the learned pair and the baselines, writes `summary.csv` and one
+//! `goalcom eval line|grid`: runs the learned pair and the baselines, writes `summary.csv` and one
 //! trace per run.
 
 use super::args;
+use crate::agent::learning::TablePolicy;
 use crate::agent::{city, vehicle};
 use crate::error::{Error, Result};
+use crate::grid::config::GridConfig;
+use crate::grid::eval::evaluate as grid_evaluate;
+use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::policy::PolicyFile;
 use crate::road::config::LineConfig;
@@ -83,6 +87,50 @@ pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
         &seeds,
         a.out,
     )?;
+    crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
+    Ok(rows)
+}
+
+/// Loads a semantic-grid policy file: its config and greedy tables.
+pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TablePolicy))> {
+    let file = PolicyFile::load(path, "grid")?;
+    let what = format!("policy file {}", path.display());
+    let cfg: GridConfig = serde_json::from_value(file.config.clone())
+        .map_err(|e| Error::input(&what, format!("config: {e}")))?;
+    cfg.validate()
+        .map_err(|e| Error::input(&what, e.to_string()))?;
+    let rules = GridRules::new(&cfg);
+    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
+    let pair = file.greedy(
+        path,
+        (&vehicle_states, &vehicle::ACTIONS),
+        (&rules.city_states.names(), &city::ACTIONS),
+    )?;
+    Ok((cfg, pair))
+}
+
+/// Runs `eval grid` and returns the summary rows (also written to `out/summary.csv`). The
+/// `p_exit` flag has no meaning on the grid and is ignored.
+pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+    let p_enters = args::probabilities("--p-enter", a.p_enter)?;
+    let seeds = args::seeds("--seeds", a.seeds)?;
+    let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
+        Some(kind) => (super::train::grid_config(a.config)?, None, vec![kind]),
+        None => {
+            if a.config.is_some() {
+                return Err(Error::input(
+                    "--config",
+                    "a policy file carries its own config; give --config only with a baseline",
+                ));
+            }
+            let (cfg, pair) = load_grid_policy(Path::new(a.policy))?;
+            let mut all = vec![PolicyKind::Learned];
+            all.extend(PolicyKind::BASELINES);
+            (cfg, Some(pair), all)
+        }
+    };
+    crate::io::ensure_dir(a.out)?;
+    let rows = grid_evaluate(&cfg, learned.as_ref(), &policies, &p_enters, &seeds, a.out)?;
     crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
     Ok(rows)
 }

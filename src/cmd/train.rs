@@ -1,9 +1,12 @@
-//! `goalcom train line`: trains the vehicle and the city, writes `policy.json` and
+//! `goalcom train line|grid`: trains the vehicle and the city, writes `policy.json` and
 //! `training.csv`.
 
 use super::args;
 use crate::agent::{city, vehicle};
 use crate::error::{Error, Result};
+use crate::grid::config::GridConfig;
+use crate::grid::run::GridRules;
+use crate::grid::train::{train as grid_train, GridTrained};
 use crate::policy::{AgentTable, PolicyFile, FORMAT, VERSION};
 use crate::road::config::LineConfig;
 use crate::road::run::Rules;
@@ -60,6 +63,73 @@ pub fn run_line(
     crate::io::write_csv(&out.join("training.csv"), &trained.rows)?;
     policy.save(&out.join("policy.json"))?;
     Ok(Outcome {
+        trained,
+        policy,
+        seconds,
+    })
+}
+
+/// The semantic-grid config: from `path` if given, else the paper's defaults.
+pub fn grid_config(path: Option<&Path>) -> Result<GridConfig> {
+    match path {
+        Some(p) => GridConfig::from_toml(
+            &crate::io::read_text(p)?,
+            &format!("config {}", p.display()),
+        ),
+        None => Ok(GridConfig::default()),
+    }
+}
+
+/// What was trained on the grid, for the caller to report.
+pub struct GridOutcome {
+    /// The trained learners and per-run rows.
+    pub trained: GridTrained,
+    /// The policy file written.
+    pub policy: PolicyFile,
+    /// Wall seconds of training.
+    pub seconds: f64,
+}
+
+/// Builds the policy file (env "grid") of a trained pair.
+pub fn grid_policy_file(cfg: &GridConfig, seed: u64, t: &GridTrained) -> PolicyFile {
+    let rules = GridRules::new(cfg);
+    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
+    PolicyFile {
+        format: FORMAT.into(),
+        version: VERSION,
+        env: "grid".into(),
+        seed,
+        runs: cfg.training.runs,
+        goalcom_version: env!("CARGO_PKG_VERSION").into(),
+        config: serde_json::to_value(cfg).expect("config serialises"),
+        vehicle: AgentTable::from_learner(&t.vehicle, &vehicle_states, &vehicle::ACTIONS),
+        city: AgentTable::from_learner(&t.city, &rules.city_states.names(), &city::ACTIONS),
+    }
+}
+
+/// Trains on the semantic grid and writes `out/policy.json` and `out/training.csv`.
+pub fn run_grid(
+    config: Option<&Path>,
+    runs: Option<u32>,
+    seed: u64,
+    out: &Path,
+) -> Result<GridOutcome> {
+    let mut cfg = grid_config(config)?;
+    if let Some(r) = runs {
+        if r == 0 {
+            return Err(Error::input("--runs", "0 runs: need at least 1"));
+        }
+        cfg.training.runs = r;
+    }
+    cfg.validate()?;
+    let start = std::time::Instant::now();
+    let trained = grid_train(&cfg, seed)?;
+    let seconds = start.elapsed().as_secs_f64();
+    crate::io::ensure_dir(out)?;
+    let policy = grid_policy_file(&cfg, seed, &trained);
+    crate::io::write_csv(&out.join("training.csv"), &trained.rows)?;
+    policy.save(&out.join("policy.json"))?;
+    Ok(GridOutcome {
         trained,
         policy,
         seconds,

@@ -72,6 +72,13 @@ pub struct SummaryRow {
     pub return_vehicle: f64,
     /// Extension: sum of city rewards.
     pub return_city: f64,
+    /// Extension (grid, SUMO): steps with an observed violation while the EV was in the city's
+    /// range (empty on the cell road).
+    pub observed_violations_in_range: Option<u32>,
+    /// Extension (grid, SUMO): steps with a true violation while the EV was in the city's range.
+    pub true_violations_in_range: Option<u32>,
+    /// Extension (grid, SUMO): observed violations that no speed would have avoided that step.
+    pub unavoidable_violations: Option<u32>,
 }
 
 /// One row of a trace: one step.

@@ -159,6 +159,9 @@ pub fn evaluate(
                 truncated: stats.truncated,
                 return_vehicle: stats.return_vehicle,
                 return_city: stats.return_city,
+                observed_violations_in_range: None,
+                true_violations_in_range: None,
+                unavoidable_violations: None,
             })
         })
         .collect()

@@ -1,0 +1,430 @@
+//! Configuration of the semantic grid (paper §4). Defaults are the paper's values where it gives
+//! one; every field's doc gives its unit and default. `goalcom config show grid` prints this.
+//!
+//! # Geometry
+//! The grid is 250 × 30 cells of 1 m. In road coordinates the EV drives along the centre line
+//! `d = 0` from A (`s = 0`) to B (`s = 250`); the carriageway spans `d ∈ [−w/2, w/2]` (kerbs)
+//! with `w = road_width` (default 7 m, two 3.5 m lanes); the rest of the 30 m is sidewalk, where
+//! pedestrians are not hazards and are not tracked.
+//!
+//! # The Table 1 thresholds for D_min = 3 m and 1 m / 5 m moves
+//! The vehicle's state distance is eq. (4) with the EV standing still: `D = ‖r_EV − (r_i+v_i)‖`,
+//! from where the EV is to where the pedestrian will be (see [`crate::frame::standstill_distance`]).
+//! A move of `v` metres keeps every point of the EV's path within `v` of `r_EV`, so by the
+//! triangle inequality the judged distance of the step is at least `D − v`. Hence
+//! * slow (1 m) is safe whenever `D > D_min + 1 = 4`: `near = 4` (S1 is `D ≤ 4`: idle);
+//! * fast (5 m) is safe whenever `D > D_min + 5 = 8`: `far = 8` (S3 is `D > 8`: fast);
+//! * S2 is `4 < D ≤ 8`: slow is safe, fast may not be.
+//!
+//! These are the cell road's thresholds re-derived (there `D_min = 1`, so `near = 1`,
+//! `far = 5`). With them the Table 1 rule never makes a move that violates D_min against a
+//! pedestrian it knows of; what it cannot prevent is a pedestrian walking into a standing EV
+//! (idle is not always safe in 2D), which the metrics count as *unavoidable* (no speed would
+//! have kept D_min that step).
+
+use crate::agent::learning::LearningConfig;
+use crate::error::{check_probability, Error, Result};
+use crate::road::config::CityObjective;
+use serde::{Deserialize, Serialize};
+
+/// Everything that defines a semantic-grid experiment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridConfig {
+    /// The road, its sensors and its pedestrians.
+    pub road: GridRoadConfig,
+    /// The ego vehicle: speeds, state thresholds and rewards (Tables 1 and 4).
+    pub vehicle: GridVehicleConfig,
+    /// The smart city: states and rewards (Table 5 and the team objective).
+    pub city: GridCityConfig,
+    /// The tabular Q-learner shared by both agents (the cell road's parameters).
+    pub learning: LearningConfig,
+    /// The training protocol.
+    pub training: GridTrainingConfig,
+}
+
+/// The 2D road.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridRoadConfig {
+    /// Length of the EV's path from A to B in metres (default 250: the grid's 250 cells).
+    pub length: f64,
+    /// Height of the grid in metres, road and sidewalks (default 30).
+    pub height: f64,
+    /// Width of the carriageway in metres, kerb to kerb, centred on the EV's path (default 7).
+    pub road_width: f64,
+    /// City cameras, each the `[first, last]` range of `s` it sees, in metres; together they
+    /// must cover one interval (default [[60, 120], [120, 180]]: the paper's two cameras,
+    /// covering `s ∈ [60, 180]`).
+    pub cameras: Vec<[f64; 2]>,
+    /// Crosswalk positions `s` in metres (default [90, 150]).
+    pub crosswalks: Vec<f64>,
+    /// Probability P_xw that a new pedestrian starts on a crosswalk rather than at a uniform
+    /// random `s` on the road (default 0.8).
+    pub p_crosswalk: f64,
+    /// Walking speed range in m/s; each pedestrian's speed is uniform on it (default [0.5, 1]).
+    pub walk_speed: [f64; 2],
+    /// Metres ahead of the EV its onboard sensor sees, across the carriageway (default 2).
+    pub onboard_range: f64,
+    /// Minimum safe distance D_min in metres (default 3).
+    pub d_min: f64,
+    /// Is a step in which the EV stands still never a violation (default true)? D_min
+    /// constrains the EV's moves (eq. 2 is a constraint on θ): a pedestrian who walks up to a
+    /// standing EV is yielded to, not endangered. With `false` such steps count, and idle is
+    /// no longer safe in 2D (see the module docs and the README numbers).
+    pub standing_is_safe: bool,
+    /// Steps after which a run that has not arrived is truncated (default 2000: eight times the
+    /// slowest clear-road trip of 250 steps).
+    pub step_cap: u32,
+    /// Seconds per step (default 1.0; speeds are in m per step).
+    pub step_seconds: f64,
+}
+
+impl Default for GridRoadConfig {
+    fn default() -> Self {
+        GridRoadConfig {
+            length: 250.0,
+            height: 30.0,
+            road_width: 7.0,
+            cameras: vec![[60.0, 120.0], [120.0, 180.0]],
+            crosswalks: vec![90.0, 150.0],
+            p_crosswalk: 0.8,
+            walk_speed: [0.5, 1.0],
+            onboard_range: 2.0,
+            d_min: 3.0,
+            standing_is_safe: true,
+            step_cap: 2000,
+            step_seconds: 1.0,
+        }
+    }
+}
+
+impl GridRoadConfig {
+    /// First and last `s` the cameras see.
+    pub fn city_range(&self) -> (f64, f64) {
+        (self.cameras[0][0], self.cameras[self.cameras.len() - 1][1])
+    }
+}
+
+/// The ego vehicle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridVehicleConfig {
+    /// Metres per step of the action "slow" (default 1).
+    pub slow_speed: f64,
+    /// Metres per step of the action "fast" (default 5).
+    pub fast_speed: f64,
+    /// S1 is min D ≤ this, in metres (default 4 = D_min + slow: see the module docs).
+    pub near: f64,
+    /// S2 is near < min D ≤ this; S3 beyond (default 8 = D_min + fast).
+    pub far: f64,
+    /// Table 4 rewards.
+    pub rewards: GridVehicleRewards,
+}
+
+impl Default for GridVehicleConfig {
+    fn default() -> Self {
+        GridVehicleConfig {
+            slow_speed: 1.0,
+            fast_speed: 5.0,
+            near: 4.0,
+            far: 8.0,
+            rewards: GridVehicleRewards::default(),
+        }
+    }
+}
+
+/// Vehicle reward terms (paper Table 4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridVehicleRewards {
+    /// A step with a pedestrian ahead closer than D_min (default −200).
+    pub collision: f64,
+    /// Choosing idle (default −2).
+    pub idle: f64,
+    /// Choosing slow (default +5).
+    pub slow: f64,
+    /// Choosing fast (default +15).
+    pub fast: f64,
+}
+
+impl Default for GridVehicleRewards {
+    fn default() -> Self {
+        GridVehicleRewards {
+            collision: -200.0,
+            idle: -2.0,
+            slow: 5.0,
+            fast: 15.0,
+        }
+    }
+}
+
+/// The smart city.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridCityConfig {
+    /// Objective (default "team", as on the cell road).
+    pub objective: CityObjective,
+    /// May the city send while the EV is outside the cameras' range (default true: the
+    /// restraint is learned)?
+    pub may_send_outside_range: bool,
+    /// Distance buckets of the city state in metres, increasing (default [2, 4, 8]: the onboard
+    /// range, `near` and `far`): the nearest pedestrian ahead is "none", ≤ 2 (the EV sees it
+    /// anyway), ≤ 4, ≤ 8 or > 8.
+    pub buckets: Vec<f64>,
+    /// Table 5 rewards and the team weight.
+    pub rewards: GridCityRewards,
+}
+
+impl Default for GridCityConfig {
+    fn default() -> Self {
+        GridCityConfig {
+            objective: CityObjective::Team,
+            may_send_outside_range: true,
+            buckets: vec![2.0, 4.0, 8.0],
+            rewards: GridCityRewards::default(),
+        }
+    }
+}
+
+/// City reward terms (paper Table 5) and the team weight.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridCityRewards {
+    /// A step with a pedestrian ahead closer than D_min (default −50).
+    pub collision: f64,
+    /// A step in which nothing is sent (default +1).
+    pub no_transmission: f64,
+    /// Per pedestrian sent (default −2).
+    pub per_object: f64,
+    /// Weight of the vehicle's idle/slow/fast reward in the team return (default 1.0; only
+    /// with objective "team").
+    pub vehicle_progress_weight: f64,
+}
+
+impl Default for GridCityRewards {
+    fn default() -> Self {
+        GridCityRewards {
+            collision: -50.0,
+            no_transmission: 1.0,
+            per_object: -2.0,
+            vehicle_progress_weight: 1.0,
+        }
+    }
+}
+
+/// The training protocol.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridTrainingConfig {
+    /// Number of runs (default 1000).
+    pub runs: u32,
+    /// P_enter of each run is uniform on this interval (default [0, 0.5]: the cell road's
+    /// range, which brackets the paper's test rates 0.35 and 0.45, so the agents meet both
+    /// empty roads, where only the city's information lets the EV go fast, and crowded
+    /// crosswalks, where it must wait).
+    pub p_enter: [f64; 2],
+}
+
+impl Default for GridTrainingConfig {
+    fn default() -> Self {
+        GridTrainingConfig {
+            runs: 1000,
+            p_enter: [0.0, 0.5],
+        }
+    }
+}
+
+fn bad(key: &str, problem: impl Into<String>) -> Error {
+    Error::input(format!("config key {key}"), problem)
+}
+
+fn positive(key: &str, x: f64) -> Result<()> {
+    if !(x.is_finite() && x > 0.0) {
+        return Err(bad(key, format!("{x} is not a positive number")));
+    }
+    Ok(())
+}
+
+impl GridConfig {
+    /// Parses a TOML config; unknown keys and bad values are errors naming `source`.
+    pub fn from_toml(text: &str, source: &str) -> Result<GridConfig> {
+        let cfg: GridConfig = toml::from_str(text)
+            .map_err(|e| Error::input(source, crate::road::config::one_line(&e.to_string())))?;
+        cfg.validate()
+            .map_err(|e| Error::input(source, e.to_string()))?;
+        Ok(cfg)
+    }
+
+    /// The config as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("config serialises")
+    }
+
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        let r = &self.road;
+        positive("road.length", r.length)?;
+        positive("road.height", r.height)?;
+        positive("road.road_width", r.road_width)?;
+        if r.road_width > r.height {
+            return Err(bad(
+                "road.road_width",
+                format!("{} m is wider than the grid ({} m)", r.road_width, r.height),
+            ));
+        }
+        let cams_ok = !r.cameras.is_empty()
+            && r.cameras
+                .iter()
+                .all(|c| c[0].is_finite() && c[1].is_finite() && 0.0 <= c[0] && c[0] < c[1])
+            && r.cameras.windows(2).all(|w| w[0][1] == w[1][0])
+            && r.cameras[r.cameras.len() - 1][1] <= r.length;
+        if !cams_ok {
+            return Err(bad(
+                "road.cameras",
+                format!(
+                    "{:?} is not a list of adjoining [first, last] ranges inside [0, {}]",
+                    r.cameras, r.length
+                ),
+            ));
+        }
+        if r.crosswalks
+            .iter()
+            .any(|&s| !(s.is_finite() && (0.0..=r.length).contains(&s)))
+        {
+            return Err(bad(
+                "road.crosswalks",
+                format!(
+                    "{:?} has a position outside [0, {}]",
+                    r.crosswalks, r.length
+                ),
+            ));
+        }
+        check_probability("config key road.p_crosswalk", r.p_crosswalk)?;
+        if r.crosswalks.is_empty() && r.p_crosswalk > 0.0 {
+            return Err(bad(
+                "road.p_crosswalk",
+                "is above 0 but road.crosswalks is empty",
+            ));
+        }
+        let [lo, hi] = r.walk_speed;
+        if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && lo <= hi) {
+            return Err(bad(
+                "road.walk_speed",
+                format!("[{lo}, {hi}] is not an interval of positive speeds"),
+            ));
+        }
+        positive("road.onboard_range", r.onboard_range)?;
+        positive("road.d_min", r.d_min)?;
+        if r.step_cap == 0 || r.step_cap == u32::MAX {
+            return Err(bad(
+                "road.step_cap",
+                format!("{} is not a usable step cap", r.step_cap),
+            ));
+        }
+        positive("road.step_seconds", r.step_seconds)?;
+        let v = &self.vehicle;
+        positive("vehicle.slow_speed", v.slow_speed)?;
+        if !(v.fast_speed.is_finite() && v.fast_speed > v.slow_speed) {
+            return Err(bad(
+                "vehicle.slow_speed/fast_speed",
+                format!("need 0 < slow ({}) < fast ({})", v.slow_speed, v.fast_speed),
+            ));
+        }
+        positive("vehicle.near", v.near)?;
+        if !(v.far.is_finite() && v.far > v.near) {
+            return Err(bad(
+                "vehicle.near/far",
+                format!("need 0 < near ({}) < far ({})", v.near, v.far),
+            ));
+        }
+        let vr = &v.rewards;
+        crate::road::config::finite(
+            "vehicle.rewards",
+            &[vr.collision, vr.idle, vr.slow, vr.fast],
+        )?;
+        let c = &self.city;
+        if c.buckets.is_empty()
+            || c.buckets.iter().any(|b| !(b.is_finite() && *b > 0.0))
+            || c.buckets.windows(2).any(|w| w[0] >= w[1])
+        {
+            return Err(bad(
+                "city.buckets",
+                format!(
+                    "{:?} is not a strictly increasing list of positive distances",
+                    c.buckets
+                ),
+            ));
+        }
+        let cr = &c.rewards;
+        crate::road::config::finite(
+            "city.rewards",
+            &[
+                cr.collision,
+                cr.no_transmission,
+                cr.per_object,
+                cr.vehicle_progress_weight,
+            ],
+        )?;
+        self.learning.validate()?;
+        let t = &self.training;
+        if t.runs == 0 {
+            return Err(bad("training.runs", "0 runs: need at least 1"));
+        }
+        check_probability("config key training.p_enter", t.p_enter[0])?;
+        check_probability("config key training.p_enter", t.p_enter[1])?;
+        if t.p_enter[0] > t.p_enter[1] {
+            return Err(bad(
+                "training.p_enter",
+                format!("[{}, {}] is not an interval", t.p_enter[0], t.p_enter[1]),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_round_trips_through_toml() {
+        let cfg = GridConfig::default();
+        assert_eq!(GridConfig::from_toml(&cfg.to_toml(), "t").unwrap(), cfg);
+    }
+
+    #[test]
+    fn thresholds_follow_from_d_min_and_speeds() {
+        let c = GridConfig::default();
+        assert_eq!(c.vehicle.near, c.road.d_min + c.vehicle.slow_speed);
+        assert_eq!(c.vehicle.far, c.road.d_min + c.vehicle.fast_speed);
+    }
+
+    #[test]
+    fn bad_values_name_their_key() {
+        for (text, key) in [
+            ("[road]\ncrosswalk = [1.0]\n", "crosswalk"),
+            (
+                "[road]\ncameras = [[60.0, 120.0], [130.0, 180.0]]\n",
+                "road.cameras",
+            ),
+            ("[road]\nwalk_speed = [1.0, 0.5]\n", "road.walk_speed"),
+            ("[road]\np_crosswalk = 1.5\n", "road.p_crosswalk"),
+            ("[training]\np_enter = [0.0, 2.0]\n", "training.p_enter"),
+            ("[vehicle]\nnear = 9.0\n", "vehicle.near/far"),
+        ] {
+            let e = GridConfig::from_toml(text, "x.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(key) && e.starts_with("x.toml"), "{text}: {e}");
+        }
+    }
+
+    #[test]
+    fn partial_reward_table_keeps_the_grid_defaults() {
+        let c = GridConfig::from_toml("[vehicle.rewards]\nidle = -3.0\n", "x").unwrap();
+        assert_eq!(c.vehicle.rewards.collision, -200.0);
+        let c = GridConfig::from_toml("[city.rewards]\nper_object = -1.0\n", "x").unwrap();
+        assert_eq!(c.city.rewards.collision, -50.0);
+    }
+}
