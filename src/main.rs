@@ -66,6 +66,37 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Drive an ego vehicle in Eclipse SUMO with a grid-trained policy (or a baseline).
+    /// Everything after `--` goes to SUMO unchanged.
+    Sumo {
+        /// The .sumocfg to run.
+        #[arg(short = 'c', long = "config")]
+        config: PathBuf,
+        /// A grid policy.json, or one of optimal, full, silent.
+        #[arg(long, default_value = "optimal")]
+        policy: String,
+        /// The ego vehicle's id.
+        #[arg(long, default_value = "ev")]
+        ev: String,
+        /// Route file(s) replacing the config's (shorthand for -- --route-files FILE).
+        #[arg(long)]
+        demand: Option<PathBuf>,
+        /// SUMO's --seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// libsumo (in process) or traci (a sumo process on a free loopback port).
+        #[arg(long, value_enum, default_value_t = BackendArg::Libsumo)]
+        backend: BackendArg,
+        /// Watch in sumo-gui (needs a display; implies --backend traci).
+        #[arg(long)]
+        gui: bool,
+        /// Output directory.
+        #[arg(long, default_value = "out/sumo")]
+        out: PathBuf,
+        /// Options for SUMO, after `--`.
+        #[arg(last = true)]
+        sumo_options: Vec<String>,
+    },
     /// Configuration.
     Config {
         #[command(subcommand)]
@@ -90,6 +121,15 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
+}
+
+/// How SUMO is driven.
+#[derive(Clone, Copy, ValueEnum)]
+enum BackendArg {
+    /// libsumo in this process.
+    Libsumo,
+    /// traci and a separate sumo process.
+    Traci,
 }
 
 #[derive(Subcommand)]
@@ -198,6 +238,45 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             print(&format!(
                 "{report}\nwrote {}\n",
                 out.join("REPORT.md").display()
+            ))
+        }
+        Command::Sumo {
+            config,
+            policy,
+            ev,
+            demand,
+            seed,
+            backend,
+            gui,
+            out,
+            sumo_options,
+        } => {
+            let backend = match (backend, gui) {
+                (BackendArg::Libsumo, false) => goalcom::sumo::bridge::Backend::Libsumo,
+                (_, gui) => goalcom::sumo::bridge::Backend::Traci { gui },
+            };
+            let row = cmd::sumo::run(&cmd::sumo::SumoArgs {
+                config,
+                policy,
+                ev,
+                demand,
+                seed,
+                backend,
+                out: out.clone(),
+                sumo_options,
+            })?;
+            print(&format!(
+                "{}: {} in {} steps, travel time {}, sent {} of {} objects, min true distance {}, SUMO collisions {} ({} in camera range); wrote {}\n",
+                row.policy,
+                if row.arrived { "arrived" } else { "did not arrive" },
+                row.steps,
+                row.travel_time.map(|t| format!("{t} s")).unwrap_or_else(|| "–".into()),
+                row.tx_objects,
+                row.full_objects,
+                row.min_true_distance.map(|d| format!("{d:.2} m")).unwrap_or_else(|| "–".into()),
+                row.sumo_collisions,
+                row.sumo_collisions_in_range,
+                out.join("summary.csv").display()
             ))
         }
         Command::Bench {

@@ -5,7 +5,7 @@ use super::config::GridConfig;
 use super::env::{GridEnv, IN};
 use crate::agent::city::{self, CityStates};
 use crate::agent::learning::Policy;
-use crate::frame::{self, Detection, SemanticFrame};
+use crate::frame::{self, Detection, EgoState, SemanticFrame};
 use crate::road::config::CityObjective;
 
 /// Everything the loop needs from the config, resolved once.
@@ -53,6 +53,61 @@ impl GridRules {
         }
     }
 
+    /// Does the city decide this step? Only when it sees a pedestrian ahead and may send.
+    #[inline]
+    pub fn city_acts(&self, zone: usize, nearest_seen: Option<f64>) -> bool {
+        nearest_seen.is_some() && (zone == IN || self.may_send_outside_range)
+    }
+
+    /// Judges a move of `speed` metres (step order item 4): against the known pedestrians
+    /// (`known`: onboard ∪ received) and against every pedestrian (`truth`).
+    #[inline]
+    pub fn judge(
+        &self,
+        ev: &EgoState,
+        known: &[&[Detection]],
+        truth: &[Detection],
+        speed: f64,
+    ) -> Judgement {
+        let min_observed = frame::min_judged(ev, known, speed);
+        let min_true = frame::min_judged(ev, &[truth], speed);
+        let judged = !(self.standing_is_safe && speed == 0.0);
+        let below = |d: Option<f64>| matches!(d, Some(d) if d < self.d_min);
+        let observed_violation = judged && below(min_observed);
+        Judgement {
+            min_observed,
+            min_true,
+            observed_violation,
+            true_violation: judged && below(min_true),
+            unavoidable: observed_violation
+                && self.speeds.iter().all(|&v| {
+                    !(self.standing_is_safe && v == 0.0) && below(frame::min_judged(ev, known, v))
+                }),
+        }
+    }
+
+    /// The vehicle's and the city's reward for a step (Tables 4 and 5, team return).
+    #[inline]
+    pub fn rewards(&self, action: usize, true_violation: bool, tx: u32) -> (f64, f64) {
+        let progress = self.progress[action];
+        let r_vehicle = progress
+            + if true_violation {
+                self.vehicle_collision
+            } else {
+                0.0
+            };
+        let r_city = if true_violation {
+            self.city_collision
+        } else {
+            0.0
+        } + if tx == 0 {
+            self.no_transmission
+        } else {
+            self.per_object * tx as f64
+        } + self.progress_weight * progress;
+        (r_vehicle, r_city)
+    }
+
     /// The vehicle's Table 1 state over what it knows.
     #[inline]
     pub fn vehicle_state(&self, onboard: &SemanticFrame, received: &[Detection]) -> usize {
@@ -63,6 +118,21 @@ impl GridRules {
             self.far,
         )
     }
+}
+
+/// How a step is judged.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Judgement {
+    /// Smallest judged distance to a known pedestrian ahead (m).
+    pub min_observed: Option<f64>,
+    /// Smallest judged distance to any pedestrian ahead (m).
+    pub min_true: Option<f64>,
+    /// A known pedestrian ahead was judged closer than D_min.
+    pub observed_violation: bool,
+    /// Any pedestrian ahead was judged closer than D_min.
+    pub true_violation: bool,
+    /// An observed violation that no speed would have avoided.
+    pub unavoidable: bool,
 }
 
 /// One step, as the trace records it.
@@ -172,7 +242,6 @@ pub fn run_episode<C: Policy, V: Policy>(
     let mut stats = GridStats::default();
     let mut pending_city: Option<(usize, usize, f64)> = None;
     let mut pending_vehicle: Option<(usize, usize, f64)> = None;
-    let d_min = rules.d_min;
     loop {
         // 1. observe
         let zone = env.zone();
@@ -191,7 +260,7 @@ pub fn run_episode<C: Policy, V: Policy>(
         if let Some((s, a, r)) = pending_city.take() {
             city.learn(s, a, r, Some(city_state));
         }
-        let city_acts = nearest_seen.is_some() && (in_range || rules.may_send_outside_range);
+        let city_acts = rules.city_acts(zone, nearest_seen);
         let city_action = if city_acts {
             city.act(city_state)
         } else {
@@ -212,39 +281,20 @@ pub fn run_episode<C: Policy, V: Policy>(
         let action = vehicle.act(state);
         let speed = rules.speeds[action];
         // 4. judge the step from the frames
-        let known: [&[Detection]; 2] = [&onboard.objects, message];
-        let min_observed = frame::min_judged(&ev, &known, speed);
-        let min_true = frame::min_judged(&ev, &[&truth.objects], speed);
-        let judged = !(rules.standing_is_safe && speed == 0.0);
-        let observed_violation = judged && matches!(min_observed, Some(d) if d < d_min);
-        let true_violation = judged && matches!(min_true, Some(d) if d < d_min);
-        let unavoidable = observed_violation
-            && rules.speeds.iter().all(|&v| {
-                !(rules.standing_is_safe && v == 0.0)
-                    && matches!(frame::min_judged(&ev, &known, v), Some(d) if d < d_min)
-            });
+        let Judgement {
+            min_observed,
+            min_true,
+            observed_violation,
+            true_violation,
+            unavoidable,
+        } = rules.judge(&ev, &[&onboard.objects, message], &truth.objects, speed);
         let pedestrians_in_range = env.pedestrians_in_range();
         // 5–6. the EV moves, the pedestrians walk and appear
         let step = env.t;
         let position = env.s;
         let out = env.step(speed);
         // 7. rewards
-        let progress = rules.progress[action];
-        let r_vehicle = progress
-            + if true_violation {
-                rules.vehicle_collision
-            } else {
-                0.0
-            };
-        let r_city = if true_violation {
-            rules.city_collision
-        } else {
-            0.0
-        } + if tx == 0 {
-            rules.no_transmission
-        } else {
-            rules.per_object * tx as f64
-        } + rules.progress_weight * progress;
+        let (r_vehicle, r_city) = rules.rewards(action, true_violation, tx);
         stats.steps += 1;
         stats.return_vehicle += r_vehicle;
         stats.return_city += r_city;

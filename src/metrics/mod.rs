@@ -243,3 +243,58 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
     }
     s
 }
+
+/// One row of a co-simulation `summary.csv`: the evaluation columns of [`SummaryRow`] (with
+/// `p_enter` and `p_exit` empty: SUMO's demand files set the density), then the scenario and
+/// what SUMO itself reported.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SumoSummaryRow {
+    /// learned, optimal, full or silent.
+    pub policy: String,
+    /// SUMO's `--seed`.
+    pub seed: u64,
+    /// Empty (the demand file sets the density).
+    pub p_enter: Option<f64>,
+    /// Empty.
+    pub p_exit: Option<f64>,
+    /// Steps the EV was controlled.
+    pub steps: u32,
+    /// Seconds from departure to arrival (empty if the EV did not arrive before SUMO's end).
+    pub travel_time: Option<f64>,
+    /// The EV arrived.
+    pub arrived: bool,
+    /// Objects the city sent.
+    pub tx_objects: u64,
+    /// Objects full transmission would have sent.
+    pub full_objects: u64,
+    /// Smallest judged distance to a known pedestrian (m).
+    pub min_observed_distance: Option<f64>,
+    /// Smallest judged distance to any pedestrian (m).
+    pub min_true_distance: Option<f64>,
+    /// Steps with an observed D_min violation.
+    pub observed_violations: u32,
+    /// Steps with a true D_min violation.
+    pub true_violations: u32,
+    /// Never true here: SUMO's end time ends a run (`arrived` says whether the EV made it).
+    pub truncated: bool,
+    /// Sum of vehicle rewards.
+    pub return_vehicle: f64,
+    /// Sum of city rewards.
+    pub return_city: f64,
+    /// Observed violations while the EV was in the cameras' range.
+    pub observed_violations_in_range: Option<u32>,
+    /// True violations while the EV was in the cameras' range.
+    pub true_violations_in_range: Option<u32>,
+    /// Observed violations no speed would have avoided.
+    pub unavoidable_violations: Option<u32>,
+    /// The `.sumocfg` file.
+    pub scenario: String,
+    /// The route files used (`--demand`, `--route-files` after `--`, or the config's).
+    pub demand: String,
+    /// Distinct EV–person collisions SUMO reported.
+    pub sumo_collisions: u32,
+    /// Extension: those while the EV was in the cameras' range.
+    pub sumo_collisions_in_range: u32,
+    /// SUMO's version.
+    pub sumo_version: String,
+}

@@ -5,7 +5,9 @@
 //! - `runtime`: the embedded interpreter, `Runtime` and the `Simulation` handle.
 //! - `conv`: the one place where Python exceptions become `Error`.
 
+pub mod bridge;
 mod conv;
+pub mod cosim;
 pub mod runtime;
 pub mod venv;
 

@@ -1,0 +1,187 @@
+//! `goalcom sumo`: runs a grid-trained policy (or a baseline) on an ego vehicle in Eclipse
+//! SUMO and writes `summary.csv` and `trace_<policy>_<seed>.csv`.
+
+use super::eval::load_grid_policy;
+use crate::error::{Error, Result};
+use crate::grid::config::GridConfig;
+use crate::grid::eval::{tables, trace_row};
+use crate::grid::run::GridRules;
+use crate::metrics::{PolicyKind, SumoSummaryRow, TraceRow};
+use crate::sumo::bridge::{display_available, no_display, Backend};
+use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::Runtime;
+use std::path::{Path, PathBuf};
+
+/// Flags of `goalcom sumo`.
+pub struct SumoArgs {
+    /// The `.sumocfg`.
+    pub config: PathBuf,
+    /// A grid policy file, or a baseline name.
+    pub policy: String,
+    /// The EV's id.
+    pub ev: String,
+    /// Route files replacing the config's.
+    pub demand: Option<PathBuf>,
+    /// SUMO's `--seed`.
+    pub seed: u64,
+    /// How SUMO is driven.
+    pub backend: Backend,
+    /// Output directory.
+    pub out: PathBuf,
+    /// Options passed to SUMO unchanged.
+    pub sumo_options: Vec<String>,
+}
+
+/// A file the user named must exist.
+fn must_exist(flag: &str, path: &Path) -> Result<()> {
+    if !path.is_file() {
+        return Err(Error::input(
+            format!("{flag} {}", path.display()),
+            "no such file",
+        ));
+    }
+    Ok(())
+}
+
+/// The value of SUMO option `name` among `options` (`--name value` or `--name=value`).
+fn option_value<'a>(options: &'a [String], names: &[&str]) -> Option<&'a str> {
+    let mut it = options.iter();
+    while let Some(o) = it.next() {
+        for n in names {
+            if o == n {
+                return it.next().map(String::as_str);
+            }
+            if let Some(v) = o.strip_prefix(&format!("{n}=")) {
+                return Some(v);
+            }
+        }
+    }
+    None
+}
+
+/// The SUMO command line: the config, the seed, collision checks on junctions (so SUMO reports
+/// person–vehicle collisions), `--demand`, then the user's options unchanged.
+pub fn sumo_command(a: &SumoArgs) -> Vec<String> {
+    let mut args = vec!["-c".to_string(), a.config.to_string_lossy().into_owned()];
+    let user = &a.sumo_options;
+    if option_value(user, &["--seed"]).is_none() {
+        args.extend(["--seed".to_string(), a.seed.to_string()]);
+    }
+    if option_value(user, &["--collision.check-junctions"]).is_none() {
+        args.extend(["--collision.check-junctions".into(), "true".into()]);
+    }
+    if let Some(d) = &a.demand {
+        args.extend(["--route-files".into(), d.to_string_lossy().into_owned()]);
+    }
+    args.extend(user.iter().cloned());
+    args
+}
+
+/// What the run used as demand, for the summary.
+fn demand_name(a: &SumoArgs) -> String {
+    if let Some(v) = option_value(&a.sumo_options, &["--route-files", "-r"]) {
+        return v.to_string();
+    }
+    if let Some(d) = &a.demand {
+        return d.to_string_lossy().into_owned();
+    }
+    // The config's own route files.
+    std::fs::read_to_string(&a.config)
+        .ok()
+        .and_then(|text| {
+            let i = text.find("<route-files")?;
+            let rest = &text[i..];
+            let v = rest.find("value=\"")? + 7;
+            let end = rest[v..].find('"')?;
+            Some(rest[v..v + end].to_string())
+        })
+        .unwrap_or_default()
+}
+
+/// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
+pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
+    must_exist("-c", &a.config)?;
+    if let Some(d) = &a.demand {
+        must_exist("--demand", d)?;
+    }
+    if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
+        return Err(no_display());
+    }
+    let (kind, cfg, learned) = match PolicyKind::baseline(&a.policy) {
+        Some(kind) => (kind, GridConfig::default(), None),
+        None => {
+            let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
+            (PolicyKind::Learned, cfg, Some(pair))
+        }
+    };
+    let rules = GridRules::new(&cfg);
+    let pair = tables(kind, &rules, learned.as_ref());
+    let runtime = Runtime::locate_or_install()?;
+    let setup = Setup {
+        sumo_args: sumo_command(a),
+        backend: a.backend,
+        ev: a.ev.clone(),
+        sense_radius: 50.0,
+        hazard_half_width: None,
+    };
+    let run = cosim::run(&runtime, &setup, &cfg, &pair)?;
+    let row = summary(a, kind, &run);
+    crate::io::ensure_dir(&a.out)?;
+    let names = rules.city_states.names();
+    let rows: Vec<TraceRow> = run
+        .trace
+        .iter()
+        .map(|s| {
+            let mut r = trace_row(&cfg, &names, s);
+            r.time = run.depart_time + s.step as f64 * run.step_length;
+            r
+        })
+        .collect();
+    crate::io::write_csv(
+        &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
+        &rows,
+    )?;
+    crate::io::write_csv(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
+    Ok(row)
+}
+
+fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+/// The summary row of a co-simulation run.
+pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SumoSummaryRow {
+    let t = &run.trace;
+    let count =
+        |f: &dyn Fn(&crate::grid::run::GridStep) -> bool| t.iter().filter(|s| f(s)).count() as u32;
+    SumoSummaryRow {
+        policy: kind.name().into(),
+        seed: a.seed,
+        p_enter: None,
+        p_exit: None,
+        steps: t.len() as u32,
+        travel_time: run.arrived.then_some(t.len() as f64 * run.step_length),
+        arrived: run.arrived,
+        tx_objects: t.iter().map(|s| s.tx_objects as u64).sum(),
+        full_objects: t.iter().map(|s| s.full_objects as u64).sum(),
+        min_observed_distance: t.iter().fold(None, |m, s| fmin(m, s.min_observed_distance)),
+        min_true_distance: t.iter().fold(None, |m, s| fmin(m, s.min_true_distance)),
+        observed_violations: count(&|s| s.observed_violation),
+        true_violations: count(&|s| s.true_violation),
+        truncated: false,
+        return_vehicle: t.iter().map(|s| s.reward_vehicle).sum(),
+        return_city: t.iter().map(|s| s.reward_city).sum(),
+        observed_violations_in_range: Some(count(&|s| s.observed_violation && s.in_city_range)),
+        true_violations_in_range: Some(count(&|s| s.true_violation && s.in_city_range)),
+        unavoidable_violations: Some(count(&|s| s.unavoidable)),
+        scenario: a.config.to_string_lossy().into_owned(),
+        demand: demand_name(a),
+        sumo_collisions: run.sumo_collisions,
+        sumo_collisions_in_range: run.sumo_collisions_in_range,
+        sumo_version: run.sumo_version.clone(),
+    }
+}

@@ -1,0 +1,408 @@
+//! The co-simulation controller: SUMO becomes the third producer of [`SemanticFrame`]s and the
+//! grid-trained policies drive its ego vehicle unchanged ("train in 2D, test in 3D").
+//!
+//! Every step while the EV drives:
+//! 1. observe: the persons within each camera POI's range (context subscriptions on the POIs)
+//!    and within `sense_radius` of the EV (a context subscription on the EV); positions and
+//!    velocities are projected into road coordinates along the EV's route ([`Polyline`] of its
+//!    lanes' shapes), so any network geometry works;
+//! 2. only *hazards* enter frames: persons on a pedestrian crossing (`:<node>_c<k>`) or with
+//!    `|d|` ≤ `hazard_half_width` (default: half the EV's lane width), i.e. on the carriageway;
+//!    the onboard sensor sees hazards with `0 < s − s_EV ≤ onboard_range`, the city those its
+//!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
+//! 3. the city and the vehicle decide exactly as on the grid ([`GridRules`]), on frames whose
+//!    velocities are metres per grid step, so eq. (4) projects one grid step ahead;
+//! 4. the step is judged as on the grid; SUMO's own collision reports are counted beside it;
+//! 5. the EV's speed is set with speed mode 32 (all of SUMO's checks off: the controller, not
+//!    car-following safety, owns the speed) and SUMO advances one step.
+//!
+//! The EV is "in the city's range" while its front is inside any camera's disc. Trace times
+//! are SUMO's own time labels (the state after the step from t to t + Δt is labelled t), so
+//! they line up with `--fcd-output`.
+
+use super::bridge::{Backend, Bridge, Observation, Person};
+use super::runtime::Runtime;
+use crate::agent::city;
+use crate::agent::learning::{Policy, TablePolicy};
+use crate::error::{Error, Result};
+use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
+use crate::geometry::{Polyline, RoadPoint};
+use crate::grid::config::GridConfig;
+use crate::grid::run::{GridRules, GridStep, Judgement};
+use crate::road::env::{AFTER, BEFORE, IN};
+use std::collections::{HashMap, HashSet};
+
+/// What the controller needs besides the policies.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    /// SUMO options (no program name), as passed to SUMO.
+    pub sumo_args: Vec<String>,
+    /// How SUMO is driven.
+    pub backend: Backend,
+    /// The EV's vehicle id.
+    pub ev: String,
+    /// Radius (m) of the EV's context subscription: the ground truth the metrics see.
+    pub sense_radius: f64,
+    /// Half-width (m) of the carriageway band whose persons are hazards (None: half the EV's
+    /// lane width).
+    pub hazard_half_width: Option<f64>,
+}
+
+/// A city camera: a POI of type "camera" with a numeric `range` parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    /// POI id.
+    pub id: String,
+    /// World position (m).
+    pub x: f64,
+    /// World position (m).
+    pub y: f64,
+    /// Coverage radius (m).
+    pub range: f64,
+}
+
+/// Parses the cameras among the POIs (`(id, x, y, raw range)`).
+pub fn parse_cameras(pois: Vec<(String, f64, f64, String)>) -> Result<Vec<Camera>> {
+    pois.into_iter()
+        .map(|(id, x, y, raw)| {
+            let range: f64 = raw.trim().parse().map_err(|_| {
+                Error::input(
+                    format!("camera POI {id:?}"),
+                    format!("range {raw:?} is not a number of metres (<param key=\"range\" value=\"…\"/>)"),
+                )
+            })?;
+            if !(range.is_finite() && range > 0.0) {
+                return Err(Error::input(
+                    format!("camera POI {id:?}"),
+                    format!("range {raw:?} must be a positive number of metres"),
+                ));
+            }
+            Ok(Camera { id, x, y, range })
+        })
+        .collect()
+}
+
+/// The arc-length interval of `path` (sampled every 0.25 m) inside any camera's disc.
+pub fn coverage(path: &Polyline, cameras: &[Camera]) -> Option<(f64, f64)> {
+    let n = (path.length() / 0.25).ceil() as usize;
+    let mut span: Option<(f64, f64)> = None;
+    for i in 0..=n {
+        let s = (i as f64 * 0.25).min(path.length());
+        let (x, y) = path.point_at(RoadPoint { s, d: 0.0 });
+        if cameras.iter().any(|c| (x - c.x).hypot(y - c.y) <= c.range) {
+            span = Some(span.map_or((s, s), |(a, _)| (a, s)));
+        }
+    }
+    span
+}
+
+/// Is the SUMO edge id a pedestrian crossing (`:<node>_c<k>`)?
+pub fn is_crossing(road: &str) -> bool {
+    road.starts_with(':')
+        && road
+            .rsplit_once("_c")
+            .is_some_and(|(_, k)| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// Stable u64 ids for SUMO's person ids, in order of first sight.
+#[derive(Default)]
+struct Ids(HashMap<String, u64>);
+
+impl Ids {
+    fn get(&mut self, id: &str) -> u64 {
+        let next = self.0.len() as u64;
+        *self.0.entry(id.to_string()).or_insert(next)
+    }
+}
+
+/// Converts SUMO persons to hazard detections in road coordinates.
+struct Projector {
+    path: Polyline,
+    hazard_half_width: f64,
+    /// Seconds per grid step: velocities are metres per grid step.
+    horizon: f64,
+    ids: Ids,
+}
+
+impl Projector {
+    fn detection(&mut self, p: &Person, sensor: Sensor) -> Option<Detection> {
+        let r = self.path.project((p.x, p.y));
+        if !(is_crossing(&p.road) || r.d.abs() <= self.hazard_half_width) {
+            return None;
+        }
+        let (v_s, v_d) = self.path.velocity_at(r.s, (p.vx, p.vy));
+        Some(Detection {
+            id: self.ids.get(&p.id),
+            class: ObjectClass::Pedestrian,
+            s: r.s,
+            d: r.d,
+            v_s: v_s * self.horizon,
+            v_d: v_d * self.horizon,
+            sensor,
+        })
+    }
+
+    fn ego(&self, x: f64, y: f64, speed: f64, angle: f64) -> EgoState {
+        let r = self.path.project((x, y));
+        let a = angle.to_radians();
+        let (v_s, v_d) = self
+            .path
+            .velocity_at(r.s, (speed * a.sin(), speed * a.cos()));
+        EgoState {
+            s: r.s,
+            d: r.d,
+            v_s: v_s * self.horizon,
+            v_d: v_d * self.horizon,
+        }
+    }
+}
+
+/// One co-simulation run: totals, trace and what SUMO reported.
+pub struct CosimRun {
+    /// One entry per controlled step (positions in metres along the route).
+    pub trace: Vec<GridStep>,
+    /// SUMO time label of the step the EV appeared in.
+    pub depart_time: f64,
+    /// The EV arrived before SUMO's end.
+    pub arrived: bool,
+    /// Step length (s).
+    pub step_length: f64,
+    /// Distinct EV–person collisions SUMO reported.
+    pub sumo_collisions: u32,
+    /// Those while the EV was in the cameras' range.
+    pub sumo_collisions_in_range: u32,
+    /// SUMO's version string.
+    pub sumo_version: String,
+    /// Number of cameras found.
+    pub cameras: usize,
+}
+
+/// Runs one co-simulation with the greedy `pair` (vehicle, city) of a grid config.
+pub fn run(
+    runtime: &Runtime,
+    setup: &Setup,
+    cfg: &GridConfig,
+    pair: &(TablePolicy, TablePolicy),
+) -> Result<CosimRun> {
+    let rules = GridRules::new(cfg);
+    let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
+    let sumo_version = bridge.version()?;
+    let cameras = parse_cameras(bridge.cameras()?)?;
+    if cameras.is_empty() {
+        eprintln!(
+            "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
+        );
+    }
+    let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
+    bridge.subscribe_cameras(&subs)?;
+    let step_length = bridge.delta_t()?;
+    let end = bridge.end_time()?;
+    bridge.set_ev(&setup.ev)?;
+
+    // Wait for the EV.
+    let mut loaded = false;
+    loop {
+        let (t, now_loaded, departed, expected) = bridge.idle_step()?;
+        loaded |= now_loaded;
+        if departed {
+            break;
+        }
+        if (end >= 0.0 && t >= end) || (end < 0.0 && expected == 0) {
+            let why = if loaded {
+                "was loaded but never departed before the end of the simulation"
+            } else {
+                "never appeared: no vehicle with this id departs before the end of the simulation (check the route files)"
+            };
+            return Err(Error::input(
+                format!("--ev {}", setup.ev),
+                format!("{why} (t = {t} s)"),
+            ));
+        }
+    }
+    let route = bridge.take_ev(setup.sense_radius)?;
+    let path = Polyline::new(route.points, &format!("route of vehicle {:?}", setup.ev))?;
+    let span = coverage(&path, &cameras);
+    let mut proj = Projector {
+        path,
+        hazard_half_width: setup.hazard_half_width.unwrap_or(route.lane_width / 2.0),
+        horizon: cfg.road.step_seconds,
+        ids: Ids::default(),
+    };
+    let (mut vehicle, mut city) = pair.clone();
+    let mut onboard = SemanticFrame::default();
+    let mut seen = SemanticFrame::default();
+    let mut truth = SemanticFrame::default();
+    let mut message = Vec::new();
+    let mut trace = Vec::new();
+    let mut collided: HashSet<(String, String)> = HashSet::new();
+    let mut collided_in_range = 0u32;
+    let mut depart_time = None;
+    let mut arrived = false;
+    for step in 0u32.. {
+        let Observation {
+            time,
+            ev,
+            cameras: cams,
+            near_ev,
+        } = bridge.observe()?;
+        let label = time - step_length;
+        let Some((x, y, speed, angle)) = ev else {
+            break; // left the network without arriving (e.g. teleported away)
+        };
+        depart_time.get_or_insert(label);
+        let ego = proj.ego(x, y, speed, angle);
+        let zone = match span {
+            Some((a, _)) if ego.s < a => BEFORE,
+            Some((_, b)) if ego.s <= b => IN,
+            Some(_) => AFTER,
+            None => BEFORE,
+        };
+        let in_range = zone == IN;
+        // frames
+        for f in [&mut onboard, &mut seen, &mut truth] {
+            f.time = label;
+            f.ev = ego;
+            f.objects.clear();
+        }
+        for p in &near_ev {
+            if let Some(d) = proj.detection(p, Sensor::Truth) {
+                truth.objects.push(d);
+                let ahead = d.s - ego.s;
+                if ahead > 0.0 && ahead <= cfg.road.onboard_range {
+                    onboard.objects.push(Detection {
+                        sensor: Sensor::Onboard,
+                        ..d
+                    });
+                }
+            }
+        }
+        let mut in_view = HashSet::new();
+        for (k, persons) in cams.iter().enumerate() {
+            for p in persons {
+                if in_view.insert(p.id.clone()) {
+                    if let Some(d) = proj.detection(p, Sensor::Camera(k as u32)) {
+                        seen.objects.push(d);
+                    }
+                }
+            }
+        }
+        // the city
+        let nearest_seen = frame::nearest_ahead(&ego, &seen.objects).map(|(_, d)| d);
+        let city_state = rules.city_states.index(zone, nearest_seen);
+        let city_action = if rules.city_acts(zone, nearest_seen) {
+            city.act(city_state)
+        } else {
+            city::NONE
+        };
+        frame::city_message(&seen, city_action, &mut message);
+        let tx = message.len() as u32;
+        let full = if in_range {
+            seen.objects
+                .iter()
+                .filter(|o| frame::ahead(&ego, o))
+                .count() as u32
+        } else {
+            0
+        };
+        // the vehicle
+        let state = rules.vehicle_state(&onboard, &message);
+        let action = vehicle.act(state);
+        let metres = rules.speeds[action]; // per grid step
+        let Judgement {
+            min_observed,
+            min_true,
+            observed_violation,
+            true_violation,
+            unavoidable,
+        } = rules.judge(&ego, &[&onboard.objects, &message], &truth.objects, metres);
+        let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx);
+        let command = metres / cfg.road.step_seconds; // m/s
+        let (done, hits) = bridge.act(command)?;
+        for (collider, victim, with_person) in hits {
+            if with_person && collided.insert((collider, victim)) && in_range {
+                collided_in_range += 1;
+            }
+        }
+        trace.push(GridStep {
+            step,
+            position: ego.s,
+            speed: command * step_length,
+            state,
+            action,
+            city_state,
+            city_action,
+            in_city_range: in_range,
+            tx_objects: tx,
+            full_objects: full,
+            pedestrians_in_range: seen.objects.len() as u32,
+            min_observed_distance: min_observed,
+            min_true_distance: min_true,
+            observed_violation,
+            true_violation,
+            unavoidable,
+            reward_vehicle,
+            reward_city,
+        });
+        if done {
+            arrived = true;
+            break;
+        }
+        if end >= 0.0 && time >= end {
+            break;
+        }
+    }
+    bridge.close()?;
+    Ok(CosimRun {
+        trace,
+        depart_time: depart_time.unwrap_or(f64::NAN),
+        arrived,
+        step_length,
+        sumo_collisions: collided.len() as u32,
+        sumo_collisions_in_range: collided_in_range,
+        sumo_version,
+        cameras: cameras.len(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crossings_are_recognised() {
+        assert!(is_crossing(":n090_c0"));
+        assert!(is_crossing(":J3_c12"));
+        assert!(!is_crossing(":n090_w0"));
+        assert!(!is_crossing("r070"));
+        assert!(!is_crossing(":n090_c"));
+    }
+
+    #[test]
+    fn camera_ranges_must_be_numbers() {
+        let ok = parse_cameras(vec![("a".into(), 1.0, 2.0, "31".into())]).unwrap();
+        assert_eq!(ok[0].range, 31.0);
+        let e = parse_cameras(vec![("cam1".into(), 0.0, 0.0, "far".into())]).unwrap_err();
+        assert!(
+            e.to_string().contains("cam1") && e.to_string().contains("far"),
+            "{e}"
+        );
+        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "-3".into())]).is_err());
+        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "".into())]).is_err());
+    }
+
+    #[test]
+    fn coverage_of_the_default_cameras() {
+        let path = Polyline::new([(0.0, 0.0), (250.0, 0.0)], "t").unwrap();
+        let cams = parse_cameras(vec![
+            ("a".into(), 90.0, -5.0, "31".into()),
+            ("b".into(), 150.0, -5.0, "31".into()),
+        ])
+        .unwrap();
+        let (a, b) = coverage(&path, &cams).unwrap();
+        assert!(
+            (a - 59.5).abs() < 0.26 && (b - 180.5).abs() < 0.26,
+            "{a} {b}"
+        );
+        assert_eq!(coverage(&path, &[]), None);
+    }
+}
