@@ -54,6 +54,9 @@ fn person(t: PersonTuple) -> Person {
     }
 }
 
+/// A collision of the EV: (collider, victim, the other party is a person).
+pub type Hit = (String, String, bool);
+
 /// What SUMO shows the controller before a decision.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Observation {
@@ -218,7 +221,7 @@ impl Bridge {
 
     /// Sets the EV's speed (m/s) and advances one step: (EV arrived, the EV's collisions as
     /// (collider, victim, the other party is a person)).
-    pub fn act(&self, speed: f64) -> Result<(bool, Vec<(String, String, bool)>)> {
+    pub fn act(&self, speed: f64) -> Result<(bool, Vec<Hit>)> {
         self.call1("act", (speed,))
     }
 
