@@ -24,8 +24,13 @@ def setup(module):
 
 
 def start_traci(argv):
-    """Starts argv[0] (sumo or sumo-gui) on a free loopback port and connects to it."""
-    S.start(argv)
+    """Starts argv[0] (sumo or sumo-gui) on a free loopback port and connects to it (traci's
+    own "Retrying" chatter on stdout is swallowed)."""
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        S.start(argv)
 
 
 def version():

@@ -22,6 +22,8 @@ pub(crate) fn describe(py: Python<'_>, err: &PyErr) -> String {
         .str()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
+    // One line: SUMO's messages may span several.
+    let message = message.split_whitespace().collect::<Vec<_>>().join(" ");
     if message.is_empty() {
         name
     } else {

@@ -6,8 +6,9 @@
 //!    and within `sense_radius` of the EV (a context subscription on the EV); positions and
 //!    velocities are projected into road coordinates along the EV's route ([`Polyline`] of its
 //!    lanes' shapes), so any network geometry works;
-//! 2. only *hazards* enter frames: persons on a pedestrian crossing (`:<node>_c<k>`) or with
-//!    `|d|` ≤ `hazard_half_width` (default: half the EV's lane width), i.e. on the carriageway;
+//! 2. only *hazards* enter frames: persons on a pedestrian crossing (`:<node>_c<k>`), or with
+//!    `|d|` ≤ `hazard_half_width` (default: half the EV's lane width) now or one grid step
+//!    ahead, i.e. on the carriageway or stepping onto it;
 //!    the onboard sensor sees hazards with `0 < s − s_EV ≤ onboard_range`, the city those its
 //!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
 //! 3. the city and the vehicle decide exactly as on the grid ([`GridRules`]), on frames whose
@@ -127,10 +128,13 @@ struct Projector {
 impl Projector {
     fn detection(&mut self, p: &Person, sensor: Sensor) -> Option<Detection> {
         let r = self.path.project((p.x, p.y));
-        if !(is_crossing(&p.road) || r.d.abs() <= self.hazard_half_width) {
+        let (v_s, v_d) = self.path.velocity_at(r.s, (p.vx, p.vy));
+        let on_road = |d: f64| d.abs() <= self.hazard_half_width;
+        // On a crossing, on the carriageway, or stepping onto it within one grid step (the
+        // influence region of eq. 4): a person waiting at the kerb is not a hazard.
+        if !(is_crossing(&p.road) || on_road(r.d) || on_road(r.d + v_d * self.horizon)) {
             return None;
         }
-        let (v_s, v_d) = self.path.velocity_at(r.s, (p.vx, p.vy));
         Some(Detection {
             id: self.ids.get(&p.id),
             class: ObjectClass::Pedestrian,

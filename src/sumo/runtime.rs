@@ -9,7 +9,7 @@
 //! Python exceptions become `Error` only in `super::conv`; messages read
 //! `sumo: <ExceptionType>: <message>`. For a failed start libsumo only says
 //! `TraCIException: Process Error` and prints the reason on the C-level stderr, so `start`
-//! captures file descriptor 2 while libsumo loads, replays it to the real stderr afterwards and
+//! captures file descriptor 2 while libsumo loads, replays it to the real stderr after a good start and
 //! appends SUMO's `Error:` lines to the message.
 
 use super::conv;
@@ -116,7 +116,16 @@ impl Runtime {
             })
             .map_err(|e| conv::describe(py, &e))?;
             match result {
-                Ok(sim) => Ok(sim),
+                Ok(sim) => {
+                    // Warnings of a good start go to the user as SUMO printed them; a failed
+                    // start's reasons go into the one-line error instead.
+                    if !captured.is_empty() {
+                        let mut err = std::io::stderr().lock();
+                        let _ = err.write_all(captured.as_bytes());
+                        let _ = err.flush();
+                    }
+                    Ok(sim)
+                }
                 Err(e) => {
                     let _ = libsumo.call_method0("close");
                     let mut message = conv::describe(py, &e);
@@ -194,7 +203,7 @@ impl Drop for Simulation {
 static CAPTURES: AtomicU64 = AtomicU64::new(0);
 
 /// Runs `f` with the process's file descriptor 2 redirected into a temporary file, then
-/// restores it, replays what was captured to the real stderr and returns it beside `f`'s
+/// restores it and returns what was captured beside `f`'s
 /// result. The outer error is a failure of the redirection itself.
 fn with_captured_stderr<T>(
     py: Python<'_>,
@@ -226,11 +235,6 @@ fn with_captured_stderr<T>(
         .map(|b| String::from_utf8_lossy(&b).into_owned())
         .unwrap_or_default();
     let _ = std::fs::remove_file(&path);
-    if !captured.is_empty() {
-        let mut err = std::io::stderr().lock();
-        let _ = err.write_all(captured.as_bytes());
-        let _ = err.flush();
-    }
     Ok((result, captured))
 }
 

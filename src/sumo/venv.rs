@@ -70,6 +70,11 @@ impl Venv {
         site_packages(&self.root)
     }
 
+    /// The venv's Python interpreter (for scripts such as `python/plot.py`).
+    pub fn python(&self) -> PathBuf {
+        self.root.join("bin").join("python")
+    }
+
     /// The venv's `sumo` launcher (from eclipse-sumo; sets SUMO_HOME and execs the binary).
     pub fn sumo_binary(&self) -> PathBuf {
         self.root.join("bin").join("sumo")

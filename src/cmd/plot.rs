@@ -1,0 +1,103 @@
+//! `goalcom plot DIR`: redraws the paper's figures (Figs. 4–6 and 10–12, and a per-seed
+//! summary) from the CSVs of an evaluation, by running `python/plot.py` (matplotlib) with the
+//! project venv's Python. What each figure shows is in the docstring of `python/plot.py`.
+//!
+//! This runs Python as a child process, not through the embedded interpreter of `crate::sumo`:
+//! plotting needs no libsumo state, and a child keeps matplotlib out of the process.
+
+use crate::error::{Error, Result};
+use crate::sumo::venv::{self, Search};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+/// Error context of every failure here.
+const CONTEXT: &str = "plot";
+/// The script, relative to the project root.
+pub const SCRIPT: &str = "python/plot.py";
+
+/// Optional overrides of `python/plot.py`'s defaults.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlotOptions {
+    /// Where the PNGs go (default: `DIR/figures`).
+    pub out: Option<PathBuf>,
+    /// The city range `[A, B]` in position units (default: cell road 2000–7500 cells; grid and
+    /// SUMO 60–180 m).
+    pub range: Option<(f64, f64)>,
+    /// D_min in position units (default: cell road 1 cell; grid and SUMO 3 m).
+    pub d_min: Option<f64>,
+}
+
+/// Plots `dir` with the defaults into `dir/figures`; returns the PNGs written.
+pub fn run(dir: &Path) -> Result<Vec<PathBuf>> {
+    run_with(dir, &PlotOptions::default())
+}
+
+/// Plots `dir` with `options`; returns the PNGs written, in the order they were written.
+pub fn run_with(dir: &Path, options: &PlotOptions) -> Result<Vec<PathBuf>> {
+    let search = Search::from_env();
+    let Some(root) = search.project_root.clone() else {
+        return Err(Error::input(
+            CONTEXT,
+            format!(
+                "cannot find {SCRIPT}: no goalcom checkout at or above the current directory, \
+                 nor at {}",
+                env!("CARGO_MANIFEST_DIR")
+            ),
+        ));
+    };
+    let script = root.join(SCRIPT);
+    if !script.is_file() {
+        return Err(Error::input(
+            CONTEXT,
+            format!("{} is missing", script.display()),
+        ));
+    }
+    let python = venv::locate_or_install(&search)?.python();
+    let mut cmd = Command::new(&python);
+    cmd.arg(&script).arg(dir);
+    if let Some(out) = &options.out {
+        cmd.arg("--out").arg(out);
+    }
+    if let Some((a, b)) = options.range {
+        cmd.arg(format!("--range={a},{b}"));
+    }
+    if let Some(d) = options.d_min {
+        cmd.arg(format!("--dmin={d}"));
+    }
+    let out = cmd
+        .env("MPLBACKEND", "Agg")
+        .env("PYTHONDONTWRITEBYTECODE", "1")
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| Error::input(CONTEXT, format!("cannot run {} ({e})", python.display())))?;
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if !out.status.success() {
+        // plot.py reports an input problem on one line `plot.py: <problem>` (exit code 2); a
+        // crash ends with the traceback's last line. Either way the last line says what broke.
+        let last = stderr
+            .lines()
+            .map(str::trim)
+            .rfind(|l| !l.is_empty())
+            .unwrap_or("no output");
+        let problem = match (out.status.code(), last.strip_prefix("plot.py: ")) {
+            (Some(2), Some(p)) => p.strip_prefix("error: ").unwrap_or(p).to_string(),
+            _ => format!(
+                "{} {} {} failed ({}): {last}",
+                python.display(),
+                script.display(),
+                dir.display(),
+                out.status
+            ),
+        };
+        return Err(Error::input(CONTEXT, problem));
+    }
+    if !stderr.trim().is_empty() {
+        // Warnings (e.g. a duplicate run); the figures were still written.
+        eprint!("{stderr}");
+    }
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.strip_prefix("wrote "))
+        .map(PathBuf::from)
+        .collect())
+}

@@ -1,0 +1,139 @@
+//! `goalcom::cmd::plot`: real traces from the built binary (cell road and grid) become valid,
+//! non-trivial PNGs, the same input gives the same bytes, and a directory without goalcom
+//! output is one error naming it. Runs the project venv's Python (like `tests/sumo_runtime.rs`).
+
+use goalcom::cmd::plot::{self, PlotOptions};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const PNG_MAGIC: &[u8] = b"\x89PNG\r\n\x1a\n";
+
+fn ok(dir: &Path, args: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_goalcom"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("run goalcom");
+    assert!(
+        out.status.success(),
+        "goalcom {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn names(paths: &[PathBuf]) -> Vec<String> {
+    paths
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect()
+}
+
+fn assert_png(path: &Path) -> Vec<u8> {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        bytes.starts_with(PNG_MAGIC),
+        "{} is not a PNG",
+        path.display()
+    );
+    assert!(
+        bytes.len() > 20_000,
+        "{} is only {} bytes",
+        path.display(),
+        bytes.len()
+    );
+    bytes
+}
+
+#[test]
+fn cell_road_and_grid_traces_become_the_paper_figures() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    ok(dir, &["train", "line", "--runs", "30", "--out", "pl"]);
+    ok(
+        dir,
+        &[
+            "eval",
+            "line",
+            "--policy",
+            "pl/policy.json",
+            "--seeds",
+            "1..2",
+            "--p-enter",
+            "0.05",
+            "--out",
+            "runs/line",
+        ],
+    );
+    ok(dir, &["train", "grid", "--runs", "50", "--out", "pg"]);
+    ok(
+        dir,
+        &[
+            "eval",
+            "grid",
+            "--policy",
+            "pg/policy.json",
+            "--seeds",
+            "1..2",
+            "--p-enter",
+            "0.35,0.45",
+            "--out",
+            "runs/grid",
+        ],
+    );
+
+    // The parent of two eval directories: both worlds are read, one set of figures each.
+    let runs = dir.join("runs");
+    let written = plot::run(&runs).unwrap();
+    let expected: Vec<String> = ["grid", "line"]
+        .iter()
+        .flat_map(|w| {
+            ["position", "transmissions", "distance", "summary"]
+                .map(|kind| format!("fig_{kind}_{w}.png"))
+        })
+        .collect();
+    assert_eq!(names(&written), expected);
+    for p in &written {
+        assert_eq!(p.parent().unwrap(), runs.join("figures"));
+        assert_png(p);
+    }
+
+    // Same input, same bytes: the grid directory alone, into another folder.
+    let again = dir.join("again");
+    let rewritten = plot::run_with(
+        &runs.join("grid"),
+        &PlotOptions {
+            out: Some(again.clone()),
+            ..PlotOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(names(&rewritten), expected[..4]);
+    for p in &rewritten {
+        let first = runs.join("figures").join(p.file_name().unwrap());
+        assert!(
+            assert_png(p) == assert_png(&first),
+            "{} differs from {}",
+            p.display(),
+            first.display()
+        );
+    }
+}
+
+#[test]
+fn a_directory_without_goalcom_output_is_an_error_naming_it() {
+    let d = tempfile::tempdir().unwrap();
+    let empty = d.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    std::fs::write(empty.join("notes.txt"), "not a trace\n").unwrap();
+    let msg = plot::run(&empty).unwrap_err().to_string();
+    assert!(msg.starts_with("plot: "), "{msg}");
+    assert!(msg.contains(&empty.display().to_string()), "{msg}");
+    assert!(msg.contains("no summary.csv"), "{msg}");
+    assert_eq!(msg.lines().count(), 1, "{msg}");
+    assert!(!empty.join("figures").exists());
+
+    let missing = d.path().join("missing");
+    let msg = plot::run(&missing).unwrap_err().to_string();
+    assert!(msg.contains(&missing.display().to_string()), "{msg}");
+    assert!(msg.contains("no such directory"), "{msg}");
+}

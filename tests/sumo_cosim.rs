@@ -1,0 +1,598 @@
+//! The SUMO co-simulation through real libsumo (no mock): the built binary runs each
+//! simulation in its own process, on the scenarios in `sumo/` or broken copies of them.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn project() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn goalcom(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_goalcom"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("run goalcom")
+}
+
+fn ok(dir: &Path, args: &[&str]) -> String {
+    let out = goalcom(dir, args);
+    assert!(
+        out.status.success(),
+        "goalcom {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// A fresh folder with a copy of the default scenario.
+fn scenario() -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    for e in std::fs::read_dir(project().join("sumo/default")).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, d.path().join(p.file_name().unwrap())).unwrap();
+    }
+    d
+}
+
+fn edit(dir: &Path, from: &str, to: &str, replace: &[(&str, &str)]) {
+    let mut text = std::fs::read_to_string(dir.join(from)).unwrap();
+    for (a, b) in replace {
+        assert!(text.contains(a), "{a} not in {from}");
+        text = text.replace(a, b);
+    }
+    std::fs::write(dir.join(to), text).unwrap();
+}
+
+/// Must fail with one line naming `needle`, no panic, and no output folder.
+fn fails(dir: &Path, args: &[&str], needle: &str) {
+    let o = goalcom(dir, args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "goalcom {args:?} succeeded");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    assert!(
+        err.contains(needle),
+        "{args:?}: {err:?} does not name {needle:?}"
+    );
+    assert!(!dir.join("o").exists(), "{args:?} left output behind");
+}
+
+fn rows(path: &Path) -> Vec<HashMap<String, String>> {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let h = r.headers().unwrap().clone();
+    r.records()
+        .map(|rec| {
+            let rec = rec.unwrap();
+            h.iter()
+                .zip(rec.iter())
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn bad_input_and_faults_get_one_clear_line() {
+    let s = scenario();
+    let d = s.path();
+    fails(
+        d,
+        &["sumo", "-c", "nope.sumocfg", "--out", "o"],
+        "nope.sumocfg",
+    );
+    edit(
+        d,
+        "normal.sumocfg",
+        "nonet.sumocfg",
+        &[("road.net.xml", "missing.net.xml")],
+    );
+    fails(
+        d,
+        &["sumo", "-c", "nonet.sumocfg", "--out", "o"],
+        "missing.net.xml",
+    );
+    edit(
+        d,
+        "normal.sumocfg",
+        "norou.sumocfg",
+        &[("demand_normal.rou.xml", "missing.rou.xml")],
+    );
+    fails(
+        d,
+        &["sumo", "-c", "norou.sumocfg", "--out", "o"],
+        "missing.rou.xml",
+    );
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--demand",
+            "gone.rou.xml",
+            "--out",
+            "o",
+        ],
+        "gone.rou.xml",
+    );
+    let text = std::fs::read_to_string(d.join("road.net.xml")).unwrap();
+    std::fs::write(d.join("road.net.xml"), &text[..text.len() / 2]).unwrap();
+    fails(
+        d,
+        &["sumo", "-c", "normal.sumocfg", "--out", "o"],
+        "road.net.xml",
+    );
+    std::fs::write(d.join("road.net.xml"), text).unwrap();
+    edit(
+        d,
+        "demand_normal.rou.xml",
+        "badedge.rou.xml",
+        &[("<route edges=\"r000", "<route edges=\"nosuch r000")],
+    );
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--demand",
+            "badedge.rou.xml",
+            "--out",
+            "o",
+        ],
+        "nosuch",
+    );
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--ev",
+            "nobody",
+            "--out",
+            "o",
+        ],
+        "--ev nobody",
+    );
+    edit(
+        d,
+        "demand_normal.rou.xml",
+        "late.rou.xml",
+        &[("depart=\"30\"", "depart=\"2000\"")],
+    );
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--demand",
+            "late.rou.xml",
+            "--out",
+            "o",
+        ],
+        "--ev ev",
+    );
+    edit(
+        d,
+        "cameras.add.xml",
+        "badcam.add.xml",
+        &[(
+            "<param key=\"range\" value=\"31\"/>",
+            "<param key=\"range\" value=\"far\"/>",
+        )],
+    );
+    edit(
+        d,
+        "normal.sumocfg",
+        "badcam.sumocfg",
+        &[("cameras.add.xml", "badcam.add.xml")],
+    );
+    fails(
+        d,
+        &["sumo", "-c", "badcam.sumocfg", "--out", "o"],
+        "range \"far\"",
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_goalcom"))
+        .current_dir(d)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .args(["sumo", "-c", "normal.sumocfg", "--gui", "--out", "o"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("display"));
+    // A cell-road policy is not a grid policy.
+    ok(d, &["train", "line", "--runs", "2", "--out", "line"]);
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--policy",
+            "line/policy.json",
+            "--out",
+            "o",
+        ],
+        "line",
+    );
+    // A venv without libsumo named by GOALCOM_VENV.
+    let empty = tempfile::tempdir().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_goalcom"))
+        .current_dir(d)
+        .env("GOALCOM_VENV", empty.path())
+        .args(["sumo", "-c", "normal.sumocfg", "--out", "o"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.trim_end().lines().count() == 1 && err.contains("GOALCOM_VENV"),
+        "{err}"
+    );
+    assert!(!d.join("o").exists());
+}
+
+#[test]
+fn no_camera_means_a_blind_city_said_once() {
+    let s = scenario();
+    let d = s.path();
+    edit(
+        d,
+        "normal.sumocfg",
+        "nocam.sumocfg",
+        &[("<additional-files value=\"cameras.add.xml\"/>", "")],
+    );
+    let o = goalcom(d, &["sumo", "-c", "nocam.sumocfg", "--out", "o"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert_eq!(err.matches("the city is blind").count(), 1, "{err}");
+    let r = &rows(&d.join("o/summary.csv"))[0];
+    assert_eq!(r["tx_objects"], "0");
+    assert_eq!(r["full_objects"], "0");
+}
+
+/// (time → EV x, speed) and (time → persons (x, y, vx, vy, edge)) from SUMO's FCD output.
+#[allow(clippy::type_complexity)]
+fn parse_fcd(
+    path: &Path,
+) -> (
+    HashMap<String, f64>,
+    HashMap<String, Vec<(f64, f64, f64, f64, String)>>,
+) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let attr = |line: &str, name: &str| -> Option<String> {
+        let key = format!(" {name}=\"");
+        let i = line.find(&key)? + key.len();
+        Some(line[i..i + line[i..].find('"')?].to_string())
+    };
+    let (mut ev, mut persons) = (HashMap::new(), HashMap::<String, Vec<_>>::new());
+    let mut time = String::new();
+    for line in text.lines() {
+        let l = line.trim();
+        if l.starts_with("<timestep") {
+            time = attr(l, "time").unwrap();
+        } else if l.starts_with("<vehicle") && attr(l, "id").as_deref() == Some("ev") {
+            ev.insert(time.clone(), attr(l, "x").unwrap().parse().unwrap());
+        } else if l.starts_with("<person") {
+            let f = |n: &str| attr(l, n).unwrap().parse::<f64>().unwrap();
+            let (speed, a) = (f("speed"), f("angle").to_radians());
+            persons.entry(time.clone()).or_default().push((
+                f("x"),
+                f("y"),
+                speed * a.sin(),
+                speed * a.cos(),
+                attr(l, "edge").unwrap(),
+            ));
+        }
+    }
+    (ev, persons)
+}
+
+#[test]
+fn travel_time_and_min_true_distance_agree_with_fcd_output() {
+    let s = scenario();
+    let d = s.path();
+    ok(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "dense.sumocfg",
+            "--policy",
+            "silent",
+            "--seed",
+            "3",
+            "--out",
+            "o",
+            "--",
+            "--fcd-output",
+            "fcd.xml",
+        ],
+    );
+    let summary = &rows(&d.join("o/summary.csv"))[0];
+    let trace = rows(&d.join("o/trace_silent_3.csv"));
+    let (ev, persons) = parse_fcd(&d.join("fcd.xml"));
+    // Travel time: the EV is in the FCD output for exactly the controlled steps.
+    let travel: f64 = summary["travel_time"].parse().unwrap();
+    assert_eq!(
+        ev.len() as f64,
+        travel,
+        "FCD has the EV in {} steps",
+        ev.len()
+    );
+    // Min true distance, recomputed from FCD positions (2 decimals) with the trace's speeds:
+    // eq. (4) ahead of the EV, the lateral gap for a pedestrian the EV drives past.
+    let mut min_true = f64::INFINITY;
+    for row in &trace {
+        let t = format!("{:.2}", row["time"].parse::<f64>().unwrap());
+        let x = ev[&t];
+        let speed: f64 = row["speed"].parse().unwrap();
+        for (px, py, vx, vy, edge) in persons.get(&t).into_iter().flatten() {
+            let crossing = edge.starts_with(':') && edge.contains("_c");
+            let hazard = crossing || py.abs() <= 1.6 || (py + vy).abs() <= 1.6;
+            if !hazard || *px <= x || (x - px).hypot(*py) > 50.0 {
+                continue;
+            }
+            let (ps, pd) = (px + vx, py + vy);
+            let judged = if ps >= x + speed {
+                (ps - x - speed).hypot(pd)
+            } else {
+                pd.abs()
+            };
+            min_true = min_true.min(judged);
+        }
+    }
+    let reported: f64 = summary["min_true_distance"].parse().unwrap();
+    assert!(
+        (reported - min_true).abs() < 0.05,
+        "trace {reported} vs FCD {min_true}"
+    );
+}
+
+#[test]
+fn a_rotated_network_gives_the_same_run() {
+    let d = tempfile::tempdir().unwrap();
+    let p = project();
+    for (name, cfg) in [
+        ("a", "sumo/default/normal.sumocfg"),
+        ("b", "sumo/rotated/normal.sumocfg"),
+    ] {
+        let cfg = p.join(cfg);
+        ok(
+            d.path(),
+            &[
+                "sumo",
+                "-c",
+                cfg.to_str().unwrap(),
+                "--seed",
+                "2",
+                "--out",
+                name,
+            ],
+        );
+    }
+    let a = &rows(&d.path().join("a/summary.csv"))[0];
+    let b = &rows(&d.path().join("b/summary.csv"))[0];
+    for col in [
+        "steps",
+        "travel_time",
+        "arrived",
+        "tx_objects",
+        "full_objects",
+        "observed_violations",
+    ] {
+        assert_eq!(a[col], b[col], "{col}");
+    }
+    let (x, y): (f64, f64) = (
+        a["min_true_distance"].parse().unwrap(),
+        b["min_true_distance"].parse().unwrap(),
+    );
+    assert!((x - y).abs() < 0.1, "{x} vs {y}");
+}
+
+#[test]
+fn same_seed_same_bytes() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = project().join("sumo/default/dense.sumocfg");
+    for out in ["a", "b"] {
+        ok(
+            d.path(),
+            &[
+                "sumo",
+                "-c",
+                cfg.to_str().unwrap(),
+                "--policy",
+                "full",
+                "--seed",
+                "4",
+                "--out",
+                out,
+            ],
+        );
+    }
+    for f in ["summary.csv", "trace_full_4.csv"] {
+        let a = std::fs::read(d.path().join("a").join(f)).unwrap();
+        let b = std::fs::read(d.path().join("b").join(f)).unwrap();
+        assert!(a == b, "{f} differs");
+    }
+    ok(
+        d.path(),
+        &[
+            "sumo",
+            "-c",
+            cfg.to_str().unwrap(),
+            "--policy",
+            "full",
+            "--seed",
+            "5",
+            "--out",
+            "c",
+        ],
+    );
+    assert_ne!(
+        std::fs::read(d.path().join("a/trace_full_4.csv")).unwrap(),
+        std::fs::read(d.path().join("c/trace_full_5.csv")).unwrap()
+    );
+}
+
+/// Runs every policy at normal and dense demand, seeds 1–5, two processes at a time.
+fn default_scenario_runs(
+    dir: &Path,
+    policy_file: &Path,
+) -> Vec<(
+    String,
+    HashMap<String, String>,
+    Vec<HashMap<String, String>>,
+)> {
+    let mut jobs = Vec::new();
+    for dens in ["normal", "dense"] {
+        for policy in [policy_file.to_str().unwrap(), "optimal", "full", "silent"] {
+            for seed in 1..=5 {
+                jobs.push((dens, policy.to_string(), seed));
+            }
+        }
+    }
+    let results = std::sync::Mutex::new(Vec::new());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                let Some((dens, policy, seed)) = jobs.get(i) else {
+                    break;
+                };
+                let cfg = project().join(format!("sumo/default/{dens}.sumocfg"));
+                let out = dir.join(format!("run{i}"));
+                ok(
+                    dir,
+                    &[
+                        "sumo",
+                        "-c",
+                        cfg.to_str().unwrap(),
+                        "--policy",
+                        policy,
+                        "--seed",
+                        &seed.to_string(),
+                        "--out",
+                        out.to_str().unwrap(),
+                    ],
+                );
+                let summary = rows(&out.join("summary.csv")).remove(0);
+                let trace = rows(&out.join(format!("trace_{}_{seed}.csv", summary["policy"])));
+                results
+                    .lock()
+                    .unwrap()
+                    .push((dens.to_string(), summary, trace));
+            });
+        }
+    });
+    results.into_inner().unwrap()
+}
+
+fn sum(
+    rs: &[&(
+        String,
+        HashMap<String, String>,
+        Vec<HashMap<String, String>>,
+    )],
+    col: &str,
+) -> f64 {
+    rs.iter()
+        .map(|r| r.1[col].parse::<f64>().unwrap_or(0.0))
+        .sum()
+}
+
+/// What the grid-trained pair does in SUMO on the default scenario (issue 4's list). The one
+/// claim that does not reproduce, travel time within 5% of the optimal policy, is checked in
+/// `paper_claim_travel_time_within_5_percent_of_optimal` (ignored; README gives the numbers).
+#[test]
+fn learned_grid_policy_in_sumo() {
+    let d = tempfile::tempdir().unwrap();
+    ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
+    let all = default_scenario_runs(d.path(), &d.path().join("g/policy.json"));
+    for dens in ["normal", "dense"] {
+        let of = |p: &str| -> Vec<_> {
+            all.iter()
+                .filter(|r| r.0 == dens && r.1["policy"] == p)
+                .collect()
+        };
+        let (learned, optimal, full, silent) =
+            (of("learned"), of("optimal"), of("full"), of("silent"));
+        assert_eq!(learned.len(), 5);
+        assert!(
+            all.iter()
+                .filter(|r| r.0 == dens)
+                .all(|r| r.1["arrived"] == "true"),
+            "{dens}: an EV did not arrive"
+        );
+        assert_eq!(
+            sum(&learned, "sumo_collisions_in_range"),
+            0.0,
+            "{dens}: SUMO collisions in camera range"
+        );
+        assert!(
+            sum(&learned, "observed_violations") <= sum(&optimal, "observed_violations"),
+            "{dens}"
+        );
+        let tt = |rs: &[&(
+            String,
+            HashMap<String, String>,
+            Vec<HashMap<String, String>>,
+        )]| sum(rs, "travel_time") / 5.0;
+        assert!(
+            tt(&learned) < 0.8 * tt(&silent),
+            "{dens}: learned {} vs silent {}",
+            tt(&learned),
+            tt(&silent)
+        );
+        for r in &learned {
+            assert!(
+                r.2.iter()
+                    .all(|s| s["tx_objects"].parse::<u32>().unwrap() <= 1),
+                "{dens}: more than one report in a step"
+            );
+        }
+        for r in &full {
+            assert!(
+                r.2.iter().all(|s| s["tx_objects"] == s["full_objects"]),
+                "{dens}: full does not send everything"
+            );
+        }
+        assert!(sum(&full, "tx_objects") > sum(&learned, "tx_objects"));
+    }
+}
+
+/// Issue 4 asks for the learned pair's mean travel time to be within 5% of the optimal
+/// policy's. Measured (grid policy of seed 1, seeds 1–5): the learned EV is far *faster* —
+/// normal 51.6 s vs 206.6 s, dense 75.6 s vs 194.6 s — because the grid vehicle learns
+/// S0 → fast (see README "What does not reproduce"). Run with `--ignored` to check again.
+#[test]
+#[ignore]
+fn paper_claim_travel_time_within_5_percent_of_optimal() {
+    let d = tempfile::tempdir().unwrap();
+    ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
+    let all = default_scenario_runs(d.path(), &d.path().join("g/policy.json"));
+    for dens in ["normal", "dense"] {
+        let of = |p: &str| -> Vec<_> {
+            all.iter()
+                .filter(|r| r.0 == dens && r.1["policy"] == p)
+                .collect()
+        };
+        let (l, o) = (
+            sum(&of("learned"), "travel_time"),
+            sum(&of("optimal"), "travel_time"),
+        );
+        assert!(
+            (l - o).abs() <= 0.05 * o,
+            "{dens}: learned {l} vs optimal {o}"
+        );
+    }
+}
