@@ -97,6 +97,20 @@ enum Command {
         #[arg(last = true)]
         sumo_options: Vec<String>,
     },
+    /// Draw the paper's figures (PNG) from the CSVs of `eval` or a SUMO run in DIR.
+    Plot {
+        /// Output directory of `goalcom eval` (or a parent of several, e.g. one per density).
+        dir: PathBuf,
+        /// Where the PNGs go (default: DIR/figures).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// City range A,B in position units (default: line 2000,7500; grid and SUMO 60,180).
+        #[arg(long, num_args = 2, value_delimiter = ',')]
+        range: Option<Vec<f64>>,
+        /// D_min in position units (default: line 1; grid and SUMO 3).
+        #[arg(long)]
+        dmin: Option<f64>,
+    },
     /// Configuration.
     Config {
         #[command(subcommand)]
@@ -110,7 +124,7 @@ enum Command {
     },
     /// Measure training speed (steps per second), lazy vs dense pedestrian sampling.
     Bench {
-        env: Env,
+        env: BenchWorld,
         /// Runs with the lazy sampler (the whole protocol by default).
         #[arg(long, default_value_t = 1000)]
         runs: u32,
@@ -120,7 +134,24 @@ enum Command {
         /// Seed.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// sumo: the .sumocfg to time (default: sumo/default/dense.sumocfg).
+        #[arg(short = 'c', long = "config")]
+        config: Option<PathBuf>,
+        /// sumo: repetitions of each command (the median is reported).
+        #[arg(long, default_value_t = 5)]
+        reps: u32,
     },
+}
+
+/// What `bench` measures.
+#[derive(Clone, Copy, ValueEnum)]
+enum BenchWorld {
+    /// Cell-road training: lazy vs dense pedestrian sampling.
+    Line,
+    /// Semantic-grid training.
+    Grid,
+    /// A whole co-simulation run vs bare `sumo -c` on the same config.
+    Sumo,
 }
 
 /// How SUMO is driven.
@@ -240,6 +271,26 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 out.join("REPORT.md").display()
             ))
         }
+        Command::Plot {
+            dir,
+            out,
+            range,
+            dmin,
+        } => {
+            let written = cmd::plot::run_with(
+                &dir,
+                &cmd::plot::PlotOptions {
+                    out,
+                    range: range.map(|r| (r[0], r[1])),
+                    d_min: dmin,
+                },
+            )?;
+            let mut s = String::new();
+            for p in &written {
+                s.push_str(&format!("wrote {}\n", p.display()));
+            }
+            print(&s)
+        }
         Command::Sumo {
             config,
             policy,
@@ -280,7 +331,24 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             ))
         }
         Command::Bench {
-            env: Env::Grid,
+            env: BenchWorld::Sumo,
+            config,
+            reps,
+            ..
+        } => {
+            let config = config.unwrap_or_else(|| PathBuf::from("sumo/default/dense.sumocfg"));
+            let b = cmd::bench::sumo(&config, reps)?;
+            print(&format!(
+                "{}: bare sumo {:.3} s, goalcom sumo (libsumo, policy optimal) {:.3} s, ratio {:.2} (medians of {} runs each, whole processes)\n",
+                config.display(),
+                b.bare,
+                b.cosim,
+                b.cosim / b.bare,
+                reps
+            ))
+        }
+        Command::Bench {
+            env: BenchWorld::Grid,
             runs,
             seed,
             ..
@@ -295,10 +363,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             ))
         }
         Command::Bench {
-            env: Env::Line,
+            env: BenchWorld::Line,
             runs,
             dense_runs,
             seed,
+            ..
         } => {
             let timings = cmd::bench::line(runs, dense_runs, seed)?;
             let mut s = String::new();

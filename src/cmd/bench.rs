@@ -66,3 +66,80 @@ pub fn grid(runs: u32, seed: u64) -> Result<Timing> {
         seconds: t.elapsed().as_secs_f64(),
     })
 }
+
+/// Medians of whole-process wall times (seconds).
+pub struct SumoTiming {
+    /// `<venv>/bin/sumo -c CFG --seed 1`.
+    pub bare: f64,
+    /// `goalcom sumo -c CFG --policy optimal --seed 1`.
+    pub cosim: f64,
+}
+
+fn median(mut times: Vec<f64>) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+fn timed(run: impl FnOnce() -> Result<()>) -> Result<f64> {
+    let t = Instant::now();
+    run()?;
+    Ok(t.elapsed().as_secs_f64())
+}
+
+fn status(what: &str, s: std::io::Result<std::process::ExitStatus>) -> Result<()> {
+    match s {
+        Ok(s) if s.success() => Ok(()),
+        Ok(s) => Err(crate::error::Error::input(what, format!("exited with {s}"))),
+        Err(e) => Err(crate::error::Error::input(what, e.to_string())),
+    }
+}
+
+/// Times a whole co-simulation process against bare `sumo -c` on the same config, `reps`
+/// times each, alternating, so machine noise hits both alike.
+pub fn sumo(config: &std::path::Path, reps: u32) -> Result<SumoTiming> {
+    use std::process::{Command, Stdio};
+    let runtime = crate::sumo::Runtime::locate_or_install()?;
+    let sumo = runtime.sumo_binary();
+    let me =
+        std::env::current_exe().map_err(|e| crate::error::Error::io("goalcom executable", e))?;
+    let out = std::env::temp_dir().join(format!("goalcom-bench-{}", std::process::id()));
+    let (mut bare, mut cosim) = (Vec::new(), Vec::new());
+    for _ in 0..reps.max(1) {
+        bare.push(timed(|| {
+            status(
+                "bare sumo",
+                Command::new(&sumo)
+                    .args([
+                        "-c".as_ref(),
+                        config.as_os_str(),
+                        "--seed".as_ref(),
+                        "1".as_ref(),
+                    ])
+                    .stdout(Stdio::null())
+                    .status(),
+            )
+        })?);
+        cosim.push(timed(|| {
+            status(
+                "goalcom sumo",
+                Command::new(&me)
+                    .args([
+                        "sumo".as_ref(),
+                        "-c".as_ref(),
+                        config.as_os_str(),
+                        "--policy".as_ref(),
+                        "optimal".as_ref(),
+                        "--out".as_ref(),
+                        out.as_os_str(),
+                    ])
+                    .stdout(Stdio::null())
+                    .status(),
+            )
+        })?);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    Ok(SumoTiming {
+        bare: median(bare),
+        cosim: median(cosim),
+    })
+}

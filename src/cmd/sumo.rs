@@ -141,8 +141,60 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
         &rows,
     )?;
-    crate::io::write_csv(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
+    write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
+}
+
+/// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per (policy, seed,
+/// scenario, demand); a rerun replaces its row. A file with other columns is replaced.
+fn write_summary(path: &Path, row: &SumoSummaryRow) -> Result<()> {
+    let mut header = Vec::new();
+    {
+        let mut w = csv::Writer::from_writer(&mut header);
+        w.serialize(row)
+            .map_err(|e| Error::input("summary.csv", e.to_string()))?;
+    }
+    let header_line = String::from_utf8_lossy(&header)
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string();
+    let mut kept: Vec<csv::StringRecord> = Vec::new();
+    if let Ok(mut r) = csv::Reader::from_path(path) {
+        let same_columns = r
+            .headers()
+            .map(|h| h.iter().collect::<Vec<_>>().join(",") == header_line)
+            .unwrap_or(false);
+        if same_columns {
+            let h = r.headers().expect("read above").clone();
+            let col = |n: &str| h.iter().position(|x| x == n);
+            let key = [col("policy"), col("seed"), col("scenario"), col("demand")];
+            let mine = [
+                row.policy.clone(),
+                row.seed.to_string(),
+                row.scenario.clone(),
+                row.demand.clone(),
+            ];
+            for rec in r.records().flatten() {
+                let same = key
+                    .iter()
+                    .zip(&mine)
+                    .all(|(c, v)| c.and_then(|c| rec.get(c)) == Some(v.as_str()));
+                if !same {
+                    kept.push(rec);
+                }
+            }
+        }
+    }
+    crate::io::write_atomic(path, |w| {
+        let mut csv = csv::WriterBuilder::new().has_headers(false).from_writer(w);
+        csv.write_record(header_line.split(','))?;
+        for rec in &kept {
+            csv.write_record(rec)?;
+        }
+        csv.serialize(row).map_err(std::io::Error::other)?;
+        csv.flush()
+    })
 }
 
 fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
