@@ -1,0 +1,665 @@
+#!/usr/bin/env python3
+"""Redraws the paper's figures from goalcom evaluation output (`goalcom plot DIR`).
+
+    plot.py DIR [--out OUTDIR] [--range A,B] [--dmin X]
+
+DIR is an output directory of `goalcom eval line|grid` (or of a SUMO run): `summary.csv` (or a
+batch `results.csv`) and `trace_*.csv`. If DIR holds none of these itself, each of its
+immediate subdirectories that does is read instead (e.g. one SUMO run per density).
+
+The world of each directory is told from its files:
+  * cell road: `trace_<policy>_<p_enter>_<p_exit>_<seed>.csv`, positions in cells;
+  * grid:      `trace_<policy>_<p_enter>_<seed>.csv` (summary p_exit empty), metres;
+  * SUMO:      `summary.csv` with a `scenario` column, `trace_<policy>_<seed>.csv`, metres.
+
+Figures (one PNG per kind and world, one panel per density, lowest seed with a learned trace):
+  fig_position_<world>.png       EV position vs time, learned/optimal/silent, city range lines
+                                 (paper Figs. 4 and 10)
+  fig_transmissions_<world>.png  objects the city sent per step, learned vs full, in-range
+                                 steps shaded (Figs. 5 and 11)
+  fig_distance_<world>.png       learned min observed/true distance vs time with D_min
+                                 (Figs. 6 and 12)
+  fig_summary_<world>.png        from summary.csv/results.csv with >= 2 seeds: travel time and
+                                 objects per step per policy and density; bars = mean, whiskers
+                                 = min-max over seeds
+
+The city range and D_min are not in the CSVs; they default per world (cell road 2000-7500
+cells, D_min 1 cell; grid and SUMO 60-180 m, D_min 3 m) and --range/--dmin override them.
+
+Output is deterministic (fixed size and dpi, no software/date metadata): the same input gives
+the same bytes. One line `wrote <path>` per PNG on stdout. A directory without goalcom output
+is an error: one line on stderr, exit code 2.
+
+Standard library and matplotlib only.
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter
+except ImportError as e:  # pragma: no cover - depends on the venv
+    sys.stderr.write(
+        f"plot.py: matplotlib is not importable in {sys.prefix} ({e}); install it with "
+        f"{sys.prefix}/bin/pip install -r python/requirements.txt\n"
+    )
+    sys.exit(2)
+
+PROG = "plot.py"
+DPI = 110
+WORLDS = {
+    # world: (title, position unit, default city range, default D_min)
+    "line": ("cell road", "cells", (2000.0, 7500.0), 1.0),
+    "grid": ("semantic grid", "m", (60.0, 180.0), 3.0),
+    "sumo": ("SUMO", "m", (60.0, 180.0), 3.0),
+}
+POLICY_ORDER = ["learned", "optimal", "full", "silent"]
+COLOURS = {
+    "learned": "#1f77b4",
+    "optimal": "#ff7f0e",
+    "full": "#d62728",
+    "silent": "#2ca02c",
+}
+SUMMARY_FILES = ("summary.csv", "results.csv")
+
+
+class Fail(Exception):
+    """An input problem: reported on one line, exit code 2."""
+
+
+# ---------------------------------------------------------------------------- reading
+
+
+def num(text):
+    """A CSV number; empty is None."""
+    return None if text == "" else float(text)
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
+def parse_trace_name(name):
+    """(policy, density floats, seed) of `trace_<policy>[_<p>...]_<seed>.csv`, else None."""
+    if not (name.startswith("trace_") and name.endswith(".csv")):
+        return None
+    parts = name[len("trace_") : -len(".csv")].split("_")
+    nums = []
+    while parts and is_number(parts[-1]):
+        nums.insert(0, parts.pop())
+    if not parts or not nums or not nums[-1].isdigit():
+        return None
+    return "_".join(parts), tuple(float(x) for x in nums[:-1]), int(nums[-1])
+
+
+def read_csv(path):
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            return reader.fieldnames or [], rows
+    except (OSError, csv.Error, UnicodeDecodeError) as e:
+        raise Fail(f"{path}: cannot read ({e})")
+
+
+def row_world(row):
+    if row.get("scenario", "") != "":
+        return "sumo"
+    return "line" if row.get("p_exit", "") != "" else "grid"
+
+
+def sumo_key(row):
+    return (row.get("scenario", ""), row.get("demand", ""))
+
+
+def summary_key(world, row):
+    if world == "sumo":
+        return sumo_key(row)
+    if world == "line":
+        return (float(row["p_enter"]), float(row["p_exit"]))
+    return (float(row["p_enter"]),)
+
+
+class Data:
+    """Everything read for one world: summary rows and trace paths, keyed by density."""
+
+    def __init__(self):
+        self.rows = []  # (density key, row dict)
+        self.traces = {}  # (density key, policy, seed) -> path
+
+    def densities(self):
+        keys = {k for k, _ in self.rows} | {k for k, _, _ in self.traces}
+        return sorted(keys, key=density_sort_key)
+
+
+# The SUMO demand names (sumo/README.md), from thin to thick; other names sort after them.
+DEMAND_RANK = {"sparse": 0, "normal": 1, "dense": 2}
+
+
+def density_sort_key(key):
+    def part(x):
+        if isinstance(x, float):
+            return (0, x, "")
+        if is_number(x):
+            return (1, float(x), x)
+        return (2, DEMAND_RANK.get(x, len(DEMAND_RANK)), x)
+
+    return tuple(part(x) for x in key)
+
+
+def has_output(d):
+    try:
+        names = os.listdir(d)
+    except OSError:
+        return False
+    return any(n in SUMMARY_FILES or parse_trace_name(n) for n in names)
+
+
+def read_dir(d, worlds):
+    """Adds directory `d`'s summary and traces to `worlds` (world name -> Data)."""
+    names = sorted(os.listdir(d))
+    rows, columns = [], []
+    for s in SUMMARY_FILES:
+        if s in names:
+            columns, rows = read_csv(os.path.join(d, s))
+            break
+    required = {"policy", "seed", "p_enter", "steps", "tx_objects"}
+    if columns and not required <= set(columns):
+        missing = ", ".join(sorted(required - set(columns)))
+        raise Fail(f"{os.path.join(d, s)}: not a goalcom summary (no column {missing})")
+    sumo_keys = sorted({sumo_key(r) for r in rows if row_world(r) == "sumo"})
+    for r in rows:
+        w = row_world(r)
+        try:
+            key = summary_key(w, r)
+        except (KeyError, ValueError) as e:
+            raise Fail(f"{os.path.join(d, s)}: bad row {r.get('policy')} {r.get('seed')} ({e})")
+        worlds.setdefault(w, Data()).rows.append((key, r))
+    for n in names:
+        parsed = parse_trace_name(n)
+        if not parsed:
+            continue
+        policy, density, seed = parsed
+        if len(density) == 2:
+            w, key = "line", density
+        elif len(density) == 1:
+            w, key = "grid", density
+        elif len(density) == 0:
+            # A SUMO trace carries no density in its name: it is the directory's.
+            w = "sumo"
+            key = tuple(" / ".join(x) for x in zip(*sumo_keys)) if sumo_keys else (d, "")
+        else:
+            continue
+        data = worlds.setdefault(w, Data())
+        k = (key, policy, seed)
+        if k in data.traces:
+            print(
+                f"{PROG}: {os.path.join(d, n)}: same run as {data.traces[k]}; using the first",
+                file=sys.stderr,
+            )
+            continue
+        data.traces[k] = os.path.join(d, n)
+
+
+def load(dir_):
+    if not os.path.isdir(dir_):
+        raise Fail(f"{dir_}: no such directory")
+    worlds = {}
+    if has_output(dir_):
+        read_dir(dir_, worlds)
+    else:
+        subs = [
+            os.path.join(dir_, n)
+            for n in sorted(os.listdir(dir_))
+            if os.path.isdir(os.path.join(dir_, n))
+        ]
+        for sub in subs:
+            if has_output(sub):
+                read_dir(sub, worlds)
+    if not worlds:
+        raise Fail(
+            f"{dir_}: no summary.csv, results.csv or trace_*.csv here or in its subdirectories "
+            "(expected the output directory of `goalcom eval`)"
+        )
+    return worlds
+
+
+class Trace:
+    """A trace file's columns as lists (empty cells are NaN)."""
+
+    def __init__(self, path):
+        columns, rows = read_csv(path)
+        need = ["time", "position", "in_city_range", "tx_objects", "full_objects"]
+        missing = [c for c in need if c not in columns]
+        if missing:
+            raise Fail(f"{path}: not a goalcom trace (no column {', '.join(missing)})")
+        self.path = path
+
+        def col(name):
+            return [math.nan if r.get(name, "") == "" else float(r[name]) for r in rows]
+
+        try:
+            self.time = col("time")
+            self.position = col("position")
+            self.tx = col("tx_objects")
+            self.full = col("full_objects")
+            self.observed = col("min_observed_distance")
+            self.true = col("min_true_distance")
+        except ValueError as e:
+            raise Fail(f"{path}: bad number ({e})")
+        self.in_range = [r["in_city_range"] == "true" for r in rows]
+        self.true_violation = [r.get("true_violation") == "true" for r in rows]
+
+
+# ---------------------------------------------------------------------------- drawing
+
+
+def density_label(world, key):
+    if world == "line":
+        return f"P_enter = {key[0]:g}, P_exit = {key[1]:g}"
+    if world == "grid":
+        return f"P_enter = {key[0]:g}"
+    scenario, demand = key
+    return f"{scenario}, demand {demand}" if demand else f"{scenario}"
+
+
+def panels(n, height=4.0, width=6.4):
+    cols = 1 if n == 1 else 2
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows + 0.5), squeeze=False)
+    flat = [a for row in axes for a in row]
+    for a in flat[n:]:
+        a.set_visible(False)
+    return fig, flat[:n]
+
+
+def spans(times, flags):
+    """(start, end) time intervals of consecutive steps with the flag set (end = next step)."""
+    out, start = [], None
+    for i, f in enumerate(flags):
+        if f and start is None:
+            start = times[i]
+        if not f and start is not None:
+            out.append((start, times[i]))
+            start = None
+    if start is not None:
+        step = times[-1] - times[-2] if len(times) > 1 else 1.0
+        out.append((start, times[-1] + step))
+    return out
+
+
+def shade_range(ax, trace, label=True):
+    for i, (a, b) in enumerate(spans(trace.time, trace.in_range)):
+        ax.axvspan(a, b, color="0.88", zorder=0, label="EV in city range" if label and i == 0 else None)
+
+
+def save(fig, out_dir, name):
+    os.makedirs(out_dir, exist_ok=True)
+    path = os.path.join(out_dir, name)
+    tmp = os.path.join(out_dir, f".{name}.tmp")
+    try:
+        # No Software (matplotlib version) key: the bytes depend on the data only.
+        fig.savefig(tmp, format="png", dpi=DPI, metadata={"Software": None})
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    print(f"wrote {path}")
+    return path
+
+
+def pick_runs(data):
+    """Per density: (seed, {policy: Trace}) for the lowest seed that has a learned trace
+    (else the lowest seed with any trace)."""
+    out = []
+    for key in data.densities():
+        runs = {(p, s): path for (k, p, s), path in data.traces.items() if k == key}
+        if not runs:
+            continue
+        learned = sorted(s for p, s in runs if p == "learned")
+        seed = learned[0] if learned else min(s for _, s in runs)
+        traces = {p: Trace(path) for (p, s), path in sorted(runs.items()) if s == seed}
+        traces = {p: t for p, t in traces.items() if t.time}  # a header-only file: no run
+        if not traces:
+            continue
+        out.append((key, seed, traces))
+    return out
+
+
+def legend_below(ax, **kw):
+    """A legend under the axes, where it hides no data."""
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=9,
+              frameon=False, **kw)
+
+
+def title(fig, text):
+    fig.suptitle(text, fontsize=13)
+    fig.tight_layout()
+
+
+def arrival(data, key, policy, seed, trace):
+    """`arrives N s` from the summary row of the run, else from the trace (steps x step)."""
+    for k, r in data.rows:
+        if k == key and r["policy"] == policy and r["seed"] == str(seed):
+            t = r.get("travel_time", "")
+            return f"arrives {float(t):g} s" if t != "" else "did not arrive"
+    step = trace.time[1] - trace.time[0] if len(trace.time) > 1 else 1.0
+    return f"arrives {len(trace.time) * step:g} s"
+
+
+def fig_position(world, data, runs, city_range, out_dir):
+    name, unit, _, _ = WORLDS[world]
+    fig, axes = panels(len(runs))
+    for ax, (key, seed, traces) in zip(axes, runs):
+        lo, hi = city_range
+        ax.axhspan(lo, hi, color="0.93", zorder=0)
+        ax.axhline(lo, color="0.35", linestyle=":", linewidth=1.2, label=f"city range {lo:g}–{hi:g} {unit}")
+        ax.axhline(hi, color="0.35", linestyle=":", linewidth=1.2)
+        if "optimal" in traces:
+            t = traces["optimal"]
+            ax.plot(t.time, t.position, color=COLOURS["optimal"], linewidth=4, alpha=0.45,
+                    label=f"optimal ({arrival(data, key, 'optimal', seed, t)})")
+        if "learned" in traces:
+            t = traces["learned"]
+            same = "optimal" in traces and traces["optimal"].position == t.position
+            ax.plot(t.time, t.position, color=COLOURS["learned"], linewidth=1.5,
+                    label=f"learned ({arrival(data, key, 'learned', seed, t)})" + (", same path as optimal" if same else ""))
+        if "silent" in traces:
+            t = traces["silent"]
+            ax.plot(t.time, t.position, color=COLOURS["silent"], linewidth=1.5, linestyle="--",
+                    label=f"silent city ({arrival(data, key, 'silent', seed, t)})")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(f"EV position ({unit})")
+        ax.set_title(f"{density_label(world, key)}, seed {seed}")
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="lower right", fontsize=9)
+    title(fig, f"{name}: EV position over time")
+    return save(fig, out_dir, f"fig_position_{world}.png")
+
+
+def count_formatter(v, _pos):
+    return f"{v:g}"
+
+
+def block_means(times, values, width):
+    """Means over consecutive blocks of `width` steps, as (block start times, means)."""
+    if width <= 1:
+        return times, values
+    ts, ms = [], []
+    for i in range(0, len(values), width):
+        block = values[i : i + width]
+        ts.append(times[i])
+        ms.append(sum(block) / len(block))
+    return ts, ms
+
+
+def fig_transmissions(world, runs, out_dir):
+    name, _, _, _ = WORLDS[world]
+    fig, axes = panels(len(runs))
+    for ax, (key, seed, traces) in zip(axes, runs):
+        ref = traces.get("learned") or next(iter(traces.values()))
+        # What full transmission sends: the `full` run if there is one, else what it would
+        # have sent over the learned run's steps.
+        if "full" in traces:
+            full_run, full_label = traces["full"], "full transmission"
+            full = full_run.tx
+        else:
+            full_run, full_label = ref, "full transmission (same steps)"
+            full = ref.full
+        shown = [("learned", ref), ("full", full_run)] if "learned" in traces else [("full", full_run)]
+        # A run of thousands of steps is unreadable step by step: draw means over blocks of
+        # about 1/150 of the run (the totals in the legend are exact).
+        width = max(1, max(len(t.time) for _, t in shown) // 150)
+        # Each run has its own in-range steps (policies drive at different speeds).
+        ranges = {p: spans(t.time, t.in_range) for p, t in shown}
+        if len(ranges) == 2 and ranges["learned"] == ranges["full"]:
+            for i, (a, b) in enumerate(ranges["learned"]):
+                ax.axvspan(a, b, color="0.88", zorder=0,
+                           label="EV in city range (learned and full)" if i == 0 else None)
+        else:
+            for p, sp in ranges.items():
+                for i, (a, b) in enumerate(sp):
+                    ax.axvspan(a, b, color=COLOURS[p], alpha=0.10, zorder=0,
+                               label=f"{p} EV in city range" if i == 0 else None)
+        steps = max(len(full), 1)
+        ft, fm = block_means(full_run.time, full, width)
+        ax.plot(ft, fm, color=COLOURS["full"], linewidth=0.9, drawstyle="steps-post",
+                label=f"{full_label}: {sum(full):,.0f} sent, {sum(full) / steps:.3g}/step")
+        if "learned" in traces:
+            t = traces["learned"]
+            n = max(len(t.tx), 1)
+            lt, lm = block_means(t.time, t.tx, width)
+            ax.plot(lt, lm, color=COLOURS["learned"], linewidth=1.4, drawstyle="steps-post",
+                    label=f"learned city: {sum(t.tx):,.0f} sent, {sum(t.tx) / n:.3g}/step")
+        ax.set_yscale("symlog", linthresh=0.1, linscale=0.5)
+        ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+        ax.set_ylim(bottom=0, top=max(2.0, max(fm + [0.0]) * 3))
+        ax.set_xlim(left=0, right=max(t.time[-1] for _, t in shown) * 1.01 or 1)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("objects sent per step"
+                      + (f" (mean over {width} steps)" if width > 1 else "") + ", symlog")
+        ax.set_title(f"{density_label(world, key)}, seed {seed}")
+        ax.grid(True, axis="y", alpha=0.3)
+        legend_below(ax)
+    title(fig, f"{name}: city transmissions per step")
+    return save(fig, out_dir, f"fig_transmissions_{world}.png")
+
+
+def plural(unit, x):
+    return "cell" if unit == "cells" and x == 1 else unit
+
+
+def distance_scale(values, d_min):
+    finite = [v for v in values if not math.isnan(v)]
+    if not finite:
+        return "linear"
+    if min(finite) <= 0:
+        return "symlog"
+    return "log" if max(finite) > 20 * d_min else "linear"
+
+
+def fig_distance(world, runs, d_min, out_dir):
+    name, unit, _, _ = WORLDS[world]
+    fig, axes = panels(len(runs))
+    for ax, (key, seed, traces) in zip(axes, runs):
+        t = traces.get("learned")
+        who = "learned"
+        if t is None:
+            who, t = next(iter(traces.items()))
+        shade_range(ax, t)
+        dense = len(t.time) > 400
+        style = dict(linestyle="none", marker=".", markersize=2.5) if dense else dict(
+            linestyle="-", linewidth=0.8, marker=".", markersize=5)
+        def none(xs):
+            return "" if any(not math.isnan(x) for x in xs) else " (none)"
+
+        ax.plot(t.time, t.true, color="0.45", label="to any pedestrian (true)" + none(t.true), **style)
+        ax.plot(t.time, t.observed, color=COLOURS["learned"],
+                label="to a pedestrian the EV knew of" + none(t.observed), **style)
+        bad = [(x, d) for x, d, v in zip(t.time, t.true, t.true_violation) if v and not math.isnan(d)]
+        if bad:
+            ax.plot([x for x, _ in bad], [d for _, d in bad], linestyle="none", marker="x",
+                    color="black", markersize=7, label=f"true D_min violation ({len(bad)} steps)")
+        ax.axhline(d_min, color="#d62728", linestyle="--", linewidth=1.5, zorder=5,
+                   label=f"D_min = {d_min:g} {plural(unit, d_min)}")
+        scale = distance_scale(t.true + t.observed, d_min)
+        if scale == "symlog":
+            ax.set_yscale("symlog", linthresh=d_min)
+        elif scale == "log":
+            ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+        else:
+            ax.set_ylim(bottom=0)
+        ax.set_xlim(left=0, right=t.time[-1] * 1.01 or 1)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(f"minimum distance after the move ({unit})" + (", log" if scale == "log" else ""))
+        ax.set_title(f"{who}, {density_label(world, key)}, seed {seed}")
+        ax.grid(True, alpha=0.3)
+        legend_below(ax, markerscale=3 if dense else 1)
+    title(fig, f"{name}: minimum EV–pedestrian distance (no point: no pedestrian ahead)")
+    return save(fig, out_dir, f"fig_distance_{world}.png")
+
+
+def ordered_policies(names):
+    known = [p for p in POLICY_ORDER if p in names]
+    return known + sorted(n for n in names if n not in POLICY_ORDER)
+
+
+def fig_summary(world, data, out_dir):
+    """Travel time and objects per step per policy and density, or None if < 2 seeds."""
+    groups = {}
+    for key, r in data.rows:
+        groups.setdefault((key, r["policy"]), []).append(r)
+    if not groups or max(len(rs) for rs in groups.values()) < 2:
+        return None
+    densities = sorted({k for k, _ in groups}, key=density_sort_key)
+    policies = ordered_policies({p for _, p in groups})
+    name, _, _, _ = WORLDS[world]
+    fig, (ax_t, ax_o) = plt.subplots(1, 2, figsize=(max(11.0, 3.2 * len(densities) + 5), 4.8))
+    width = 0.8 / len(policies)
+    positive = []
+    seeds_seen = set()
+    for j, p in enumerate(policies):
+        xs, t_mean, t_err, o_mean, o_err, notes = [], [], [], [], [], []
+        for i, key in enumerate(densities):
+            rs = groups.get((key, p))
+            if not rs:
+                continue
+            seeds_seen.add(len(rs))
+            x = i + (j - (len(policies) - 1) / 2) * width
+            times = [float(r["travel_time"]) for r in rs if r.get("travel_time", "") != ""]
+            per_run = [float(r["tx_objects"]) / max(float(r["steps"]), 1.0) for r in rs]
+            pooled = sum(float(r["tx_objects"]) for r in rs) / max(sum(float(r["steps"]) for r in rs), 1.0)
+            xs.append(x)
+            if times:
+                m = sum(times) / len(times)
+                t_mean.append(m)
+                t_err.append((m - min(times), max(times) - m))
+            else:
+                t_mean.append(0.0)
+                t_err.append((0.0, 0.0))
+            notes.append((x, max(times) if times else 0.0, m if times else 0.0, len(times), len(rs)))
+            o_mean.append(pooled)
+            o_err.append((pooled - min(per_run), max(per_run) - pooled))
+            positive += [v for v in per_run + [pooled] if v > 0]
+        colour = COLOURS.get(p, "0.5")
+        ax_t.bar(xs, t_mean, width * 0.92, color=colour, label=p,
+                 yerr=list(zip(*t_err)) if t_err else None, capsize=3, ecolor="0.2")
+        for x, top, m, arrived, n in notes:
+            text = f"{m:.0f}" if arrived else "none\narrived"
+            if arrived and arrived < n:
+                text += f"\n{arrived}/{n} arr."
+            ax_t.annotate(text, (x, top), xytext=(0, 3), textcoords="offset points", ha="center",
+                          va="bottom", fontsize=7)
+        ax_o.bar(xs, o_mean, width * 0.92, color=colour, label=p,
+                 yerr=list(zip(*o_err)) if o_err else None, capsize=3, ecolor="0.2")
+        for x, m, (_, hi) in zip(xs, o_mean, o_err):
+            if m > 0:
+                ax_o.annotate(f"{m:.3g}", (x, m + hi), xytext=(0, 3), textcoords="offset points",
+                              ha="center", va="bottom", fontsize=7)
+    labels = [density_label(world, k).replace(", ", "\n") for k in densities]
+    for ax in (ax_t, ax_o):
+        ax.set_xticks(range(len(densities)))
+        ax.set_xticklabels(labels)
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.set_axisbelow(True)
+    ax_t.set_ylabel("travel time (s)")
+    ax_t.set_title("travel time (runs that arrived)")
+    ax_t.set_ylim(bottom=0, top=ax_t.get_ylim()[1] * 1.25)
+    ax_t.legend(loc="upper center", ncol=len(policies), fontsize=9)
+    if positive:
+        ax_o.set_yscale("log")
+        lo = min(positive) / 4
+        ax_o.set_ylim(bottom=lo, top=max(positive) * 30)
+        # Zero bars (e.g. silent) are not drawable on a log axis: label them at the bottom.
+        for patch in ax_o.patches:
+            if patch.get_height() <= 0:
+                ax_o.annotate("0", (patch.get_x() + patch.get_width() / 2, lo), xytext=(0, 3),
+                              textcoords="offset points", ha="center", va="bottom", fontsize=7)
+        ax_o.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+    ax_o.set_ylabel("objects sent per step (log)")
+    ax_o.set_title("city transmissions")
+    ax_o.legend(loc="upper center", ncol=len(policies), fontsize=9)
+    seeds = f"{min(seeds_seen)}" if len(seeds_seen) == 1 else f"{min(seeds_seen)}–{max(seeds_seen)}"
+    fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean (objects: all sent / all steps), "
+                 "whiskers = min–max over seeds", fontsize=12)
+    fig.tight_layout()
+    return save(fig, out_dir, f"fig_summary_{world}.png")
+
+
+# ---------------------------------------------------------------------------- main
+
+
+def parse_range(text):
+    try:
+        a, b = (float(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not A,B (two numbers)")
+    if not (math.isfinite(a) and math.isfinite(b) and a < b):
+        raise argparse.ArgumentTypeError(f"{text!r}: need finite A < B")
+    return (a, b)
+
+
+def parse_dmin(text):
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number")
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"{text!r}: need a positive distance")
+    return x
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    ap.add_argument("dir", help="output directory of `goalcom eval` (or its parent)")
+    ap.add_argument("--out", help="where the PNGs go (default: DIR/figures)")
+    ap.add_argument("--range", type=parse_range, help="city range A,B in position units "
+                    "(default: cell road 2000,7500; grid and SUMO 60,180)")
+    ap.add_argument("--dmin", type=parse_dmin, help="D_min in position units "
+                    "(default: cell road 1; grid and SUMO 3)")
+    args = ap.parse_args(argv)
+    out_dir = args.out or os.path.join(args.dir, "figures")
+    plt.rcParams.update({"figure.dpi": DPI, "savefig.dpi": DPI, "axes.titlesize": 11})
+    try:
+        worlds = load(args.dir)
+        written = []
+        for world in sorted(worlds):
+            data = worlds[world]
+            _, _, default_range, default_dmin = WORLDS[world]
+            runs = pick_runs(data)
+            if runs:
+                written.append(fig_position(world, data, runs, args.range or default_range, out_dir))
+                written.append(fig_transmissions(world, runs, out_dir))
+                written.append(fig_distance(world, runs, args.dmin or default_dmin, out_dir))
+            s = fig_summary(world, data, out_dir)
+            if s:
+                written.append(s)
+        if not written:
+            raise Fail(f"{args.dir}: nothing to plot (no traces, and fewer than 2 seeds per "
+                       "policy and density in the summary)")
+    except Fail as e:
+        print(f"{PROG}: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"{PROG}: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
