@@ -298,3 +298,42 @@ pub struct SumoSummaryRow {
     /// SUMO's version.
     pub sumo_version: String,
 }
+
+/// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of
+/// first appearance: means over seeds, sums of violations and SUMO collisions.
+pub fn sumo_markdown_table(rows: &[(String, SumoSummaryRow)]) -> String {
+    let mut groups: Vec<(String, String, Vec<&SumoSummaryRow>)> = Vec::new();
+    for (label, r) in rows {
+        match groups.iter_mut().find(|g| g.0 == r.policy && &g.1 == label) {
+            Some(g) => g.2.push(r),
+            None => groups.push((r.policy.clone(), label.clone(), vec![r])),
+        }
+    }
+    let mut s = String::from(
+        "| policy | demand | runs | arrived | mean travel time (s) | tx objects/step | full objects/step | min observed distance (m) | min true distance (m) | observed violations | true violations | SUMO collisions (in camera range) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for (policy, label, rs) in groups {
+        let arrived: Vec<f64> = rs.iter().filter_map(|r| r.travel_time).collect();
+        let steps: u64 = rs.iter().map(|r| r.steps as u64).sum::<u64>().max(1);
+        let tx: u64 = rs.iter().map(|r| r.tx_objects).sum();
+        let full: u64 = rs.iter().map(|r| r.full_objects).sum();
+        let min = |f: &dyn Fn(&SumoSummaryRow) -> Option<f64>| {
+            rs.iter().filter_map(|r| f(r)).reduce(f64::min)
+        };
+        s.push_str(&format!(
+            "| {policy} | {label} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} | {} ({}) |\n",
+            rs.len(),
+            arrived.len(),
+            cell((!arrived.is_empty()).then(|| arrived.iter().sum::<f64>() / arrived.len() as f64)),
+            tx as f64 / steps as f64,
+            full as f64 / steps as f64,
+            cell(min(&|r| r.min_observed_distance)),
+            cell(min(&|r| r.min_true_distance)),
+            rs.iter().map(|r| r.observed_violations).sum::<u32>(),
+            rs.iter().map(|r| r.true_violations).sum::<u32>(),
+            rs.iter().map(|r| r.sumo_collisions).sum::<u32>(),
+            rs.iter().map(|r| r.sumo_collisions_in_range).sum::<u32>(),
+        ));
+    }
+    s
+}
