@@ -444,14 +444,14 @@ fn same_seed_same_bytes() {
 }
 
 /// Runs every policy at normal and dense demand, seeds 1–5, two processes at a time.
-fn default_scenario_runs(
-    dir: &Path,
-    policy_file: &Path,
-) -> Vec<(
+/// (demand label, summary row, trace rows) of one run.
+type Run = (
     String,
     HashMap<String, String>,
     Vec<HashMap<String, String>>,
-)> {
+);
+
+fn default_scenario_runs(dir: &Path, policy_file: &Path) -> Vec<Run> {
     let mut jobs = Vec::new();
     for dens in ["normal", "dense"] {
         for policy in [policy_file.to_str().unwrap(), "optimal", "full", "silent"] {
@@ -497,14 +497,7 @@ fn default_scenario_runs(
     results.into_inner().unwrap()
 }
 
-fn sum(
-    rs: &[&(
-        String,
-        HashMap<String, String>,
-        Vec<HashMap<String, String>>,
-    )],
-    col: &str,
-) -> f64 {
+fn sum(rs: &[&Run], col: &str) -> f64 {
     rs.iter()
         .map(|r| r.1[col].parse::<f64>().unwrap_or(0.0))
         .sum()
@@ -542,11 +535,7 @@ fn learned_grid_policy_in_sumo() {
             sum(&learned, "observed_violations") <= sum(&optimal, "observed_violations"),
             "{dens}"
         );
-        let tt = |rs: &[&(
-            String,
-            HashMap<String, String>,
-            Vec<HashMap<String, String>>,
-        )]| sum(rs, "travel_time") / 5.0;
+        let tt = |rs: &[&Run]| sum(rs, "travel_time") / 5.0;
         assert!(
             tt(&learned) < 0.8 * tt(&silent),
             "{dens}: learned {} vs silent {}",
