@@ -239,8 +239,8 @@ fn malformed_net_gives_sumos_reason() {
     assert!(err.contains("In file '"), "{err}");
     assert!(err.contains("broken.net.xml"), "{err}");
     assert!(err.contains("At line/column"), "{err}");
-    // SUMO's own message still reaches stderr.
-    assert!(stderr.contains("Error: "), "{stderr}");
+    // SUMO's reasons are in the one-line error, not printed a second time.
+    assert!(!stderr.contains("Error: "), "{stderr}");
 }
 
 #[test]
