@@ -4,6 +4,7 @@
 //! road, to drive fast and safely while the city sends almost nothing. See ARCHITECTURE.md.
 
 pub mod agent;
+pub mod batch;
 pub mod cmd;
 pub mod error;
 pub mod frame;

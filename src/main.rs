@@ -111,6 +111,59 @@ enum Command {
         #[arg(long)]
         dmin: Option<f64>,
     },
+    /// Run a plan: configs × demands × seeds × policies × SUMO options (or rates × seeds ×
+    /// policies on the cell road and the grid), one worker process per run. DIR/results.csv
+    /// gets one row per run as it finishes; running again skips the runs already ok.
+    Batch {
+        /// The plan (TOML). Without it, give --world and the axes as flags.
+        #[arg(long, required_unless_present = "world")]
+        plan: Option<PathBuf>,
+        /// Output directory (results.csv, runs/).
+        #[arg(long)]
+        out: PathBuf,
+        /// Concurrent worker processes (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Run only the K-th of N slices of the plan (runs with index % N == K-1).
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// List the runs (of the shard) and run nothing.
+        #[arg(long)]
+        dry_run: bool,
+        /// Without --plan: sumo, line or grid.
+        #[arg(long, conflicts_with = "plan")]
+        world: Option<String>,
+        /// Without --plan: comma list of .sumocfg files.
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        configs: Vec<String>,
+        /// Without --plan: comma list of route files.
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        demands: Vec<String>,
+        /// Without --plan: seeds, A..B (inclusive) or a comma list.
+        #[arg(long, conflicts_with = "plan")]
+        seeds: Option<String>,
+        /// Without --plan: comma list of policies (optimal, full, silent, policy files).
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        policies: Vec<String>,
+        /// Without --plan: comma list of P_enter (line, grid).
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        p_enter: Vec<f64>,
+        /// Without --plan: comma list of P_exit (line).
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        p_exit: Vec<f64>,
+        /// Without --plan: one set of SUMO options, after `--`.
+        #[arg(last = true, conflicts_with = "plan")]
+        sumo_options: Vec<String>,
+    },
+    /// Combine the results.csv of shards of one plan into OUT/results.csv.
+    Merge {
+        /// Batch output directories (or results.csv files).
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Configuration.
     Config {
         #[command(subcommand)]
@@ -257,6 +310,73 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 "{table}wrote {}\n",
                 out.join("summary.csv").display()
             ))
+        }
+        Command::Batch {
+            plan,
+            out,
+            jobs,
+            shard,
+            dry_run,
+            world,
+            configs,
+            demands,
+            seeds,
+            policies,
+            p_enter,
+            p_exit,
+            sumo_options,
+        } => {
+            let plan = match plan {
+                Some(p) => cmd::batch::PlanSource::File(p),
+                None => cmd::batch::PlanSource::Flags(cmd::batch::FlagPlan {
+                    world: world.unwrap_or_default(),
+                    configs,
+                    demands,
+                    seeds,
+                    policies,
+                    p_enter,
+                    p_exit,
+                    sumo_options,
+                }),
+            };
+            let o = cmd::batch::run(&cmd::batch::BatchArgs {
+                plan,
+                out: out.clone(),
+                jobs,
+                shard,
+                dry_run,
+            })?;
+            if dry_run {
+                let mut s = String::new();
+                for k in &o.listed {
+                    s.push_str(k);
+                    s.push('\n');
+                }
+                return print(&s);
+            }
+            print(&format!(
+                "batch: plan {}: {} of {} runs in this shard ran in {:.1} s: {} ok, {} failed; {} were already ok; wrote {}\n",
+                o.plan,
+                o.ok + o.failed,
+                o.in_shard,
+                o.seconds,
+                o.ok,
+                o.failed,
+                o.skipped,
+                out.join("results.csv").display()
+            ))?;
+            if o.failed > 0 {
+                anyhow::bail!(
+                    "{} run(s) failed (status failed in {}; running the plan again retries them)",
+                    o.failed,
+                    out.join("results.csv").display()
+                );
+            }
+            Ok(())
+        }
+        Command::Merge { dirs, out } => {
+            let report = cmd::merge::run(&dirs, &out)?;
+            print(&cmd::merge::summary(&report, dirs.len(), &out))
         }
         Command::Config {
             action: ConfigAction::Show { env: Env::Line },

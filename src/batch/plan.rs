@@ -25,6 +25,7 @@ use crate::cmd::args;
 use crate::cmd::eval::{load_grid_policy, load_line_policy};
 use crate::error::{check_probability, Error, Result};
 use crate::metrics::PolicyKind;
+use crate::road::config::one_line;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashSet};
 use std::ffi::OsString;
@@ -132,7 +133,10 @@ pub fn options_text(options: &[String]) -> String {
     options
         .iter()
         .map(|o| {
-            if o.is_empty() || o.chars().any(|c| c.is_whitespace() || c == '"' || c == '\'') {
+            if o.is_empty()
+                || o.chars()
+                    .any(|c| c.is_whitespace() || c == '"' || c == '\'')
+            {
                 serde_json::to_string(o).unwrap_or_default()
             } else {
                 o.clone()
@@ -273,6 +277,16 @@ pub struct Plan {
     pub runs: Vec<Run>,
 }
 
+/// The axes of a plan: configs, demands, option sets, P_enter and P_exit values (one empty
+/// value where an axis does not apply).
+type Axes = (
+    Vec<String>,
+    Vec<String>,
+    Vec<Vec<String>>,
+    Vec<Option<f64>>,
+    Vec<Option<f64>>,
+);
+
 /// What the id hashes, besides the files' content.
 #[derive(Serialize)]
 struct Canonical<'a> {
@@ -288,11 +302,10 @@ struct Canonical<'a> {
 }
 
 /// Options SUMO runs must not set: the plan's axes set them.
-const RESERVED: [(&str, &str); 4] = [
+const RESERVED: [(&str, &str); 3] = [
     ("--seed", "use seeds"),
     ("-c", "use configs"),
     ("--configuration-file", "use configs"),
-    ("--output-prefix", "the run directory is the worker's"),
 ];
 
 impl Plan {
@@ -301,7 +314,7 @@ impl Plan {
         let what = format!("plan {}", path.display());
         let text = crate::io::read_text(path)?;
         let spec: PlanSpec =
-            toml::from_str(&text).map_err(|e| Error::input(&what, e.to_string()))?;
+            toml::from_str(&text).map_err(|e| Error::input(&what, one_line(&e.to_string())))?;
         let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
         Plan::new(&spec, &base, &what)
     }
@@ -331,14 +344,11 @@ impl Plan {
             Ok(())
         };
         // Per-world axes.
-        let (configs, demands, options, p_enters, p_exits): (
-            Vec<String>,
-            Vec<String>,
-            Vec<Vec<String>>,
-            Vec<Option<f64>>,
-            Vec<Option<f64>>,
-        ) = if sumo {
-            for (name, given) in [("p_enter", spec.p_enter.is_some()), ("p_exit", spec.p_exit.is_some())] {
+        let (configs, demands, options, p_enters, p_exits): Axes = if sumo {
+            for (name, given) in [
+                ("p_enter", spec.p_enter.is_some()),
+                ("p_exit", spec.p_exit.is_some()),
+            ] {
                 if given {
                     return Err(Error::input(
                         field(name),
@@ -378,7 +388,13 @@ impl Plan {
                     }
                 }
             }
-            (spec.configs.clone(), demands, options, vec![None], vec![None])
+            (
+                spec.configs.clone(),
+                demands,
+                options,
+                vec![None],
+                vec![None],
+            )
         } else {
             for (name, given) in [
                 ("configs", !spec.configs.is_empty()),
@@ -464,7 +480,8 @@ impl Plan {
             p_exit: &p_exits,
             files,
         };
-        let json = serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;
+        let json =
+            serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;
         let id = format!("{:016x}", fnv1a64(json.as_bytes()));
         let mut runs = Vec::new();
         for config in &configs {

@@ -1,0 +1,458 @@
+//! `DIR/results.csv`: one row per finished run, appended as runs finish, and the merge of
+//! several such files.
+//!
+//! Columns, in order (a contract, like `summary.csv`'s):
+//!
+//! | column | meaning |
+//! |---|---|
+//! | `plan` | the plan id (16 hex digits; see `batch::plan`) |
+//! | `key` | the run's key, e.g. `world=sumo;config=…;demand=…;options=…;policy=optimal;seed=1` |
+//! | `world` | `sumo`, `line` or `grid` |
+//! | `config` | the `.sumocfg` as written in the plan (empty for line and grid) |
+//! | `demand` | the route file as written (empty: the config's own; line and grid) |
+//! | `seed` | the seed (SUMO's `--seed`, or the evaluation seed) |
+//! | `policy` | `optimal`, `full`, `silent` or the policy file as written |
+//! | `options` | the extra SUMO options, space-separated (a token with spaces JSON-quoted) |
+//! | `p_enter`, `p_exit` | the rates (line; grid has only `p_enter`; empty for sumo) |
+//! | `steps` … `unavoidable_violations` | the run's `summary.csv` columns, as documented there |
+//! | `sumo_collisions`, `sumo_collisions_in_range` | SUMO's own collision counts (sumo only) |
+//! | `status` | `ok` or `failed` |
+//! | `error` | a failed run's one-line message (the worker's last stderr line); else empty |
+//! | `wall_seconds` | the worker's wall-clock time |
+//! | `goalcom_version` | the version that ran it |
+//! | `sumo_version` | SUMO's version (sumo runs that got that far; else empty) |
+//!
+//! The summary columns are those of [`SumoSummaryRow`] (a superset of [`SummaryRow`]'s) less
+//! the ones already among the key columns (`policy`, `seed`, `p_enter`, `p_exit`), `scenario`
+//! and `demand` (the plan's `config` and `demand` say the same, as written) and `sumo_version`
+//! (at the end). Columns that do not apply, and every summary column of a failed run, are
+//! empty.
+
+use super::plan::{options_text, rate_text, Run};
+use crate::error::{Error, Result};
+use crate::metrics::{SummaryRow, SumoSummaryRow};
+use std::collections::{HashMap, HashSet};
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// The key columns, first.
+pub const KEY_COLUMNS: [&str; 10] = [
+    "plan", "key", "world", "config", "demand", "seed", "policy", "options", "p_enter", "p_exit",
+];
+/// The columns after the summary's.
+pub const TAIL_COLUMNS: [&str; 5] = [
+    "status",
+    "error",
+    "wall_seconds",
+    "goalcom_version",
+    "sumo_version",
+];
+/// Summary columns left out (see the module doc).
+const DROPPED: [&str; 7] = [
+    "policy",
+    "seed",
+    "p_enter",
+    "p_exit",
+    "scenario",
+    "demand",
+    "sumo_version",
+];
+
+/// The header of a CSV of one serialized row.
+fn header_of<T: serde::Serialize>(row: &T) -> Vec<String> {
+    let mut w = csv::Writer::from_writer(vec![]);
+    w.serialize(row).expect("a summary row serializes");
+    let bytes = w.into_inner().expect("in-memory CSV");
+    let mut r = csv::Reader::from_reader(&bytes[..]);
+    let h = r.headers().expect("a header").clone();
+    h.iter().map(String::from).collect()
+}
+
+/// The column names of [`SumoSummaryRow`], from the struct itself (so they cannot drift).
+pub fn sumo_summary_columns() -> Vec<String> {
+    header_of(&SumoSummaryRow {
+        policy: String::new(),
+        seed: 0,
+        p_enter: None,
+        p_exit: None,
+        steps: 0,
+        travel_time: None,
+        arrived: false,
+        tx_objects: 0,
+        full_objects: 0,
+        min_observed_distance: None,
+        min_true_distance: None,
+        observed_violations: 0,
+        true_violations: 0,
+        truncated: false,
+        return_vehicle: 0.0,
+        return_city: 0.0,
+        observed_violations_in_range: None,
+        true_violations_in_range: None,
+        unavoidable_violations: None,
+        scenario: String::new(),
+        demand: String::new(),
+        sumo_collisions: 0,
+        sumo_collisions_in_range: 0,
+        sumo_version: String::new(),
+    })
+}
+
+/// The column names of [`SummaryRow`].
+pub fn summary_columns() -> Vec<String> {
+    header_of(&SummaryRow {
+        policy: String::new(),
+        seed: 0,
+        p_enter: 0.0,
+        p_exit: None,
+        steps: 0,
+        travel_time: None,
+        arrived: false,
+        tx_objects: 0,
+        full_objects: 0,
+        min_observed_distance: None,
+        min_true_distance: None,
+        observed_violations: 0,
+        true_violations: 0,
+        truncated: false,
+        return_vehicle: 0.0,
+        return_city: 0.0,
+        observed_violations_in_range: None,
+        true_violations_in_range: None,
+        unavoidable_violations: None,
+    })
+}
+
+/// Every column of `results.csv`, in order.
+pub fn columns() -> &'static [String] {
+    static COLUMNS: OnceLock<Vec<String>> = OnceLock::new();
+    COLUMNS.get_or_init(|| {
+        let mut c: Vec<String> = KEY_COLUMNS.iter().map(|s| s.to_string()).collect();
+        c.extend(
+            sumo_summary_columns()
+                .into_iter()
+                .filter(|n| !DROPPED.contains(&n.as_str())),
+        );
+        c.extend(TAIL_COLUMNS.iter().map(|s| s.to_string()));
+        c
+    })
+}
+
+/// One row of `results.csv`, in [`columns`] order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row(pub Vec<String>);
+
+impl Row {
+    /// The row of `run` in plan `plan`: `summary` is its worker's summary row (header → value),
+    /// `None` for a failed run.
+    pub fn new(
+        plan: &str,
+        run: &Run,
+        summary: Option<&HashMap<String, String>>,
+        error: &str,
+        wall_seconds: f64,
+    ) -> Row {
+        let values = columns()
+            .iter()
+            .map(|c| match c.as_str() {
+                "plan" => plan.to_string(),
+                "key" => run.key(),
+                "world" => run.world.name().to_string(),
+                "config" => run.config.clone(),
+                "demand" => run.demand.clone(),
+                "seed" => run.seed.to_string(),
+                "policy" => run.policy.clone(),
+                "options" => options_text(&run.options),
+                "p_enter" => rate_text(run.p_enter),
+                "p_exit" => rate_text(run.p_exit),
+                "status" => if summary.is_some() { "ok" } else { "failed" }.to_string(),
+                "error" => error.to_string(),
+                "wall_seconds" => format!("{wall_seconds:.3}"),
+                "goalcom_version" => env!("CARGO_PKG_VERSION").to_string(),
+                other => summary
+                    .and_then(|s| s.get(other).cloned())
+                    .unwrap_or_default(),
+            })
+            .collect();
+        Row(values)
+    }
+
+    /// The value of column `name` (empty if there is no such column).
+    pub fn get(&self, name: &str) -> &str {
+        columns()
+            .iter()
+            .position(|c| c == name)
+            .and_then(|i| self.0.get(i))
+            .map(String::as_str)
+            .unwrap_or("")
+    }
+
+    /// The row as one CSV line (with its newline).
+    pub fn to_line(&self) -> Vec<u8> {
+        let mut w = csv::WriterBuilder::new().from_writer(vec![]);
+        w.write_record(&self.0).expect("in-memory CSV");
+        w.into_inner().expect("in-memory CSV")
+    }
+}
+
+/// The contents of a `results.csv`.
+pub struct Contents {
+    /// The rows, in file order.
+    pub rows: Vec<Row>,
+    /// The file ended in a line without its newline (a write cut short); it was left out.
+    pub partial: bool,
+}
+
+/// Reads `path` (a `results.csv`) and checks its header.
+pub fn read(path: &Path) -> Result<Contents> {
+    let text = crate::io::read_text(path)?;
+    let (body, partial) = if text.is_empty() || text.ends_with('\n') {
+        (&text[..], false)
+    } else {
+        (&text[..text.rfind('\n').map(|i| i + 1).unwrap_or(0)], true)
+    };
+    let bad = |why: String| Error::input(path.display().to_string(), why);
+    let mut r = csv::ReaderBuilder::new().from_reader(body.as_bytes());
+    let header: Vec<String> = r
+        .headers()
+        .map_err(|e| bad(e.to_string()))?
+        .iter()
+        .map(String::from)
+        .collect();
+    if header.is_empty() || header == [""] {
+        // No header yet: a file cut short before its first line.
+        return Ok(Contents {
+            rows: vec![],
+            partial: true,
+        });
+    }
+    if header != columns() {
+        return Err(bad(format!(
+            "not a results.csv of this goalcom (columns {}; expected {})",
+            header.join(","),
+            columns().join(",")
+        )));
+    }
+    let mut rows = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| bad(e.to_string()))?;
+        rows.push(Row(rec.iter().map(String::from).collect()));
+    }
+    Ok(Contents { rows, partial })
+}
+
+/// `DIR/results.csv` open for appending, one complete line per write.
+pub struct ResultsFile {
+    path: PathBuf,
+    file: File,
+}
+
+impl ResultsFile {
+    /// Opens `path` for plan `plan`, creating it with its header if needed. Returns the file,
+    /// the keys already done (status `ok`) and how many failed rows were dropped for a retry. Rows of failed runs whose key is in `retry` are
+    /// dropped (those runs run again), as is a line cut short by a kill; the file is then
+    /// rewritten atomically. Rows of another plan are an error.
+    pub fn open(
+        path: &Path,
+        plan: &str,
+        retry: &HashSet<String>,
+    ) -> Result<(ResultsFile, HashSet<String>, usize)> {
+        let mut done = HashSet::new();
+        let mut retried = 0;
+        if path.exists() {
+            let c = read(path)?;
+            if let Some(other) = c.rows.iter().find(|r| r.get("plan") != plan) {
+                return Err(Error::input(
+                    path.display().to_string(),
+                    format!(
+                        "holds results of another plan ({}; this plan is {plan}): use another --out \
+                         (a changed plan or a changed file it names is another plan)",
+                        other.get("plan")
+                    ),
+                ));
+            }
+            let before = c.rows.len();
+            let keep: Vec<&Row> = c
+                .rows
+                .iter()
+                .filter(|r| r.get("status") == "ok" || !retry.contains(r.get("key")))
+                .collect();
+            for r in &keep {
+                if r.get("status") == "ok" {
+                    done.insert(r.get("key").to_string());
+                }
+            }
+            retried = before - keep.len();
+            if retried > 0 || c.partial {
+                write_all(path, keep.into_iter())?;
+            }
+        } else {
+            write_all(path, std::iter::empty())?;
+        }
+        let file = OpenOptions::new()
+            .append(true)
+            .open(path)
+            .map_err(|e| Error::io(path, e))?;
+        Ok((
+            ResultsFile {
+                path: path.to_path_buf(),
+                file,
+            },
+            done,
+            retried,
+        ))
+    }
+
+    /// Appends `row` as one line with a single write, then flushes.
+    pub fn append(&mut self, row: &Row) -> Result<()> {
+        let line = row.to_line();
+        self.file
+            .write_all(&line)
+            .and_then(|_| self.file.flush())
+            .map_err(|e| Error::io(&self.path, e))
+    }
+}
+
+/// Writes `path` atomically: the header and `rows`.
+pub fn write_all<'a>(path: &Path, rows: impl Iterator<Item = &'a Row>) -> Result<()> {
+    let header = Row(columns().to_vec()).to_line();
+    let lines: Vec<Vec<u8>> = rows.map(Row::to_line).collect();
+    crate::io::write_atomic(path, |w| {
+        w.write_all(&header)?;
+        for l in &lines {
+            w.write_all(l)?;
+        }
+        Ok(())
+    })
+}
+
+/// What `merge` found.
+#[derive(Debug, Default)]
+pub struct MergeReport {
+    /// The merged rows, in order of first appearance.
+    pub rows: Vec<Row>,
+    /// The plan id.
+    pub plan: String,
+    /// Keys seen more than once with the same values (kept once).
+    pub duplicates: Vec<String>,
+    /// Keys that failed in one input and are ok in another (the ok row is kept).
+    pub recovered: Vec<String>,
+    /// Inputs whose last line was cut short (left out).
+    pub partial: Vec<PathBuf>,
+}
+
+/// The values compared between two rows of one key: all but `wall_seconds`.
+fn same_values(a: &Row, b: &Row) -> bool {
+    columns()
+        .iter()
+        .enumerate()
+        .all(|(i, c)| c == "wall_seconds" || a.0.get(i) == b.0.get(i))
+}
+
+/// Combines the `results.csv` of `inputs` (directories holding one, or the files). Refuses
+/// results of different plans, and keys that are ok in two inputs with different values
+/// (conflicts, listed in the error).
+pub fn merge(inputs: &[PathBuf]) -> Result<MergeReport> {
+    let mut report = MergeReport::default();
+    let mut index: HashMap<String, usize> = HashMap::new();
+    let mut conflicts: Vec<String> = Vec::new();
+    let mut plan_of: Vec<(String, PathBuf)> = Vec::new();
+    let mut contents = Vec::new();
+    for input in inputs {
+        let path = if input.is_dir() {
+            input.join("results.csv")
+        } else {
+            input.clone()
+        };
+        if !path.is_file() {
+            return Err(Error::input(
+                input.display().to_string(),
+                "no results.csv here (give batch output directories or results.csv files)",
+            ));
+        }
+        let c = read(&path)?;
+        if c.partial {
+            report.partial.push(path.clone());
+        }
+        for r in &c.rows {
+            if !plan_of.iter().any(|(p, _)| p == r.get("plan")) {
+                plan_of.push((r.get("plan").to_string(), path.clone()));
+            }
+        }
+        contents.push(c);
+    }
+    if plan_of.len() > 1 {
+        let list: Vec<String> = plan_of
+            .iter()
+            .map(|(p, f)| format!("{p} in {}", f.display()))
+            .collect();
+        return Err(Error::input(
+            "merge",
+            format!(
+                "results of different plans: {} (merge only shards of one plan)",
+                list.join(", ")
+            ),
+        ));
+    }
+    report.plan = plan_of.first().map(|(p, _)| p.clone()).unwrap_or_default();
+    for c in contents {
+        for row in c.rows {
+            let key = row.get("key").to_string();
+            match index.get(&key) {
+                None => {
+                    index.insert(key, report.rows.len());
+                    report.rows.push(row);
+                }
+                Some(&i) => {
+                    let kept = &report.rows[i];
+                    let (ok_kept, ok_new) = (kept.get("status") == "ok", row.get("status") == "ok");
+                    if ok_kept && ok_new && !same_values(kept, &row) {
+                        if !conflicts.contains(&key) {
+                            conflicts.push(key);
+                        }
+                    } else if !ok_kept && ok_new {
+                        report.recovered.push(key);
+                        report.rows[i] = row;
+                    } else if ok_kept && !ok_new {
+                        report.recovered.push(key);
+                    } else {
+                        report.duplicates.push(key);
+                    }
+                }
+            }
+        }
+    }
+    if !conflicts.is_empty() {
+        return Err(Error::input(
+            "merge",
+            format!(
+                "{} key(s) with different results in different inputs: {}",
+                conflicts.len(),
+                conflicts.join(" | ")
+            ),
+        ));
+    }
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_cover_every_summary_column() {
+        let cols = columns();
+        for c in summary_columns().iter().chain(&sumo_summary_columns()) {
+            assert!(
+                cols.contains(c) || c == "scenario" || c == "demand",
+                "results.csv lacks {c}"
+            );
+        }
+        let unique: HashSet<&String> = cols.iter().collect();
+        assert_eq!(unique.len(), cols.len(), "a column appears twice");
+        assert_eq!(cols.first().map(String::as_str), Some("plan"));
+        assert_eq!(cols.last().map(String::as_str), Some("sumo_version"));
+    }
+}

@@ -1,0 +1,193 @@
+//! `goalcom batch`: runs every run of a plan (or of one shard of it) as its own worker process,
+//! appending one row per finished run to `DIR/results.csv` (columns: `batch::results`).
+//!
+//! Running the same plan into the same DIR again skips the runs whose row says `ok` and
+//! retries the failed ones (their old rows are dropped first). A run's files are in
+//! `DIR/runs/<hash>/` (`<hash>.failed/` for a failed run: its stdout and stderr).
+
+use crate::batch::{self, Plan, PlanSpec, Progress, ResultsFile, Row, Seeds, Shard, World};
+use crate::error::{Error, Result};
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Where the plan comes from.
+pub enum PlanSource {
+    /// A plan file.
+    File(PathBuf),
+    /// A plan from flags (paths relative to the current directory).
+    Flags(FlagPlan),
+}
+
+/// The plan flags of `goalcom batch` (the common cases without a plan file). Each list is one
+/// axis of the product, as in a plan file; the options after `--` are one option set.
+#[derive(Clone, Debug, Default)]
+pub struct FlagPlan {
+    /// sumo, line or grid.
+    pub world: String,
+    /// `.sumocfg` files.
+    pub configs: Vec<String>,
+    /// Route files (`""` = the config's own).
+    pub demands: Vec<String>,
+    /// `A..B` or a comma list.
+    pub seeds: Option<String>,
+    /// Baselines and policy files.
+    pub policies: Vec<String>,
+    /// P_enter values.
+    pub p_enter: Vec<f64>,
+    /// P_exit values.
+    pub p_exit: Vec<f64>,
+    /// One set of SUMO options.
+    pub sumo_options: Vec<String>,
+}
+
+impl FlagPlan {
+    /// The plan these flags describe.
+    pub fn spec(&self) -> Result<PlanSpec> {
+        let world = match self.world.as_str() {
+            "sumo" => World::Sumo,
+            "line" => World::Line,
+            "grid" => World::Grid,
+            w => {
+                return Err(Error::input(
+                    "--world",
+                    format!("{w:?} is not sumo, line or grid"),
+                ))
+            }
+        };
+        let seeds = self
+            .seeds
+            .clone()
+            .ok_or_else(|| Error::input("--seeds", "is needed without --plan (e.g. 1..5)"))?;
+        let some = |v: &Vec<f64>| (!v.is_empty()).then(|| v.clone());
+        Ok(PlanSpec {
+            world,
+            configs: self.configs.clone(),
+            demands: self.demands.clone(),
+            seeds: Seeds::Text(seeds),
+            policies: self.policies.clone(),
+            sumo_options: (!self.sumo_options.is_empty()).then(|| vec![self.sumo_options.clone()]),
+            p_enter: some(&self.p_enter),
+            p_exit: some(&self.p_exit),
+        })
+    }
+}
+
+/// Flags of `goalcom batch`.
+pub struct BatchArgs {
+    /// The plan.
+    pub plan: PlanSource,
+    /// Output directory.
+    pub out: PathBuf,
+    /// Concurrent workers (default: the number of cores).
+    pub jobs: Option<usize>,
+    /// `K/N`.
+    pub shard: Option<String>,
+    /// List the runs (of the shard) and run nothing.
+    pub dry_run: bool,
+}
+
+/// What a batch did.
+#[derive(Debug)]
+pub struct BatchOutcome {
+    /// The plan id.
+    pub plan: String,
+    /// Runs in the plan.
+    pub total: usize,
+    /// Runs in this shard (the plan's without `--shard`).
+    pub in_shard: usize,
+    /// Runs skipped because `results.csv` has them as ok.
+    pub skipped: usize,
+    /// Runs that ran and succeeded.
+    pub ok: usize,
+    /// Runs that ran and failed.
+    pub failed: usize,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// With `--dry-run`: the keys that would run.
+    pub listed: Vec<String>,
+}
+
+/// The default `--jobs`: the number of cores.
+pub fn default_jobs() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
+}
+
+/// Runs `goalcom batch`. Every input is checked before the first run starts.
+pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
+    let jobs = match a.jobs {
+        Some(0) => return Err(Error::input("--jobs", "must be at least 1")),
+        Some(j) => j,
+        None => default_jobs(),
+    };
+    let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
+    let plan = match &a.plan {
+        PlanSource::File(p) => Plan::load(p)?,
+        PlanSource::Flags(flags) => Plan::new(&flags.spec()?, Path::new(""), "batch flags")?,
+    };
+    let runs = plan.shard(shard);
+    let mut outcome = BatchOutcome {
+        plan: plan.id.clone(),
+        total: plan.runs.len(),
+        in_shard: runs.len(),
+        skipped: 0,
+        ok: 0,
+        failed: 0,
+        seconds: 0.0,
+        listed: vec![],
+    };
+    if a.dry_run {
+        outcome.listed = runs.iter().map(|r| r.key()).collect();
+        return Ok(outcome);
+    }
+    let exe = std::env::current_exe().map_err(|e| Error::input("goalcom", e.to_string()))?;
+    let runs_dir = a.out.join("runs");
+    crate::io::ensure_dir(&runs_dir)?;
+    let keys: HashSet<String> = runs.iter().map(|r| r.key()).collect();
+    let results_path = a.out.join("results.csv");
+    let (mut results, done, retried) = ResultsFile::open(&results_path, &plan.id, &keys)?;
+    let pending: Vec<&batch::Run> = runs
+        .iter()
+        .copied()
+        .filter(|r| !done.contains(&r.key()))
+        .collect();
+    outcome.skipped = runs.len() - pending.len();
+    let mut progress = Progress::new(pending.len());
+    progress.say(&format!(
+        "batch: plan {}: {} runs{}, {} already ok in {}{}; {} to run on {} job(s)",
+        plan.id,
+        plan.runs.len(),
+        shard
+            .map(|s| format!(", shard {}/{}: {}", s.k, s.n, runs.len()))
+            .unwrap_or_default(),
+        outcome.skipped,
+        results_path.display(),
+        if retried > 0 {
+            format!(" ({retried} failed before: retried)")
+        } else {
+            String::new()
+        },
+        pending.len(),
+        jobs.min(pending.len().max(1)),
+    ));
+    let start = Instant::now();
+    let result = batch::run_pool(&pending, jobs, &exe, &runs_dir, |run, f| {
+        let row = Row::new(&plan.id, run, f.summary.as_ref(), &f.error, f.wall_seconds);
+        results.append(&row)?;
+        let ok = f.summary.is_some();
+        if ok {
+            outcome.ok += 1;
+        } else {
+            outcome.failed += 1;
+            progress.say(&format!("batch: failed: {}: {}", run.key(), f.error));
+        }
+        progress.finished(ok);
+        Ok(())
+    });
+    progress.finish();
+    outcome.seconds = start.elapsed().as_secs_f64();
+    result?;
+    Ok(outcome)
+}
