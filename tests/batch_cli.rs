@@ -3,31 +3,12 @@
 //! shards merged back into the whole plan, and the same results with 1 or 2 jobs. SUMO plans
 //! run the real libsumo on the default scenarios (about 0.5 s a run).
 
+mod common;
+
+use common::{goalcom, ok, project, rows};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn project() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn goalcom(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_goalcom"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("run goalcom")
-}
-
-fn ok(dir: &Path, args: &[&str]) -> String {
-    let out = goalcom(dir, args);
-    assert!(
-        out.status.success(),
-        "goalcom {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use std::process::Command;
 
 /// A command that must fail with one error line naming `needle`, without a panic.
 fn fails(dir: &Path, args: &[&str], needle: &str) -> String {
@@ -45,19 +26,6 @@ fn fails(dir: &Path, args: &[&str], needle: &str) -> String {
 }
 
 type Rows = Vec<HashMap<String, String>>;
-
-fn rows(path: &Path) -> Rows {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let h: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
-    r.records()
-        .map(|rec| {
-            h.iter()
-                .cloned()
-                .zip(rec.unwrap().iter().map(String::from))
-                .collect()
-        })
-        .collect()
-}
 
 /// Rows by key, without `wall_seconds`.
 fn by_key(rows: &Rows) -> BTreeMap<String, BTreeMap<String, String>> {

@@ -1,39 +1,14 @@
 //! The built binary, run in a fresh temporary folder per test: the cell-road commands, their
 //! files and columns, determinism, and bad input.
 
+mod common;
+
+use common::{header, ok};
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn goalcom(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_goalcom"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("run goalcom")
-}
-
-fn ok(dir: &Path, args: &[&str]) -> String {
-    let out = goalcom(dir, args);
-    assert!(
-        out.status.success(),
-        "goalcom {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// Runs a command that must fail: non-zero exit, one line naming `needle`, no panic, and
-/// nothing left in `out` (if given).
+/// Must fail with one line naming `needle` and leave nothing in `out` (if given).
 fn fails(dir: &Path, args: &[&str], needle: &str, out: Option<&str>) {
-    let o = goalcom(dir, args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "goalcom {args:?} succeeded");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
-    assert!(
-        err.contains(needle),
-        "{args:?}: {err:?} does not name {needle:?}"
-    );
+    common::fails_one_line(dir, args, &[needle]);
     if let Some(out) = out {
         let p = dir.join(out);
         let left: Vec<_> = std::fs::read_dir(&p)
@@ -41,15 +16,6 @@ fn fails(dir: &Path, args: &[&str], needle: &str, out: Option<&str>) {
             .unwrap_or_default();
         assert!(left.is_empty(), "{args:?} left {left:?} in {out}");
     }
-}
-
-fn header(path: &Path) -> String {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .next()
-        .unwrap()
-        .to_string()
 }
 
 #[test]

@@ -1,42 +1,15 @@
 //! The built binary on the semantic grid: `train grid`, `eval grid`, `config show grid`, their
 //! files and columns, determinism and bad input (one clear line, nothing left behind).
 
+mod common;
+
+use common::{header, ok};
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn goalcom(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_goalcom"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("run goalcom")
-}
-
-fn ok(dir: &Path, args: &[&str]) -> String {
-    let out = goalcom(dir, args);
-    assert!(
-        out.status.success(),
-        "goalcom {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
+/// Must fail with one line naming every needle and leave no output behind.
 fn fails(dir: &Path, args: &[&str], needles: &[&str]) {
-    let o = goalcom(dir, args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "goalcom {args:?} succeeded");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: {err:?} does not name {n:?}");
-    }
+    common::fails_one_line(dir, args, needles);
     assert!(!dir.join("o").exists(), "{args:?} left output behind");
-}
-
-fn header(path: &Path) -> String {
-    let text = std::fs::read_to_string(path).unwrap();
-    text.lines().next().unwrap().to_string()
 }
 
 #[test]

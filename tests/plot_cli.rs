@@ -2,23 +2,15 @@
 //! non-trivial PNGs, the same input gives the same bytes, and a directory without goalcom
 //! output is one error naming it. Runs the project venv's Python (like `tests/sumo_runtime.rs`).
 
+mod common;
+
 use goalcom::cmd::plot::{self, PlotOptions};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const PNG_MAGIC: &[u8] = b"\x89PNG\r\n\x1a\n";
 
 fn ok(dir: &Path, args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_goalcom"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("run goalcom");
-    assert!(
-        out.status.success(),
-        "goalcom {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::ok(dir, args);
 }
 
 fn names(paths: &[PathBuf]) -> Vec<String> {

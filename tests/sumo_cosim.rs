@@ -1,31 +1,12 @@
 //! The SUMO co-simulation through real libsumo (no mock): the built binary runs each
 //! simulation in its own process, on the scenarios in `sumo/` or broken copies of them.
 
+mod common;
+
+use common::{goalcom, ok, project, rows};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn project() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn goalcom(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_goalcom"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("run goalcom")
-}
-
-fn ok(dir: &Path, args: &[&str]) -> String {
-    let out = goalcom(dir, args);
-    assert!(
-        out.status.success(),
-        "goalcom {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use std::path::Path;
+use std::process::Command;
 
 /// A fresh folder with a copy of the default scenario.
 fn scenario() -> tempfile::TempDir {
@@ -48,34 +29,8 @@ fn edit(dir: &Path, from: &str, to: &str, replace: &[(&str, &str)]) {
 
 /// Must fail with one line naming `needle`, no panic, and no output folder.
 fn fails(dir: &Path, args: &[&str], needle: &str) {
-    let o = goalcom(dir, args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "goalcom {args:?} succeeded");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-    assert!(
-        err.contains(needle),
-        "{args:?}: {err:?} does not name {needle:?}"
-    );
+    common::fails_one_line(dir, args, &[needle]);
     assert!(!dir.join("o").exists(), "{args:?} left output behind");
-}
-
-fn rows(path: &Path) -> Vec<HashMap<String, String>> {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let h = r.headers().unwrap().clone();
-    r.records()
-        .map(|rec| {
-            let rec = rec.unwrap();
-            h.iter()
-                .zip(rec.iter())
-                .map(|(k, v)| (k.to_string(), v.to_string()))
-                .collect()
-        })
-        .collect()
 }
 
 #[test]

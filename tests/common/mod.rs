@@ -1,0 +1,69 @@
+//! Helpers shared by the tests that run the built binary in a fresh folder.
+#![allow(dead_code)] // each test file uses its own subset
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The checkout (where `sumo/` and `python/` are).
+pub fn project() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs `goalcom args…` in `dir`.
+pub fn goalcom(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_goalcom"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("run goalcom")
+}
+
+/// Runs a command that must succeed; returns its stdout.
+pub fn ok(dir: &Path, args: &[&str]) -> String {
+    let out = goalcom(dir, args);
+    assert!(
+        out.status.success(),
+        "goalcom {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Runs a command that must fail without a panic, with exactly one line on stderr naming
+/// every one of `needles`; returns that line.
+pub fn fails_one_line(dir: &Path, args: &[&str], needles: &[&str]) -> String {
+    let o = goalcom(dir, args);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(!o.status.success(), "goalcom {args:?} succeeded");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: {err:?} does not name {n:?}");
+    }
+    err
+}
+
+/// The header line of a CSV file.
+pub fn header(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines().next().unwrap().to_string()
+}
+
+/// A CSV file as rows of column → value.
+pub fn rows(path: &Path) -> Vec<HashMap<String, String>> {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let h: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    r.records()
+        .map(|rec| {
+            h.iter()
+                .cloned()
+                .zip(rec.unwrap().iter().map(String::from))
+                .collect()
+        })
+        .collect()
+}
