@@ -172,6 +172,64 @@ impl PolicyFile {
         ))
     }
 
+    /// The policy file of a trained pair in `env`, trained from `seed` over `runs` runs with
+    /// `config`; `city_states` names the city learner's states.
+    pub fn trained(
+        env: &str,
+        seed: u64,
+        runs: u32,
+        config: &impl Serialize,
+        vehicle: &QLearner,
+        city: &QLearner,
+        city_states: &[String],
+    ) -> PolicyFile {
+        let vehicle_states: Vec<String> = crate::agent::vehicle::STATES
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        PolicyFile {
+            format: FORMAT.into(),
+            version: VERSION,
+            env: env.into(),
+            seed,
+            runs,
+            goalcom_version: env!("CARGO_PKG_VERSION").into(),
+            config: serde_json::to_value(config).expect("config serialises"),
+            vehicle: AgentTable::from_learner(
+                vehicle,
+                &vehicle_states,
+                &crate::agent::vehicle::ACTIONS,
+            ),
+            city: AgentTable::from_learner(city, city_states, &crate::agent::city::ACTIONS),
+        }
+    }
+
+    /// Loads a policy file for `env` and returns its config (parsed and checked by `validate`)
+    /// and its greedy (vehicle, city) tables, checked against the vehicle's Table 1 names and
+    /// the city state names `city_states` gives for that config.
+    pub fn load_pair<C: serde::de::DeserializeOwned>(
+        path: &Path,
+        env: &str,
+        validate: impl Fn(&C) -> Result<()>,
+        city_states: impl Fn(&C) -> Vec<String>,
+    ) -> Result<(C, (TablePolicy, TablePolicy))> {
+        let file = PolicyFile::load(path, env)?;
+        let what = format!("policy file {}", path.display());
+        let cfg: C = serde_json::from_value(file.config.clone())
+            .map_err(|e| Error::input(&what, format!("config: {e}")))?;
+        validate(&cfg).map_err(|e| Error::input(&what, e.to_string()))?;
+        let vehicle_states: Vec<String> = crate::agent::vehicle::STATES
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let pair = file.greedy(
+            path,
+            (&vehicle_states, &crate::agent::vehicle::ACTIONS),
+            (&city_states(&cfg), &crate::agent::city::ACTIONS),
+        )?;
+        Ok((cfg, pair))
+    }
+
     /// Writes the file atomically.
     pub fn save(&self, path: &Path) -> Result<()> {
         let text = serde_json::to_string_pretty(self).expect("policy serialises");

@@ -3,7 +3,6 @@
 
 use super::args;
 use crate::agent::learning::TablePolicy;
-use crate::agent::{city, vehicle};
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::grid::eval::evaluate as grid_evaluate;
@@ -32,29 +31,10 @@ pub struct EvalArgs<'a> {
 }
 
 /// Loads a cell-road policy file: its config and greedy tables.
-pub fn load_line_policy(
-    path: &Path,
-) -> Result<(
-    LineConfig,
-    (
-        crate::agent::learning::TablePolicy,
-        crate::agent::learning::TablePolicy,
-    ),
-)> {
-    let file = PolicyFile::load(path, "line")?;
-    let what = format!("policy file {}", path.display());
-    let cfg: LineConfig = serde_json::from_value(file.config.clone())
-        .map_err(|e| Error::input(&what, format!("config: {e}")))?;
-    cfg.validate()
-        .map_err(|e| Error::input(&what, e.to_string()))?;
-    let rules = Rules::new(&cfg);
-    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
-    let pair = file.greedy(
-        path,
-        (&vehicle_states, &vehicle::ACTIONS),
-        (&rules.city_states.names(), &city::ACTIONS),
-    )?;
-    Ok((cfg, pair))
+pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (TablePolicy, TablePolicy))> {
+    PolicyFile::load_pair(path, "line", LineConfig::validate, |c| {
+        Rules::new(c).city_states.names()
+    })
 }
 
 /// Runs `eval line` and returns the summary rows (also written to `out/summary.csv`).
@@ -93,20 +73,9 @@ pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
 
 /// Loads a semantic-grid policy file: its config and greedy tables.
 pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TablePolicy))> {
-    let file = PolicyFile::load(path, "grid")?;
-    let what = format!("policy file {}", path.display());
-    let cfg: GridConfig = serde_json::from_value(file.config.clone())
-        .map_err(|e| Error::input(&what, format!("config: {e}")))?;
-    cfg.validate()
-        .map_err(|e| Error::input(&what, e.to_string()))?;
-    let rules = GridRules::new(&cfg);
-    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
-    let pair = file.greedy(
-        path,
-        (&vehicle_states, &vehicle::ACTIONS),
-        (&rules.city_states.names(), &city::ACTIONS),
-    )?;
-    Ok((cfg, pair))
+    PolicyFile::load_pair(path, "grid", GridConfig::validate, |c| {
+        GridRules::new(c).city_states.names()
+    })
 }
 
 /// Runs `eval grid` and returns the summary rows (also written to `out/summary.csv`). The

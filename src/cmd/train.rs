@@ -2,12 +2,11 @@
 //! `training.csv`.
 
 use super::args;
-use crate::agent::{city, vehicle};
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::grid::run::GridRules;
 use crate::grid::train::{train as grid_train, GridTrained};
-use crate::policy::{AgentTable, PolicyFile, FORMAT, VERSION};
+use crate::policy::PolicyFile;
 use crate::road::config::LineConfig;
 use crate::road::run::Rules;
 use crate::road::train::{train, Trained};
@@ -25,18 +24,27 @@ pub struct Outcome {
 
 /// Builds the policy file of a trained pair.
 pub fn policy_file(cfg: &LineConfig, seed: u64, t: &Trained) -> PolicyFile {
-    let rules = Rules::new(cfg);
-    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
-    PolicyFile {
-        format: FORMAT.into(),
-        version: VERSION,
-        env: "line".into(),
+    let names = Rules::new(cfg).city_states.names();
+    PolicyFile::trained(
+        "line",
         seed,
-        runs: cfg.training.runs,
-        goalcom_version: env!("CARGO_PKG_VERSION").into(),
-        config: serde_json::to_value(cfg).expect("config serialises"),
-        vehicle: AgentTable::from_learner(&t.vehicle, &vehicle_states, &vehicle::ACTIONS),
-        city: AgentTable::from_learner(&t.city, &rules.city_states.names(), &city::ACTIONS),
+        cfg.training.runs,
+        cfg,
+        &t.vehicle,
+        &t.city,
+        &names,
+    )
+}
+
+/// Applies `--runs`, which must be at least 1.
+fn runs_flag(runs: Option<u32>, training_runs: &mut u32) -> Result<()> {
+    match runs {
+        Some(0) => Err(Error::input("--runs", "0 runs: need at least 1")),
+        Some(r) => {
+            *training_runs = r;
+            Ok(())
+        }
+        None => Ok(()),
     }
 }
 
@@ -48,12 +56,7 @@ pub fn run_line(
     out: &Path,
 ) -> Result<Outcome> {
     let mut cfg = args::line_config(config)?;
-    if let Some(r) = runs {
-        if r == 0 {
-            return Err(Error::input("--runs", "0 runs: need at least 1"));
-        }
-        cfg.training.runs = r;
-    }
+    runs_flag(runs, &mut cfg.training.runs)?;
     cfg.validate()?;
     let start = std::time::Instant::now();
     let trained = train(&cfg, seed)?;
@@ -92,19 +95,16 @@ pub struct GridOutcome {
 
 /// Builds the policy file (env "grid") of a trained pair.
 pub fn grid_policy_file(cfg: &GridConfig, seed: u64, t: &GridTrained) -> PolicyFile {
-    let rules = GridRules::new(cfg);
-    let vehicle_states: Vec<String> = vehicle::STATES.iter().map(|s| s.to_string()).collect();
-    PolicyFile {
-        format: FORMAT.into(),
-        version: VERSION,
-        env: "grid".into(),
+    let names = GridRules::new(cfg).city_states.names();
+    PolicyFile::trained(
+        "grid",
         seed,
-        runs: cfg.training.runs,
-        goalcom_version: env!("CARGO_PKG_VERSION").into(),
-        config: serde_json::to_value(cfg).expect("config serialises"),
-        vehicle: AgentTable::from_learner(&t.vehicle, &vehicle_states, &vehicle::ACTIONS),
-        city: AgentTable::from_learner(&t.city, &rules.city_states.names(), &city::ACTIONS),
-    }
+        cfg.training.runs,
+        cfg,
+        &t.vehicle,
+        &t.city,
+        &names,
+    )
 }
 
 /// Trains on the semantic grid and writes `out/policy.json` and `out/training.csv`.
@@ -115,12 +115,7 @@ pub fn run_grid(
     out: &Path,
 ) -> Result<GridOutcome> {
     let mut cfg = grid_config(config)?;
-    if let Some(r) = runs {
-        if r == 0 {
-            return Err(Error::input("--runs", "0 runs: need at least 1"));
-        }
-        cfg.training.runs = r;
-    }
+    runs_flag(runs, &mut cfg.training.runs)?;
     cfg.validate()?;
     let start = std::time::Instant::now();
     let trained = grid_train(&cfg, seed)?;
