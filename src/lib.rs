@@ -11,6 +11,7 @@ pub mod frame;
 pub mod geometry;
 pub mod grid;
 pub mod io;
+pub mod message;
 pub mod metrics;
 pub mod policy;
 pub mod road;

@@ -267,3 +267,39 @@ fn bad_input_gets_one_clear_line() {
         Some("o"),
     );
 }
+
+#[test]
+fn message_bytes_follow_the_encoding() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    ok(
+        dir,
+        &[
+            "eval",
+            "line",
+            "--policy",
+            "full",
+            "--p-enter",
+            "0.05",
+            "--seeds",
+            "2",
+            "--out",
+            "e",
+        ],
+    );
+    let m = goalcom::message::MessageConfig::default();
+    let trace = common::rows(&dir.join("e/trace_full_0.05_0.5_2.csv"));
+    let (mut tx, mut full) = (0u64, 0u64);
+    for r in &trace {
+        let objects: u32 = r["tx_objects"].parse().unwrap();
+        let bytes: u32 = r["tx_bytes"].parse().unwrap();
+        assert_eq!(bytes, m.bytes(objects), "{r:?}");
+        assert_eq!(bytes == 0, objects == 0);
+        tx += bytes as u64;
+        full += r["full_bytes"].parse::<u64>().unwrap();
+    }
+    let summary = &common::rows(&dir.join("e/summary.csv"))[0];
+    assert_eq!(summary["tx_bytes"], tx.to_string());
+    assert_eq!(summary["full_bytes"], full.to_string());
+    assert!(tx > 0);
+}

@@ -72,57 +72,12 @@ fn header_of<T: serde::Serialize>(row: &T) -> Vec<String> {
 
 /// The column names of [`SumoSummaryRow`], from the struct itself (so they cannot drift).
 pub fn sumo_summary_columns() -> Vec<String> {
-    header_of(&SumoSummaryRow {
-        policy: String::new(),
-        seed: 0,
-        p_enter: None,
-        p_exit: None,
-        steps: 0,
-        travel_time: None,
-        arrived: false,
-        tx_objects: 0,
-        full_objects: 0,
-        min_observed_distance: None,
-        min_true_distance: None,
-        observed_violations: 0,
-        true_violations: 0,
-        truncated: false,
-        return_vehicle: 0.0,
-        return_city: 0.0,
-        observed_violations_in_range: None,
-        true_violations_in_range: None,
-        unavoidable_violations: None,
-        scenario: String::new(),
-        demand: String::new(),
-        sumo_collisions: 0,
-        sumo_collisions_in_range: 0,
-        sumo_version: String::new(),
-    })
+    header_of(&SumoSummaryRow::default())
 }
 
 /// The column names of [`SummaryRow`].
 pub fn summary_columns() -> Vec<String> {
-    header_of(&SummaryRow {
-        policy: String::new(),
-        seed: 0,
-        p_enter: 0.0,
-        p_exit: None,
-        steps: 0,
-        travel_time: None,
-        arrived: false,
-        tx_objects: 0,
-        full_objects: 0,
-        min_observed_distance: None,
-        min_true_distance: None,
-        observed_violations: 0,
-        true_violations: 0,
-        truncated: false,
-        return_vehicle: 0.0,
-        return_city: 0.0,
-        observed_violations_in_range: None,
-        true_violations_in_range: None,
-        unavoidable_violations: None,
-    })
+    header_of(&SummaryRow::default())
 }
 
 /// Every column of `results.csv`, in order.

@@ -125,7 +125,7 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         hazard_half_width: None,
     };
     let run = cosim::run(&runtime, &setup, &cfg, &pair)?;
-    let row = summary(a, kind, &run);
+    let row = summary(a, kind, &run, &cfg.message);
     crate::io::ensure_dir(&a.out)?;
     let names = rules.city_states.names();
     let rows: Vec<TraceRow> = run
@@ -206,7 +206,12 @@ fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
 }
 
 /// The summary row of a co-simulation run.
-pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SumoSummaryRow {
+pub fn summary(
+    a: &SumoArgs,
+    kind: PolicyKind,
+    run: &CosimRun,
+    message: &crate::message::MessageConfig,
+) -> SumoSummaryRow {
     let t = &run.trace;
     let count =
         |f: &dyn Fn(&crate::grid::run::GridStep) -> bool| t.iter().filter(|s| f(s)).count() as u32;
@@ -235,5 +240,7 @@ pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SumoSummaryRow
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
         sumo_version: run.sumo_version.clone(),
+        tx_bytes: t.iter().map(|s| message.bytes(s.tx_objects) as u64).sum(),
+        full_bytes: t.iter().map(|s| message.bytes(s.full_objects) as u64).sum(),
     }
 }

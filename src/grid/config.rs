@@ -41,6 +41,8 @@ pub struct GridConfig {
     pub learning: LearningConfig,
     /// The training protocol.
     pub training: GridTrainingConfig,
+    /// Message sizes (ETSI-CPM-like encoding; see `crate::message`).
+    pub message: crate::message::MessageConfig,
 }
 
 /// The 2D road.
@@ -367,6 +369,7 @@ impl GridConfig {
             ],
         )?;
         self.learning.validate()?;
+        self.message.validate()?;
         let t = &self.training;
         if t.runs == 0 {
             return Err(bad("training.runs", "0 runs: need at least 1"));

@@ -94,6 +94,8 @@ pub fn trace_row<'a>(cfg: &GridConfig, names: &'a [String], r: &GridStep) -> Tra
         true_violation: r.true_violation,
         reward_vehicle: r.reward_vehicle,
         reward_city: r.reward_city,
+        tx_bytes: cfg.message.bytes(r.tx_objects),
+        full_bytes: cfg.message.bytes(r.full_objects),
     }
 }
 
@@ -121,6 +123,8 @@ pub fn summary_row(cfg: &GridConfig, key: &GridKey, stats: &GridStats) -> Summar
         observed_violations_in_range: Some(stats.observed_violations_in_range),
         true_violations_in_range: Some(stats.true_violations_in_range),
         unavoidable_violations: Some(stats.unavoidable_violations),
+        tx_bytes: stats.tx_bytes,
+        full_bytes: stats.full_bytes,
     }
 }
 

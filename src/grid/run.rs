@@ -24,6 +24,8 @@ pub struct GridRules {
     per_object: f64,
     progress_weight: f64,
     may_send_outside_range: bool,
+    /// Message sizes.
+    pub message: crate::message::MessageConfig,
     /// The city's state space.
     pub city_states: CityStates,
 }
@@ -49,6 +51,7 @@ impl GridRules {
                 CityObjective::Table3 => 0.0,
             },
             may_send_outside_range: cfg.city.may_send_outside_range,
+            message: cfg.message.clone(),
             city_states: CityStates::new(cfg.city.buckets.clone()),
         }
     }
@@ -207,6 +210,10 @@ pub struct GridStats {
     pub true_violations_in_range: u32,
     /// Observed violations no speed would have avoided that step.
     pub unavoidable_violations: u32,
+    /// Bytes of the city's messages.
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent.
+    pub full_bytes: u64,
 }
 
 fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -299,6 +306,8 @@ pub fn run_episode<C: Policy, V: Policy>(
         stats.return_vehicle += r_vehicle;
         stats.return_city += r_city;
         stats.tx_objects += tx as u64;
+        stats.tx_bytes += rules.message.bytes(tx) as u64;
+        stats.full_bytes += rules.message.bytes(full) as u64;
         stats.full_objects += full as u64;
         stats.observed_violations += observed_violation as u32;
         stats.true_violations += true_violation as u32;

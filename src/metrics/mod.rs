@@ -38,7 +38,7 @@ impl PolicyKind {
 }
 
 /// One row of `summary.csv`: one run.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct SummaryRow {
     /// learned, optimal, full or silent.
     pub policy: String,
@@ -79,6 +79,10 @@ pub struct SummaryRow {
     pub true_violations_in_range: Option<u32>,
     /// Extension (grid, SUMO): observed violations that no speed would have avoided that step.
     pub unavoidable_violations: Option<u32>,
+    /// Bytes the city sent (messages encoded as in `crate::message`).
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent.
+    pub full_bytes: u64,
 }
 
 /// One row of a trace: one step.
@@ -120,6 +124,10 @@ pub struct TraceRow<'a> {
     pub reward_vehicle: f64,
     /// City reward of the step.
     pub reward_city: f64,
+    /// Bytes of the city's message this step.
+    pub tx_bytes: u32,
+    /// Bytes of the message full transmission would send.
+    pub full_bytes: u32,
 }
 
 /// Mean over seeds of one policy at one density.
@@ -247,7 +255,7 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
 /// One row of a co-simulation `summary.csv`: the evaluation columns of [`SummaryRow`] (with
 /// `p_enter` and `p_exit` empty: SUMO's demand files set the density), then the scenario and
 /// what SUMO itself reported.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct SumoSummaryRow {
     /// learned, optimal, full or silent.
     pub policy: String,
@@ -297,6 +305,10 @@ pub struct SumoSummaryRow {
     pub sumo_collisions_in_range: u32,
     /// SUMO's version.
     pub sumo_version: String,
+    /// Bytes the city sent (messages encoded as in `crate::message`).
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent.
+    pub full_bytes: u64,
 }
 
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of

@@ -20,6 +20,8 @@ pub struct LineConfig {
     pub learning: LearningConfig,
     /// The training protocol.
     pub training: TrainingConfig,
+    /// Message sizes (ETSI-CPM-like encoding; see `crate::message`).
+    pub message: crate::message::MessageConfig,
 }
 
 /// The 1D road.
@@ -294,6 +296,7 @@ impl LineConfig {
             ],
         )?;
         self.learning.validate()?;
+        self.message.validate()?;
         let t = &self.training;
         if t.runs == 0 {
             return Err(bad("training.runs", "0 runs: need at least 1"));

@@ -102,6 +102,8 @@ pub fn trace_row<'a>(cfg: &LineConfig, names: &'a [String], r: &StepRecord) -> T
         true_violation: r.true_violation,
         reward_vehicle: r.reward_vehicle,
         reward_city: r.reward_city,
+        tx_bytes: cfg.message.bytes(r.tx_objects),
+        full_bytes: cfg.message.bytes(r.full_objects),
     }
 }
 
@@ -162,6 +164,8 @@ pub fn evaluate(
                 observed_violations_in_range: None,
                 true_violations_in_range: None,
                 unavoidable_violations: None,
+                tx_bytes: stats.tx_bytes,
+                full_bytes: stats.full_bytes,
             })
         })
         .collect()

@@ -20,6 +20,7 @@ pub struct Rules {
     per_object: f64,
     progress_weight: f64,
     may_send_outside_range: bool,
+    message: crate::message::MessageConfig,
     /// The city's state space.
     pub city_states: CityStates,
 }
@@ -43,6 +44,7 @@ impl Rules {
                 CityObjective::Table3 => 0.0,
             },
             may_send_outside_range: cfg.city.may_send_outside_range,
+            message: cfg.message.clone(),
             city_states: CityStates::new(cfg.city.buckets.iter().map(|&b| b as f64).collect()),
         }
     }
@@ -110,6 +112,10 @@ pub struct RunStats {
     pub observed_violations: u32,
     /// Steps with a true violation.
     pub true_violations: u32,
+    /// Bytes of the city's messages.
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent (when measured).
+    pub full_bytes: u64,
 }
 
 fn min_opt(a: Option<i64>, b: Option<i64>) -> Option<i64> {
@@ -202,6 +208,8 @@ where
         stats.return_vehicle += r_vehicle;
         stats.return_city += r_city;
         stats.tx_objects += tx as u64;
+        stats.tx_bytes += rules.message.bytes(tx) as u64;
+        stats.full_bytes += rules.message.bytes(full) as u64;
         stats.full_objects += full as u64;
         stats.observed_violations += out.observed_violation as u32;
         stats.true_violations += out.true_violation as u32;
