@@ -2,6 +2,7 @@
 """Redraws the paper's figures from goalcom evaluation output (`goalcom plot DIR`).
 
     plot.py DIR [--out OUTDIR] [--range A,B] [--dmin X]
+    plot.py --frontier FRONTIER.csv [--out OUTDIR]
 
 DIR is an output directory of `goalcom eval line|grid` (or of a SUMO run): `summary.csv` (or a
 batch `results.csv`) and `trace_*.csv`. If DIR holds none of these itself, each of its
@@ -22,6 +23,15 @@ Figures (one PNG per kind and world, one panel per density, lowest seed with a l
   fig_summary_<world>.png        from summary.csv/results.csv with >= 2 seeds: travel time and
                                  objects per step per policy and density; bars = mean, whiskers
                                  = min-max over seeds
+
+With --frontier, the input is the `frontier.csv` of `goalcom sweep lambda` (one row per weight
+λ of the city's transmission cost, then one per baseline) and the one figure is
+  frontier.png                   travel time (s) against objects sent per step (symlog x):
+                                 the learned pair per λ joined in λ order and labelled, λ = 1
+                                 (the paper's rewards) ringed as "paper", the baselines as
+                                 their own markers; marker area and label give the true D_min
+                                 violations (safety)
+written into OUTDIR (default: the CSV's directory).
 
 The city range and D_min are not in the CSVs; they default per world (cell road 2000-7500
 cells, D_min 1 cell; grid and SUMO 60-180 m, D_min 3 m) and --range/--dmin override them.
@@ -114,13 +124,16 @@ def read_csv(path):
 
 
 def row_world(row):
+    if row.get("world", "") in ("line", "grid", "sumo"):  # a batch results.csv says so
+        return row["world"]
     if row.get("scenario", "") != "":
         return "sumo"
     return "line" if row.get("p_exit", "") != "" else "grid"
 
 
 def sumo_key(row):
-    return (row.get("scenario", ""), row.get("demand", ""))
+    # summary.csv names the config `scenario`; a batch results.csv names it `config`.
+    return (row.get("scenario") or row.get("config", ""), row.get("demand", ""))
 
 
 def summary_key(world, row):
@@ -153,7 +166,9 @@ def density_sort_key(key):
             return (0, x, "")
         if is_number(x):
             return (1, float(x), x)
-        return (2, DEMAND_RANK.get(x, len(DEMAND_RANK)), x)
+        base = os.path.basename(x)
+        rank = next((r for name, r in DEMAND_RANK.items() if name in base), len(DEMAND_RANK))
+        return (2, rank, x)
 
     return tuple(part(x) for x in key)
 
@@ -270,7 +285,8 @@ def density_label(world, key):
         return f"P_enter = {key[0]:g}, P_exit = {key[1]:g}"
     if world == "grid":
         return f"P_enter = {key[0]:g}"
-    scenario, demand = key
+    # File names only: full paths make unreadable axis labels.
+    scenario, demand = (os.path.basename(x) for x in key)
     return f"{scenario}, demand {demand}" if demand else f"{scenario}"
 
 
@@ -601,6 +617,134 @@ def fig_summary(world, data, out_dir):
     return save(fig, out_dir, f"fig_summary_{world}.png")
 
 
+# ---------------------------------------------------------------------------- frontier
+
+FRONTIER_COLUMNS = ["policy", "lambda", "per_object", "travel_time", "tx_per_step", "steps",
+                    "runs", "arrived", "true_violations"]
+BASELINE_MARKERS = {"optimal": "s", "full": "^", "silent": "D"}
+
+
+def read_frontier(path):
+    """(world name, learned rows sorted by λ, baseline rows) of a sweep's frontier.csv."""
+    if not os.path.isfile(path):
+        raise Fail(f"{path}: no such file")
+    columns, rows = read_csv(path)
+    missing = [c for c in FRONTIER_COLUMNS if c not in columns]
+    if missing:
+        raise Fail(f"{path}: not a goalcom frontier (no column {', '.join(missing)})")
+    learned, baselines = [], []
+    try:
+        for r in rows:
+            point = {
+                "policy": r["policy"],
+                "lambda": num(r["lambda"]),
+                "travel_time": num(r["travel_time"]),
+                "tx_per_step": float(r["tx_per_step"]),
+                "arrived": int(r["arrived"]),
+                "runs": int(r["runs"]),
+                "true_violations": int(r["true_violations"]),
+            }
+            (learned if point["lambda"] is not None else baselines).append(point)
+    except ValueError as e:
+        raise Fail(f"{path}: bad number ({e})")
+    if not learned and not baselines:
+        raise Fail(f"{path}: no rows")
+    learned.sort(key=lambda p: p["lambda"])
+    # The cell road has no in-range counts (its column is empty).
+    in_range = [r.get("observed_violations_in_range", "") for r in rows]
+    world = "grid" if any(x != "" for x in in_range) else "line"
+    return world, learned, baselines
+
+
+def violation_size(n):
+    return 45 + 60 * math.sqrt(n)
+
+
+def frontier_table(learned, baselines):
+    """The frontier's numbers as monospace text, one line per point."""
+    lines = [f"{'policy':<8} {'λ':>5} {'time s':>7} {'obj/step':>8} {'true viol.':>10}"]
+    for p in learned + baselines:
+        lam = f"{p['lambda']:g}" if p["lambda"] is not None else "–"
+        t = f"{p['travel_time']:.1f}" if p["travel_time"] is not None else "–"
+        lines.append(f"{p['policy']:<8} {lam:>5} {t:>7} {p['tx_per_step']:>8.3f} "
+                     f"{p['true_violations']:>10}")
+    return "\n".join(lines)
+
+
+def fig_frontier(path, out_dir):
+    world, learned, baselines = read_frontier(path)
+    name = WORLDS[world][0]
+    points = learned + baselines
+    times = [p["travel_time"] for p in points if p["travel_time"] is not None]
+    top = max(times) if times else 1.0
+    # A point where no run arrived has no travel time: drawn on the top edge, marked.
+    y_none = top * 1.12
+
+    def y(p):
+        return p["travel_time"] if p["travel_time"] is not None else y_none
+
+    fig = plt.figure(figsize=(12.0, 5.8))
+    ax = fig.add_axes([0.07, 0.22, 0.56, 0.64])
+    if learned:
+        xs, ys = [p["tx_per_step"] for p in learned], [y(p) for p in learned]
+        ax.plot(xs, ys, color=COLOURS["learned"], linewidth=1.2, alpha=0.6, zorder=2)
+        ax.scatter(xs, ys, s=[violation_size(p["true_violations"]) for p in learned],
+                   color=COLOURS["learned"], edgecolors="white", linewidths=0.8, zorder=3,
+                   label="learned pair, one point per λ (line: λ order)")
+    for p in learned:
+        if p["lambda"] == 1.0:
+            ax.scatter([p["tx_per_step"]], [y(p)], s=violation_size(p["true_violations"]) * 3.2,
+                       facecolors="none", edgecolors="black", linewidths=1.6, zorder=4,
+                       label="paper's rewards (λ = 1)")
+    for p in baselines:
+        ax.scatter([p["tx_per_step"]], [y(p)], s=violation_size(p["true_violations"]),
+                   marker=BASELINE_MARKERS.get(p["policy"], "o"), color=COLOURS.get(p["policy"], "0.5"),
+                   edgecolors="black", linewidths=0.6, zorder=3, label=f"{p['policy']} (baseline)")
+    # One label per distinct point (λ values that learned the same behaviour share it), above
+    # the point and staggered in height so neighbours along the curve stay apart; baseline
+    # names go below theirs.
+    groups = []
+    for p in learned:
+        key = (p["tx_per_step"], y(p))
+        if groups and groups[-1][0] == key:
+            groups[-1][1].append(p)
+        else:
+            groups.append((key, [p]))
+    for i, ((x, yy), ps) in enumerate(groups):
+        text = "λ=" + ", ".join(f"{p['lambda']:g}" + (" (paper)" if p["lambda"] == 1.0 else "")
+                                for p in ps)
+        ax.annotate(text, (x, yy), xytext=(6, 9 + 13 * (i % 2)), textcoords="offset points",
+                    fontsize=8, color="0.1")
+    for p in baselines:
+        ax.annotate(p["policy"], (p["tx_per_step"], y(p)), xytext=(6, -15),
+                    textcoords="offset points", fontsize=8, color="0.35")
+    if len(times) < len(points):
+        ax.axhline(y_none, color="0.6", linestyle=":", linewidth=1)
+        ax.annotate("no run arrived", (0, y_none), xytext=(4, 3), textcoords="offset points",
+                    fontsize=8, color="0.4")
+    rates = [p["tx_per_step"] for p in points if p["tx_per_step"] > 0]
+    linthresh = 10 ** math.floor(math.log10(min(rates))) if rates else 0.01
+    ax.set_xscale("symlog", linthresh=linthresh, linscale=0.5)
+    ax.xaxis.set_major_formatter(FuncFormatter(count_formatter))
+    ax.set_xlim(left=-linthresh * 0.3, right=(max(rates) * 3) if rates else 1.0)
+    ax.set_ylim(bottom=0, top=y_none * 1.12)
+    ax.set_xlabel(f"objects the city sent per step (symlog, linear below {linthresh:g})")
+    ax.set_ylabel("mean travel time (s, runs that arrived)")
+    ax.grid(True, alpha=0.3)
+    ax.set_axisbelow(True)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, fontsize=8, frameon=False,
+              scatterpoints=1, markerscale=0.6)
+    n = max((p["runs"] for p in points), default=0)
+    fig.text(0.66, 0.86, frontier_table(learned, baselines), family="monospace", fontsize=8.5,
+             va="top", ha="left")
+    fig.text(0.66, 0.22, f"{n} evaluation runs per point (seeds × densities).\n"
+             "Marker area grows with the true D_min violations\n(steps, summed over the runs).",
+             fontsize=8.5, va="bottom", ha="left", color="0.25")
+    fig.suptitle(f"{name}: the λ trade-off of eq. (1), city reward per object sent = −λ·c0 "
+                 "(λ = 1: the paper's)", fontsize=12)
+    return save(fig, out_dir, "frontier.png")
+
+
 # ---------------------------------------------------------------------------- main
 
 
@@ -626,15 +770,29 @@ def parse_dmin(text):
 
 def main(argv):
     ap = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
-    ap.add_argument("dir", help="output directory of `goalcom eval` (or its parent)")
-    ap.add_argument("--out", help="where the PNGs go (default: DIR/figures)")
+    ap.add_argument("dir", nargs="?", help="output directory of `goalcom eval` (or its parent)")
+    ap.add_argument("--frontier", metavar="CSV", help="the frontier.csv of `goalcom sweep lambda`: "
+                    "draw frontier.png instead of the per-run figures")
+    ap.add_argument("--out", help="where the PNGs go (default: DIR/figures; with --frontier, the "
+                    "CSV's directory)")
     ap.add_argument("--range", type=parse_range, help="city range A,B in position units "
                     "(default: cell road 2000,7500; grid and SUMO 60,180)")
     ap.add_argument("--dmin", type=parse_dmin, help="D_min in position units "
                     "(default: cell road 1; grid and SUMO 3)")
     args = ap.parse_args(argv)
-    out_dir = args.out or os.path.join(args.dir, "figures")
+    if (args.dir is None) == (args.frontier is None):
+        ap.error("give either DIR or --frontier CSV")
     plt.rcParams.update({"figure.dpi": DPI, "savefig.dpi": DPI, "axes.titlesize": 11})
+    if args.frontier is not None:
+        if args.range or args.dmin:
+            ap.error("--range and --dmin do not apply to --frontier")
+        try:
+            fig_frontier(args.frontier, args.out or os.path.dirname(args.frontier) or ".")
+        except (Fail, OSError) as e:
+            print(f"{PROG}: {e}", file=sys.stderr)
+            return 2
+        return 0
+    out_dir = args.out or os.path.join(args.dir, "figures")
     try:
         worlds = load(args.dir)
         written = []

@@ -129,3 +129,30 @@ fn a_directory_without_goalcom_output_is_an_error_naming_it() {
     assert!(msg.contains(&missing.display().to_string()), "{msg}");
     assert!(msg.contains("no such directory"), "{msg}");
 }
+
+/// A batch `results.csv` (SUMO world: `p_enter` empty, `config` instead of `scenario`) draws
+/// the per-policy summary figure.
+#[test]
+fn a_sumo_batch_draws_its_summary_figure() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = common::project().join("sumo/default/normal.sumocfg");
+    ok(
+        d.path(),
+        &[
+            "batch",
+            "--world",
+            "sumo",
+            "--configs",
+            cfg.to_str().unwrap(),
+            "--seeds",
+            "1..2",
+            "--policies",
+            "optimal,silent",
+            "--out",
+            "b",
+        ],
+    );
+    let written = plot::run(&d.path().join("b")).unwrap();
+    assert_eq!(names(&written), vec!["fig_summary_sumo.png"]);
+    assert_png(&written[0]);
+}
