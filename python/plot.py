@@ -720,8 +720,9 @@ def fig_frontier(path, out_dir):
                     textcoords="offset points", fontsize=8, color="0.35")
     if len(times) < len(points):
         ax.axhline(y_none, color="0.6", linestyle=":", linewidth=1)
-        ax.annotate("no run arrived", (0, y_none), xytext=(4, 3), textcoords="offset points",
-                    fontsize=8, color="0.4")
+        ax.annotate("no run arrived", (1, y_none), xycoords=("axes fraction", "data"),
+                    xytext=(-4, 3), textcoords="offset points", ha="right", fontsize=8,
+                    color="0.4")
     rates = [p["tx_per_step"] for p in points if p["tx_per_step"] > 0]
     linthresh = 10 ** math.floor(math.log10(min(rates))) if rates else 0.01
     ax.set_xscale("symlog", linthresh=linthresh, linscale=0.5)

@@ -5,6 +5,7 @@
 
 pub mod agent;
 pub mod batch;
+pub mod channel;
 pub mod cmd;
 pub mod error;
 pub mod frame;

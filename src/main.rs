@@ -93,6 +93,12 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/sumo")]
         out: PathBuf,
+        /// City → EV message loss probability (overrides the policy config's channel.loss).
+        #[arg(long)]
+        loss: Option<f64>,
+        /// City → EV latency in seconds (overrides the policy config's channel.latency_s).
+        #[arg(long)]
+        latency: Option<f64>,
         /// Options for SUMO, after `--`.
         #[arg(last = true)]
         sumo_options: Vec<String>,
@@ -164,6 +170,11 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Sweeps: the transmission-cost weight λ, or the channel's loss and latency.
+    Sweep {
+        #[command(subcommand)]
+        what: SweepWhat,
+    },
     /// Configuration.
     Config {
         #[command(subcommand)]
@@ -214,6 +225,64 @@ enum BackendArg {
     Libsumo,
     /// traci and a separate sumo process.
     Traci,
+}
+
+#[derive(Subcommand)]
+enum SweepWhat {
+    /// The λ trade-off of eq. (1): per λ, train the pair with the city's per-object cost
+    /// −λ·|per_object| (λ = 1: the paper's rewards), evaluate it, and write DIR/frontier.csv
+    /// and DIR/frontier.png (travel time against objects sent per step, with the baselines).
+    Lambda {
+        /// grid or line.
+        #[arg(long, default_value = "grid")]
+        world: String,
+        /// Comma list of λ ≥ 0.
+        #[arg(long, default_value = "0,0.5,1,2,4,8")]
+        values: String,
+        /// Evaluation seeds: A..B (inclusive) or a comma list.
+        #[arg(long, default_value = "1..5")]
+        seeds: String,
+        /// Seed of every training run.
+        #[arg(long, default_value_t = 1)]
+        train_seed: u64,
+        /// Comma list of evaluation P_enter (default: line 0.01,0.05; grid 0.35,0.45).
+        #[arg(long)]
+        p_enter: Option<String>,
+        /// Comma list of evaluation P_exit (line only; default 0.5).
+        #[arg(long)]
+        p_exit: Option<String>,
+        /// Training runs per λ (default: the config's, 1000).
+        #[arg(long)]
+        runs: Option<u32>,
+        /// TOML config of the world (see `goalcom config show grid`).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// The City → EV channel: evaluate a grid policy (and the optimal baseline) for each loss
+    /// probability and latency; writes DIR/channel.csv.
+    Channel {
+        /// A grid policy.json.
+        #[arg(long)]
+        policy: PathBuf,
+        /// Comma list of loss probabilities.
+        #[arg(long, default_value = "0,0.1,0.3,0.5")]
+        loss: String,
+        /// Comma list of latencies (seconds).
+        #[arg(long, default_value = "0,1,2")]
+        latency: String,
+        /// Comma list of P_enter.
+        #[arg(long, default_value = "0.35,0.45")]
+        p_enter: String,
+        /// Seeds: A..B (inclusive) or a comma list.
+        #[arg(long, default_value = "1..5")]
+        seeds: String,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 #[derive(Subcommand)]
@@ -378,12 +447,71 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let report = cmd::merge::run(&dirs, &out)?;
             print(&cmd::merge::summary(&report, dirs.len(), &out))
         }
+        Command::Sweep {
+            what:
+                SweepWhat::Lambda {
+                    world,
+                    values,
+                    seeds,
+                    train_seed,
+                    p_enter,
+                    p_exit,
+                    runs,
+                    config,
+                    out,
+                },
+        } => {
+            let o = cmd::sweep::run_lambda(&cmd::sweep::SweepArgs {
+                world: &world,
+                values: &values,
+                seeds: &seeds,
+                train_seed,
+                p_enter: p_enter.as_deref(),
+                p_exit: p_exit.as_deref(),
+                runs,
+                config: config.as_deref(),
+                out: &out,
+            })?;
+            print(&format!(
+                "{}swept {} λ values in {:.1} s; wrote {} and {}\n",
+                cmd::sweep::markdown(&o.rows),
+                o.rows.iter().filter(|r| r.lambda.is_some()).count(),
+                o.seconds,
+                o.csv.display(),
+                o.png.display()
+            ))
+        }
         Command::Config {
             action: ConfigAction::Show { env: Env::Line },
         } => print(&cmd::config::show_line()),
         Command::Config {
             action: ConfigAction::Show { env: Env::Grid },
         } => print(&cmd::config::show_grid()),
+        Command::Sweep {
+            what:
+                SweepWhat::Channel {
+                    policy,
+                    loss,
+                    latency,
+                    p_enter,
+                    seeds,
+                    out,
+                },
+        } => {
+            let rows = cmd::sweep_channel::run(&cmd::sweep_channel::SweepChannelArgs {
+                policy: &policy,
+                loss: &loss,
+                latency: &latency,
+                p_enter: &p_enter,
+                seeds: &seeds,
+                out: &out,
+            })?;
+            print(&format!(
+                "{}wrote {}\n",
+                cmd::sweep_channel::markdown_table(&rows),
+                out.join("channel.csv").display()
+            ))
+        }
         Command::Demo { out } => {
             let report = cmd::demo::run(&out)?;
             print(&format!(
@@ -420,6 +548,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             backend,
             gui,
             out,
+            loss,
+            latency,
             sumo_options,
         } => {
             let backend = match (backend, gui) {
@@ -435,15 +565,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 backend,
                 out: out.clone(),
                 sumo_options,
+                loss,
+                latency,
             })?;
             print(&format!(
-                "{}: {} in {} steps, travel time {}, sent {} of {} objects, min true distance {}, SUMO collisions {} ({} in camera range); wrote {}\n",
+                "{}: {} in {} steps, travel time {}, sent {} of {} objects ({} received), min true distance {}, SUMO collisions {} ({} in camera range); wrote {}\n",
                 row.policy,
                 if row.arrived { "arrived" } else { "did not arrive" },
                 row.steps,
                 row.travel_time.map(|t| format!("{t} s")).unwrap_or_else(|| "–".into()),
                 row.tx_objects,
                 row.full_objects,
+                row.rx_objects.unwrap_or(0),
                 row.min_true_distance.map(|d| format!("{d:.2} m")).unwrap_or_else(|| "–".into()),
                 row.sumo_collisions,
                 row.sumo_collisions_in_range,

@@ -106,6 +106,8 @@ pub fn run(out: &Path) -> Result<String> {
                     backend: Backend::Libsumo,
                     out: sumo.join(density),
                     sumo_options: Vec::new(),
+                    loss: None,
+                    latency: None,
                 })?;
                 sumo_rows.push((density.to_string(), row));
             }

@@ -9,4 +9,6 @@ pub mod eval;
 pub mod merge;
 pub mod plot;
 pub mod sumo;
+pub mod sweep;
+pub mod sweep_channel;
 pub mod train;

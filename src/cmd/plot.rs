@@ -7,6 +7,7 @@
 
 use crate::error::{Error, Result};
 use crate::sumo::venv::{self, Search};
+use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -34,6 +35,32 @@ pub fn run(dir: &Path) -> Result<Vec<PathBuf>> {
 
 /// Plots `dir` with `options`; returns the PNGs written, in the order they were written.
 pub fn run_with(dir: &Path, options: &PlotOptions) -> Result<Vec<PathBuf>> {
+    let mut args: Vec<OsString> = vec![dir.into()];
+    if let Some(out) = &options.out {
+        args.push("--out".into());
+        args.push(out.into());
+    }
+    if let Some((a, b)) = options.range {
+        args.push(format!("--range={a},{b}").into());
+    }
+    if let Some(d) = options.d_min {
+        args.push(format!("--dmin={d}").into());
+    }
+    script(&args, dir)
+}
+
+/// Draws the λ trade-off of `goalcom sweep lambda` from its `frontier.csv` into
+/// `out/frontier.png` (`plot.py --frontier CSV --out OUT`); returns the PNGs written.
+pub fn frontier(csv: &Path, out: &Path) -> Result<Vec<PathBuf>> {
+    script(
+        &["--frontier".into(), csv.into(), "--out".into(), out.into()],
+        csv,
+    )
+}
+
+/// Runs `python/plot.py args…` with the venv's Python; `input` names what is plotted in a
+/// crash's error line. Returns the paths of the script's `wrote <path>` lines.
+fn script(args: &[OsString], input: &Path) -> Result<Vec<PathBuf>> {
     let search = Search::from_env();
     let Some(root) = search.project_root.clone() else {
         return Err(Error::input(
@@ -54,16 +81,7 @@ pub fn run_with(dir: &Path, options: &PlotOptions) -> Result<Vec<PathBuf>> {
     }
     let python = venv::locate_or_install(&search)?.python();
     let mut cmd = Command::new(&python);
-    cmd.arg(&script).arg(dir);
-    if let Some(out) = &options.out {
-        cmd.arg("--out").arg(out);
-    }
-    if let Some((a, b)) = options.range {
-        cmd.arg(format!("--range={a},{b}"));
-    }
-    if let Some(d) = options.d_min {
-        cmd.arg(format!("--dmin={d}"));
-    }
+    cmd.arg(&script).args(args);
     let out = cmd
         .env("MPLBACKEND", "Agg")
         .env("PYTHONDONTWRITEBYTECODE", "1")
@@ -85,7 +103,7 @@ pub fn run_with(dir: &Path, options: &PlotOptions) -> Result<Vec<PathBuf>> {
                 "{} {} {} failed ({}): {last}",
                 python.display(),
                 script.display(),
-                dir.display(),
+                input.display(),
                 out.status
             ),
         };

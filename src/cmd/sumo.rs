@@ -2,7 +2,7 @@
 //! SUMO and writes `summary.csv` and `trace_<policy>_<seed>.csv`.
 
 use super::eval::load_grid_policy;
-use crate::error::{Error, Result};
+use crate::error::{check_probability, Error, Result};
 use crate::grid::config::GridConfig;
 use crate::grid::eval::{tables, trace_row};
 use crate::grid::run::GridRules;
@@ -30,6 +30,10 @@ pub struct SumoArgs {
     pub out: PathBuf,
     /// Options passed to SUMO unchanged.
     pub sumo_options: Vec<String>,
+    /// Overrides the policy config's `channel.loss` (`--loss`).
+    pub loss: Option<f64>,
+    /// Overrides the policy config's `channel.latency_s` (`--latency`, seconds).
+    pub latency: Option<f64>,
 }
 
 /// A file the user named must exist.
@@ -107,13 +111,27 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
     if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
         return Err(no_display());
     }
-    let (kind, cfg, learned) = match PolicyKind::baseline(&a.policy) {
+    let (kind, mut cfg, learned) = match PolicyKind::baseline(&a.policy) {
         Some(kind) => (kind, GridConfig::default(), None),
         None => {
             let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
             (PolicyKind::Learned, cfg, Some(pair))
         }
     };
+    if let Some(p) = a.loss {
+        check_probability("--loss", p)?;
+        cfg.channel.loss = p;
+    }
+    if let Some(s) = a.latency {
+        if !(s.is_finite() && s >= 0.0) {
+            return Err(Error::input(
+                "--latency",
+                format!("{s} is not a delay of 0 s or more"),
+            ));
+        }
+        cfg.channel.latency_s = s;
+    }
+    cfg.channel.validate(&cfg.message)?;
     let rules = GridRules::new(&cfg);
     let pair = tables(kind, &rules, learned.as_ref());
     let runtime = Runtime::locate_or_install()?;
@@ -123,6 +141,7 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         ev: a.ev.clone(),
         sense_radius: 50.0,
         hazard_half_width: None,
+        channel_seed: crate::seed::derive(a.seed, &[crate::grid::eval::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &pair)?;
     let row = summary(a, kind, &run, &cfg.message);
@@ -242,5 +261,7 @@ pub fn summary(
         sumo_version: run.sumo_version.clone(),
         tx_bytes: t.iter().map(|s| message.bytes(s.tx_objects) as u64).sum(),
         full_bytes: t.iter().map(|s| message.bytes(s.full_objects) as u64).sum(),
+        rx_objects: Some(t.iter().map(|s| s.rx_objects as u64).sum()),
+        lost_objects: Some(t.iter().map(|s| s.lost_objects as u64).sum()),
     }
 }

@@ -43,6 +43,9 @@ pub struct GridConfig {
     pub training: GridTrainingConfig,
     /// Message sizes (ETSI-CPM-like encoding; see `crate::message`).
     pub message: crate::message::MessageConfig,
+    /// The City → EV channel: loss, latency, bandwidth, ageing (default: a perfect channel;
+    /// see `crate::channel`).
+    pub channel: crate::channel::ChannelConfig,
 }
 
 /// The 2D road.
@@ -370,6 +373,7 @@ impl GridConfig {
         )?;
         self.learning.validate()?;
         self.message.validate()?;
+        self.channel.validate(&self.message)?;
         let t = &self.training;
         if t.runs == 0 {
             return Err(bad("training.runs", "0 runs: need at least 1"));
@@ -415,12 +419,36 @@ mod tests {
             ("[road]\np_crosswalk = 1.5\n", "road.p_crosswalk"),
             ("[training]\np_enter = [0.0, 2.0]\n", "training.p_enter"),
             ("[vehicle]\nnear = 9.0\n", "vehicle.near/far"),
+            ("[channel]\nloss = 1.5\n", "channel.loss"),
+            ("[channel]\nloss = nan\n", "channel.loss"),
+            ("[channel]\nlatency_s = -1.0\n", "channel.latency_s"),
+            ("[channel]\nlos = 0.1\n", "los"),
+            ("[channel]\non_overflow = \"wait\"\n", "on_overflow"),
+            (
+                "[channel]\nbandwidth_bytes_per_step = 10\n",
+                "channel.bandwidth_bytes_per_step",
+            ),
         ] {
             let e = GridConfig::from_toml(text, "x.toml")
                 .unwrap_err()
                 .to_string();
             assert!(e.contains(key) && e.starts_with("x.toml"), "{text}: {e}");
         }
+    }
+
+    #[test]
+    fn a_channel_section_loads_and_defaults_to_perfect() {
+        let c = GridConfig::from_toml(
+            "[channel]\nloss = 0.3\nlatency_s = 1.0\nbandwidth_bytes_per_step = 100\non_overflow = \"queue\"\n",
+            "x",
+        )
+        .unwrap();
+        assert_eq!(c.channel.loss, 0.3);
+        assert_eq!(c.channel.bandwidth_bytes_per_step, Some(100));
+        assert_eq!(c.channel.on_overflow, crate::channel::Overflow::Queue);
+        assert_eq!(GridConfig::from_toml(&c.to_toml(), "t").unwrap(), c);
+        let d = GridConfig::from_toml("", "x").unwrap();
+        assert_eq!(d.channel, crate::channel::ChannelConfig::default());
     }
 
     #[test]

@@ -12,6 +12,7 @@ use super::run::{run_episode, Frames, GridRules, GridStats, GridStep};
 use crate::agent::city;
 use crate::agent::learning::TablePolicy;
 use crate::agent::vehicle;
+use crate::channel::Channel;
 use crate::error::Result;
 use crate::metrics::{PolicyKind, SummaryRow, TraceRow};
 use crate::seed::derive;
@@ -45,6 +46,10 @@ pub struct GridKey {
     pub seed: u64,
 }
 
+/// The stream tag of an evaluation run's channel (below the run's seed and P_enter, beside
+/// its pedestrian stream).
+pub const CHANNEL_STREAM: u64 = 0xC4A7;
+
 /// The trace file name of a run: `trace_<policy>_<p_enter>_<seed>.csv`.
 pub fn trace_name(k: &GridKey) -> String {
     format!("trace_{}_{}_{}.csv", k.policy.name(), k.p_enter, k.seed)
@@ -60,12 +65,18 @@ pub fn run_one(
 ) -> Result<(GridStats, Vec<GridStep>)> {
     let mut env = GridEnv::new(&cfg.road);
     env.reset(key.p_enter, derive(key.seed, &[key.p_enter.to_bits()]))?;
+    let mut channel = Channel::new(
+        &cfg.channel,
+        cfg.road.step_seconds,
+        derive(key.seed, &[key.p_enter.to_bits(), CHANNEL_STREAM]),
+    );
     let (mut v, mut c) = pair.clone();
     let mut trace = Vec::new();
     let stats = run_episode(
         &mut env,
         rules,
         &mut Frames::default(),
+        &mut channel,
         &mut c,
         &mut v,
         |r, _| trace.push(*r),
@@ -96,6 +107,8 @@ pub fn trace_row<'a>(cfg: &GridConfig, names: &'a [String], r: &GridStep) -> Tra
         reward_city: r.reward_city,
         tx_bytes: cfg.message.bytes(r.tx_objects),
         full_bytes: cfg.message.bytes(r.full_objects),
+        rx_objects: Some(r.rx_objects),
+        lost_objects: Some(r.lost_objects),
     }
 }
 
@@ -125,6 +138,8 @@ pub fn summary_row(cfg: &GridConfig, key: &GridKey, stats: &GridStats) -> Summar
         unavoidable_violations: Some(stats.unavoidable_violations),
         tx_bytes: stats.tx_bytes,
         full_bytes: stats.full_bytes,
+        rx_objects: Some(stats.rx_objects),
+        lost_objects: Some(stats.lost_objects),
     }
 }
 

@@ -5,6 +5,7 @@ use super::config::GridConfig;
 use super::env::{GridEnv, IN};
 use crate::agent::city::{self, CityStates};
 use crate::agent::learning::Policy;
+use crate::channel::Channel;
 use crate::frame::{self, Detection, EgoState, SemanticFrame};
 use crate::road::config::CityObjective;
 
@@ -26,6 +27,8 @@ pub struct GridRules {
     may_send_outside_range: bool,
     /// Message sizes.
     pub message: crate::message::MessageConfig,
+    /// Seconds per step (the channel's clock: step `t` is at `t · step_seconds`).
+    pub step_seconds: f64,
     /// The city's state space.
     pub city_states: CityStates,
 }
@@ -52,6 +55,7 @@ impl GridRules {
             },
             may_send_outside_range: cfg.city.may_send_outside_range,
             message: cfg.message.clone(),
+            step_seconds: cfg.road.step_seconds,
             city_states: CityStates::new(cfg.city.buckets.clone()),
         }
     }
@@ -161,6 +165,10 @@ pub struct GridStep {
     pub tx_objects: u32,
     /// Pedestrians full transmission would send (those seen ahead, while in range).
     pub full_objects: u32,
+    /// Reports the channel delivered to the EV this step.
+    pub rx_objects: u32,
+    /// Reports found lost this step (never to reach the EV).
+    pub lost_objects: u32,
     /// Pedestrians the cameras see.
     pub pedestrians_in_range: u32,
     /// Smallest judged distance to a known pedestrian ahead (m).
@@ -214,6 +222,10 @@ pub struct GridStats {
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
     pub full_bytes: u64,
+    /// Reports the channel delivered to the EV.
+    pub rx_objects: u64,
+    /// Reports sent that never reached the EV.
+    pub lost_objects: u64,
 }
 
 fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -235,13 +247,17 @@ pub struct Frames {
     pub truth: SemanticFrame,
     /// What the city sent.
     pub message: Vec<Detection>,
+    /// What reached the EV through the channel this step (aged): what the vehicle acts on.
+    pub received: Vec<Detection>,
 }
 
-/// Runs one episode from the environment's current (reset) state; `on_step` sees every step.
+/// Runs one episode from the environment's current (reset) state, with the city's messages
+/// passing through `channel` (reset by the caller); `on_step` sees every step.
 pub fn run_episode<C: Policy, V: Policy>(
     env: &mut GridEnv,
     rules: &GridRules,
     frames: &mut Frames,
+    channel: &mut Channel,
     city: &mut C,
     vehicle: &mut V,
     mut on_step: impl FnMut(&GridStep, &Frames),
@@ -258,6 +274,7 @@ pub fn run_episode<C: Policy, V: Policy>(
             city: seen,
             truth,
             message,
+            received,
         } = frames;
         env.observe(onboard, seen, truth);
         let ev = onboard.ev;
@@ -280,8 +297,12 @@ pub fn run_episode<C: Policy, V: Policy>(
         } else {
             0
         };
+        // the channel: the EV gets what arrives this step, aged
+        let now = env.t as f64 * rules.step_seconds;
+        channel.send(now, message, &rules.message);
+        let link = channel.deliver(now, received);
         // 3. the vehicle acts
-        let state = rules.vehicle_state(onboard, message);
+        let state = rules.vehicle_state(onboard, received);
         if let Some((s, a, r)) = pending_vehicle.take() {
             vehicle.learn(s, a, r, Some(state));
         }
@@ -294,7 +315,7 @@ pub fn run_episode<C: Policy, V: Policy>(
             observed_violation,
             true_violation,
             unavoidable,
-        } = rules.judge(&ev, &[&onboard.objects, message], &truth.objects, speed);
+        } = rules.judge(&ev, &[&onboard.objects, received], &truth.objects, speed);
         let pedestrians_in_range = env.pedestrians_in_range();
         // 5–6. the EV moves, the pedestrians walk and appear
         let step = env.t;
@@ -309,6 +330,8 @@ pub fn run_episode<C: Policy, V: Policy>(
         stats.tx_bytes += rules.message.bytes(tx) as u64;
         stats.full_bytes += rules.message.bytes(full) as u64;
         stats.full_objects += full as u64;
+        stats.rx_objects += link.rx_objects as u64;
+        stats.lost_objects += link.lost_objects as u64;
         stats.observed_violations += observed_violation as u32;
         stats.true_violations += true_violation as u32;
         stats.observed_violations_in_range += (observed_violation && in_range) as u32;
@@ -328,6 +351,8 @@ pub fn run_episode<C: Policy, V: Policy>(
                 in_city_range: in_range,
                 tx_objects: tx,
                 full_objects: full,
+                rx_objects: link.rx_objects,
+                lost_objects: link.lost_objects,
                 pedestrians_in_range,
                 min_observed_distance: min_observed,
                 min_true_distance: min_true,

@@ -6,6 +6,7 @@ use super::env::GridEnv;
 use super::run::{run_episode, Frames, GridRules};
 use crate::agent::learning::QLearner;
 use crate::agent::{city, vehicle};
+use crate::channel::Channel;
 use crate::seed::derive;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -69,6 +70,7 @@ pub fn train(cfg: &GridConfig, seed: u64) -> crate::error::Result<GridTrained> {
     );
     let mut env = GridEnv::new(&cfg.road);
     let mut frames = Frames::default();
+    let mut channel = Channel::new(&cfg.channel, cfg.road.step_seconds, 0);
     let mut rows = Vec::with_capacity(cfg.training.runs as usize);
     let mut steps = 0u64;
     let [lo, hi] = cfg.training.p_enter;
@@ -79,10 +81,12 @@ pub fn train(cfg: &GridConfig, seed: u64) -> crate::error::Result<GridTrained> {
             lo
         };
         env.reset(p_enter, derive(seed, &[3, run as u64]))?;
+        channel.reset(derive(seed, &[4, run as u64]));
         let stats = run_episode(
             &mut env,
             &rules,
             &mut frames,
+            &mut channel,
             &mut city,
             &mut vehicle,
             |_, _| {},

@@ -83,6 +83,12 @@ pub struct SummaryRow {
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
     pub full_bytes: u64,
+    /// Extension (grid, SUMO): objects the channel delivered to the EV (`crate::channel`;
+    /// empty on the cell road).
+    pub rx_objects: Option<u64>,
+    /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
+    /// stale).
+    pub lost_objects: Option<u64>,
 }
 
 /// One row of a trace: one step.
@@ -128,6 +134,11 @@ pub struct TraceRow<'a> {
     pub tx_bytes: u32,
     /// Bytes of the message full transmission would send.
     pub full_bytes: u32,
+    /// Objects the channel delivered to the EV this step (grid and SUMO; empty on the cell
+    /// road).
+    pub rx_objects: Option<u32>,
+    /// Objects found lost this step: never to reach the EV (grid and SUMO).
+    pub lost_objects: Option<u32>,
 }
 
 /// Mean over seeds of one policy at one density.
@@ -309,6 +320,12 @@ pub struct SumoSummaryRow {
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
     pub full_bytes: u64,
+    /// Extension (grid, SUMO): objects the channel delivered to the EV (`crate::channel`;
+    /// empty on the cell road).
+    pub rx_objects: Option<u64>,
+    /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
+    /// stale).
+    pub lost_objects: Option<u64>,
 }
 
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of

@@ -104,6 +104,8 @@ pub fn trace_row<'a>(cfg: &LineConfig, names: &'a [String], r: &StepRecord) -> T
         reward_city: r.reward_city,
         tx_bytes: cfg.message.bytes(r.tx_objects),
         full_bytes: cfg.message.bytes(r.full_objects),
+        rx_objects: None,
+        lost_objects: None,
     }
 }
 
@@ -166,6 +168,8 @@ pub fn evaluate(
                 unavoidable_violations: None,
                 tx_bytes: stats.tx_bytes,
                 full_bytes: stats.full_bytes,
+                rx_objects: None,
+                lost_objects: None,
             })
         })
         .collect()

@@ -12,7 +12,9 @@
 //!    the onboard sensor sees hazards with `0 < s − s_EV ≤ onboard_range`, the city those its
 //!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
 //! 3. the city and the vehicle decide exactly as on the grid ([`GridRules`]), on frames whose
-//!    velocities are metres per grid step, so eq. (4) projects one grid step ahead;
+//!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
+//!    message passes through the same [`Channel`] as on the grid, on SUMO's clock (bandwidth
+//!    is per SUMO step), and the vehicle acts on what it delivers;
 //! 4. the step is judged as on the grid; SUMO's own collision reports are counted beside it;
 //! 5. the EV's speed is set with speed mode 32 (all of SUMO's checks off: the controller, not
 //!    car-following safety, owns the speed) and SUMO advances one step.
@@ -25,6 +27,7 @@ use super::bridge::{Backend, Bridge, Observation, Person};
 use super::runtime::Runtime;
 use crate::agent::city;
 use crate::agent::learning::{Policy, TablePolicy};
+use crate::channel::Channel;
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
 use crate::geometry::{Polyline, RoadPoint};
@@ -47,6 +50,9 @@ pub struct Setup {
     /// Half-width (m) of the carriageway band whose persons are hazards (None: half the EV's
     /// lane width).
     pub hazard_half_width: Option<f64>,
+    /// Seed of the City → EV channel's random stream (see `crate::channel`; the channel's
+    /// parameters are the grid config's `[channel]`).
+    pub channel_seed: u64,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter.
@@ -237,6 +243,8 @@ pub fn run(
     let mut seen = SemanticFrame::default();
     let mut truth = SemanticFrame::default();
     let mut message = Vec::new();
+    let mut received = Vec::new();
+    let mut channel = Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed);
     let mut trace = Vec::new();
     let mut collided: HashSet<(String, String)> = HashSet::new();
     let mut collided_in_range = 0u32;
@@ -308,8 +316,11 @@ pub fn run(
         } else {
             0
         };
+        // the channel
+        channel.send(label, &message, &rules.message);
+        let link = channel.deliver(label, &mut received);
         // the vehicle
-        let state = rules.vehicle_state(&onboard, &message);
+        let state = rules.vehicle_state(&onboard, &received);
         let action = vehicle.act(state);
         let metres = rules.speeds[action]; // per grid step
         let Judgement {
@@ -318,7 +329,7 @@ pub fn run(
             observed_violation,
             true_violation,
             unavoidable,
-        } = rules.judge(&ego, &[&onboard.objects, &message], &truth.objects, metres);
+        } = rules.judge(&ego, &[&onboard.objects, &received], &truth.objects, metres);
         let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx);
         let command = metres / cfg.road.step_seconds; // m/s
         let (done, hits) = bridge.act(command)?;
@@ -338,6 +349,8 @@ pub fn run(
             in_city_range: in_range,
             tx_objects: tx,
             full_objects: full,
+            rx_objects: link.rx_objects,
+            lost_objects: link.lost_objects,
             pedestrians_in_range: seen.objects.len() as u32,
             min_observed_distance: min_observed,
             min_true_distance: min_true,

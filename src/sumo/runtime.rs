@@ -87,7 +87,7 @@ impl Runtime {
         })
     }
 
-    /// Starts a simulation with SUMO's command-line `args` (without argv[0]; `"sumo"` is put
+    /// Starts a simulation with SUMO's command-line `args` (without `argv[0]`; `"sumo"` is put
     /// in front), e.g. `["-c", "sumo/default/normal.sumocfg"]`. A failed start is always
     /// followed by `libsumo.close()`, and its error carries SUMO's own `Error:` lines.
     pub fn start(&self, args: &[String]) -> Result<Simulation> {

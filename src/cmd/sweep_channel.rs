@@ -1,0 +1,216 @@
+//! `goalcom sweep channel`: safety and travel time of a grid policy against the City → EV
+//! channel's loss and latency (see `crate::channel`).
+//!
+//! For every (loss, latency) the policy file's config is run with `channel.loss` and
+//! `channel.latency_s` set to those values (its other `[channel]` keys kept), for the learned
+//! pair and, for reference, the optimal baseline, over every P_enter × seed. `DIR/channel.csv`
+//! gets one row per (loss, latency, policy):
+//!
+//! | column | meaning |
+//! |---|---|
+//! | `loss`, `latency_s` | the channel |
+//! | `policy` | `learned` or `optimal` |
+//! | `travel_time` | mean travel time (s) of the runs that arrived; empty if none did |
+//! | `tx_per_step` | objects the city sent, per step (all runs' steps) |
+//! | `rx_per_step` | objects the channel delivered to the EV, per step |
+//! | `observed_violations`, `true_violations`, `observed_violations_in_range` | totals over the runs |
+//! | `arrived`, `runs` | runs that arrived, and runs |
+//!
+//! The pedestrians of a run depend on its seed and P_enter only, and the channel's draws on
+//! them too (one draw per transmission), so every cell of the sweep meets the same roads.
+
+use super::args;
+use super::eval::load_grid_policy;
+use crate::error::{Error, Result};
+use crate::grid::config::GridConfig;
+use crate::grid::eval::{run_one, summary_row, tables, GridKey};
+use crate::grid::run::GridRules;
+use crate::metrics::{PolicyKind, SummaryRow};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+
+/// Flags of `goalcom sweep channel`.
+pub struct SweepChannelArgs<'a> {
+    /// A grid policy file.
+    pub policy: &'a Path,
+    /// Comma list of loss probabilities.
+    pub loss: &'a str,
+    /// Comma list of latencies in seconds.
+    pub latency: &'a str,
+    /// Comma list of P_enter.
+    pub p_enter: &'a str,
+    /// Seeds.
+    pub seeds: &'a str,
+    /// Output directory.
+    pub out: &'a Path,
+}
+
+/// One row of `channel.csv` (see the module docs).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ChannelRow {
+    /// Loss probability of a transmission.
+    pub loss: f64,
+    /// Latency (s).
+    pub latency_s: f64,
+    /// learned or optimal.
+    pub policy: String,
+    /// Mean travel time of the runs that arrived (s).
+    pub travel_time: Option<f64>,
+    /// Objects sent per step.
+    pub tx_per_step: f64,
+    /// Objects delivered to the EV per step.
+    pub rx_per_step: f64,
+    /// Steps with an observed violation, summed.
+    pub observed_violations: u64,
+    /// Steps with a true violation, summed.
+    pub true_violations: u64,
+    /// Observed violations while the EV was in the cameras' range, summed.
+    pub observed_violations_in_range: u64,
+    /// Runs that arrived.
+    pub arrived: usize,
+    /// Runs.
+    pub runs: usize,
+}
+
+/// Parses a comma list of latencies (seconds, ≥ 0).
+fn latencies(flag: &str, text: &str) -> Result<Vec<f64>> {
+    text.split(',')
+        .map(|s| {
+            let x: f64 = s
+                .trim()
+                .parse()
+                .map_err(|_| Error::input(flag, format!("{s:?} is not a number of seconds")))?;
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(Error::input(
+                    flag,
+                    format!("{x} is not a delay of 0 s or more"),
+                ));
+            }
+            Ok(x)
+        })
+        .collect()
+}
+
+/// Aggregates the runs of one (loss, latency, policy) cell.
+fn aggregate(loss: f64, latency_s: f64, policy: &str, rows: &[&SummaryRow]) -> ChannelRow {
+    let steps = rows.iter().map(|r| r.steps as u64).sum::<u64>().max(1) as f64;
+    let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
+    ChannelRow {
+        loss,
+        latency_s,
+        policy: policy.to_string(),
+        travel_time: (!times.is_empty()).then(|| times.iter().sum::<f64>() / times.len() as f64),
+        tx_per_step: rows.iter().map(|r| r.tx_objects).sum::<u64>() as f64 / steps,
+        rx_per_step: rows.iter().filter_map(|r| r.rx_objects).sum::<u64>() as f64 / steps,
+        observed_violations: rows.iter().map(|r| r.observed_violations as u64).sum(),
+        true_violations: rows.iter().map(|r| r.true_violations as u64).sum(),
+        observed_violations_in_range: rows
+            .iter()
+            .filter_map(|r| r.observed_violations_in_range)
+            .map(u64::from)
+            .sum(),
+        arrived: rows.iter().filter(|r| r.arrived).count(),
+        runs: rows.len(),
+    }
+}
+
+/// Runs the sweep; returns the rows (also written to `out/channel.csv`).
+pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
+    let losses = args::probabilities("--loss", a.loss)?;
+    let lats = latencies("--latency", a.latency)?;
+    let p_enters = args::probabilities("--p-enter", a.p_enter)?;
+    let seeds = args::seeds("--seeds", a.seeds)?;
+    let (base, learned) = load_grid_policy(a.policy)?;
+    let policies = [PolicyKind::Learned, PolicyKind::Optimal];
+    let mut cells: Vec<(f64, f64, GridConfig)> = Vec::new();
+    for &loss in &losses {
+        for &latency_s in &lats {
+            let mut cfg = base.clone();
+            cfg.channel.loss = loss;
+            cfg.channel.latency_s = latency_s;
+            cfg.channel.validate(&cfg.message)?;
+            cells.push((loss, latency_s, cfg));
+        }
+    }
+    let mut jobs = Vec::new();
+    for (c, _) in cells.iter().enumerate() {
+        for &policy in &policies {
+            for &p_enter in &p_enters {
+                for &seed in &seeds {
+                    jobs.push((
+                        c,
+                        GridKey {
+                            policy,
+                            p_enter,
+                            seed,
+                        },
+                    ));
+                }
+            }
+        }
+    }
+    let runs: Vec<(usize, SummaryRow)> = jobs
+        .par_iter()
+        .map(|(c, key)| {
+            let cfg = &cells[*c].2;
+            let rules = GridRules::new(cfg);
+            let pair = tables(key.policy, &rules, Some(&learned));
+            let (stats, _) = run_one(cfg, &rules, key, &pair)?;
+            Ok((*c, summary_row(cfg, key, &stats)))
+        })
+        .collect::<Result<_>>()?;
+    let mut rows = Vec::new();
+    for (c, (loss, latency_s, _)) in cells.iter().enumerate() {
+        for policy in &policies {
+            let mine: Vec<&SummaryRow> = runs
+                .iter()
+                .filter(|(k, r)| *k == c && r.policy == policy.name())
+                .map(|(_, r)| r)
+                .collect();
+            rows.push(aggregate(*loss, *latency_s, policy.name(), &mine));
+        }
+    }
+    crate::io::ensure_dir(a.out)?;
+    crate::io::write_csv(&a.out.join("channel.csv"), &rows)?;
+    Ok(rows)
+}
+
+/// A markdown table of the sweep.
+pub fn markdown_table(rows: &[ChannelRow]) -> String {
+    let mut s = String::from(
+        "| loss | latency (s) | policy | mean travel time (s) | tx objects/step | rx objects/step | observed violations | true violations | observed in range | arrived/runs |\n|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {}/{} |\n",
+            r.loss,
+            r.latency_s,
+            r.policy,
+            r.travel_time
+                .map(|t| format!("{t:.1}"))
+                .unwrap_or_else(|| "–".into()),
+            r.tx_per_step,
+            r.rx_per_step,
+            r.observed_violations,
+            r.true_violations,
+            r.observed_violations_in_range,
+            r.arrived,
+            r.runs
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latency_lists() {
+        assert_eq!(latencies("--latency", "0, 1.5").unwrap(), vec![0.0, 1.5]);
+        assert!(latencies("--latency", "-1").is_err());
+        assert!(latencies("--latency", "inf").is_err());
+        assert!(latencies("--latency", "x").is_err());
+    }
+}

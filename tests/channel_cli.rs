@@ -1,0 +1,200 @@
+//! The City → EV channel end to end: the perfect default channel changes nothing, the sweep's
+//! columns and counts, lossy training, and a lossy SUMO run.
+
+mod common;
+
+use common::{header, ok, project, rows};
+use goalcom::grid::config::GridConfig;
+use goalcom::grid::eval::{run_one, tables, GridKey};
+use goalcom::grid::run::GridRules;
+use goalcom::grid::train::train;
+use goalcom::metrics::PolicyKind;
+
+#[test]
+fn the_default_channel_passes_every_report_through_unchanged() {
+    // The perfect channel: every report the city sends reaches the EV in the same step (the
+    // unit tests of `goalcom::channel` check that the delivered reports are the sent ones).
+    let cfg = GridConfig::default();
+    let t = train(&cfg, 1).unwrap();
+    let learned = (t.vehicle.greedy_table(), t.city.greedy_table());
+    let rules = GridRules::new(&cfg);
+    for kind in [PolicyKind::Learned, PolicyKind::Optimal, PolicyKind::Full] {
+        let pair = tables(kind, &rules, Some(&learned));
+        for (p_enter, seed) in [(0.35, 1), (0.45, 2)] {
+            let key = GridKey {
+                policy: kind,
+                p_enter,
+                seed,
+            };
+            let (stats, trace) = run_one(&cfg, &rules, &key, &pair).unwrap();
+            assert!(trace
+                .iter()
+                .all(|s| s.rx_objects == s.tx_objects && s.lost_objects == 0));
+            assert_eq!(stats.rx_objects, stats.tx_objects);
+            assert!(
+                stats.tx_objects > 0,
+                "{kind:?}: nothing was sent, nothing was tested"
+            );
+        }
+    }
+}
+
+#[test]
+fn sweep_channel_columns_and_counts() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    ok(dir, &["train", "grid", "--seed", "1", "--out", "t"]);
+    let out = ok(
+        dir,
+        &[
+            "sweep",
+            "channel",
+            "--policy",
+            "t/policy.json",
+            "--loss",
+            "0,0.5",
+            "--latency",
+            "0,2",
+            "--seeds",
+            "1..2",
+            "--out",
+            "s",
+        ],
+    );
+    assert!(out.contains("| loss |"), "{out}");
+    let csv = dir.join("s/channel.csv");
+    assert_eq!(
+        header(&csv),
+        "loss,latency_s,policy,travel_time,tx_per_step,rx_per_step,observed_violations,true_violations,observed_violations_in_range,arrived,runs"
+    );
+    let rs = rows(&csv);
+    assert_eq!(rs.len(), 2 * 2 * 2);
+    let f =
+        |r: &std::collections::HashMap<String, String>, c: &str| -> f64 { r[c].parse().unwrap() };
+    for r in &rs {
+        assert!(f(r, "rx_per_step") <= f(r, "tx_per_step") + 1e-12, "{r:?}");
+        assert_eq!(r["runs"], "4"); // 2 P_enter × 2 seeds
+        if r["loss"] == "0.0" && r["latency_s"] == "0.0" {
+            assert_eq!(r["rx_per_step"], r["tx_per_step"], "{r:?}");
+        }
+    }
+    // The optimal city sends steadily: at loss 0.5 about half of it arrives.
+    for r in rs
+        .iter()
+        .filter(|r| r["policy"] == "optimal" && r["loss"] == "0.5")
+    {
+        let share = f(r, "rx_per_step") / f(r, "tx_per_step");
+        assert!((0.3..0.7).contains(&share), "{r:?}");
+    }
+    common::fails_one_line(
+        dir,
+        &[
+            "sweep",
+            "channel",
+            "--policy",
+            "t/policy.json",
+            "--loss",
+            "1.5",
+            "--out",
+            "x",
+        ],
+        &["--loss"],
+    );
+}
+
+#[test]
+fn training_under_a_lossy_channel() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    std::fs::write(dir.join("lossy.toml"), "[channel]\nloss = 0.3\n").unwrap();
+    ok(
+        dir,
+        &[
+            "train",
+            "grid",
+            "--runs",
+            "200",
+            "--config",
+            "lossy.toml",
+            "--out",
+            "t",
+        ],
+    );
+    let policy: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("t/policy.json")).unwrap()).unwrap();
+    assert_eq!(policy["config"]["channel"]["loss"], 0.3);
+    // The policy keeps its channel in evaluation: messages are lost.
+    ok(
+        dir,
+        &[
+            "eval",
+            "grid",
+            "--policy",
+            "t/policy.json",
+            "--seeds",
+            "1..2",
+            "--out",
+            "e",
+        ],
+    );
+    let summary = rows(&dir.join("e/summary.csv"));
+    let sum = |c: &str| -> u64 { summary.iter().map(|r| r[c].parse::<u64>().unwrap()).sum() };
+    assert!(sum("lost_objects") > 0 && sum("rx_objects") < sum("tx_objects"));
+    common::fails_one_line(
+        dir,
+        &["train", "grid", "--config", "bad.toml", "--out", "b"],
+        &["bad.toml"],
+    );
+    std::fs::write(dir.join("bad.toml"), "[channel]\nloss = 2.0\n").unwrap();
+    common::fails_one_line(
+        dir,
+        &["train", "grid", "--config", "bad.toml", "--out", "b"],
+        &["channel.loss"],
+    );
+}
+
+#[test]
+fn a_lossy_sumo_run_receives_less_than_it_sends() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = project().join("sumo/default/dense.sumocfg");
+    let out = ok(
+        d.path(),
+        &[
+            "sumo",
+            "-c",
+            cfg.to_str().unwrap(),
+            "--policy",
+            "full",
+            "--loss",
+            "0.5",
+            "--latency",
+            "1",
+            "--out",
+            "o",
+        ],
+    );
+    assert!(out.contains("received"), "{out}");
+    let summary = rows(&d.path().join("o/summary.csv"));
+    let r = &summary[0];
+    let (tx, rx, lost): (u64, u64, u64) = (
+        r["tx_objects"].parse().unwrap(),
+        r["rx_objects"].parse().unwrap(),
+        r["lost_objects"].parse().unwrap(),
+    );
+    assert!(tx > 0 && rx < tx && lost > 0 && rx + lost <= tx, "{r:?}");
+    let trace = rows(&d.path().join("o/trace_full_1.csv"));
+    assert!(trace.iter().any(|s| s["rx_objects"] != s["tx_objects"]));
+    common::fails_one_line(
+        d.path(),
+        &[
+            "sumo",
+            "-c",
+            cfg.to_str().unwrap(),
+            "--loss",
+            "NaN",
+            "--out",
+            "o2",
+        ],
+        &["--loss"],
+    );
+}
