@@ -72,9 +72,14 @@ enum Command {
         /// The .sumocfg to run.
         #[arg(short = 'c', long = "config")]
         config: PathBuf,
-        /// A grid policy.json, or one of optimal, full, silent.
+        /// A grid policy.json, or one of optimal, full, silent (Table 1 vehicle), or one of the
+        /// standard city baselines cpm, periodic (vehicle from --vehicle).
         #[arg(long, default_value = "optimal")]
         policy: String,
+        /// With --policy cpm|periodic: the grid policy.json whose vehicle drives (default: the
+        /// Table 1 rule).
+        #[arg(long)]
+        vehicle: Option<PathBuf>,
         /// The ego vehicle's id.
         #[arg(long, default_value = "ev")]
         ev: String,
@@ -542,6 +547,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sumo {
             config,
             policy,
+            vehicle,
             ev,
             demand,
             seed,
@@ -559,6 +565,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let row = cmd::sumo::run(&cmd::sumo::SumoArgs {
                 config,
                 policy,
+                vehicle,
                 ev,
                 demand,
                 seed,

@@ -2,4 +2,5 @@
 
 pub mod city;
 pub mod learning;
+pub mod standard;
 pub mod vehicle;

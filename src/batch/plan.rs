@@ -8,7 +8,7 @@
 //! configs = ["sumo/default/normal.sumocfg"]        # sumo only, at least one
 //! demands = ["", "sumo/default/demand_dense.rou.xml"]  # sumo only; "" or none = the config's own
 //! seeds = "1..5"                                   # or a list, or one number
-//! policies = ["optimal", "silent", "out/train/policy.json"]
+//! policies = ["optimal", "silent", "out/train/policy.json"]  # sumo also: "cpm", "periodic"
 //! sumo_options = [[], ["--step-length", "0.5"]]    # sumo only; default [[]]
 //! p_enter = [0.01, 0.05]                           # line/grid (defaults as `goalcom eval`)
 //! p_exit = [0.5]                                   # line only
@@ -186,7 +186,9 @@ impl Run {
 
     /// The policy kind whose summary row is this run's (`learned` for a policy file).
     pub fn kind(&self) -> PolicyKind {
-        PolicyKind::baseline(&self.policy).unwrap_or(PolicyKind::Learned)
+        PolicyKind::baseline(&self.policy)
+            .or_else(|| PolicyKind::standard(&self.policy))
+            .unwrap_or(PolicyKind::Learned)
     }
 
     fn resolve(&self, path: &str) -> OsString {
@@ -195,9 +197,13 @@ impl Run {
 
     /// The worker's arguments (after the executable), writing into `out`.
     pub fn worker_args(&self, out: &Path) -> Vec<OsString> {
-        let policy: OsString = match PolicyKind::baseline(&self.policy) {
-            Some(_) => self.policy.clone().into(),
-            None => self.resolve(&self.policy),
+        let named = PolicyKind::baseline(&self.policy)
+            .or_else(|| PolicyKind::standard(&self.policy))
+            .is_some();
+        let policy: OsString = if named {
+            self.policy.clone().into()
+        } else {
+            self.resolve(&self.policy)
         };
         let mut a: Vec<OsString> = Vec::new();
         match self.world {
@@ -452,13 +458,23 @@ impl Plan {
             if PolicyKind::baseline(p).is_some() {
                 continue;
             }
+            if PolicyKind::standard(p).is_some() {
+                if spec.world != World::Sumo {
+                    return Err(Error::input(
+                        field("policies"),
+                        format!("{p:?}: {}", PolicyKind::STANDARD_OUTSIDE_SUMO),
+                    ));
+                }
+                continue;
+            }
             let full = base.join(p);
             if !full.is_file() {
                 return Err(Error::input(
                     field("policies"),
                     format!(
-                        "unknown policy {p:?}: neither a baseline (optimal, full, silent) nor a \
-                         policy file (no such file; paths are relative to the plan's directory)"
+                        "unknown policy {p:?}: neither a baseline (optimal, full, silent; in sumo \
+                         also cpm, periodic) nor a policy file (no such file; paths are relative \
+                         to the plan's directory)"
                     ),
                 ));
             }
@@ -610,6 +626,26 @@ mod tests {
         s.world = World::Grid;
         s.p_exit = Some(vec![0.5]);
         assert!(Plan::new(&s, Path::new("."), "plan").is_err());
+    }
+
+    #[test]
+    fn standard_city_baselines_are_sumo_plans_only() {
+        let mut s = line_spec(&["cpm"]);
+        s.world = World::Grid;
+        let e = Plan::new(&s, Path::new("."), "plan").unwrap_err();
+        assert!(e.to_string().contains("use goalcom sumo"), "{e}");
+        let s = PlanSpec {
+            world: World::Sumo,
+            configs: vec!["sumo/default/normal.sumocfg".into()],
+            p_enter: None,
+            ..line_spec(&["cpm", "periodic"])
+        };
+        let plan = Plan::new(&s, Path::new(env!("CARGO_MANIFEST_DIR")), "plan").unwrap();
+        assert_eq!(plan.runs[0].kind(), PolicyKind::Cpm);
+        assert_eq!(plan.runs.last().unwrap().kind(), PolicyKind::Periodic);
+        let args = plan.runs[0].worker_args(Path::new("o"));
+        let i = args.iter().position(|a| a == "--policy").unwrap();
+        assert_eq!(args[i + 1], "cpm");
     }
 
     #[test]

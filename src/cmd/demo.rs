@@ -100,6 +100,7 @@ pub fn run(out: &Path) -> Result<String> {
                 let row = super::sumo::run(&SumoArgs {
                     config: scenario.join(format!("{density}.sumocfg")),
                     policy: policy.clone(),
+                    vehicle: None,
                     ev: "ev".into(),
                     demand: None,
                     seed,

@@ -42,6 +42,12 @@ pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
     let p_enters = args::probabilities("--p-enter", a.p_enter)?;
     let p_exits = args::probabilities("--p-exit", a.p_exit)?;
     let seeds = args::seeds("--seeds", a.seeds)?;
+    if PolicyKind::standard(a.policy).is_some() {
+        return Err(Error::input(
+            format!("--policy {}", a.policy),
+            PolicyKind::STANDARD_OUTSIDE_SUMO,
+        ));
+    }
     let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
         Some(kind) => (args::line_config(a.config)?, None, vec![kind]),
         None => {
@@ -83,6 +89,12 @@ pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TableP
 pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
     let p_enters = args::probabilities("--p-enter", a.p_enter)?;
     let seeds = args::seeds("--seeds", a.seeds)?;
+    if PolicyKind::standard(a.policy).is_some() {
+        return Err(Error::input(
+            format!("--policy {}", a.policy),
+            PolicyKind::STANDARD_OUTSIDE_SUMO,
+        ));
+    }
     let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
         Some(kind) => (super::train::grid_config(a.config)?, None, vec![kind]),
         None => {

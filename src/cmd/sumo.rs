@@ -1,14 +1,17 @@
 //! `goalcom sumo`: runs a grid-trained policy (or a baseline) on an ego vehicle in Eclipse
-//! SUMO and writes `summary.csv` and `trace_<policy>_<seed>.csv`.
+//! SUMO and writes `summary.csv` and `trace_<policy>_<seed>.csv`. With `--policy cpm` or
+//! `periodic` the city is a standard baseline (`crate::agent::standard`, default parameters)
+//! and the vehicle is the grid policy file of `--vehicle` (default: the Table 1 rule).
 
 use super::eval::load_grid_policy;
+use crate::agent::standard::{CpmCity, PeriodicCity, StandardCityConfig};
 use crate::error::{check_probability, Error, Result};
 use crate::grid::config::GridConfig;
 use crate::grid::eval::{tables, trace_row};
 use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SumoSummaryRow, TraceRow};
 use crate::sumo::bridge::{display_available, no_display, Backend};
-use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::cosim::{self, CityPolicy, CosimRun, Setup};
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
@@ -18,6 +21,8 @@ pub struct SumoArgs {
     pub config: PathBuf,
     /// A grid policy file, or a baseline name.
     pub policy: String,
+    /// With `cpm`/`periodic`: the grid policy file whose vehicle drives (None: Table 1).
+    pub vehicle: Option<PathBuf>,
     /// The EV's id.
     pub ev: String,
     /// Route files replacing the config's.
@@ -111,9 +116,24 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
     if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
         return Err(no_display());
     }
-    let (kind, mut cfg, learned) = match PolicyKind::baseline(&a.policy) {
-        Some(kind) => (kind, GridConfig::default(), None),
-        None => {
+    let standard = PolicyKind::standard(&a.policy);
+    if let (Some(v), None) = (&a.vehicle, standard) {
+        return Err(Error::input(
+            format!("--vehicle {}", v.display()),
+            "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
+        ));
+    }
+    let (kind, mut cfg, learned) = match (PolicyKind::baseline(&a.policy), standard) {
+        (Some(kind), _) => (kind, GridConfig::default(), None),
+        (None, Some(kind)) => match &a.vehicle {
+            Some(v) => {
+                must_exist("--vehicle", v)?;
+                let (cfg, pair) = load_grid_policy(v)?;
+                (kind, cfg, Some(pair))
+            }
+            None => (kind, GridConfig::default(), None),
+        },
+        (None, None) => {
             let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
             (PolicyKind::Learned, cfg, Some(pair))
         }
@@ -133,7 +153,16 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
     }
     cfg.channel.validate(&cfg.message)?;
     let rules = GridRules::new(&cfg);
-    let pair = tables(kind, &rules, learned.as_ref());
+    let (vehicle, table_city) = match (kind, &learned) {
+        (PolicyKind::Cpm | PolicyKind::Periodic, Some(pair)) => pair.clone(),
+        _ => tables(kind, &rules, learned.as_ref()),
+    };
+    let standard_cfg = StandardCityConfig::default();
+    let city = match kind {
+        PolicyKind::Cpm => CityPolicy::Cpm(CpmCity::new(&standard_cfg.cpm, cfg.road.step_seconds)),
+        PolicyKind::Periodic => CityPolicy::Periodic(PeriodicCity::new(&standard_cfg.periodic)),
+        _ => CityPolicy::Table(table_city),
+    };
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
         sumo_args: sumo_command(a),
@@ -143,7 +172,7 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         hazard_half_width: None,
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::eval::CHANNEL_STREAM]),
     };
-    let run = cosim::run(&runtime, &setup, &cfg, &pair)?;
+    let run = cosim::run(&runtime, &setup, &cfg, &vehicle, &city)?;
     let row = summary(a, kind, &run, &cfg.message);
     crate::io::ensure_dir(&a.out)?;
     let names = rules.city_states.names();

@@ -32,6 +32,9 @@ pub fn tables(
         PolicyKind::Optimal => (rule, TablePolicy(cs.in_range_rule(city::NEAREST))),
         PolicyKind::Full => (rule, TablePolicy(cs.in_range_rule(city::ALL))),
         PolicyKind::Silent => (rule, TablePolicy(vec![city::NONE; cs.len()])),
+        // The city of the standard baselines is no table (`crate::agent::standard`, SUMO
+        // only): the Table 1 vehicle and a silent table stand in.
+        PolicyKind::Cpm | PolicyKind::Periodic => (rule, TablePolicy(vec![city::NONE; cs.len()])),
     }
 }
 

@@ -14,6 +14,11 @@ pub enum PolicyKind {
     Full,
     /// Table 1 vehicle; the city sends nothing.
     Silent,
+    /// SUMO only: the city follows ETSI CPM generation rules (`crate::agent::standard`); the
+    /// vehicle is a grid policy file's (`--vehicle`) or the Table 1 rule.
+    Cpm,
+    /// SUMO only: the city broadcasts every object it sees at a fixed rate; vehicle as `Cpm`.
+    Periodic,
 }
 
 impl PolicyKind {
@@ -28,13 +33,27 @@ impl PolicyKind {
             PolicyKind::Optimal => "optimal",
             PolicyKind::Full => "full",
             PolicyKind::Silent => "silent",
+            PolicyKind::Cpm => "cpm",
+            PolicyKind::Periodic => "periodic",
         }
     }
 
-    /// A baseline by name.
+    /// The standard city baselines (SUMO only).
+    pub const STANDARD: [PolicyKind; 2] = [PolicyKind::Cpm, PolicyKind::Periodic];
+
+    /// A baseline by name (never a standard city baseline: see [`PolicyKind::standard`]).
     pub fn baseline(name: &str) -> Option<PolicyKind> {
         Self::BASELINES.into_iter().find(|k| k.name() == name)
     }
+
+    /// A standard city baseline (`cpm`, `periodic`) by name.
+    pub fn standard(name: &str) -> Option<PolicyKind> {
+        Self::STANDARD.into_iter().find(|k| k.name() == name)
+    }
+
+    /// The error for a standard city baseline outside SUMO.
+    pub const STANDARD_OUTSIDE_SUMO: &'static str =
+        "cpm and periodic are SUMO city baselines: use goalcom sumo";
 }
 
 /// One row of `summary.csv`: one run.

@@ -30,7 +30,8 @@ pub fn tables(
             TablePolicy(vehicle::table1()),
             TablePolicy(cs.in_range_rule(city::ALL)),
         ),
-        PolicyKind::Silent => (
+        // The standard city baselines are SUMO only (rejected before this): silent stands in.
+        PolicyKind::Silent | PolicyKind::Cpm | PolicyKind::Periodic => (
             TablePolicy(vehicle::table1()),
             TablePolicy(vec![city::NONE; cs.len()]),
         ),

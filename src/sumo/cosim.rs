@@ -14,7 +14,9 @@
 //! 3. the city and the vehicle decide exactly as on the grid ([`GridRules`]), on frames whose
 //!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
 //!    message passes through the same [`Channel`] as on the grid, on SUMO's clock (bandwidth
-//!    is per SUMO step), and the vehicle acts on what it delivers;
+//!    is per SUMO step), and the vehicle acts on what it delivers; a standard city
+//!    ([`CityPolicy::Cpm`], [`CityPolicy::Periodic`]) decides instead on SUMO's clock over
+//!    every hazard its cameras see (ahead of the EV or not), its message taking the same path;
 //! 4. the step is judged as on the grid; SUMO's own collision reports are counted beside it;
 //! 5. the EV's speed is set with speed mode 32 (all of SUMO's checks off: the controller, not
 //!    car-following safety, owns the speed) and SUMO advances one step.
@@ -27,6 +29,7 @@ use super::bridge::{Backend, Bridge, Observation, Person};
 use super::runtime::Runtime;
 use crate::agent::city;
 use crate::agent::learning::{Policy, TablePolicy};
+use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::channel::Channel;
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
@@ -167,6 +170,17 @@ impl Projector {
     }
 }
 
+/// The city side of a co-simulation.
+#[derive(Clone, Debug)]
+pub enum CityPolicy {
+    /// A greedy table over the grid city states (learned or a grid baseline).
+    Table(TablePolicy),
+    /// ETSI CPM generation rules, on SUMO's clock.
+    Cpm(CpmCity),
+    /// Periodic broadcast of everything seen, on SUMO's clock.
+    Periodic(PeriodicCity),
+}
+
 /// One co-simulation run: totals, trace and what SUMO reported.
 pub struct CosimRun {
     /// One entry per controlled step (positions in metres along the route).
@@ -187,12 +201,13 @@ pub struct CosimRun {
     pub cameras: usize,
 }
 
-/// Runs one co-simulation with the greedy `pair` (vehicle, city) of a grid config.
+/// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
 pub fn run(
     runtime: &Runtime,
     setup: &Setup,
     cfg: &GridConfig,
-    pair: &(TablePolicy, TablePolicy),
+    vehicle: &TablePolicy,
+    city: &CityPolicy,
 ) -> Result<CosimRun> {
     let rules = GridRules::new(cfg);
     let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
@@ -238,7 +253,7 @@ pub fn run(
         horizon: cfg.road.step_seconds,
         ids: Ids::default(),
     };
-    let (mut vehicle, mut city) = pair.clone();
+    let (mut vehicle, mut city) = (vehicle.clone(), city.clone());
     let mut onboard = SemanticFrame::default();
     let mut seen = SemanticFrame::default();
     let mut truth = SemanticFrame::default();
@@ -301,12 +316,21 @@ pub fn run(
         // the city
         let nearest_seen = frame::nearest_ahead(&ego, &seen.objects).map(|(_, d)| d);
         let city_state = rules.city_states.index(zone, nearest_seen);
-        let city_action = if rules.city_acts(zone, nearest_seen) {
-            city.act(city_state)
-        } else {
-            city::NONE
+        let city_action = match &mut city {
+            CityPolicy::Table(table) => {
+                let a = if rules.city_acts(zone, nearest_seen) {
+                    table.act(city_state)
+                } else {
+                    city::NONE
+                };
+                frame::city_message(&seen, a, &mut message);
+                a
+            }
+            CityPolicy::Cpm(c) => standard_action(c.decide(label, &seen.objects), &mut message),
+            CityPolicy::Periodic(c) => {
+                standard_action(c.decide(label, &seen.objects), &mut message)
+            }
         };
-        frame::city_message(&seen, city_action, &mut message);
         let tx = message.len() as u32;
         let full = if in_range {
             seen.objects
@@ -379,6 +403,16 @@ pub fn run(
         sumo_version,
         cameras: cameras.len(),
     })
+}
+
+/// Puts a standard city's objects into `message`; its trace action: ALL if it sent, else NONE.
+fn standard_action(objects: Vec<Detection>, message: &mut Vec<Detection>) -> usize {
+    *message = objects;
+    if message.is_empty() {
+        city::NONE
+    } else {
+        city::ALL
+    }
 }
 
 #[cfg(test)]
