@@ -22,6 +22,9 @@ pub enum ObjectClass {
     Pedestrian,
     /// Another vehicle.
     Vehicle,
+    /// A free-space report: the road is clear of pedestrians from the EV up to this `s`. It
+    /// bounds the EV's state like a pedestrian there would, but is no hazard itself.
+    FreeSpace,
 }
 
 /// Which sensor saw an object.
@@ -153,7 +156,10 @@ pub fn nearest_distance(ev: &EgoState, sets: &[&[Detection]]) -> Option<f64> {
 pub fn min_judged(ev: &EgoState, sets: &[&[Detection]], speed: f64) -> Option<f64> {
     let mut best: Option<f64> = None;
     for objs in sets {
-        for o in objs.iter().filter(|o| ahead(ev, o)) {
+        for o in objs
+            .iter()
+            .filter(|o| ahead(ev, o) && o.class != ObjectClass::FreeSpace)
+        {
             let d = judged_distance(ev, o, speed);
             best = Some(best.map_or(d, |b| b.min(d)));
         }
@@ -177,11 +183,57 @@ pub fn city_message(seen: &SemanticFrame, action: usize, out: &mut Vec<Detection
     }
 }
 
+/// With free-space reports on: a city that chose to send (`action` is not "none") but sees no
+/// pedestrian ahead tells the EV the road is clear up to `clear_until` (the end of its cameras'
+/// coverage ahead). Appends that report to `out`; returns whether it did.
+pub fn add_free_space(
+    seen: &SemanticFrame,
+    action: usize,
+    clear_until: f64,
+    out: &mut Vec<Detection>,
+) -> bool {
+    if action == city::NONE || !out.is_empty() || clear_until <= seen.ev.s {
+        return false;
+    }
+    if seen.objects.iter().any(|o| ahead(&seen.ev, o)) {
+        return false;
+    }
+    out.push(Detection {
+        id: u64::MAX,
+        class: ObjectClass::FreeSpace,
+        s: clear_until,
+        d: seen.ev.d,
+        v_s: 0.0,
+        v_d: 0.0,
+        sensor: Sensor::Camera(0),
+    });
+    true
+}
+
 /// The vehicle's Table 1 state over what it knows (its onboard frame and the city's message):
 /// [`crate::agent::vehicle::state`] of the nearest [`standstill_distance`] ahead.
 #[inline]
+///
+/// A free-space report only says where the road is known to be clear: with no pedestrian
+/// known, a clear stretch longer than `far` is S3; a shorter one (or none) leaves S0.
 pub fn vehicle_state(ev: &EgoState, known: &[&[Detection]], near: f64, far: f64) -> usize {
-    crate::agent::vehicle::state(nearest_distance(ev, known), near, far)
+    let mut pedestrian: Option<f64> = None;
+    let mut clear: Option<f64> = None;
+    for o in known
+        .iter()
+        .flat_map(|objs| objs.iter())
+        .filter(|o| ahead(ev, o))
+    {
+        let d = standstill_distance(ev, o);
+        let slot = if o.class == ObjectClass::FreeSpace {
+            &mut clear
+        } else {
+            &mut pedestrian
+        };
+        *slot = Some(slot.map_or(d, |b| b.min(d)));
+    }
+    let nearest = pedestrian.or(clear.filter(|&c| c > far));
+    crate::agent::vehicle::state(nearest, near, far)
 }
 
 #[cfg(test)]
@@ -242,6 +294,44 @@ mod tests {
         assert_eq!(nearest_ahead(&e, &objs), Some((2, 6.0)));
         assert_eq!(min_judged(&e, &[&objs], 1.0), Some(5.0));
         assert_eq!(nearest_ahead(&e, &objs[..2]), None);
+    }
+
+    #[test]
+    fn free_space_reports_upgrade_only_an_unknown_road() {
+        let e = ev(100.0, 0.0);
+        let seen = SemanticFrame {
+            time: 0.0,
+            ev: e,
+            objects: vec![ped(90.0, 0.0, 0.0)], // behind the EV: not ahead
+        };
+        let mut msg = Vec::new();
+        assert!(add_free_space(&seen, city::NEAREST, 180.0, &mut msg));
+        assert_eq!(msg[0].class, ObjectClass::FreeSpace);
+        assert_eq!(vehicle_state(&e, &[&msg], 4.0, 8.0), 3, "80 m clear: fast");
+        let near_end = ev(175.0, 0.0);
+        assert_eq!(
+            vehicle_state(&near_end, &[&msg], 4.0, 8.0),
+            0,
+            "5 m clear: no better than nothing"
+        );
+        let p = [ped(103.0, 0.0, 0.0)];
+        assert_eq!(
+            vehicle_state(&e, &[&msg, &p], 4.0, 8.0),
+            1,
+            "a pedestrian beats free space"
+        );
+        assert_eq!(
+            min_judged(&near_end, &[&msg], 5.0),
+            None,
+            "free space is no hazard"
+        );
+        let mut none = Vec::new();
+        assert!(!add_free_space(&seen, city::NONE, 180.0, &mut none));
+        let busy = SemanticFrame {
+            objects: vec![ped(150.0, 0.0, 0.0)],
+            ..seen.clone()
+        };
+        assert!(!add_free_space(&busy, city::NEAREST, 180.0, &mut none));
     }
 
     #[test]

@@ -104,6 +104,10 @@ enum Command {
         /// City → EV latency in seconds (overrides the policy config's channel.latency_s).
         #[arg(long)]
         latency: Option<f64>,
+        /// Let the city send free-space reports ("road clear until s") when it sees nobody
+        /// ahead (overrides the policy config's city.free_space_reports).
+        #[arg(long)]
+        free_space: bool,
         /// Options for SUMO, after `--`.
         #[arg(last = true)]
         sumo_options: Vec<String>,
@@ -556,6 +560,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out,
             loss,
             latency,
+            free_space,
             sumo_options,
         } => {
             let backend = match (backend, gui) {
@@ -574,6 +579,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 sumo_options,
                 loss,
                 latency,
+                free_space,
             })?;
             print(&format!(
                 "{}: {} in {} steps, travel time {}, sent {} of {} objects ({} received), min true distance {}, SUMO collisions {} ({} in camera range); wrote {}\n",

@@ -12,7 +12,10 @@
 //! | object | x and y velocity: value 15 + confidence 7, each | 44 |
 //! | object | classification (pedestrian) 8 + confidence 7; optional-field preamble 8 | 23 |
 //!
-//! Defaults: 241 header bits and 155 bits per object; a message is rounded up to whole bytes.
+//! | free space | "road clear until s": start and end along the road 2 × 18, confidence 7, preamble 8 | 51 |
+//!
+//! Defaults: 241 header bits, 155 bits per object and 51 per free-space report; a message is
+//! rounded up to whole bytes.
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -25,6 +28,8 @@ pub struct MessageConfig {
     pub header_bits: u32,
     /// Bits per object report (default 155: see the module docs).
     pub object_bits: u32,
+    /// Bits per free-space report "road clear until s" (default 51: see the module docs).
+    pub free_space_bits: u32,
 }
 
 impl Default for MessageConfig {
@@ -32,6 +37,7 @@ impl Default for MessageConfig {
         MessageConfig {
             header_bits: 241,
             object_bits: 155,
+            free_space_bits: 51,
         }
     }
 }
@@ -40,10 +46,18 @@ impl MessageConfig {
     /// Bytes of one message carrying `objects` object reports (0 when nothing is sent).
     #[inline]
     pub fn bytes(&self, objects: u32) -> u32 {
-        if objects == 0 {
+        self.bytes_with(objects, 0)
+    }
+
+    /// Bytes of one message carrying `objects` object reports and `free` free-space reports.
+    #[inline]
+    pub fn bytes_with(&self, objects: u32, free: u32) -> u32 {
+        if objects == 0 && free == 0 {
             return 0;
         }
-        let bits = self.header_bits as u64 + objects as u64 * self.object_bits as u64;
+        let bits = self.header_bits as u64
+            + objects as u64 * self.object_bits as u64
+            + free as u64 * self.free_space_bits as u64;
         bits.div_ceil(8).min(u32::MAX as u64) as u32
     }
 
@@ -70,6 +84,8 @@ mod tests {
         assert_eq!(m.bytes(1), (241u32 + 155).div_ceil(8)); // 50 bytes
         assert_eq!(m.bytes(1), 50);
         assert_eq!(m.bytes(10), (241u32 + 1550).div_ceil(8));
+        assert_eq!(m.bytes_with(0, 1), (241u32 + 51).div_ceil(8));
+        assert_eq!(m.bytes_with(0, 0), 0);
         assert!(MessageConfig {
             object_bits: 0,
             ..m

@@ -139,6 +139,8 @@ impl CpmCity {
                     let elapsed = now_s - p.time + EPS;
                     match o.class {
                         ObjectClass::Pedestrian => elapsed >= c.person_interval_s,
+                        // Cameras do not perceive free space as an object.
+                        ObjectClass::FreeSpace => false,
                         ObjectClass::Vehicle => {
                             let turned = {
                                 let mut a = (heading - p.heading).to_degrees().abs() % 360.0;

@@ -109,6 +109,7 @@ pub fn run(out: &Path) -> Result<String> {
                     sumo_options: Vec::new(),
                     loss: None,
                     latency: None,
+                    free_space: false,
                 })?;
                 sumo_rows.push((density.to_string(), row));
             }

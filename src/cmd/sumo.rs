@@ -39,6 +39,8 @@ pub struct SumoArgs {
     pub loss: Option<f64>,
     /// Overrides the policy config's `channel.latency_s` (`--latency`, seconds).
     pub latency: Option<f64>,
+    /// Turns free-space reports on (`--free-space`).
+    pub free_space: bool,
 }
 
 /// A file the user named must exist.
@@ -150,6 +152,9 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
             ));
         }
         cfg.channel.latency_s = s;
+    }
+    if a.free_space {
+        cfg.city.free_space_reports = true;
     }
     cfg.channel.validate(&cfg.message)?;
     let rules = GridRules::new(&cfg);
@@ -288,9 +293,13 @@ pub fn summary(
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
         sumo_version: run.sumo_version.clone(),
-        tx_bytes: t.iter().map(|s| message.bytes(s.tx_objects) as u64).sum(),
+        tx_bytes: t
+            .iter()
+            .map(|s| message.bytes_with(s.tx_objects, s.free_space) as u64)
+            .sum(),
         full_bytes: t.iter().map(|s| message.bytes(s.full_objects) as u64).sum(),
         rx_objects: Some(t.iter().map(|s| s.rx_objects as u64).sum()),
+        free_space_reports: Some(t.iter().map(|s| s.free_space as u64).sum()),
         lost_objects: Some(t.iter().map(|s| s.lost_objects as u64).sum()),
     }
 }

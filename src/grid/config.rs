@@ -179,6 +179,10 @@ pub struct GridCityConfig {
     pub buckets: Vec<f64>,
     /// Table 5 rewards and the team weight.
     pub rewards: GridCityRewards,
+    /// Free-space reports (default false): when the city decides to send but sees no
+    /// pedestrian ahead of the EV, it reports "road clear until" the end of its coverage, and
+    /// the city also decides in range when it sees nobody (state `in:none`).
+    pub free_space_reports: bool,
 }
 
 impl Default for GridCityConfig {
@@ -188,6 +192,7 @@ impl Default for GridCityConfig {
             may_send_outside_range: true,
             buckets: vec![2.0, 4.0, 8.0],
             rewards: GridCityRewards::default(),
+            free_space_reports: false,
         }
     }
 }

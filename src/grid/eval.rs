@@ -108,9 +108,10 @@ pub fn trace_row<'a>(cfg: &GridConfig, names: &'a [String], r: &GridStep) -> Tra
         true_violation: r.true_violation,
         reward_vehicle: r.reward_vehicle,
         reward_city: r.reward_city,
-        tx_bytes: cfg.message.bytes(r.tx_objects),
+        tx_bytes: cfg.message.bytes_with(r.tx_objects, r.free_space),
         full_bytes: cfg.message.bytes(r.full_objects),
         rx_objects: Some(r.rx_objects),
+        free_space_reports: Some(r.free_space),
         lost_objects: Some(r.lost_objects),
     }
 }
@@ -142,6 +143,7 @@ pub fn summary_row(cfg: &GridConfig, key: &GridKey, stats: &GridStats) -> Summar
         tx_bytes: stats.tx_bytes,
         full_bytes: stats.full_bytes,
         rx_objects: Some(stats.rx_objects),
+        free_space_reports: Some(stats.free_space_reports),
         lost_objects: Some(stats.lost_objects),
     }
 }

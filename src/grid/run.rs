@@ -25,6 +25,8 @@ pub struct GridRules {
     per_object: f64,
     progress_weight: f64,
     may_send_outside_range: bool,
+    /// Free-space reports are on.
+    pub free_space: bool,
     /// Message sizes.
     pub message: crate::message::MessageConfig,
     /// Seconds per step (the channel's clock: step `t` is at `t · step_seconds`).
@@ -54,6 +56,7 @@ impl GridRules {
                 CityObjective::Table3 => 0.0,
             },
             may_send_outside_range: cfg.city.may_send_outside_range,
+            free_space: cfg.city.free_space_reports,
             message: cfg.message.clone(),
             step_seconds: cfg.road.step_seconds,
             city_states: CityStates::new(cfg.city.buckets.clone()),
@@ -63,7 +66,23 @@ impl GridRules {
     /// Does the city decide this step? Only when it sees a pedestrian ahead and may send.
     #[inline]
     pub fn city_acts(&self, zone: usize, nearest_seen: Option<f64>) -> bool {
+        if self.free_space && zone == IN {
+            return true; // with nobody to report it may still report free space
+        }
         nearest_seen.is_some() && (zone == IN || self.may_send_outside_range)
+    }
+
+    /// Adds a free-space report up to `clear_until` to `message` when they are on and apply
+    /// (see [`frame::add_free_space`]); returns the number added (0 or 1).
+    #[inline]
+    pub fn free_space(
+        &self,
+        seen: &SemanticFrame,
+        action: usize,
+        clear_until: f64,
+        message: &mut Vec<Detection>,
+    ) -> u32 {
+        (self.free_space && frame::add_free_space(seen, action, clear_until, message)) as u32
     }
 
     /// Judges a move of `speed` metres (step order item 4): against the known pedestrians
@@ -165,6 +184,8 @@ pub struct GridStep {
     pub tx_objects: u32,
     /// Pedestrians full transmission would send (those seen ahead, while in range).
     pub full_objects: u32,
+    /// Free-space reports the city sent (0 or 1).
+    pub free_space: u32,
     /// Reports the channel delivered to the EV this step.
     pub rx_objects: u32,
     /// Reports found lost this step (never to reach the EV).
@@ -222,6 +243,8 @@ pub struct GridStats {
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
     pub full_bytes: u64,
+    /// Free-space reports the city sent.
+    pub free_space_reports: u64,
     /// Reports the channel delivered to the EV.
     pub rx_objects: u64,
     /// Reports sent that never reached the EV.
@@ -291,7 +314,8 @@ pub fn run_episode<C: Policy, V: Policy>(
             city::NONE
         };
         frame::city_message(seen, city_action, message);
-        let tx = message.len() as u32;
+        let free = rules.free_space(seen, city_action, env.config().city_range().1, message);
+        let tx = message.len() as u32 - free;
         let full = if in_range {
             seen.objects.iter().filter(|o| frame::ahead(&ev, o)).count() as u32
         } else {
@@ -322,12 +346,13 @@ pub fn run_episode<C: Policy, V: Policy>(
         let position = env.s;
         let out = env.step(speed);
         // 7. rewards
-        let (r_vehicle, r_city) = rules.rewards(action, true_violation, tx);
+        let (r_vehicle, r_city) = rules.rewards(action, true_violation, tx + free); // a free-space report is a report too
         stats.steps += 1;
         stats.return_vehicle += r_vehicle;
         stats.return_city += r_city;
         stats.tx_objects += tx as u64;
-        stats.tx_bytes += rules.message.bytes(tx) as u64;
+        stats.tx_bytes += rules.message.bytes_with(tx, free) as u64;
+        stats.free_space_reports += free as u64;
         stats.full_bytes += rules.message.bytes(full) as u64;
         stats.full_objects += full as u64;
         stats.rx_objects += link.rx_objects as u64;
@@ -351,6 +376,7 @@ pub fn run_episode<C: Policy, V: Policy>(
                 in_city_range: in_range,
                 tx_objects: tx,
                 full_objects: full,
+                free_space: free,
                 rx_objects: link.rx_objects,
                 lost_objects: link.lost_objects,
                 pedestrians_in_range,

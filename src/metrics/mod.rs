@@ -108,6 +108,9 @@ pub struct SummaryRow {
     /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
     /// stale).
     pub lost_objects: Option<u64>,
+    /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
+    /// the cell road).
+    pub free_space_reports: Option<u64>,
 }
 
 /// One row of a trace: one step.
@@ -158,6 +161,9 @@ pub struct TraceRow<'a> {
     pub rx_objects: Option<u32>,
     /// Objects found lost this step: never to reach the EV (grid and SUMO).
     pub lost_objects: Option<u32>,
+    /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
+    /// the cell road).
+    pub free_space_reports: Option<u32>,
 }
 
 /// Mean over seeds of one policy at one density.
@@ -345,6 +351,9 @@ pub struct SumoSummaryRow {
     /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
     /// stale).
     pub lost_objects: Option<u64>,
+    /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
+    /// the cell road).
+    pub free_space_reports: Option<u64>,
 }
 
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of

@@ -106,6 +106,7 @@ pub fn trace_row<'a>(cfg: &LineConfig, names: &'a [String], r: &StepRecord) -> T
         tx_bytes: cfg.message.bytes(r.tx_objects),
         full_bytes: cfg.message.bytes(r.full_objects),
         rx_objects: None,
+        free_space_reports: None,
         lost_objects: None,
     }
 }
@@ -170,6 +171,7 @@ pub fn evaluate(
                 tx_bytes: stats.tx_bytes,
                 full_bytes: stats.full_bytes,
                 rx_objects: None,
+                free_space_reports: None,
                 lost_objects: None,
             })
         })

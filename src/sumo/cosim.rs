@@ -331,7 +331,13 @@ pub fn run(
                 standard_action(c.decide(label, &seen.objects), &mut message)
             }
         };
-        let tx = message.len() as u32;
+        let free = match (&city, span) {
+            (CityPolicy::Table(_), Some((_, end))) => {
+                rules.free_space(&seen, city_action, end, &mut message)
+            }
+            _ => 0,
+        };
+        let tx = message.len() as u32 - free;
         let full = if in_range {
             seen.objects
                 .iter()
@@ -354,7 +360,7 @@ pub fn run(
             true_violation,
             unavoidable,
         } = rules.judge(&ego, &[&onboard.objects, &received], &truth.objects, metres);
-        let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx);
+        let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx + free);
         let command = metres / cfg.road.step_seconds; // m/s
         let (done, hits) = bridge.act(command)?;
         for (collider, victim, with_person) in hits {
@@ -373,6 +379,7 @@ pub fn run(
             in_city_range: in_range,
             tx_objects: tx,
             full_objects: full,
+            free_space: free,
             rx_objects: link.rx_objects,
             lost_objects: link.lost_objects,
             pedestrians_in_range: seen.objects.len() as u32,
