@@ -3,6 +3,7 @@
 
     plot.py DIR [--out OUTDIR] [--range A,B] [--dmin X]
     plot.py --frontier FRONTIER.csv [--out OUTDIR]
+    plot.py --channel CHANNEL.csv [--out OUTDIR]
 
 DIR is an output directory of `goalcom eval line|grid` (or of a SUMO run): `summary.csv` (or a
 batch `results.csv`) and `trace_*.csv`. If DIR holds none of these itself, each of its
@@ -21,8 +22,9 @@ Figures (one PNG per kind and world, one panel per density, lowest seed with a l
   fig_distance_<world>.png       learned min observed/true distance vs time with D_min
                                  (Figs. 6 and 12)
   fig_summary_<world>.png        from summary.csv/results.csv with >= 2 seeds: travel time and
-                                 objects per step per policy and density; bars = mean, whiskers
-                                 = min-max over seeds
+                                 objects per step per policy and density (and bytes per step
+                                 when the CSV has tx_bytes); bars = mean, whiskers = min-max
+                                 over seeds
 
 With --frontier, the input is the `frontier.csv` of `goalcom sweep lambda` (one row per weight
 λ of the city's transmission cost, then one per baseline) and the one figure is
@@ -31,6 +33,14 @@ With --frontier, the input is the `frontier.csv` of `goalcom sweep lambda` (one 
                                  (the paper's rewards) ringed as "paper", the baselines as
                                  their own markers; marker area and label give the true D_min
                                  violations (safety)
+written into OUTDIR (default: the CSV's directory).
+
+With --channel, the input is the `channel.csv` of `goalcom sweep channel` (one row per loss,
+latency and policy) and the one figure is
+  channel.png                    two panels against the loss probability: mean travel time (s,
+                                 runs that arrived) and true D_min violations (steps, summed
+                                 over the runs); one colour per latency, learned solid with
+                                 circles, optimal dashed with squares
 written into OUTDIR (default: the CSV's directory).
 
 The city range and D_min are not in the CSVs; they default per world (cell road 2000-7500
@@ -274,6 +284,16 @@ class Trace:
         except ValueError as e:
             raise Fail(f"{path}: bad number ({e})")
         self.in_range = [r["in_city_range"] == "true" for r in rows]
+        # Bytes per step: only in newer traces (None when the column is missing or empty).
+        try:
+            self.tx_bytes = col("tx_bytes") if "tx_bytes" in columns else None
+            self.full_bytes = col("full_bytes") if "full_bytes" in columns else None
+        except ValueError as e:
+            raise Fail(f"{path}: bad number ({e})")
+        for name in ("tx_bytes", "full_bytes"):
+            v = getattr(self, name)
+            if v is not None and any(math.isnan(x) for x in v):
+                setattr(self, name, None)
         self.true_violation = [r.get("true_violation") == "true" for r in rows]
 
 
@@ -423,6 +443,13 @@ def block_means(times, values, width):
     return ts, ms
 
 
+def bytes_note(values):
+    """`, N B/step` for a trace's bytes column, or nothing when the trace has none."""
+    if not values:
+        return ""
+    return f", {sum(values) / len(values):,.4g} B/step"
+
+
 def fig_transmissions(world, runs, out_dir):
     name, _, _, _ = WORLDS[world]
     fig, axes = panels(len(runs))
@@ -432,10 +459,10 @@ def fig_transmissions(world, runs, out_dir):
         # have sent over the learned run's steps.
         if "full" in traces:
             full_run, full_label = traces["full"], "full transmission"
-            full = full_run.tx
+            full, full_bytes = full_run.tx, full_run.tx_bytes
         else:
             full_run, full_label = ref, "full transmission (same steps)"
-            full = ref.full
+            full, full_bytes = ref.full, ref.full_bytes
         shown = [("learned", ref), ("full", full_run)] if "learned" in traces else [("full", full_run)]
         # A run of thousands of steps is unreadable step by step: draw means over blocks of
         # about 1/150 of the run (the totals in the legend are exact).
@@ -454,13 +481,15 @@ def fig_transmissions(world, runs, out_dir):
         steps = max(len(full), 1)
         ft, fm = block_means(full_run.time, full, width)
         ax.plot(ft, fm, color=COLOURS["full"], linewidth=0.9, drawstyle="steps-post",
-                label=f"{full_label}: {sum(full):,.0f} sent, {sum(full) / steps:.3g}/step")
+                label=f"{full_label}: {sum(full):,.0f} sent, {sum(full) / steps:.3g}/step"
+                + bytes_note(full_bytes))
         if "learned" in traces:
             t = traces["learned"]
             n = max(len(t.tx), 1)
             lt, lm = block_means(t.time, t.tx, width)
             ax.plot(lt, lm, color=COLOURS["learned"], linewidth=1.4, drawstyle="steps-post",
-                    label=f"learned city: {sum(t.tx):,.0f} sent, {sum(t.tx) / n:.3g}/step")
+                    label=f"learned city: {sum(t.tx):,.0f} sent, {sum(t.tx) / n:.3g}/step"
+                    + bytes_note(t.tx_bytes))
         ax.set_yscale("symlog", linthresh=0.1, linscale=0.5)
         ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
         ax.set_ylim(bottom=0, top=max(2.0, max(fm + [0.0]) * 3))
@@ -535,6 +564,21 @@ def ordered_policies(names):
     return known + sorted(n for n in names if n not in POLICY_ORDER)
 
 
+def log_rates(ax, positive):
+    """A log y axis fitting the positive rates; zero bars are labelled `0` at the bottom."""
+    if not positive:
+        return
+    ax.set_yscale("log")
+    lo = min(positive) / 4
+    ax.set_ylim(bottom=lo, top=max(positive) * 30)
+    # Zero bars (e.g. silent) are not drawable on a log axis: label them at the bottom.
+    for patch in ax.patches:
+        if patch.get_height() <= 0:
+            ax.annotate("0", (patch.get_x() + patch.get_width() / 2, lo), xytext=(0, 3),
+                        textcoords="offset points", ha="center", va="bottom", fontsize=7)
+    ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+
+
 def fig_summary(world, data, out_dir):
     """Travel time and objects per step per policy and density, or None if < 2 seeds."""
     groups = {}
@@ -545,12 +589,19 @@ def fig_summary(world, data, out_dir):
     densities = sorted({k for k, _ in groups}, key=density_sort_key)
     policies = ordered_policies({p for _, p in groups})
     name, _, _, _ = WORLDS[world]
-    fig, (ax_t, ax_o) = plt.subplots(1, 2, figsize=(max(11.0, 3.2 * len(densities) + 5), 4.8))
+    # Bytes: only newer summaries have tx_bytes (and every row of the world must have it).
+    with_bytes = all(r.get("tx_bytes", "") != "" for _, r in data.rows)
+    n_panels = 3 if with_bytes else 2
+    fig, axes = plt.subplots(1, n_panels, figsize=(n_panels * max(5.5, 1.6 * len(densities) + 2.5), 4.8))
+    ax_t, ax_o = axes[0], axes[1]
+    ax_b = axes[2] if with_bytes else None
     width = 0.8 / len(policies)
     positive = []
+    positive_b = []
     seeds_seen = set()
     for j, p in enumerate(policies):
         xs, t_mean, t_err, o_mean, o_err, notes = [], [], [], [], [], []
+        b_mean, b_err = [], []
         for i, key in enumerate(densities):
             rs = groups.get((key, p))
             if not rs:
@@ -572,6 +623,12 @@ def fig_summary(world, data, out_dir):
             o_mean.append(pooled)
             o_err.append((pooled - min(per_run), max(per_run) - pooled))
             positive += [v for v in per_run + [pooled] if v > 0]
+            if with_bytes:
+                b_run = [float(r["tx_bytes"]) / max(float(r["steps"]), 1.0) for r in rs]
+                b_pool = sum(float(r["tx_bytes"]) for r in rs) / max(sum(float(r["steps"]) for r in rs), 1.0)
+                b_mean.append(b_pool)
+                b_err.append((b_pool - min(b_run), max(b_run) - b_pool))
+                positive_b += [v for v in b_run + [b_pool] if v > 0]
         colour = COLOURS.get(p, "0.5")
         ax_t.bar(xs, t_mean, width * 0.92, color=colour, label=p,
                  yerr=list(zip(*t_err)) if t_err else None, capsize=3, ecolor="0.2")
@@ -581,14 +638,16 @@ def fig_summary(world, data, out_dir):
                 text += f"\n{arrived}/{n} arr."
             ax_t.annotate(text, (x, top), xytext=(0, 3), textcoords="offset points", ha="center",
                           va="bottom", fontsize=7)
-        ax_o.bar(xs, o_mean, width * 0.92, color=colour, label=p,
-                 yerr=list(zip(*o_err)) if o_err else None, capsize=3, ecolor="0.2")
-        for x, m, (_, hi) in zip(xs, o_mean, o_err):
-            if m > 0:
-                ax_o.annotate(f"{m:.3g}", (x, m + hi), xytext=(0, 3), textcoords="offset points",
-                              ha="center", va="bottom", fontsize=7)
+        rate_bars = [(ax_o, o_mean, o_err)] + ([(ax_b, b_mean, b_err)] if with_bytes else [])
+        for ax_r, r_mean, r_err in rate_bars:
+            ax_r.bar(xs, r_mean, width * 0.92, color=colour, label=p,
+                     yerr=list(zip(*r_err)) if r_err else None, capsize=3, ecolor="0.2")
+            for x, m, (_, hi) in zip(xs, r_mean, r_err):
+                if m > 0:
+                    ax_r.annotate(f"{m:.3g}", (x, m + hi), xytext=(0, 3), textcoords="offset points",
+                                  ha="center", va="bottom", fontsize=7)
     labels = [density_label(world, k).replace(", ", "\n") for k in densities]
-    for ax in (ax_t, ax_o):
+    for ax in axes:
         ax.set_xticks(range(len(densities)))
         ax.set_xticklabels(labels)
         ax.grid(True, axis="y", alpha=0.3)
@@ -597,21 +656,18 @@ def fig_summary(world, data, out_dir):
     ax_t.set_title("travel time (runs that arrived)")
     ax_t.set_ylim(bottom=0, top=ax_t.get_ylim()[1] * 1.25)
     ax_t.legend(loc="upper center", ncol=len(policies), fontsize=9)
-    if positive:
-        ax_o.set_yscale("log")
-        lo = min(positive) / 4
-        ax_o.set_ylim(bottom=lo, top=max(positive) * 30)
-        # Zero bars (e.g. silent) are not drawable on a log axis: label them at the bottom.
-        for patch in ax_o.patches:
-            if patch.get_height() <= 0:
-                ax_o.annotate("0", (patch.get_x() + patch.get_width() / 2, lo), xytext=(0, 3),
-                              textcoords="offset points", ha="center", va="bottom", fontsize=7)
-        ax_o.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+    log_rates(ax_o, positive)
     ax_o.set_ylabel("objects sent per step (log)")
     ax_o.set_title("city transmissions")
     ax_o.legend(loc="upper center", ncol=len(policies), fontsize=9)
+    if with_bytes:
+        log_rates(ax_b, positive_b)
+        ax_b.set_ylabel("bytes sent per step (B, log)")
+        ax_b.set_title("city transmissions, bytes")
+        ax_b.legend(loc="upper center", ncol=len(policies), fontsize=9)
     seeds = f"{min(seeds_seen)}" if len(seeds_seen) == 1 else f"{min(seeds_seen)}–{max(seeds_seen)}"
-    fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean (objects: all sent / all steps), "
+    what = "objects and bytes" if with_bytes else "objects"
+    fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean ({what}: all sent / all steps), "
                  "whiskers = min–max over seeds", fontsize=12)
     fig.tight_layout()
     return save(fig, out_dir, f"fig_summary_{world}.png")
@@ -746,6 +802,100 @@ def fig_frontier(path, out_dir):
     return save(fig, out_dir, "frontier.png")
 
 
+# ---------------------------------------------------------------------------- channel
+
+CHANNEL_COLUMNS = ["loss", "latency_s", "policy", "travel_time", "true_violations", "arrived",
+                   "runs"]
+CHANNEL_STYLES = {"learned": ("-", "o"), "optimal": ("--", "s")}
+LATENCY_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+                   "#7f7f7f", "#bcbd22", "#17becf"]
+
+
+def read_channel(path):
+    """The rows of a `goalcom sweep channel` channel.csv, numbers parsed."""
+    if not os.path.isfile(path):
+        raise Fail(f"{path}: no such file")
+    columns, rows = read_csv(path)
+    missing = [c for c in CHANNEL_COLUMNS if c not in columns]
+    if missing:
+        raise Fail(f"{path}: not a goalcom channel sweep (no column {', '.join(missing)})")
+    out = []
+    try:
+        for r in rows:
+            out.append({
+                "loss": float(r["loss"]),
+                "latency_s": float(r["latency_s"]),
+                "policy": r["policy"],
+                "travel_time": num(r["travel_time"]),
+                "true_violations": int(r["true_violations"]),
+                "arrived": int(r["arrived"]),
+                "runs": int(r["runs"]),
+            })
+    except ValueError as e:
+        raise Fail(f"{path}: bad number ({e})")
+    if not out:
+        raise Fail(f"{path}: no rows")
+    return out
+
+
+def fig_channel(path, out_dir):
+    rows = read_channel(path)
+    latencies = sorted({r["latency_s"] for r in rows})
+    policies = ordered_policies({r["policy"] for r in rows})
+    losses = sorted({r["loss"] for r in rows})
+    fig, (ax_t, ax_v) = plt.subplots(1, 2, figsize=(12.8, 5.4))
+    missing_time = False
+    for i, lat in enumerate(latencies):
+        colour = LATENCY_COLOURS[i % len(LATENCY_COLOURS)]
+        for p in policies:
+            line, marker = CHANNEL_STYLES.get(p, (":", "^"))
+            pts = sorted((r for r in rows if r["latency_s"] == lat and r["policy"] == p),
+                         key=lambda r: r["loss"])
+            if not pts:
+                continue
+            label = f"{p}, latency {lat:g} s"
+            # Earlier latencies wider, so a line that a later one repeats still shows beneath.
+            wide = 1.2 * (len(latencies) - 1 - i)
+            style = dict(color=colour, linestyle=line, marker=marker, markersize=5 + wide,
+                         linewidth=(1.8 if p == "learned" else 1.4) + wide)
+            # A loss where no run arrived has no travel time: a gap in the line.
+            times = [r["travel_time"] if r["travel_time"] is not None else math.nan for r in pts]
+            missing_time |= any(math.isnan(t) for t in times)
+            ax_t.plot([r["loss"] for r in pts], times, label=label, **style)
+            ax_v.plot([r["loss"] for r in pts], [r["true_violations"] for r in pts], label=label,
+                      **style)
+    n = max(r["runs"] for r in rows)
+    for ax in (ax_t, ax_v):
+        ax.set_xlabel("loss probability of a transmission")
+        ax.set_xticks(losses)
+        ax.xaxis.set_major_formatter(FuncFormatter(count_formatter))
+        pad = (losses[-1] - losses[0]) * 0.04 or 0.02
+        ax.set_xlim(losses[0] - pad, losses[-1] + pad)
+        ax.grid(True, alpha=0.3)
+        ax.set_axisbelow(True)
+        ax.set_ylim(bottom=0)
+    ax_t.set_ylabel("mean travel time (s, runs that arrived)")
+    ax_t.set_title("travel time" + (" (gap: no run arrived)" if missing_time else ""))
+    ax_v.set_ylabel("true D_min violations (steps, summed over runs)")
+    ax_v.set_title("safety")
+    times = [r["travel_time"] for r in rows if r["travel_time"] is not None]
+    ax_t.set_ylim(top=max(times) * 1.12 if times else 1.0)
+    top = max(r["true_violations"] for r in rows)
+    ax_v.set_ylim(top=max(1.0, top * 1.15))
+    if top < 10:
+        ax_v.yaxis.get_major_locator().set_params(integer=True)
+    handles, labels = ax_t.get_legend_handles_labels()
+    # One column per latency (learned above optimal) while that fits, else four columns.
+    ncol = len(latencies) if len(latencies) <= 5 else 4
+    fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=9, frameon=False)
+    fig.suptitle(f"City → EV channel: {n} runs per point (P_enter × seeds); learned solid, "
+                 "optimal dashed, one colour per latency (wider: lower latency, so equal lines "
+                 "stay visible)", fontsize=11)
+    rows_of_legend = (len(labels) + ncol - 1) // ncol
+    fig.tight_layout(rect=(0, 0.06 * rows_of_legend + 0.02, 1, 1))
+    return save(fig, out_dir, "channel.png")
+
+
 # ---------------------------------------------------------------------------- main
 
 
@@ -774,21 +924,26 @@ def main(argv):
     ap.add_argument("dir", nargs="?", help="output directory of `goalcom eval` (or its parent)")
     ap.add_argument("--frontier", metavar="CSV", help="the frontier.csv of `goalcom sweep lambda`: "
                     "draw frontier.png instead of the per-run figures")
-    ap.add_argument("--out", help="where the PNGs go (default: DIR/figures; with --frontier, the "
-                    "CSV's directory)")
+    ap.add_argument("--channel", metavar="CSV", help="the channel.csv of `goalcom sweep channel`: "
+                    "draw channel.png instead of the per-run figures")
+    ap.add_argument("--out", help="where the PNGs go (default: DIR/figures; with --frontier or "
+                    "--channel, the CSV's directory)")
     ap.add_argument("--range", type=parse_range, help="city range A,B in position units "
                     "(default: cell road 2000,7500; grid and SUMO 60,180)")
     ap.add_argument("--dmin", type=parse_dmin, help="D_min in position units "
                     "(default: cell road 1; grid and SUMO 3)")
     args = ap.parse_args(argv)
-    if (args.dir is None) == (args.frontier is None):
-        ap.error("give either DIR or --frontier CSV")
+    if [args.dir, args.frontier, args.channel].count(None) != 2:
+        ap.error("give one of DIR, --frontier CSV or --channel CSV")
     plt.rcParams.update({"figure.dpi": DPI, "savefig.dpi": DPI, "axes.titlesize": 11})
-    if args.frontier is not None:
+    for flag, csv_path, draw in (("--frontier", args.frontier, fig_frontier),
+                                 ("--channel", args.channel, fig_channel)):
+        if csv_path is None:
+            continue
         if args.range or args.dmin:
-            ap.error("--range and --dmin do not apply to --frontier")
+            ap.error(f"--range and --dmin do not apply to {flag}")
         try:
-            fig_frontier(args.frontier, args.out or os.path.dirname(args.frontier) or ".")
+            draw(csv_path, args.out or os.path.dirname(csv_path) or ".")
         except (Fail, OSError) as e:
             print(f"{PROG}: {e}", file=sys.stderr)
             return 2

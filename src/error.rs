@@ -9,11 +9,12 @@ pub enum Error {
     #[error("{input}: {problem}")]
     Input { input: String, problem: String },
     /// Reading or writing a file failed.
-    #[error("{}: {source}", path.display())]
+    // The io error is part of the message, not a source (a field named `source` would be
+    // one): `{:#}` would print it twice.
+    #[error("{}: {cause}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
 }
 
@@ -27,10 +28,10 @@ impl Error {
     }
 
     /// A failed file operation on `path`.
-    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+    pub fn io(path: impl Into<PathBuf>, cause: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
-            source,
+            cause,
         }
     }
 }

@@ -210,6 +210,15 @@ pub fn add_free_space(
     true
 }
 
+/// Number of free-space reports among `objects`.
+#[inline]
+pub fn free_space_count(objects: &[Detection]) -> u32 {
+    objects
+        .iter()
+        .filter(|o| o.class == ObjectClass::FreeSpace)
+        .count() as u32
+}
+
 /// The vehicle's Table 1 state over what it knows (its onboard frame and the city's message):
 /// [`crate::agent::vehicle::state`] of the nearest [`standstill_distance`] ahead.
 #[inline]

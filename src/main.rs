@@ -108,6 +108,10 @@ enum Command {
         /// ahead (overrides the policy config's city.free_space_reports).
         #[arg(long)]
         free_space: bool,
+        /// A grid config (TOML, see `goalcom config show grid`) for baseline runs: message
+        /// sizes, channel, free-space reports, cpm/periodic parameters.
+        #[arg(long)]
+        grid_config: Option<PathBuf>,
         /// Options for SUMO, after `--`.
         #[arg(last = true)]
         sumo_options: Vec<String>,
@@ -166,6 +170,18 @@ enum Command {
         /// Without --plan: comma list of P_exit (line).
         #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
         p_exit: Vec<f64>,
+        /// Without --plan: comma list of City → EV loss probabilities (sumo).
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        losses: Vec<f64>,
+        /// Without --plan: comma list of City → EV latencies in seconds (sumo).
+        #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+        latencies: Vec<f64>,
+        /// Without --plan: free-space reports, comma list of false/true (sumo).
+        #[arg(long = "free-space", value_delimiter = ',', conflicts_with = "plan")]
+        free_space_axis: Vec<bool>,
+        /// Without --plan: grid policy file whose vehicle drives the cpm/periodic runs (sumo).
+        #[arg(long, conflicts_with = "plan")]
+        vehicle: Option<String>,
         /// Without --plan: one set of SUMO options, after `--`.
         #[arg(last = true, conflicts_with = "plan")]
         sumo_options: Vec<String>,
@@ -402,11 +418,15 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             policies,
             p_enter,
             p_exit,
+            losses,
+            latencies,
+            free_space_axis,
+            vehicle,
             sumo_options,
         } => {
             let plan = match plan {
                 Some(p) => cmd::batch::PlanSource::File(p),
-                None => cmd::batch::PlanSource::Flags(cmd::batch::FlagPlan {
+                None => cmd::batch::PlanSource::Flags(Box::new(cmd::batch::FlagPlan {
                     world: world.unwrap_or_default(),
                     configs,
                     demands,
@@ -415,7 +435,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     p_enter,
                     p_exit,
                     sumo_options,
-                }),
+                    losses,
+                    latencies,
+                    free_space: free_space_axis,
+                    vehicle,
+                })),
             };
             let o = cmd::batch::run(&cmd::batch::BatchArgs {
                 plan,
@@ -561,6 +585,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             loss,
             latency,
             free_space,
+            grid_config,
             sumo_options,
         } => {
             let backend = match (backend, gui) {
@@ -580,6 +605,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 loss,
                 latency,
                 free_space,
+                grid_config,
             })?;
             print(&format!(
                 "{}: {} in {} steps, travel time {}, sent {} of {} objects ({} received), min true distance {}, SUMO collisions {} ({} in camera range); wrote {}\n",

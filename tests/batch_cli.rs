@@ -480,3 +480,166 @@ fn a_killed_batch_resumes_without_partial_rows() {
     assert_eq!(left.len(), 4, "{left:?}");
     assert!(left.iter().all(|n| n.len() == 16), "{left:?}");
 }
+
+#[test]
+fn sumo_plans_sweep_the_channel_loss() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let plan = sumo_plan(
+        dir,
+        "plan.toml",
+        &["normal.sumocfg"],
+        2,
+        "policies = [\"optimal\"]\nlosses = [0.0, 0.5]",
+    );
+    let plan = plan.to_str().unwrap();
+    ok(dir, &["batch", "--plan", plan, "--out", "out"]);
+    let r = rows(&dir.join("out/results.csv"));
+    assert_eq!(r.len(), 4);
+    assert!(r.iter().all(|r| r["status"] == "ok"), "{r:?}");
+    let lossy: Vec<_> = r
+        .iter()
+        .filter(|r| r["key"].contains(";loss=0.5"))
+        .collect();
+    assert_eq!(lossy.len(), 2, "{r:?}");
+    for row in &lossy {
+        let tx: u64 = row["tx_objects"].parse().unwrap();
+        let rx: u64 = row["rx_objects"].parse().unwrap();
+        assert!(rx < tx, "loss 0.5: received {rx} of {tx}");
+    }
+    // The loss-free runs keep the keys of a plan without `losses`.
+    for row in r.iter().filter(|r| !r["key"].contains("loss=")) {
+        assert!(
+            row["key"].ends_with(&format!(";policy=optimal;seed={}", row["seed"])),
+            "{}",
+            row["key"]
+        );
+    }
+}
+
+#[test]
+fn channel_axes_are_checked_and_defaults_keep_the_plan_id() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let lossy = sumo_plan(
+        dir,
+        "lossy.toml",
+        &["normal.sumocfg"],
+        1,
+        "policies = [\"optimal\"]\nlosses = [1.5]",
+    );
+    let err = fails(
+        dir,
+        &["batch", "--plan", lossy.to_str().unwrap(), "--out", "out"],
+        "losses",
+    );
+    assert!(err.contains("not a probability"), "{err}");
+    assert!(!dir.join("out").exists());
+    for (name, extra, needle) in [
+        ("late.toml", "latencies = [-1.0]", "latencies"),
+        ("twice.toml", "losses = [0.1, 0.1]", "twice"),
+        ("free.toml", "free_space = [true, true]", "twice"),
+        ("veh.toml", "vehicle = \"nope.json\"", "vehicle"),
+    ] {
+        let p = sumo_plan(
+            dir,
+            name,
+            &["normal.sumocfg"],
+            1,
+            &format!("policies = [\"optimal\"]\n{extra}"),
+        );
+        fails(
+            dir,
+            &["batch", "--plan", p.to_str().unwrap(), "--out", "out"],
+            needle,
+        );
+        assert!(!dir.join("out").exists());
+    }
+    write(
+        &dir.join("line.toml"),
+        "world = \"line\"\nseeds = [1]\npolicies = [\"optimal\"]\nlosses = [0.0, 0.5]\n",
+    );
+    fails(
+        dir,
+        &["batch", "--plan", "line.toml", "--out", "out"],
+        "losses: applies to sumo plans",
+    );
+    assert!(!dir.join("out").exists());
+    // Explicit defaults: the same plan id and keys as none.
+    let plain = sumo_plan(
+        dir,
+        "plain.toml",
+        &["normal.sumocfg"],
+        2,
+        "policies = [\"optimal\"]",
+    );
+    let explicit = sumo_plan(
+        dir,
+        "explicit.toml",
+        &["normal.sumocfg"],
+        2,
+        "policies = [\"optimal\"]\nlosses = [0]\nlatencies = [0.0]\nfree_space = [false]",
+    );
+    let other = sumo_plan(
+        dir,
+        "other.toml",
+        &["normal.sumocfg"],
+        2,
+        "policies = [\"optimal\"]\nlosses = [0.3]",
+    );
+    let (a, b, c) = (
+        goalcom::batch::Plan::load(&plain).unwrap(),
+        goalcom::batch::Plan::load(&explicit).unwrap(),
+        goalcom::batch::Plan::load(&other).unwrap(),
+    );
+    assert_eq!(a.id, b.id);
+    assert_ne!(a.id, c.id);
+    let keys = |p: &goalcom::batch::Plan| p.runs.iter().map(|r| r.key()).collect::<Vec<_>>();
+    assert_eq!(keys(&a), keys(&b));
+    assert!(keys(&c).iter().all(|k| k.contains(";loss=0.3;seed=")));
+}
+
+#[test]
+fn a_plan_vehicle_drives_the_city_baselines_only() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    ok(dir, &["train", "grid", "--runs", "2", "--out", "grid"]);
+    ok(dir, &["train", "line", "--runs", "2", "--out", "line"]);
+    let wrong = sumo_plan(
+        dir,
+        "wrong.toml",
+        &["normal.sumocfg"],
+        1,
+        "policies = [\"cpm\"]\nvehicle = \"line/policy.json\"",
+    );
+    fails(
+        dir,
+        &["batch", "--plan", wrong.to_str().unwrap(), "--out", "out"],
+        "vehicle",
+    );
+    assert!(!dir.join("out").exists());
+    // Relative to the plan file.
+    let plan = sumo_plan(
+        dir,
+        "plan.toml",
+        &["normal.sumocfg"],
+        1,
+        "policies = [\"cpm\", \"optimal\"]\nvehicle = \"grid/policy.json\"\nlatencies = [1.0]",
+    );
+    let elsewhere = tempfile::tempdir().unwrap();
+    ok(
+        elsewhere.path(),
+        &["batch", "--plan", plan.to_str().unwrap(), "--out", "out"],
+    );
+    let r = rows(&elsewhere.path().join("out/results.csv"));
+    assert_eq!(r.len(), 2);
+    assert!(r.iter().all(|r| r["status"] == "ok"), "{r:?}");
+    let cpm = r.iter().find(|r| r["policy"] == "cpm").unwrap();
+    let opt = r.iter().find(|r| r["policy"] == "optimal").unwrap();
+    assert!(
+        cpm["key"].ends_with(";policy=cpm;vehicle=grid/policy.json;latency=1;seed=1"),
+        "{}",
+        cpm["key"]
+    );
+    assert!(!opt["key"].contains("vehicle="), "{}", opt["key"]);
+}

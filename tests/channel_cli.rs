@@ -67,6 +67,17 @@ fn sweep_channel_columns_and_counts() {
         header(&csv),
         "loss,latency_s,policy,travel_time,tx_per_step,rx_per_step,observed_violations,true_violations,observed_violations_in_range,arrived,runs"
     );
+    // The sweep draws its figure next to the CSV (python/plot.py --channel).
+    let png = std::fs::read(dir.join("s/channel.png")).unwrap();
+    assert!(
+        png.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "channel.png is not a PNG"
+    );
+    assert!(
+        png.len() > 20_000,
+        "channel.png is only {} bytes",
+        png.len()
+    );
     let rs = rows(&csv);
     assert_eq!(rs.len(), 2 * 2 * 2);
     let f =

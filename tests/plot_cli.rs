@@ -89,6 +89,12 @@ fn cell_road_and_grid_traces_become_the_paper_figures() {
         assert_png(p);
     }
 
+    // The grid summary has bytes, so fig_summary_grid has its bytes panel (checked for
+    // determinism below with the other figures).
+    assert!(common::header(&runs.join("grid/summary.csv"))
+        .split(',')
+        .any(|c| c == "tx_bytes"));
+
     // Same input, same bytes: the grid directory alone, into another folder.
     let again = dir.join("again");
     let rewritten = plot::run_with(
@@ -155,4 +161,45 @@ fn a_sumo_batch_draws_its_summary_figure() {
     let written = plot::run(&d.path().join("b")).unwrap();
     assert_eq!(names(&written), vec!["fig_summary_sumo.png"]);
     assert_png(&written[0]);
+}
+
+/// `plot::channel`: a sweep's channel.csv (one latency with a loss where no run arrived)
+/// becomes channel.png, the same bytes twice; another CSV is one error naming it.
+#[test]
+fn channel_plot_is_deterministic_and_rejects_other_csvs() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let csv = dir.join("channel.csv");
+    std::fs::write(
+        &csv,
+        "loss,latency_s,policy,travel_time,tx_per_step,rx_per_step,observed_violations,\
+         true_violations,observed_violations_in_range,arrived,runs\n\
+         0.0,0.0,learned,40.5,0.5,0.5,0,0,0,4,4\n\
+         0.0,0.0,optimal,38.0,1.0,1.0,0,0,0,4,4\n\
+         0.0,1.0,learned,41.5,0.5,0.5,0,1,0,4,4\n\
+         0.0,1.0,optimal,39.0,1.0,1.0,0,0,0,4,4\n\
+         0.5,0.0,learned,45.5,0.5,0.25,0,3,0,4,4\n\
+         0.5,0.0,optimal,,1.0,0.5,0,2,0,0,4\n\
+         0.5,1.0,learned,47.5,0.5,0.25,0,5,0,4,4\n\
+         0.5,1.0,optimal,43.0,1.0,0.5,0,4,0,4,4\n",
+    )
+    .unwrap();
+    let first = plot::channel(&csv, &dir.join("a")).unwrap();
+    assert_eq!(first, dir.join("a/channel.png"));
+    let again = plot::channel(&csv, &dir.join("b")).unwrap();
+    assert!(
+        assert_png(&first) == assert_png(&again),
+        "channel.png bytes differ"
+    );
+
+    std::fs::write(dir.join("other.csv"), "policy,seed\nlearned,1\n").unwrap();
+    let msg = plot::channel(&dir.join("other.csv"), dir)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.starts_with("plot: ") && msg.contains("other.csv"),
+        "{msg}"
+    );
+    assert!(msg.contains("not a goalcom channel sweep"), "{msg}");
+    assert_eq!(msg.lines().count(), 1, "{msg}");
 }

@@ -12,13 +12,27 @@
 //! sumo_options = [[], ["--step-length", "0.5"]]    # sumo only; default [[]]
 //! p_enter = [0.01, 0.05]                           # line/grid (defaults as `goalcom eval`)
 //! p_exit = [0.5]                                   # line only
+//! losses = [0.0, 0.3]                              # sumo only: City → EV loss; default [0]
+//! latencies = [0.0, 1.0]                           # sumo only: City → EV latency, s; default [0]
+//! free_space = [false, true]                       # sumo only: free-space reports; default [false]
+//! vehicle = "out/train/policy.json"                # sumo only: the vehicle of cpm/periodic runs
 //! ```
 //!
+//! `losses`, `latencies` and `free_space` are axes like the others (`goalcom sumo --loss`,
+//! `--latency`, `--free-space`); a loss is in [0, 1], a latency 0 s or more. Their defaults
+//! (0, 0, false) pass no flag, so a run keeps its own channel (a policy file's config; a perfect
+//! channel and no free-space reports for the baselines). `vehicle` is one grid policy file
+//! whose vehicle drives the cpm and periodic runs (`goalcom sumo --vehicle`; default the Table 1
+//! rule); the plan must then have cpm or periodic among its policies, and the other runs ignore
+//! it.
+//!
 //! The runs are the product of the axes, in a fixed order (config, demand, options, policy,
-//! p_enter, p_exit, seed; the last varies fastest). Each run has a key naming its values, and
-//! the plan an id: FNV-1a 64 of the canonical plan (its axes as written, seeds expanded) and of
-//! the content of every file it names (configs, demands, policy files; not the files those
-//! include). Paths enter keys and the id as written, so shards run on hosts that mount the
+//! loss, latency, free_space, p_enter, p_exit, seed; the last varies fastest). Each run has a
+//! key naming its values (`loss=`, `latency=`, `free_space=` and `vehicle=` only when not the
+//! default, so plans without them keep their keys), and the plan an id: FNV-1a 64 of the
+//! canonical plan (its axes as written, seeds expanded; the new sumo keys only when not the
+//! default) and of the content of every file it names (configs, demands, policy files, the
+//! vehicle; not the files those include). Paths enter keys and the id as written, so shards run on hosts that mount the
 //! project in different places still agree.
 
 use crate::cmd::args;
@@ -101,6 +115,18 @@ pub struct PlanSpec {
     /// P_exit values (line only).
     #[serde(default)]
     pub p_exit: Option<Vec<f64>>,
+    /// City → EV loss probabilities (sumo only); default `[0]`.
+    #[serde(default)]
+    pub losses: Option<Vec<f64>>,
+    /// City → EV latencies in seconds (sumo only); default `[0]`.
+    #[serde(default)]
+    pub latencies: Option<Vec<f64>>,
+    /// Free-space reports off/on (sumo only); default `[false]`.
+    #[serde(default)]
+    pub free_space: Option<Vec<bool>>,
+    /// The grid policy file whose vehicle drives the cpm/periodic runs (sumo only).
+    #[serde(default)]
+    pub vehicle: Option<String>,
 }
 
 /// One run of a plan.
@@ -124,6 +150,14 @@ pub struct Run {
     pub p_enter: Option<f64>,
     /// P_exit (line).
     pub p_exit: Option<f64>,
+    /// City → EV loss (sumo; 0 = the run's own channel).
+    pub loss: f64,
+    /// City → EV latency in seconds (sumo; 0 = the run's own channel).
+    pub latency: f64,
+    /// Free-space reports on (sumo).
+    pub free_space: bool,
+    /// The vehicle's policy file as written (sumo cpm/periodic runs only).
+    pub vehicle: Option<String>,
     /// The plan's directory, against which the paths resolve.
     pub base: PathBuf,
 }
@@ -155,14 +189,29 @@ impl Run {
     /// The run's key: `world=…;` then the values that apply to its world.
     pub fn key(&self) -> String {
         match self.world {
-            World::Sumo => format!(
-                "world=sumo;config={};demand={};options={};policy={};seed={}",
-                self.config,
-                self.demand,
-                options_text(&self.options),
-                self.policy,
-                self.seed
-            ),
+            World::Sumo => {
+                let mut extra = String::new();
+                if let Some(v) = &self.vehicle {
+                    extra.push_str(&format!(";vehicle={v}"));
+                }
+                if self.loss != 0.0 {
+                    extra.push_str(&format!(";loss={}", self.loss));
+                }
+                if self.latency != 0.0 {
+                    extra.push_str(&format!(";latency={}", self.latency));
+                }
+                if self.free_space {
+                    extra.push_str(";free_space=true");
+                }
+                format!(
+                    "world=sumo;config={};demand={};options={};policy={}{extra};seed={}",
+                    self.config,
+                    self.demand,
+                    options_text(&self.options),
+                    self.policy,
+                    self.seed
+                )
+            }
             World::Line => format!(
                 "world=line;policy={};p_enter={};p_exit={};seed={}",
                 self.policy,
@@ -213,6 +262,18 @@ impl Run {
                 a.extend(["--seed".into(), self.seed.to_string().into()]);
                 if !self.demand.is_empty() {
                     a.extend(["--demand".into(), self.resolve(&self.demand)]);
+                }
+                if let Some(v) = &self.vehicle {
+                    a.extend(["--vehicle".into(), self.resolve(v)]);
+                }
+                if self.loss != 0.0 {
+                    a.extend(["--loss".into(), self.loss.to_string().into()]);
+                }
+                if self.latency != 0.0 {
+                    a.extend(["--latency".into(), self.latency.to_string().into()]);
+                }
+                if self.free_space {
+                    a.push("--free-space".into());
                 }
                 a.extend(["--out".into(), out.as_os_str().to_owned()]);
                 if !self.options.is_empty() {
@@ -304,7 +365,25 @@ struct Canonical<'a> {
     sumo_options: &'a [Vec<String>],
     p_enter: &'a [Option<f64>],
     p_exit: &'a [Option<f64>],
+    #[serde(skip_serializing_if = "is_default_zero")]
+    losses: &'a [f64],
+    #[serde(skip_serializing_if = "is_default_zero")]
+    latencies: &'a [f64],
+    #[serde(skip_serializing_if = "is_default_false")]
+    free_space: &'a [bool],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    vehicle: Option<&'a str>,
     files: BTreeMap<String, String>,
+}
+
+/// Whether an axis is the default `[0]` (left out of the id, so older plans keep theirs).
+fn is_default_zero(v: &&[f64]) -> bool {
+    *v == [0.0]
+}
+
+/// Whether an axis is the default `[false]`.
+fn is_default_false(v: &&[bool]) -> bool {
+    *v == [false]
 }
 
 /// Options SUMO runs must not set: the plan's axes set them.
@@ -349,6 +428,74 @@ impl Plan {
             files.insert(p.to_string(), format!("{:016x}", fnv1a64(&bytes)));
             Ok(())
         };
+        // The channel axes and the vehicle (sumo only).
+        let sumo_keys = [
+            ("losses", spec.losses.is_some()),
+            ("latencies", spec.latencies.is_some()),
+            ("free_space", spec.free_space.is_some()),
+            ("vehicle", spec.vehicle.is_some()),
+        ];
+        if !sumo {
+            if let Some((name, _)) = sumo_keys.iter().find(|(_, given)| *given) {
+                return Err(Error::input(
+                    field(name),
+                    format!("applies to sumo plans, not to {}", spec.world.name()),
+                ));
+            }
+        }
+        // +0.0 turns -0 into 0, so it is the default and keys and ids agree.
+        let losses: Vec<f64> = spec
+            .losses
+            .clone()
+            .unwrap_or_else(|| vec![0.0])
+            .into_iter()
+            .map(|p| p + 0.0)
+            .collect();
+        for p in &losses {
+            check_probability(&field("losses"), *p)?;
+        }
+        let latencies: Vec<f64> = spec
+            .latencies
+            .clone()
+            .unwrap_or_else(|| vec![0.0])
+            .into_iter()
+            .map(|s| s + 0.0)
+            .collect();
+        for s in &latencies {
+            if !(s.is_finite() && *s >= 0.0) {
+                return Err(Error::input(
+                    field("latencies"),
+                    format!("{s} is not a delay of 0 s or more"),
+                ));
+            }
+        }
+        for (name, list) in [("losses", &losses), ("latencies", &latencies)] {
+            let bits: Vec<String> = list.iter().map(|p| p.to_string()).collect();
+            nonempty_unique(&field(name), &bits)?;
+        }
+        let free_space = spec.free_space.clone().unwrap_or_else(|| vec![false]);
+        nonempty_unique(&field("free_space"), &free_space)?;
+        if let Some(v) = &spec.vehicle {
+            if !spec
+                .policies
+                .iter()
+                .any(|p| PolicyKind::standard(p).is_some())
+            {
+                return Err(Error::input(
+                    field("vehicle"),
+                    "drives the cpm and periodic runs only, and the plan's policies have neither",
+                ));
+            }
+            let full = base.join(v);
+            if !full.is_file() {
+                return Err(Error::input(
+                    field("vehicle"),
+                    format!("{v}: no such file (paths are relative to the plan's directory)"),
+                ));
+            }
+            load_grid_policy(&full).map_err(|e| Error::input(field("vehicle"), e.to_string()))?;
+            hash_file("vehicle", v)?;
+        }
         // Per-world axes.
         let (configs, demands, options, p_enters, p_exits): Axes = if sumo {
             for (name, given) in [
@@ -494,6 +641,10 @@ impl Plan {
             sumo_options: &options,
             p_enter: &p_enters,
             p_exit: &p_exits,
+            losses: &losses,
+            latencies: &latencies,
+            free_space: &free_space,
+            vehicle: spec.vehicle.as_deref(),
             files,
         };
         let json =
@@ -504,21 +655,35 @@ impl Plan {
             for demand in &demands {
                 for opts in &options {
                     for policy in &spec.policies {
-                        for p_enter in &p_enters {
-                            for p_exit in &p_exits {
-                                for seed in &seeds {
-                                    runs.push(Run {
-                                        index: runs.len(),
-                                        world: spec.world,
-                                        config: config.clone(),
-                                        demand: demand.clone(),
-                                        seed: *seed,
-                                        policy: policy.clone(),
-                                        options: opts.clone(),
-                                        p_enter: *p_enter,
-                                        p_exit: *p_exit,
-                                        base: base.to_path_buf(),
-                                    });
+                        let vehicle = spec
+                            .vehicle
+                            .clone()
+                            .filter(|_| PolicyKind::standard(policy).is_some());
+                        for loss in &losses {
+                            for latency in &latencies {
+                                for free in &free_space {
+                                    for p_enter in &p_enters {
+                                        for p_exit in &p_exits {
+                                            for seed in &seeds {
+                                                runs.push(Run {
+                                                    index: runs.len(),
+                                                    world: spec.world,
+                                                    config: config.clone(),
+                                                    demand: demand.clone(),
+                                                    seed: *seed,
+                                                    policy: policy.clone(),
+                                                    options: opts.clone(),
+                                                    p_enter: *p_enter,
+                                                    p_exit: *p_exit,
+                                                    loss: *loss,
+                                                    latency: *latency,
+                                                    free_space: *free,
+                                                    vehicle: vehicle.clone(),
+                                                    base: base.to_path_buf(),
+                                                });
+                                            }
+                                        }
+                                    }
                                 }
                             }
                         }
@@ -591,6 +756,10 @@ mod tests {
             sumo_options: None,
             p_enter: Some(vec![0.01, 0.05]),
             p_exit: None,
+            losses: None,
+            latencies: None,
+            free_space: None,
+            vehicle: None,
         }
     }
 
@@ -646,6 +815,46 @@ mod tests {
         let args = plan.runs[0].worker_args(Path::new("o"));
         let i = args.iter().position(|a| a == "--policy").unwrap();
         assert_eq!(args[i + 1], "cpm");
+    }
+
+    #[test]
+    fn channel_axes_multiply_sumo_plans_and_reach_the_workers() {
+        let sumo = |losses: Option<Vec<f64>>, free: Option<Vec<bool>>| PlanSpec {
+            world: World::Sumo,
+            configs: vec!["sumo/default/normal.sumocfg".into()],
+            p_enter: None,
+            losses,
+            free_space: free,
+            ..line_spec(&["optimal"])
+        };
+        let base = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let plain = Plan::new(&sumo(None, None), base, "plan").unwrap();
+        let zero = Plan::new(&sumo(Some(vec![-0.0]), Some(vec![false])), base, "plan").unwrap();
+        assert_eq!(plain.id, zero.id);
+        assert_eq!(plain.runs, zero.runs);
+        assert!(!plain.runs[0]
+            .worker_args(Path::new("o"))
+            .contains(&"--loss".into()));
+        let plan = Plan::new(&sumo(Some(vec![0.0, 0.25]), Some(vec![true])), base, "plan").unwrap();
+        assert_ne!(plan.id, plain.id);
+        assert_eq!(plan.runs.len(), 2 * 3);
+        let last = plan.runs.last().unwrap();
+        assert!(last
+            .key()
+            .ends_with(";policy=optimal;loss=0.25;free_space=true;seed=3"));
+        let args = last.worker_args(Path::new("o"));
+        let i = args.iter().position(|a| a == "--loss").unwrap();
+        assert_eq!(args[i + 1], "0.25");
+        assert!(args.contains(&"--free-space".into()));
+        // A vehicle needs a cpm or periodic run.
+        let mut s = sumo(None, None);
+        s.vehicle = Some("Cargo.toml".into());
+        let e = Plan::new(&s, base, "plan").unwrap_err();
+        assert!(e.to_string().contains("vehicle"), "{e}");
+        let mut s = line_spec(&["optimal"]);
+        s.latencies = Some(vec![1.0]);
+        let e = Plan::new(&s, base, "plan").unwrap_err();
+        assert!(e.to_string().contains("latencies: applies to sumo"), "{e}");
     }
 
     #[test]

@@ -16,7 +16,7 @@ pub enum PlanSource {
     /// A plan file.
     File(PathBuf),
     /// A plan from flags (paths relative to the current directory).
-    Flags(FlagPlan),
+    Flags(Box<FlagPlan>),
 }
 
 /// The plan flags of `goalcom batch` (the common cases without a plan file). Each list is one
@@ -39,6 +39,14 @@ pub struct FlagPlan {
     pub p_exit: Vec<f64>,
     /// One set of SUMO options.
     pub sumo_options: Vec<String>,
+    /// City → EV loss probabilities (sumo).
+    pub losses: Vec<f64>,
+    /// City → EV latencies in seconds (sumo).
+    pub latencies: Vec<f64>,
+    /// Free-space reports off/on (sumo).
+    pub free_space: Vec<bool>,
+    /// The vehicle of the cpm/periodic runs (sumo).
+    pub vehicle: Option<String>,
 }
 
 impl FlagPlan {
@@ -69,6 +77,10 @@ impl FlagPlan {
             sumo_options: (!self.sumo_options.is_empty()).then(|| vec![self.sumo_options.clone()]),
             p_enter: some(&self.p_enter),
             p_exit: some(&self.p_exit),
+            losses: some(&self.losses),
+            latencies: some(&self.latencies),
+            free_space: (!self.free_space.is_empty()).then(|| self.free_space.clone()),
+            vehicle: self.vehicle.clone(),
         })
     }
 }

@@ -110,6 +110,7 @@ pub fn run(out: &Path) -> Result<String> {
                     loss: None,
                     latency: None,
                     free_space: false,
+                    grid_config: None,
                 })?;
                 sumo_rows.push((density.to_string(), row));
             }

@@ -58,6 +58,22 @@ pub fn frontier(csv: &Path, out: &Path) -> Result<Vec<PathBuf>> {
     )
 }
 
+/// Draws the loss/latency sweep of `goalcom sweep channel` from its `channel.csv` into
+/// `out/channel.png` (`plot.py --channel CSV --out OUT`): travel time and true violations
+/// against the loss, one line per latency and policy. Returns the PNG written.
+pub fn channel(csv: &Path, out: &Path) -> Result<PathBuf> {
+    let written = script(
+        &["--channel".into(), csv.into(), "--out".into(), out.into()],
+        csv,
+    )?;
+    written.into_iter().next().ok_or_else(|| {
+        Error::input(
+            CONTEXT,
+            format!("{SCRIPT} --channel {} wrote no figure", csv.display()),
+        )
+    })
+}
+
 /// Runs `python/plot.py args…` with the venv's Python; `input` names what is plotted in a
 /// crash's error line. Returns the paths of the script's `wrote <path>` lines.
 fn script(args: &[OsString], input: &Path) -> Result<Vec<PathBuf>> {

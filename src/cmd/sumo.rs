@@ -4,9 +4,8 @@
 //! and the vehicle is the grid policy file of `--vehicle` (default: the Table 1 rule).
 
 use super::eval::load_grid_policy;
-use crate::agent::standard::{CpmCity, PeriodicCity, StandardCityConfig};
+use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::error::{check_probability, Error, Result};
-use crate::grid::config::GridConfig;
 use crate::grid::eval::{tables, trace_row};
 use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SumoSummaryRow, TraceRow};
@@ -41,6 +40,9 @@ pub struct SumoArgs {
     pub latency: Option<f64>,
     /// Turns free-space reports on (`--free-space`).
     pub free_space: bool,
+    /// A grid config (TOML) for runs without a policy file: baselines, and cpm/periodic
+    /// without `--vehicle` (`--grid-config`).
+    pub grid_config: Option<PathBuf>,
 }
 
 /// A file the user named must exist.
@@ -125,17 +127,30 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
             "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
         ));
     }
+    let own_config = || super::train::grid_config(a.grid_config.as_deref());
     let (kind, mut cfg, learned) = match (PolicyKind::baseline(&a.policy), standard) {
-        (Some(kind), _) => (kind, GridConfig::default(), None),
+        (Some(kind), _) => (kind, own_config()?, None),
         (None, Some(kind)) => match &a.vehicle {
             Some(v) => {
+                if let Some(c) = &a.grid_config {
+                    return Err(Error::input(
+                        format!("--grid-config {}", c.display()),
+                        "--vehicle's policy file carries its own config",
+                    ));
+                }
                 must_exist("--vehicle", v)?;
                 let (cfg, pair) = load_grid_policy(v)?;
                 (kind, cfg, Some(pair))
             }
-            None => (kind, GridConfig::default(), None),
+            None => (kind, own_config()?, None),
         },
         (None, None) => {
+            if let Some(c) = &a.grid_config {
+                return Err(Error::input(
+                    format!("--grid-config {}", c.display()),
+                    "a policy file carries its own config; give --grid-config only with a baseline",
+                ));
+            }
             let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
             (PolicyKind::Learned, cfg, Some(pair))
         }
@@ -162,7 +177,7 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         (PolicyKind::Cpm | PolicyKind::Periodic, Some(pair)) => pair.clone(),
         _ => tables(kind, &rules, learned.as_ref()),
     };
-    let standard_cfg = StandardCityConfig::default();
+    let standard_cfg = &cfg.standard;
     let city = match kind {
         PolicyKind::Cpm => CityPolicy::Cpm(CpmCity::new(&standard_cfg.cpm, cfg.road.step_seconds)),
         PolicyKind::Periodic => CityPolicy::Periodic(PeriodicCity::new(&standard_cfg.periodic)),

@@ -16,6 +16,10 @@
 //! | `observed_violations`, `true_violations`, `observed_violations_in_range` | totals over the runs |
 //! | `arrived`, `runs` | runs that arrived, and runs |
 //!
+//! `DIR/channel.png` (`python/plot.py --channel`) draws travel time and true violations
+//! against the loss, one line per latency and policy; a failure to draw it is an error and
+//! leaves neither file.
+//!
 //! The pedestrians of a run depend on its seed and P_enter only, and the channel's draws on
 //! them too (one draw per transmission), so every cell of the sweep meets the same roads.
 
@@ -28,7 +32,8 @@ use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SummaryRow};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::path::Path;
+use std::fs;
+use std::path::{Path, PathBuf};
 
 /// Flags of `goalcom sweep channel`.
 pub struct SweepChannelArgs<'a> {
@@ -171,9 +176,43 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
             rows.push(aggregate(*loss, *latency_s, policy.name(), &mine));
         }
     }
-    crate::io::ensure_dir(a.out)?;
-    crate::io::write_csv(&a.out.join("channel.csv"), &rows)?;
+    write_and_plot(a.out, &rows)?;
     Ok(rows)
+}
+
+/// Writes `out/channel.csv` and draws `out/channel.png` from it (`python/plot.py --channel`).
+/// Like `sweep lambda`, both are made in a working folder inside `out` and moved in only when
+/// the plot succeeded: a failure leaves the earlier contents of `out` as they were, and removes
+/// `out` and the parents made for it if they are left empty.
+fn write_and_plot(out: &Path, rows: &[ChannelRow]) -> Result<()> {
+    let created: Vec<PathBuf> = out
+        .ancestors()
+        .take_while(|p| !p.as_os_str().is_empty() && !p.exists())
+        .map(Path::to_path_buf)
+        .collect();
+    let work = out.join(format!(".sweep-channel-{}.tmp", std::process::id()));
+    let staged = (|| -> Result<()> {
+        crate::io::ensure_dir(out)?;
+        if work.exists() {
+            fs::remove_dir_all(&work).map_err(|e| Error::io(&work, e))?;
+        }
+        fs::create_dir(&work).map_err(|e| Error::io(&work, e))?;
+        let csv = work.join("channel.csv");
+        crate::io::write_csv(&csv, rows)?;
+        super::plot::channel(&csv, &work)?;
+        for name in ["channel.csv", "channel.png"] {
+            let to = out.join(name);
+            fs::rename(work.join(name), &to).map_err(|e| Error::io(&to, e))?;
+        }
+        fs::remove_dir(&work).map_err(|e| Error::io(&work, e))
+    })();
+    if staged.is_err() {
+        let _ = fs::remove_dir_all(&work);
+        for d in &created {
+            let _ = fs::remove_dir(d); // only if empty
+        }
+    }
+    staged
 }
 
 /// A markdown table of the sweep.

@@ -46,6 +46,8 @@ pub struct GridConfig {
     /// The City → EV channel: loss, latency, bandwidth, ageing (default: a perfect channel;
     /// see `crate::channel`).
     pub channel: crate::channel::ChannelConfig,
+    /// Parameters of the standard city baselines `cpm` and `periodic` (used by `goalcom sumo`).
+    pub standard: crate::agent::standard::StandardCityConfig,
 }
 
 /// The 2D road.

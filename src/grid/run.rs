@@ -324,8 +324,9 @@ pub fn run_episode<C: Policy, V: Policy>(
         // the channel: the EV gets what arrives this step, aged
         let now = env.t as f64 * rules.step_seconds;
         channel.send(now, message, &rules.message);
-        let link = channel.deliver(now, received);
-        // 3. the vehicle acts
+        let mut link = channel.deliver(now, received);
+        link.rx_objects -= frame::free_space_count(received); // objects only, like tx
+                                                              // 3. the vehicle acts
         let state = rules.vehicle_state(onboard, received);
         if let Some((s, a, r)) = pending_vehicle.take() {
             vehicle.learn(s, a, r, Some(state));

@@ -348,8 +348,9 @@ pub fn run(
         };
         // the channel
         channel.send(label, &message, &rules.message);
-        let link = channel.deliver(label, &mut received);
-        // the vehicle
+        let mut link = channel.deliver(label, &mut received);
+        link.rx_objects -= frame::free_space_count(&received); // objects only, like tx
+                                                               // the vehicle
         let state = rules.vehicle_state(&onboard, &received);
         let action = vehicle.act(state);
         let metres = rules.speeds[action]; // per grid step
