@@ -65,7 +65,7 @@ fn sweep_channel_columns_and_counts() {
     let csv = dir.join("s/channel.csv");
     assert_eq!(
         header(&csv),
-        "loss,latency_s,policy,travel_time,tx_per_step,rx_per_step,observed_violations,true_violations,observed_violations_in_range,arrived,runs"
+        "loss,latency_s,policy,travel_time,tx_per_step,rx_per_step,observed_violations,true_violations,observed_violations_in_range,arrived,runs,tx_bytes_per_step"
     );
     // The sweep draws its figure next to the CSV (python/plot.py --channel).
     let png = std::fs::read(dir.join("s/channel.png")).unwrap();

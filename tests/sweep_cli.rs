@@ -9,7 +9,7 @@ use common::{fails_one_line, header, ok, rows};
 use std::collections::HashMap;
 use std::path::Path;
 
-const COLUMNS: &str = "policy,lambda,per_object,travel_time,tx_per_step,full_per_step,tx_objects,steps,arrived,runs,observed_violations,true_violations,observed_violations_in_range";
+const COLUMNS: &str = "policy,lambda,per_object,travel_time,tx_per_step,full_per_step,tx_objects,steps,arrived,runs,observed_violations,true_violations,observed_violations_in_range,tx_bytes_per_step,full_bytes_per_step";
 const PNG_MAGIC: &[u8] = b"\x89PNG\r\n\x1a\n";
 
 fn num(row: &HashMap<String, String>, col: &str) -> f64 {

@@ -110,6 +110,7 @@ pub struct SweepArgs<'a> {
 /// | `per_object` | the city's reward per pedestrian sent that λ trained with, −λ·\|per_object of the config\|; empty for a baseline |
 /// | `travel_time` | mean travel time in seconds over the runs that arrived; empty if none did |
 /// | `tx_per_step` | objects the city sent per step: `tx_objects / steps` |
+/// | `tx_bytes_per_step`, `full_bytes_per_step` | (last columns) bytes sent per step, and what full transmission would send |
 /// | `full_per_step` | objects full transmission would have sent per step, over the same steps |
 /// | `tx_objects` | objects sent, summed over the runs |
 /// | `steps` | steps, summed over the runs |
@@ -146,6 +147,10 @@ pub struct FrontierRow {
     pub true_violations: u64,
     /// Observed violations in the city's range (empty on the cell road).
     pub observed_violations_in_range: Option<u64>,
+    /// Bytes the city sent per step (`tx_bytes / steps`).
+    pub tx_bytes_per_step: f64,
+    /// Bytes full transmission would send per step.
+    pub full_bytes_per_step: f64,
 }
 
 impl FrontierRow {
@@ -185,6 +190,8 @@ impl FrontierRow {
                 .iter()
                 .map(|r| r.observed_violations_in_range.map(u64::from))
                 .sum(),
+            tx_bytes_per_step: per_step(rows.iter().map(|r| r.tx_bytes).sum()),
+            full_bytes_per_step: per_step(rows.iter().map(|r| r.full_bytes).sum()),
         }
     }
 }

@@ -12,6 +12,7 @@
 //! | `policy` | `learned` or `optimal` |
 //! | `travel_time` | mean travel time (s) of the runs that arrived; empty if none did |
 //! | `tx_per_step` | objects the city sent, per step (all runs' steps) |
+//! | `tx_bytes_per_step` | (last column) bytes the city sent, per step |
 //! | `rx_per_step` | objects the channel delivered to the EV, per step |
 //! | `observed_violations`, `true_violations`, `observed_violations_in_range` | totals over the runs |
 //! | `arrived`, `runs` | runs that arrived, and runs |
@@ -76,6 +77,8 @@ pub struct ChannelRow {
     pub arrived: usize,
     /// Runs.
     pub runs: usize,
+    /// Bytes the city sent per step.
+    pub tx_bytes_per_step: f64,
 }
 
 /// Parses a comma list of latencies (seconds, ≥ 0).
@@ -117,6 +120,7 @@ fn aggregate(loss: f64, latency_s: f64, policy: &str, rows: &[&SummaryRow]) -> C
             .sum(),
         arrived: rows.iter().filter(|r| r.arrived).count(),
         runs: rows.len(),
+        tx_bytes_per_step: rows.iter().map(|r| r.tx_bytes).sum::<u64>() as f64 / steps,
     }
 }
 
