@@ -81,6 +81,9 @@ WORLDS = {
     "sumo": ("SUMO", "m", (60.0, 180.0), 3.0),
 }
 POLICY_ORDER = ["learned", "optimal", "full", "silent"]
+# Colours for policy variants (a policy under several batch axes).
+PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+           "#bcbd22", "#17becf"]
 COLOURS = {
     "learned": "#1f77b4",
     "optimal": "#ff7f0e",
@@ -579,15 +582,32 @@ def log_rates(ax, positive):
     ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
 
 
+# Parts of a batch run key that make runs of one policy differ (see src/batch/plan.rs).
+VARIANT_PARTS = ("vehicle", "loss", "latency", "free_space")
+
+
+def policy_label(r):
+    """The bar label of a summary or batch row: the policy (a policy file's name without its
+    folders), plus the batch axes that set this run apart (loss, latency, free space, …)."""
+    policy = r["policy"]
+    if policy.endswith(".json"):
+        policy = "learned (" + os.path.basename(os.path.dirname(policy) or policy) + ")"
+    parts = [kv for kv in r.get("key", "").split(";") if kv.split("=", 1)[0] in VARIANT_PARTS]
+    if r.get("options", ""):
+        parts.append(r["options"])
+    return policy + (" " + " ".join(parts) if parts else "")
+
+
 def fig_summary(world, data, out_dir):
     """Travel time and objects per step per policy and density, or None if < 2 seeds."""
     groups = {}
     for key, r in data.rows:
-        groups.setdefault((key, r["policy"]), []).append(r)
+        groups.setdefault((key, policy_label(r)), []).append(r)
     if not groups or max(len(rs) for rs in groups.values()) < 2:
         return None
     densities = sorted({k for k, _ in groups}, key=density_sort_key)
     policies = ordered_policies({p for _, p in groups})
+    variants = any(" " in p for p in policies)
     name, _, _, _ = WORLDS[world]
     # Bytes: only newer summaries have tx_bytes (and every row of the world must have it).
     with_bytes = all(r.get("tx_bytes", "") != "" for _, r in data.rows)
@@ -629,7 +649,8 @@ def fig_summary(world, data, out_dir):
                 b_mean.append(b_pool)
                 b_err.append((b_pool - min(b_run), max(b_run) - b_pool))
                 positive_b += [v for v in b_run + [b_pool] if v > 0]
-        colour = COLOURS.get(p, "0.5")
+        base = p.split(" ")[0]
+        colour = COLOURS.get(p, COLOURS.get(base, "0.5")) if p == base else PALETTE[j % len(PALETTE)]
         ax_t.bar(xs, t_mean, width * 0.92, color=colour, label=p,
                  yerr=list(zip(*t_err)) if t_err else None, capsize=3, ecolor="0.2")
         for x, top, m, arrived, n in notes:
@@ -655,21 +676,30 @@ def fig_summary(world, data, out_dir):
     ax_t.set_ylabel("travel time (s)")
     ax_t.set_title("travel time (runs that arrived)")
     ax_t.set_ylim(bottom=0, top=ax_t.get_ylim()[1] * 1.25)
-    ax_t.legend(loc="upper center", ncol=len(policies), fontsize=9)
+    if not variants:
+        ax_t.legend(loc="upper center", ncol=len(policies), fontsize=9)
     log_rates(ax_o, positive)
     ax_o.set_ylabel("objects sent per step (log)")
     ax_o.set_title("city transmissions")
-    ax_o.legend(loc="upper center", ncol=len(policies), fontsize=9)
+    if not variants:
+        ax_o.legend(loc="upper center", ncol=len(policies), fontsize=9)
     if with_bytes:
         log_rates(ax_b, positive_b)
         ax_b.set_ylabel("bytes sent per step (B, log)")
         ax_b.set_title("city transmissions, bytes")
-        ax_b.legend(loc="upper center", ncol=len(policies), fontsize=9)
+        if not variants:
+            ax_b.legend(loc="upper center", ncol=len(policies), fontsize=9)
     seeds = f"{min(seeds_seen)}" if len(seeds_seen) == 1 else f"{min(seeds_seen)}–{max(seeds_seen)}"
     what = "objects and bytes" if with_bytes else "objects"
     fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean ({what}: all sent / all steps), "
                  "whiskers = min–max over seeds", fontsize=12)
-    fig.tight_layout()
+    if variants:
+        # Long labels (batch axes): one legend below the panels instead of one per panel.
+        handles, labels = ax_t.get_legend_handles_labels()
+        fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 3), fontsize=9)
+        fig.tight_layout(rect=(0, 0.06 + 0.05 * ((len(labels) - 1) // 3), 1, 1))
+    else:
+        fig.tight_layout()
     return save(fig, out_dir, f"fig_summary_{world}.png")
 
 

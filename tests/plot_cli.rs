@@ -136,7 +136,8 @@ fn a_directory_without_goalcom_output_is_an_error_naming_it() {
     assert!(msg.contains("no such directory"), "{msg}");
 }
 
-/// A batch `results.csv` (SUMO world: `p_enter` empty, `config` instead of `scenario`) draws
+/// A batch `results.csv` (SUMO world: `p_enter` empty, `config` instead of `scenario`, a
+/// free-space axis that tells runs of one policy apart) draws
 /// the per-policy summary figure.
 #[test]
 fn a_sumo_batch_draws_its_summary_figure() {
@@ -154,6 +155,8 @@ fn a_sumo_batch_draws_its_summary_figure() {
             "1..2",
             "--policies",
             "optimal,silent",
+            "--free-space",
+            "false,true",
             "--out",
             "b",
         ],
