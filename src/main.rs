@@ -335,13 +335,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out,
         } => {
             let o = cmd::train::run_grid(config.as_deref(), runs, seed, &out)?;
-            let greedy: Vec<String> = o
-                .policy
-                .vehicle
-                .greedy
-                .iter()
-                .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
-                .collect();
+            let greedy = o.policy.vehicle.greedy_pairs();
             print(&format!(
                 "trained {} grid runs ({} steps) in {:.3} s; vehicle: {}; wrote {}\n",
                 o.policy.runs,
@@ -359,13 +353,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out,
         } => {
             let o = cmd::train::run_line(config.as_deref(), runs, seed, &out)?;
-            let greedy: Vec<String> = o
-                .policy
-                .vehicle
-                .greedy
-                .iter()
-                .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
-                .collect();
+            let greedy = o.policy.vehicle.greedy_pairs();
             print(&format!(
                 "trained {} runs ({} steps) in {:.2} s; vehicle: {}; wrote {}\n",
                 o.policy.runs,

@@ -48,6 +48,14 @@ impl AgentTable {
         }
     }
 
+    /// `state→action` for every state of the greedy map, in order.
+    pub fn greedy_pairs(&self) -> Vec<String> {
+        self.greedy
+            .iter()
+            .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
+            .collect()
+    }
+
     /// Checks the table against the names the environment expects and returns its greedy
     /// policy. `who` is "vehicle" or "city".
     fn greedy_policy(

@@ -202,6 +202,26 @@ impl Policy for QLearner {
     }
 }
 
+/// The vehicle's and the city's learners of one training, each with its own random stream
+/// derived from `seed` (streams 1 and 2; stream 0 is the protocol's, 3+ the worlds').
+pub fn learner_pair(seed: u64, cfg: &LearningConfig, city_states: usize) -> (QLearner, QLearner) {
+    use crate::seed::derive;
+    use rand::SeedableRng;
+    let vehicle = QLearner::new(
+        super::vehicle::STATES.len(),
+        super::vehicle::ACTIONS.len(),
+        cfg,
+        Pcg64Mcg::seed_from_u64(derive(seed, &[1])),
+    );
+    let city = QLearner::new(
+        city_states,
+        super::city::ACTIONS.len(),
+        cfg,
+        Pcg64Mcg::seed_from_u64(derive(seed, &[2])),
+    );
+    (vehicle, city)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -10,13 +10,6 @@ use crate::metrics::{aggregate, markdown_table, sumo_markdown_table};
 use crate::sumo::bridge::Backend;
 use std::path::{Path, PathBuf};
 
-fn greedy_list(map: &serde_json::Map<String, serde_json::Value>) -> String {
-    map.iter()
-        .map(|(s, a)| format!("{s}→{}", a.as_str().unwrap_or("?")))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 fn sends(map: &serde_json::Map<String, serde_json::Value>) -> String {
     let v: Vec<String> = map
         .iter()
@@ -134,14 +127,14 @@ pub fn run(out: &Path) -> Result<String> {
         trained.policy.runs,
         trained.seconds,
         trained.trained.steps,
-        greedy_list(&trained.policy.vehicle.greedy),
+        trained.policy.vehicle.greedy_pairs().join(", "),
         sends(&trained.policy.city.greedy),
         markdown_table(&aggregate(&line_rows)),
         figures(out, &line_figs),
         grid_trained.policy.runs,
         grid_trained.seconds,
         grid_trained.trained.steps,
-        greedy_list(&grid_trained.policy.vehicle.greedy),
+        grid_trained.policy.vehicle.greedy_pairs().join(", "),
         sends(&grid_trained.policy.city.greedy),
         markdown_table(&aggregate(&grid_rows)),
         figures(out, &grid_figs),

@@ -265,14 +265,6 @@ fn write_summary(path: &Path, row: &SumoSummaryRow) -> Result<()> {
     })
 }
 
-fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
-    match (a, b) {
-        (Some(x), Some(y)) => Some(x.min(y)),
-        (x, None) => x,
-        (None, y) => y,
-    }
-}
-
 /// The summary row of a co-simulation run.
 pub fn summary(
     a: &SumoArgs,
@@ -293,8 +285,12 @@ pub fn summary(
         arrived: run.arrived,
         tx_objects: t.iter().map(|s| s.tx_objects as u64).sum(),
         full_objects: t.iter().map(|s| s.full_objects as u64).sum(),
-        min_observed_distance: t.iter().fold(None, |m, s| fmin(m, s.min_observed_distance)),
-        min_true_distance: t.iter().fold(None, |m, s| fmin(m, s.min_true_distance)),
+        min_observed_distance: t.iter().fold(None, |m, s| {
+            crate::metrics::min_option(m, s.min_observed_distance)
+        }),
+        min_true_distance: t.iter().fold(None, |m, s| {
+            crate::metrics::min_option(m, s.min_true_distance)
+        }),
         observed_violations: count(&|s| s.observed_violation),
         true_violations: count(&|s| s.true_violation),
         truncated: false,

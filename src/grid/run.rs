@@ -251,14 +251,6 @@ pub struct GridStats {
     pub lost_objects: u64,
 }
 
-fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
-    match (a, b) {
-        (Some(x), Some(y)) => Some(x.min(y)),
-        (x, None) => x,
-        (None, y) => y,
-    }
-}
-
 /// Reusable frame buffers of the loop (no allocation per step).
 #[derive(Default)]
 pub struct Frames {
@@ -363,8 +355,9 @@ pub fn run_episode<C: Policy, V: Policy>(
         stats.observed_violations_in_range += (observed_violation && in_range) as u32;
         stats.true_violations_in_range += (true_violation && in_range) as u32;
         stats.unavoidable_violations += unavoidable as u32;
-        stats.min_observed_distance = fmin(stats.min_observed_distance, min_observed);
-        stats.min_true_distance = fmin(stats.min_true_distance, min_true);
+        stats.min_observed_distance =
+            crate::metrics::min_option(stats.min_observed_distance, min_observed);
+        stats.min_true_distance = crate::metrics::min_option(stats.min_true_distance, min_true);
         on_step(
             &GridStep {
                 step,

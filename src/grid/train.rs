@@ -4,11 +4,12 @@
 use super::config::GridConfig;
 use super::env::GridEnv;
 use super::run::{run_episode, Frames, GridRules};
-use crate::agent::learning::QLearner;
-use crate::agent::{city, vehicle};
+use crate::agent::learning::{learner_pair, QLearner};
+
 use crate::channel::Channel;
+use crate::road::train::uniform;
 use crate::seed::derive;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
@@ -56,18 +57,7 @@ pub fn train(cfg: &GridConfig, seed: u64) -> crate::error::Result<GridTrained> {
     cfg.validate()?;
     let rules = GridRules::new(cfg);
     let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
-    let mut vehicle = QLearner::new(
-        vehicle::STATES.len(),
-        vehicle::ACTIONS.len(),
-        &cfg.learning,
-        Pcg64Mcg::seed_from_u64(derive(seed, &[1])),
-    );
-    let mut city = QLearner::new(
-        rules.city_states.len(),
-        city::ACTIONS.len(),
-        &cfg.learning,
-        Pcg64Mcg::seed_from_u64(derive(seed, &[2])),
-    );
+    let (mut vehicle, mut city) = learner_pair(seed, &cfg.learning, rules.city_states.len());
     let mut env = GridEnv::new(&cfg.road);
     let mut frames = Frames::default();
     let mut channel = Channel::new(&cfg.channel, cfg.road.step_seconds, 0);
@@ -75,11 +65,7 @@ pub fn train(cfg: &GridConfig, seed: u64) -> crate::error::Result<GridTrained> {
     let mut steps = 0u64;
     let [lo, hi] = cfg.training.p_enter;
     for run in 0..cfg.training.runs {
-        let p_enter = if hi > lo {
-            lo + (hi - lo) * protocol.random::<f64>()
-        } else {
-            lo
-        };
+        let p_enter = uniform(&mut protocol, [lo, hi]);
         env.reset(p_enter, derive(seed, &[3, run as u64]))?;
         channel.reset(derive(seed, &[4, run as u64]));
         let stats = run_episode(

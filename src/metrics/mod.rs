@@ -195,9 +195,10 @@ pub struct Aggregate {
     pub true_violations: u64,
 }
 
-fn fmin(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+/// The smaller of two optional values (a missing one does not count).
+pub fn min_option<T: PartialOrd + Copy>(a: Option<T>, b: Option<T>) -> Option<T> {
     match (a, b) {
-        (Some(x), Some(y)) => Some(x.min(y)),
+        (Some(x), Some(y)) => Some(if y < x { y } else { x }),
         (x, None) => x,
         (None, y) => y,
     }
@@ -242,8 +243,8 @@ pub fn aggregate(rows: &[SummaryRow]) -> Vec<Aggregate> {
         *steps += r.steps as u64;
         a.tx_per_step += r.tx_objects as f64;
         a.full_per_step += r.full_objects as f64;
-        a.min_observed_distance = fmin(a.min_observed_distance, r.min_observed_distance);
-        a.min_true_distance = fmin(a.min_true_distance, r.min_true_distance);
+        a.min_observed_distance = min_option(a.min_observed_distance, r.min_observed_distance);
+        a.min_true_distance = min_option(a.min_true_distance, r.min_true_distance);
         a.observed_violations += r.observed_violations as u64;
         a.true_violations += r.true_violations as u64;
     }

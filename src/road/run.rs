@@ -118,14 +118,6 @@ pub struct RunStats {
     pub full_bytes: u64,
 }
 
-fn min_opt(a: Option<i64>, b: Option<i64>) -> Option<i64> {
-    match (a, b) {
-        (Some(x), Some(y)) => Some(x.min(y)),
-        (x, None) => x,
-        (None, y) => y,
-    }
-}
-
 /// Runs one episode from the environment's current (reset) state. With `measure`, counts what
 /// full transmission would send and the true nearest pedestrian every step (costly: used by
 /// evaluation, not training). `on_step` sees every step.
@@ -214,8 +206,9 @@ where
         stats.observed_violations += out.observed_violation as u32;
         stats.true_violations += out.true_violation as u32;
         stats.min_observed_distance =
-            min_opt(stats.min_observed_distance, out.min_observed_distance);
-        stats.min_true_distance = min_opt(stats.min_true_distance, out.min_true_distance);
+            crate::metrics::min_option(stats.min_observed_distance, out.min_observed_distance);
+        stats.min_true_distance =
+            crate::metrics::min_option(stats.min_true_distance, out.min_true_distance);
         on_step(&StepRecord {
             step,
             position,

@@ -4,8 +4,8 @@ use super::cells::{CellField, LazyCells};
 use super::config::LineConfig;
 use super::env::LineEnv;
 use super::run::{run_episode, Rules};
-use crate::agent::learning::QLearner;
-use crate::agent::{city, vehicle};
+use crate::agent::learning::{learner_pair, QLearner};
+
 use crate::seed::derive;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -50,8 +50,8 @@ pub struct Trained {
     pub steps: u64,
 }
 
-/// Draws uniformly from [lo, hi].
-fn uniform(rng: &mut Pcg64Mcg, [lo, hi]: [f64; 2]) -> f64 {
+/// Draws uniformly from [lo, hi] (lo when the interval is a point).
+pub fn uniform(rng: &mut Pcg64Mcg, [lo, hi]: [f64; 2]) -> f64 {
     if hi > lo {
         lo + (hi - lo) * rng.random::<f64>()
     } else {
@@ -73,18 +73,7 @@ pub fn train_with<F: CellField>(
     cfg.validate()?;
     let rules = Rules::new(cfg);
     let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
-    let mut vehicle = QLearner::new(
-        vehicle::STATES.len(),
-        vehicle::ACTIONS.len(),
-        &cfg.learning,
-        Pcg64Mcg::seed_from_u64(derive(seed, &[1])),
-    );
-    let mut city = QLearner::new(
-        rules.city_states.len(),
-        city::ACTIONS.len(),
-        &cfg.learning,
-        Pcg64Mcg::seed_from_u64(derive(seed, &[2])),
-    );
+    let (mut vehicle, mut city) = learner_pair(seed, &cfg.learning, rules.city_states.len());
     let mut env = LineEnv::new(&cfg.road, cells);
     let mut rows = Vec::with_capacity(cfg.training.runs as usize);
     let mut steps = 0u64;
