@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Byte-identity check for refactors: runs a fixed set of goalcom commands into OUT and writes
-# OUT.sha256 (one line per output file; the wall-clock columns of results.csv are blanked).
-# Compare two commits with: scripts/golden.sh /tmp/a && (checkout other) && scripts/golden.sh /tmp/b
-#   && diff /tmp/a.sha256 /tmp/b.sha256
+# SHAFILE (one line per output file; results.csv rows sorted, wall-clock columns and timings blanked).
+# Compare two commits with: scripts/golden.sh /tmp/a.sha256, change, then
+# scripts/golden.sh /tmp/b.sha256 && diff /tmp/a.sha256 /tmp/b.sha256 (outputs are kept in /tmp/goalcom-golden)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-OUT=${1:?usage: scripts/golden.sh OUTDIR}
-G=${GOALCOM:-target/release/goalcom}
+SHA=$(realpath -m "${1:?usage: scripts/golden.sh SHAFILE}")
+G=$(realpath "${GOALCOM:-target/release/goalcom}")
+# one fixed folder: batch plan ids hash the paths they name
+OUT=/tmp/goalcom-golden
 rm -rf "$OUT"; mkdir -p "$OUT"
 run() { echo "+ $*" >>"$OUT/commands.log"; "$G" "$@" >>"$OUT/stdout.log" 2>>"$OUT/stderr.log" || echo "exit $? : $*" >>"$OUT/stdout.log"; }
 S=sumo/default
@@ -57,9 +59,11 @@ if rows:
             i = h.index(c)
             for r in rows[1:]:
                 r[i] = ""
-    csv.writer(open(f, "w", newline="")).writerows(rows)
+    # parallel workers finish in any order
+    csv.writer(open(f, "w", newline="")).writerows(rows[:1] + sorted(rows[1:]))
 PY
 done
-sed -i "s#$OUT#OUT#g" stdout.log stderr.log commands.log
-find . -type f ! -name '*.sha256' | LC_ALL=C sort | xargs sha256sum > "$OUT.sha256"
-wc -l < "$OUT.sha256"
+# timings are not outputs
+sed -i -E "s#$OUT#OUT#g; s/[0-9]+(\.[0-9]+)? ?(s|ms)\b/T/g; /venv|installed/d" stdout.log stderr.log commands.log demo/REPORT.md
+find . -type f | LC_ALL=C sort | xargs sha256sum > "$SHA"
+wc -l < "$SHA"
