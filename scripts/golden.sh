@@ -5,6 +5,8 @@
 # scripts/golden.sh /tmp/b.sha256 && diff /tmp/a.sha256 /tmp/b.sha256 (outputs are kept in /tmp/goalcom-golden)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# one run at a time on this machine (the folder is fixed)
+exec 9>/tmp/goalcom-golden.lock; flock 9
 SHA=$(realpath -m "${1:?usage: scripts/golden.sh SHAFILE}")
 G=$(realpath "${GOALCOM:-target/release/goalcom}")
 # one fixed folder: batch plan ids hash the paths they name
