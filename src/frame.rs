@@ -1,5 +1,5 @@
-//! The semantic frame: the one observation type of every 2D/3D world (the semantic grid now,
-//! the SUMO co-simulation later), and the frame-level functions the agents and the metrics use.
+//! The semantic frame: the one observation type of every 2D/3D world (the semantic grid and the
+//! SUMO co-simulation), and the frame-level functions the agents and the metrics use.
 //!
 //! Everything is in *road coordinates* of the EV's path, in metres: `s` is the distance along
 //! the path from its start A, `d` the lateral offset from the path's centre line (positive to
@@ -13,7 +13,7 @@
 //! or behind the EV's front cannot be reached by a vehicle that only moves forward (the cell
 //! road's rule, "beside it, not ahead").
 
-use crate::agent::city;
+use crate::domain::{CityAction, VehicleState};
 
 /// What kind of object a detection is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -167,19 +167,19 @@ pub fn min_judged(ev: &EgoState, sets: &[&[Detection]], speed: f64) -> Option<f6
     best
 }
 
-/// The city's message for `action` (a [`city`] action index) over what its cameras see in
+/// The city's message for `action` over what its cameras see in
 /// `seen`: nothing, the nearest object ahead of the EV, or every object ahead. Written into
 /// `out` (cleared first) so a caller can reuse one buffer.
-pub fn city_message(seen: &SemanticFrame, action: usize, out: &mut Vec<Detection>) {
+pub fn city_message(seen: &SemanticFrame, action: CityAction, out: &mut Vec<Detection>) {
     out.clear();
     match action {
-        city::NONE => {}
-        city::NEAREST => {
+        CityAction::None => {}
+        CityAction::Nearest => {
             if let Some((i, _)) = nearest_ahead(&seen.ev, &seen.objects) {
                 out.push(seen.objects[i]);
             }
         }
-        _ => out.extend(seen.objects.iter().filter(|o| ahead(&seen.ev, o))),
+        CityAction::All => out.extend(seen.objects.iter().filter(|o| ahead(&seen.ev, o))),
     }
 }
 
@@ -188,11 +188,11 @@ pub fn city_message(seen: &SemanticFrame, action: usize, out: &mut Vec<Detection
 /// coverage ahead). Appends that report to `out`; returns whether it did.
 pub fn add_free_space(
     seen: &SemanticFrame,
-    action: usize,
+    action: CityAction,
     clear_until: f64,
     out: &mut Vec<Detection>,
 ) -> bool {
-    if action == city::NONE || !out.is_empty() || clear_until <= seen.ev.s {
+    if action == CityAction::None || !out.is_empty() || clear_until <= seen.ev.s {
         return false;
     }
     if seen.objects.iter().any(|o| ahead(&seen.ev, o)) {
@@ -220,12 +220,12 @@ pub fn free_space_count(objects: &[Detection]) -> u32 {
 }
 
 /// The vehicle's Table 1 state over what it knows (its onboard frame and the city's message):
-/// [`crate::agent::vehicle::state`] of the nearest [`standstill_distance`] ahead.
+/// [`VehicleState::of`] the nearest [`standstill_distance`] ahead.
 #[inline]
 ///
 /// A free-space report only says where the road is known to be clear: with no pedestrian
 /// known, a clear stretch longer than `far` is S3; a shorter one (or none) leaves S0.
-pub fn vehicle_state(ev: &EgoState, known: &[&[Detection]], near: f64, far: f64) -> usize {
+pub fn vehicle_state(ev: &EgoState, known: &[&[Detection]], near: f64, far: f64) -> VehicleState {
     let mut pedestrian: Option<f64> = None;
     let mut clear: Option<f64> = None;
     for o in known
@@ -242,7 +242,7 @@ pub fn vehicle_state(ev: &EgoState, known: &[&[Detection]], near: f64, far: f64)
         *slot = Some(slot.map_or(d, |b| b.min(d)));
     }
     let nearest = pedestrian.or(clear.filter(|&c| c > far));
-    crate::agent::vehicle::state(nearest, near, far)
+    VehicleState::of(nearest, near, far)
 }
 
 #[cfg(test)]
@@ -314,7 +314,7 @@ mod tests {
             objects: vec![ped(90.0, 0.0, 0.0)], // behind the EV: not ahead
         };
         let mut msg = Vec::new();
-        assert!(add_free_space(&seen, city::NEAREST, 180.0, &mut msg));
+        assert!(add_free_space(&seen, CityAction::Nearest, 180.0, &mut msg));
         assert_eq!(msg[0].class, ObjectClass::FreeSpace);
         assert_eq!(vehicle_state(&e, &[&msg], 4.0, 8.0), 3, "80 m clear: fast");
         let near_end = ev(175.0, 0.0);
@@ -335,12 +335,17 @@ mod tests {
             "free space is no hazard"
         );
         let mut none = Vec::new();
-        assert!(!add_free_space(&seen, city::NONE, 180.0, &mut none));
+        assert!(!add_free_space(&seen, CityAction::None, 180.0, &mut none));
         let busy = SemanticFrame {
             objects: vec![ped(150.0, 0.0, 0.0)],
             ..seen.clone()
         };
-        assert!(!add_free_space(&busy, city::NEAREST, 180.0, &mut none));
+        assert!(!add_free_space(
+            &busy,
+            CityAction::Nearest,
+            180.0,
+            &mut none
+        ));
     }
 
     #[test]
@@ -355,11 +360,11 @@ mod tests {
             ],
         };
         let mut out = Vec::new();
-        city_message(&frame, city::NEAREST, &mut out);
+        city_message(&frame, CityAction::Nearest, &mut out);
         assert_eq!(out, vec![frame.objects[1]]);
-        city_message(&frame, city::ALL, &mut out);
+        city_message(&frame, CityAction::All, &mut out);
         assert_eq!(out.len(), 2);
-        city_message(&frame, city::NONE, &mut out);
+        city_message(&frame, CityAction::None, &mut out);
         assert!(out.is_empty());
     }
 

@@ -605,8 +605,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 row.full_objects,
                 row.rx_objects.unwrap_or(0),
                 row.min_true_distance.map(|d| format!("{d:.2} m")).unwrap_or_else(|| "–".into()),
-                row.sumo_collisions,
-                row.sumo_collisions_in_range,
+                row.sumo_collisions.unwrap_or(0),
+                row.sumo_collisions_in_range.unwrap_or(0),
                 out.join("summary.csv").display()
             ))
         }

@@ -2,13 +2,24 @@
 //! seed they were trained with, and each agent's greedy map.
 
 use crate::agent::learning::{argmax, QLearner, TablePolicy};
+use crate::domain::{CityAction, VehicleAction, VehicleState};
 use crate::error::{Error, Result};
+use crate::protocol::{Learnable, Trained};
+use crate::world::WorldKind;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::path::Path;
 
 /// The `format` field of every policy file.
 pub const FORMAT: &str = "goalcom-policy";
+/// The vehicle's state names, as the file stores them.
+fn vehicle_state_names() -> Vec<String> {
+    VehicleState::names()
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
 /// The current `version` of the policy file format.
 pub const VERSION: u32 = 1;
 
@@ -142,8 +153,8 @@ pub struct PolicyFile {
 }
 
 impl PolicyFile {
-    /// Reads and parses a policy file; checks the format and the environment.
-    pub fn load(path: &Path, env: &str) -> Result<PolicyFile> {
+    /// Reads and parses a policy file; checks the format and the world.
+    pub fn load(path: &Path, world: WorldKind) -> Result<PolicyFile> {
         let text = crate::io::read_text(path)?;
         let what = || format!("policy file {}", path.display());
         let p: PolicyFile = serde_json::from_str(&text)
@@ -157,6 +168,7 @@ impl PolicyFile {
                 ),
             ));
         }
+        let env = world.name();
         if p.env != env {
             return Err(Error::input(
                 what(),
@@ -170,77 +182,60 @@ impl PolicyFile {
     pub fn greedy(
         &self,
         path: &Path,
-        vehicle: (&[String], &[&str]),
-        city: (&[String], &[&str]),
+        city_states: &[String],
     ) -> Result<(TablePolicy, TablePolicy)> {
         Ok((
-            self.vehicle
-                .greedy_policy("vehicle", vehicle.0, vehicle.1, path)?,
-            self.city.greedy_policy("city", city.0, city.1, path)?,
+            self.vehicle.greedy_policy(
+                "vehicle",
+                &vehicle_state_names(),
+                &VehicleAction::names(),
+                path,
+            )?,
+            self.city
+                .greedy_policy("city", city_states, &CityAction::names(), path)?,
         ))
     }
 
-    /// The policy file of a trained pair in `env`, trained from `seed` over `runs` runs with
-    /// `config`; `city_states` names the city learner's states.
-    pub fn trained(
-        env: &str,
-        seed: u64,
-        runs: u32,
-        config: &impl Serialize,
-        vehicle: &QLearner,
-        city: &QLearner,
-        city_states: &[String],
-    ) -> PolicyFile {
-        let vehicle_states: Vec<String> = crate::agent::vehicle::STATES
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        PolicyFile {
+    /// The policy file of a pair trained with `cfg` from `seed`.
+    pub fn trained<C: Learnable>(cfg: &C, seed: u64, t: &Trained) -> Result<PolicyFile> {
+        let config = serde_json::to_value(cfg)
+            .map_err(|e| Error::input("config", format!("cannot be written as JSON: {e}")))?;
+        let city_states = cfg.rules().city_states.names();
+        Ok(PolicyFile {
             format: FORMAT.into(),
             version: VERSION,
-            env: env.into(),
+            env: C::KIND.name().into(),
             seed,
-            runs,
+            runs: cfg.runs(),
             goalcom_version: env!("CARGO_PKG_VERSION").into(),
-            config: serde_json::to_value(config).expect("config serialises"),
+            config,
             vehicle: AgentTable::from_learner(
-                vehicle,
-                &vehicle_states,
-                &crate::agent::vehicle::ACTIONS,
+                &t.vehicle,
+                &vehicle_state_names(),
+                &VehicleAction::names(),
             ),
-            city: AgentTable::from_learner(city, city_states, &crate::agent::city::ACTIONS),
-        }
+            city: AgentTable::from_learner(&t.city, &city_states, &CityAction::names()),
+        })
     }
 
-    /// Loads a policy file for `env` and returns its config (parsed and checked by `validate`)
-    /// and its greedy (vehicle, city) tables, checked against the vehicle's Table 1 names and
-    /// the city state names `city_states` gives for that config.
-    pub fn load_pair<C: serde::de::DeserializeOwned>(
-        path: &Path,
-        env: &str,
-        validate: impl Fn(&C) -> Result<()>,
-        city_states: impl Fn(&C) -> Vec<String>,
-    ) -> Result<(C, (TablePolicy, TablePolicy))> {
-        let file = PolicyFile::load(path, env)?;
+    /// Loads a policy file of world `C` and returns its config (parsed and validated) and its
+    /// greedy (vehicle, city) tables, checked against the vehicle's Table 1 names and the city
+    /// state names of that config.
+    pub fn load_pair<C: Learnable>(path: &Path) -> Result<(C, (TablePolicy, TablePolicy))> {
+        let file = PolicyFile::load(path, C::KIND)?;
         let what = format!("policy file {}", path.display());
         let cfg: C = serde_json::from_value(file.config.clone())
             .map_err(|e| Error::input(&what, format!("config: {e}")))?;
-        validate(&cfg).map_err(|e| Error::input(&what, e.to_string()))?;
-        let vehicle_states: Vec<String> = crate::agent::vehicle::STATES
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        let pair = file.greedy(
-            path,
-            (&vehicle_states, &crate::agent::vehicle::ACTIONS),
-            (&city_states(&cfg), &crate::agent::city::ACTIONS),
-        )?;
+        cfg.validate()
+            .map_err(|e| Error::input(&what, e.to_string()))?;
+        let pair = file.greedy(path, &cfg.rules().city_states.names())?;
         Ok((cfg, pair))
     }
 
     /// Writes the file atomically.
     pub fn save(&self, path: &Path) -> Result<()> {
-        let text = serde_json::to_string_pretty(self).expect("policy serialises");
+        let text = serde_json::to_string_pretty(self)
+            .map_err(|e| Error::input(path.display().to_string(), e.to_string()))?;
         crate::io::write_atomic(path, |w| {
             w.write_all(text.as_bytes())?;
             w.write_all(b"\n")

@@ -5,18 +5,7 @@
 //! each configured threshold, or beyond the last). Actions: send nothing, send the nearest
 //! pedestrian ahead, or send every pedestrian seen ahead.
 
-/// Where the EV is relative to the city's coverage.
-pub const ZONES: [&str; 3] = ["before", "in", "after"];
-/// Action names, by index.
-pub const ACTIONS: [&str; 3] = ["none", "nearest", "all"];
-/// Index of the action "none".
-pub const NONE: usize = 0;
-/// Index of the action "nearest".
-pub const NEAREST: usize = 1;
-/// Index of the action "all".
-pub const ALL: usize = 2;
-/// Index of the zone "in".
-pub const IN_RANGE: usize = 1;
+use crate::domain::{CityAction, Zone};
 
 /// The city's state space for a list of distance thresholds.
 #[derive(Clone, Debug)]
@@ -37,7 +26,7 @@ impl CityStates {
 
     /// Number of states.
     pub fn len(&self) -> usize {
-        ZONES.len() * self.per_zone()
+        Zone::COUNT * self.per_zone()
     }
 
     /// Always false: there is at least one state.
@@ -47,44 +36,44 @@ impl CityStates {
 
     /// The state index for a zone and the nearest seen pedestrian ahead.
     #[inline]
-    pub fn index(&self, zone: usize, nearest_seen: Option<f64>) -> usize {
+    pub fn index(&self, zone: Zone, nearest_seen: Option<f64>) -> usize {
         let bucket = match nearest_seen {
             None => 0,
             Some(d) => 1 + self.buckets.iter().take_while(|&&b| d > b).count(),
         };
-        zone * self.per_zone() + bucket
+        zone.index() * self.per_zone() + bucket
     }
 
     /// The zone of a state index.
-    pub fn zone_of(&self, state: usize) -> usize {
-        state / self.per_zone()
+    pub fn zone_of(&self, state: usize) -> Option<Zone> {
+        Zone::from_index(state / self.per_zone())
     }
 
     /// Human-readable state names, e.g. `in:d<=5`, `in:d>5`, `before:none`.
     pub fn names(&self) -> Vec<String> {
         let fmt = |x: f64| format!("{x}");
         let mut names = Vec::with_capacity(self.len());
-        for zone in ZONES {
+        for zone in Zone::ALL {
             names.push(format!("{zone}:none"));
             for b in &self.buckets {
                 names.push(format!("{zone}:d<={}", fmt(*b)));
             }
-            names.push(format!(
-                "{zone}:d>{}",
-                fmt(*self.buckets.last().expect("non-empty"))
-            ));
+            match self.buckets.last() {
+                Some(last) => names.push(format!("{zone}:d>{}", fmt(*last))),
+                None => names.push(format!("{zone}:d>0")),
+            }
         }
         names
     }
 
     /// A baseline city: `action` while the EV is in range, nothing otherwise.
-    pub fn in_range_rule(&self, action: usize) -> Vec<usize> {
+    pub fn in_range_rule(&self, action: CityAction) -> Vec<usize> {
         (0..self.len())
             .map(|s| {
-                if self.zone_of(s) == IN_RANGE {
-                    action
+                if self.zone_of(s) == Some(Zone::In) {
+                    action.index()
                 } else {
-                    NONE
+                    CityAction::None.index()
                 }
             })
             .collect()
@@ -100,11 +89,11 @@ mod tests {
         let s = CityStates::new(vec![1.0, 2.0, 5.0]);
         assert_eq!(s.len(), 15);
         let names = s.names();
-        assert_eq!(names[s.index(1, None)], "in:none");
-        assert_eq!(names[s.index(1, Some(1.0))], "in:d<=1");
-        assert_eq!(names[s.index(1, Some(2.0))], "in:d<=2");
-        assert_eq!(names[s.index(1, Some(3.0))], "in:d<=5");
-        assert_eq!(names[s.index(0, Some(6.0))], "before:d>5");
-        assert_eq!(names[s.index(2, Some(600.0))], "after:d>5");
+        assert_eq!(names[s.index(Zone::In, None)], "in:none");
+        assert_eq!(names[s.index(Zone::In, Some(1.0))], "in:d<=1");
+        assert_eq!(names[s.index(Zone::In, Some(2.0))], "in:d<=2");
+        assert_eq!(names[s.index(Zone::In, Some(3.0))], "in:d<=5");
+        assert_eq!(names[s.index(Zone::Before, Some(6.0))], "before:d>5");
+        assert_eq!(names[s.index(Zone::After, Some(600.0))], "after:d>5");
     }
 }

@@ -208,14 +208,14 @@ pub fn learner_pair(seed: u64, cfg: &LearningConfig, city_states: usize) -> (QLe
     use crate::seed::derive;
     use rand::SeedableRng;
     let vehicle = QLearner::new(
-        super::vehicle::STATES.len(),
-        super::vehicle::ACTIONS.len(),
+        crate::domain::VehicleState::COUNT,
+        crate::domain::VehicleAction::COUNT,
         cfg,
         Pcg64Mcg::seed_from_u64(derive(seed, &[1])),
     );
     let city = QLearner::new(
         city_states,
-        super::city::ACTIONS.len(),
+        crate::domain::CityAction::COUNT,
         cfg,
         Pcg64Mcg::seed_from_u64(derive(seed, &[2])),
     );

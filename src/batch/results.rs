@@ -22,7 +22,7 @@
 //! | `goalcom_version` | the version that ran it |
 //! | `sumo_version` | SUMO's version (sumo runs that got that far; else empty) |
 //!
-//! The summary columns are those of [`SumoSummaryRow`] (a superset of [`SummaryRow`]'s) less
+//! The summary columns are those of [`SummaryRow::sumo_default`] (a superset of [`SummaryRow`]'s) less
 //! the ones already among the key columns (`policy`, `seed`, `p_enter`, `p_exit`), `scenario`
 //! and `demand` (the plan's `config` and `demand` say the same, as written) and `sumo_version`
 //! (at the end). Columns that do not apply, and every summary column of a failed run, are
@@ -30,7 +30,7 @@
 
 use super::plan::{options_text, rate_text, Run};
 use crate::error::{Error, Result};
-use crate::metrics::{SummaryRow, SumoSummaryRow};
+use crate::metrics::SummaryRow;
 use std::collections::{HashMap, HashSet};
 use std::fs::{File, OpenOptions};
 use std::io::Write;
@@ -70,9 +70,9 @@ fn header_of<T: serde::Serialize>(row: &T) -> Vec<String> {
     h.iter().map(String::from).collect()
 }
 
-/// The column names of [`SumoSummaryRow`], from the struct itself (so they cannot drift).
+/// The column names of [`SummaryRow::sumo_default`], from the struct itself (so they cannot drift).
 pub fn sumo_summary_columns() -> Vec<String> {
-    header_of(&SumoSummaryRow::default())
+    header_of(&SummaryRow::sumo_default())
 }
 
 /// The column names of [`SummaryRow`].

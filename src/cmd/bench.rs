@@ -2,9 +2,11 @@
 //! runs, with the dense reference sampler; prints steps per second and the ratio.
 
 use crate::error::Result;
+use crate::protocol::{train, train_in};
 use crate::road::cells::{DenseCells, LazyCells};
 use crate::road::config::LineConfig;
-use crate::road::train::train_with;
+use crate::road::env::LineEnv;
+use crate::road::world::LineWorld;
 use std::time::Instant;
 
 /// One timed training.
@@ -32,7 +34,11 @@ pub fn line(runs: u32, dense_runs: u32, seed: u64) -> Result<Vec<Timing>> {
     let mut out = Vec::new();
     cfg.training.runs = runs;
     let t = Instant::now();
-    let lazy = train_with(&cfg, seed, LazyCells::new())?;
+    let lazy = train_in(
+        &cfg,
+        seed,
+        &mut LineWorld::new(LineEnv::new(&cfg.road, LazyCells::new()), false),
+    )?;
     out.push(Timing {
         sampler: "lazy",
         runs,
@@ -42,7 +48,11 @@ pub fn line(runs: u32, dense_runs: u32, seed: u64) -> Result<Vec<Timing>> {
     if dense_runs > 0 {
         cfg.training.runs = dense_runs;
         let t = Instant::now();
-        let dense = train_with(&cfg, seed, DenseCells::new())?;
+        let dense = train_in(
+            &cfg,
+            seed,
+            &mut LineWorld::new(LineEnv::new(&cfg.road, DenseCells::new()), false),
+        )?;
         out.push(Timing {
             sampler: "dense",
             runs: dense_runs,
@@ -58,7 +68,7 @@ pub fn grid(runs: u32, seed: u64) -> Result<Timing> {
     let mut cfg = crate::grid::config::GridConfig::default();
     cfg.training.runs = runs;
     let t = Instant::now();
-    let trained = crate::grid::train::train(&cfg, seed)?;
+    let trained = train(&cfg, seed)?;
     Ok(Timing {
         sampler: "grid",
         runs,

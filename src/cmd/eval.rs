@@ -1,20 +1,19 @@
 //! `goalcom eval line|grid`: runs the learned pair and the baselines, writes `summary.csv` and one
-//! trace per run.
+//! trace per run. One generic [`run`] for every learning world.
 
 use super::args;
 use crate::agent::learning::TablePolicy;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
-use crate::grid::eval::evaluate as grid_evaluate;
-use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::policy::PolicyFile;
+use crate::protocol::{evaluate, Density, Learnable};
 use crate::road::config::LineConfig;
-use crate::road::eval::evaluate;
-use crate::road::run::Rules;
+use crate::world::WorldKind;
+use itertools::iproduct;
 use std::path::Path;
 
-/// Flags of `eval line`.
+/// Flags of `eval`.
 pub struct EvalArgs<'a> {
     /// A policy file, or the name of one baseline.
     pub policy: &'a str,
@@ -22,7 +21,7 @@ pub struct EvalArgs<'a> {
     pub config: Option<&'a Path>,
     /// Comma list of P_enter.
     pub p_enter: &'a str,
-    /// Comma list of P_exit.
+    /// Comma list of P_exit (the cell road only; ignored on the grid).
     pub p_exit: &'a str,
     /// Seeds.
     pub seeds: &'a str,
@@ -30,64 +29,45 @@ pub struct EvalArgs<'a> {
     pub out: &'a Path,
 }
 
-/// Loads a cell-road policy file: its config and greedy tables.
+/// Loads a policy file of world `C`: its config and greedy tables.
+pub fn load_policy<C: Learnable>(path: &Path) -> Result<(C, (TablePolicy, TablePolicy))> {
+    PolicyFile::load_pair(path)
+}
+
+/// Loads a cell-road policy file.
 pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (TablePolicy, TablePolicy))> {
-    PolicyFile::load_pair(path, "line", LineConfig::validate, |c| {
-        Rules::new(c).city_states.names()
-    })
+    load_policy(path)
 }
 
-/// Runs `eval line` and returns the summary rows (also written to `out/summary.csv`).
-pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
-    let p_enters = args::probabilities("--p-enter", a.p_enter)?;
-    let p_exits = args::probabilities("--p-exit", a.p_exit)?;
-    let seeds = args::seeds("--seeds", a.seeds)?;
-    if PolicyKind::standard(a.policy).is_some() {
-        return Err(Error::input(
-            format!("--policy {}", a.policy),
-            PolicyKind::STANDARD_OUTSIDE_SUMO,
-        ));
-    }
-    let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
-        Some(kind) => (args::line_config(a.config)?, None, vec![kind]),
-        None => {
-            if a.config.is_some() {
-                return Err(Error::input(
-                    "--config",
-                    "a policy file carries its own config; give --config only with a baseline",
-                ));
-            }
-            let (cfg, pair) = load_line_policy(Path::new(a.policy))?;
-            let mut all = vec![PolicyKind::Learned];
-            all.extend(PolicyKind::BASELINES);
-            (cfg, Some(pair), all)
-        }
-    };
-    crate::io::ensure_dir(a.out)?;
-    let rows = evaluate(
-        &cfg,
-        learned.as_ref(),
-        &policies,
-        &p_enters,
-        &p_exits,
-        &seeds,
-        a.out,
-    )?;
-    crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
-    Ok(rows)
-}
-
-/// Loads a semantic-grid policy file: its config and greedy tables.
+/// Loads a semantic-grid policy file.
 pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TablePolicy))> {
-    PolicyFile::load_pair(path, "grid", GridConfig::validate, |c| {
-        GridRules::new(c).city_states.names()
-    })
+    load_policy(path)
 }
 
-/// Runs `eval grid` and returns the summary rows (also written to `out/summary.csv`). The
-/// `p_exit` flag has no meaning on the grid and is ignored.
-pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+/// The densities of the flags: P_enter × P_exit on the cell road, P_enter on the grid.
+fn densities(world: WorldKind, a: &EvalArgs) -> Result<Vec<Density>> {
     let p_enters = args::probabilities("--p-enter", a.p_enter)?;
+    if world != WorldKind::Line {
+        return Ok(p_enters
+            .into_iter()
+            .map(|p_enter| Density {
+                p_enter,
+                p_exit: None,
+            })
+            .collect());
+    }
+    let p_exits = args::probabilities("--p-exit", a.p_exit)?;
+    Ok(iproduct!(p_enters, p_exits)
+        .map(|(p_enter, p_exit)| Density {
+            p_enter,
+            p_exit: Some(p_exit),
+        })
+        .collect())
+}
+
+/// Runs `eval` in world `C` and returns the summary rows (also written to `out/summary.csv`).
+pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+    let densities = densities(C::KIND, a)?;
     let seeds = args::seeds("--seeds", a.seeds)?;
     if PolicyKind::standard(a.policy).is_some() {
         return Err(Error::input(
@@ -96,7 +76,7 @@ pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
         ));
     }
     let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
-        Some(kind) => (super::train::grid_config(a.config)?, None, vec![kind]),
+        Some(kind) => (super::train::config::<C>(a.config)?, None, vec![kind]),
         None => {
             if a.config.is_some() {
                 return Err(Error::input(
@@ -104,14 +84,24 @@ pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
                     "a policy file carries its own config; give --config only with a baseline",
                 ));
             }
-            let (cfg, pair) = load_grid_policy(Path::new(a.policy))?;
+            let (cfg, pair) = load_policy::<C>(Path::new(a.policy))?;
             let mut all = vec![PolicyKind::Learned];
             all.extend(PolicyKind::BASELINES);
             (cfg, Some(pair), all)
         }
     };
     crate::io::ensure_dir(a.out)?;
-    let rows = grid_evaluate(&cfg, learned.as_ref(), &policies, &p_enters, &seeds, a.out)?;
+    let rows = evaluate(&cfg, learned.as_ref(), &policies, &densities, &seeds, a.out)?;
     crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
     Ok(rows)
+}
+
+/// Runs `eval line`.
+pub fn run_line(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+    run::<LineConfig>(a)
+}
+
+/// Runs `eval grid`.
+pub fn run_grid(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
+    run::<GridConfig>(a)
 }

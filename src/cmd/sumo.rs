@@ -4,13 +4,12 @@
 //! and the vehicle is the grid policy file of `--vehicle` (default: the Table 1 rule).
 
 use super::eval::load_grid_policy;
-use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::error::{check_probability, Error, Result};
-use crate::grid::eval::{tables, trace_row};
-use crate::grid::run::GridRules;
-use crate::metrics::{PolicyKind, SumoSummaryRow, TraceRow};
+use crate::metrics::{trace_row, PolicyKind, SummaryRow, SumoColumns, TraceRow};
+use crate::pipeline::Rules;
+use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
-use crate::sumo::cosim::{self, CityPolicy, CosimRun, Setup};
+use crate::sumo::cosim::{self, CosimRun, Setup};
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
@@ -112,7 +111,7 @@ fn demand_name(a: &SumoArgs) -> String {
 }
 
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
-pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
+pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     must_exist("-c", &a.config)?;
     if let Some(d) = &a.demand {
         must_exist("--demand", d)?;
@@ -172,17 +171,9 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         cfg.city.free_space_reports = true;
     }
     cfg.channel.validate(&cfg.message)?;
-    let rules = GridRules::new(&cfg);
-    let (vehicle, table_city) = match (kind, &learned) {
-        (PolicyKind::Cpm | PolicyKind::Periodic, Some(pair)) => pair.clone(),
-        _ => tables(kind, &rules, learned.as_ref()),
-    };
-    let standard_cfg = &cfg.standard;
-    let city = match kind {
-        PolicyKind::Cpm => CityPolicy::Cpm(CpmCity::new(&standard_cfg.cpm, cfg.road.step_seconds)),
-        PolicyKind::Periodic => CityPolicy::Periodic(PeriodicCity::new(&standard_cfg.periodic)),
-        _ => CityPolicy::Table(table_city),
-    };
+    let rules = Rules::from(&cfg);
+    let standard = Some((&cfg.standard, cfg.road.step_seconds));
+    let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
         sumo_args: sumo_command(a),
@@ -190,21 +181,13 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
         ev: a.ev.clone(),
         sense_radius: 50.0,
         hazard_half_width: None,
-        channel_seed: crate::seed::derive(a.seed, &[crate::grid::eval::CHANNEL_STREAM]),
+        channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
-    let run = cosim::run(&runtime, &setup, &cfg, &vehicle, &city)?;
-    let row = summary(a, kind, &run, &cfg.message);
+    let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
+    let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
     let names = rules.city_states.names();
-    let rows: Vec<TraceRow> = run
-        .trace
-        .iter()
-        .map(|s| {
-            let mut r = trace_row(&cfg, &names, s);
-            r.time = run.depart_time + s.step as f64 * run.step_length;
-            r
-        })
-        .collect();
+    let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(&names, s)).collect();
     crate::io::write_csv(
         &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
         &rows,
@@ -215,7 +198,7 @@ pub fn run(a: &SumoArgs) -> Result<SumoSummaryRow> {
 
 /// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per (policy, seed,
 /// scenario, demand); a rerun replaces its row. A file with other columns is replaced.
-fn write_summary(path: &Path, row: &SumoSummaryRow) -> Result<()> {
+fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
     let mut header = Vec::new();
     {
         let mut w = csv::Writer::from_writer(&mut header);
@@ -240,8 +223,8 @@ fn write_summary(path: &Path, row: &SumoSummaryRow) -> Result<()> {
             let mine = [
                 row.policy.clone(),
                 row.seed.to_string(),
-                row.scenario.clone(),
-                row.demand.clone(),
+                row.scenario.clone().unwrap_or_default(),
+                row.demand.clone().unwrap_or_default(),
             ];
             for rec in r.records().flatten() {
                 let same = key
@@ -266,51 +249,14 @@ fn write_summary(path: &Path, row: &SumoSummaryRow) -> Result<()> {
 }
 
 /// The summary row of a co-simulation run.
-pub fn summary(
-    a: &SumoArgs,
-    kind: PolicyKind,
-    run: &CosimRun,
-    message: &crate::message::MessageConfig,
-) -> SumoSummaryRow {
-    let t = &run.trace;
-    let count =
-        |f: &dyn Fn(&crate::grid::run::GridStep) -> bool| t.iter().filter(|s| f(s)).count() as u32;
-    SumoSummaryRow {
-        policy: kind.name().into(),
-        seed: a.seed,
-        p_enter: None,
-        p_exit: None,
-        steps: t.len() as u32,
-        travel_time: run.arrived.then_some(t.len() as f64 * run.step_length),
-        arrived: run.arrived,
-        tx_objects: t.iter().map(|s| s.tx_objects as u64).sum(),
-        full_objects: t.iter().map(|s| s.full_objects as u64).sum(),
-        min_observed_distance: t.iter().fold(None, |m, s| {
-            crate::metrics::min_option(m, s.min_observed_distance)
-        }),
-        min_true_distance: t.iter().fold(None, |m, s| {
-            crate::metrics::min_option(m, s.min_true_distance)
-        }),
-        observed_violations: count(&|s| s.observed_violation),
-        true_violations: count(&|s| s.true_violation),
-        truncated: false,
-        return_vehicle: t.iter().map(|s| s.reward_vehicle).sum(),
-        return_city: t.iter().map(|s| s.reward_city).sum(),
-        observed_violations_in_range: Some(count(&|s| s.observed_violation && s.in_city_range)),
-        true_violations_in_range: Some(count(&|s| s.true_violation && s.in_city_range)),
-        unavoidable_violations: Some(count(&|s| s.unavoidable)),
+pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
+    let mut row = SummaryRow::of_run(kind, a.seed, None, &run.totals, run.step_length);
+    row.truncated = false; // SUMO's end time ends a run: `arrived` says whether the EV made it
+    row.with_sumo(SumoColumns {
         scenario: a.config.to_string_lossy().into_owned(),
         demand: demand_name(a),
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
         sumo_version: run.sumo_version.clone(),
-        tx_bytes: t
-            .iter()
-            .map(|s| message.bytes_with(s.tx_objects, s.free_space) as u64)
-            .sum(),
-        full_bytes: t.iter().map(|s| message.bytes(s.full_objects) as u64).sum(),
-        rx_objects: Some(t.iter().map(|s| s.rx_objects as u64).sum()),
-        free_space_reports: Some(t.iter().map(|s| s.free_space as u64).sum()),
-        lost_objects: Some(t.iter().map(|s| s.lost_objects as u64).sum()),
-    }
+    })
 }

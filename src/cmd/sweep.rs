@@ -403,15 +403,15 @@ fn train_one(cfg: &Base, seed: u64, dir: &Path) -> Result<(TablePolicy, TablePol
     let policy = dir.join("policy.json");
     match cfg {
         Base::Grid(c) => {
-            let t = crate::grid::train::train(c, seed)?;
+            let t = crate::protocol::train(c, seed)?;
             crate::io::write_csv(&dir.join("training.csv"), &t.rows)?;
-            super::train::grid_policy_file(c, seed, &t).save(&policy)?;
+            crate::policy::PolicyFile::trained(c, seed, &t)?.save(&policy)?;
             Ok(super::eval::load_grid_policy(&policy)?.1)
         }
         Base::Line(c) => {
-            let t = crate::road::train::train(c, seed)?;
+            let t = crate::protocol::train(c, seed)?;
             crate::io::write_csv(&dir.join("training.csv"), &t.rows)?;
-            super::train::policy_file(c, seed, &t).save(&policy)?;
+            crate::policy::PolicyFile::trained(c, seed, &t)?.save(&policy)?;
             Ok(super::eval::load_line_policy(&policy)?.1)
         }
     }
@@ -427,19 +427,29 @@ fn evaluate(
     dir: &Path,
 ) -> Result<Vec<SummaryRow>> {
     crate::io::ensure_dir(dir)?;
+    let densities: Vec<crate::protocol::Density> = match cfg {
+        Base::Grid(_) => p
+            .p_enters
+            .iter()
+            .map(|&p_enter| crate::protocol::Density {
+                p_enter,
+                p_exit: None,
+            })
+            .collect(),
+        Base::Line(_) => itertools::iproduct!(&p.p_enters, &p.p_exits)
+            .map(|(&p_enter, &p_exit)| crate::protocol::Density {
+                p_enter,
+                p_exit: Some(p_exit),
+            })
+            .collect(),
+    };
     let rows = match cfg {
         Base::Grid(c) => {
-            crate::grid::eval::evaluate(c, learned, policies, &p.p_enters, &p.seeds, dir)?
+            crate::protocol::evaluate(c, learned, policies, &densities, &p.seeds, dir)?
         }
-        Base::Line(c) => crate::road::eval::evaluate(
-            c,
-            learned,
-            policies,
-            &p.p_enters,
-            &p.p_exits,
-            &p.seeds,
-            dir,
-        )?,
+        Base::Line(c) => {
+            crate::protocol::evaluate(c, learned, policies, &densities, &p.seeds, dir)?
+        }
     };
     crate::io::write_csv(&dir.join("summary.csv"), &rows)?;
     Ok(rows)

@@ -28,9 +28,9 @@ use super::args;
 use super::eval::load_grid_policy;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
-use crate::grid::eval::{run_one, summary_row, tables, GridKey};
-use crate::grid::run::GridRules;
 use crate::metrics::{PolicyKind, SummaryRow};
+use crate::pipeline::Rules;
+use crate::protocol::{keys, run_one, tables, Density};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fs;
@@ -142,31 +142,37 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
             cells.push((loss, latency_s, cfg));
         }
     }
-    let mut jobs = Vec::new();
-    for (c, _) in cells.iter().enumerate() {
-        for &policy in &policies {
-            for &p_enter in &p_enters {
-                for &seed in &seeds {
-                    jobs.push((
-                        c,
-                        GridKey {
-                            policy,
-                            p_enter,
-                            seed,
-                        },
-                    ));
-                }
-            }
-        }
-    }
+    let densities: Vec<Density> = p_enters
+        .iter()
+        .map(|&p_enter| Density {
+            p_enter,
+            p_exit: None,
+        })
+        .collect();
+    let jobs: Vec<_> = (0..cells.len())
+        .flat_map(|c| {
+            keys(&policies, &densities, &seeds)
+                .into_iter()
+                .map(move |k| (c, k))
+        })
+        .collect();
     let runs: Vec<(usize, SummaryRow)> = jobs
         .par_iter()
         .map(|(c, key)| {
             let cfg = &cells[*c].2;
-            let rules = GridRules::new(cfg);
-            let pair = tables(key.policy, &rules, Some(&learned));
-            let (stats, _) = run_one(cfg, &rules, key, &pair)?;
-            Ok((*c, summary_row(cfg, key, &stats)))
+            let rules = Rules::from(cfg);
+            let (mut v, mut city) = tables(key.policy, &rules, Some(&learned))?;
+            let (totals, _) = run_one(cfg, &rules, key, &mut v, &mut city)?;
+            Ok((
+                *c,
+                SummaryRow::of_run(
+                    key.policy,
+                    key.seed,
+                    Some(key.density),
+                    &totals,
+                    rules.step_seconds,
+                ),
+            ))
         })
         .collect::<Result<_>>()?;
     let mut rows = Vec::new();

@@ -24,12 +24,11 @@
 //! evaluated on a seed meets the same pedestrians.
 
 use super::config::GridRoadConfig;
+use crate::domain::Zone;
 use crate::error::{check_probability, Result};
 use crate::frame::{Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
-
-pub use crate::road::env::{AFTER, BEFORE, IN};
 
 /// One pedestrian on the carriageway.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,13 +118,13 @@ impl GridEnv {
 
     /// Where the EV is relative to the cameras' range.
     #[inline]
-    pub fn zone(&self) -> usize {
+    pub fn zone(&self) -> Zone {
         if self.s < self.city.0 {
-            BEFORE
+            Zone::Before
         } else if self.s <= self.city.1 {
-            IN
+            Zone::In
         } else {
-            AFTER
+            Zone::After
         }
     }
 

@@ -1,6 +1,8 @@
 //! What every environment reports: the policy kinds, trace rows and summary rows. The column
 //! order of [`SummaryRow`] and [`TraceRow`] is a public contract (README: "Output files").
 
+use crate::pipeline::{StepRecord, Totals};
+use crate::protocol::Density;
 use serde::Serialize;
 
 /// The policies an evaluation can run.
@@ -54,20 +56,25 @@ impl PolicyKind {
     /// The error for a standard city baseline outside SUMO.
     pub const STANDARD_OUTSIDE_SUMO: &'static str =
         "cpm and periodic are SUMO city baselines: use goalcom sumo";
+    /// The error for a standard city baseline in a world without detections.
+    pub const STANDARD_OUTSIDE_FRAMES: &'static str =
+        "cpm and periodic need detections with ids: use the grid or SUMO";
 }
 
-/// One row of `summary.csv`: one run.
+/// One row of `summary.csv`: one run, in any world. The SUMO columns (`scenario` to
+/// `sumo_version`) are written only by co-simulation runs: a row without them has the cell
+/// road's and the grid's columns.
 #[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct SummaryRow {
-    /// learned, optimal, full or silent.
+    /// learned, optimal, full, silent, cpm or periodic.
     pub policy: String,
-    /// Evaluation seed.
+    /// Evaluation seed (SUMO: its `--seed`).
     pub seed: u64,
-    /// P_enter.
-    pub p_enter: f64,
+    /// P_enter (empty in SUMO: the demand files set the density).
+    pub p_enter: Option<f64>,
     /// P_exit (empty where it has no meaning).
     pub p_exit: Option<f64>,
-    /// Steps taken.
+    /// Steps taken (SUMO: steps the EV was controlled).
     pub steps: u32,
     /// Seconds to arrive (empty if the EV did not arrive).
     pub travel_time: Option<f64>,
@@ -85,7 +92,7 @@ pub struct SummaryRow {
     pub observed_violations: u32,
     /// Steps with a true D_min violation.
     pub true_violations: u32,
-    /// Extension: the run hit the step cap.
+    /// Extension: the run hit the step cap (never in SUMO: its end time ends a run).
     pub truncated: bool,
     /// Extension: sum of vehicle rewards.
     pub return_vehicle: f64,
@@ -98,6 +105,21 @@ pub struct SummaryRow {
     pub true_violations_in_range: Option<u32>,
     /// Extension (grid, SUMO): observed violations that no speed would have avoided that step.
     pub unavoidable_violations: Option<u32>,
+    /// SUMO: the `.sumocfg` file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<String>,
+    /// SUMO: the route files used (`--demand`, `--route-files` after `--`, or the config's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub demand: Option<String>,
+    /// SUMO: distinct EV–person collisions SUMO reported.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sumo_collisions: Option<u32>,
+    /// SUMO, extension: those while the EV was in the cameras' range.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sumo_collisions_in_range: Option<u32>,
+    /// SUMO: its version.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sumo_version: Option<String>,
     /// Bytes the city sent (messages encoded as in `crate::message`).
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
@@ -108,9 +130,109 @@ pub struct SummaryRow {
     /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
     /// stale).
     pub lost_objects: Option<u64>,
-    /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
-    /// the cell road).
+    /// Free-space reports the city sent (grid and SUMO; empty on the cell road).
     pub free_space_reports: Option<u64>,
+}
+
+/// What SUMO itself reported about a co-simulation run, for its summary row.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SumoColumns {
+    /// The `.sumocfg` file.
+    pub scenario: String,
+    /// The route files used.
+    pub demand: String,
+    /// Distinct EV–person collisions SUMO reported.
+    pub sumo_collisions: u32,
+    /// Those while the EV was in the cameras' range.
+    pub sumo_collisions_in_range: u32,
+    /// SUMO's version.
+    pub sumo_version: String,
+}
+
+impl SummaryRow {
+    /// The summary row of a run folded into `totals`, `step_seconds` per step.
+    pub fn of_run(
+        policy: PolicyKind,
+        seed: u64,
+        density: Option<Density>,
+        totals: &Totals,
+        step_seconds: f64,
+    ) -> SummaryRow {
+        let t = totals;
+        let e = t.extended;
+        SummaryRow {
+            policy: policy.name().to_string(),
+            seed,
+            p_enter: density.map(|d| d.p_enter),
+            p_exit: density.and_then(|d| d.p_exit),
+            steps: t.steps,
+            travel_time: t.arrived.then_some(t.steps as f64 * step_seconds),
+            arrived: t.arrived,
+            tx_objects: t.tx_objects,
+            full_objects: t.full_objects,
+            min_observed_distance: t.min_observed_distance,
+            min_true_distance: t.min_true_distance,
+            observed_violations: t.observed_violations,
+            true_violations: t.true_violations,
+            truncated: t.truncated,
+            return_vehicle: t.return_vehicle,
+            return_city: t.return_city,
+            observed_violations_in_range: e.map(|e| e.observed_violations_in_range),
+            true_violations_in_range: e.map(|e| e.true_violations_in_range),
+            unavoidable_violations: e.map(|e| e.unavoidable_violations),
+            tx_bytes: t.tx_bytes,
+            full_bytes: t.full_bytes,
+            rx_objects: e.map(|e| e.rx_objects),
+            lost_objects: e.map(|e| e.lost_objects),
+            free_space_reports: e.map(|e| e.free_space_reports),
+            ..SummaryRow::default()
+        }
+    }
+
+    /// Adds what SUMO reported (a co-simulation row).
+    pub fn with_sumo(mut self, s: SumoColumns) -> SummaryRow {
+        self.scenario = Some(s.scenario);
+        self.demand = Some(s.demand);
+        self.sumo_collisions = Some(s.sumo_collisions);
+        self.sumo_collisions_in_range = Some(s.sumo_collisions_in_range);
+        self.sumo_version = Some(s.sumo_version);
+        self
+    }
+
+    /// A co-simulation row with every column (for headers).
+    pub fn sumo_default() -> SummaryRow {
+        SummaryRow::default().with_sumo(SumoColumns::default())
+    }
+}
+
+/// One trace row of a step record; `names` are the city's state names.
+pub fn trace_row<'a>(names: &'a [String], r: &StepRecord) -> TraceRow<'a> {
+    let j = &r.judgement;
+    TraceRow {
+        step: r.step,
+        time: r.time,
+        position: r.position,
+        speed: r.speed,
+        state: r.state.name(),
+        action: r.action.name(),
+        in_city_range: r.in_city_range,
+        tx_objects: r.tx_objects,
+        full_objects: r.full_objects,
+        min_observed_distance: j.min_observed,
+        min_true_distance: j.min_true,
+        pedestrians_in_range: r.pedestrians_in_range,
+        city_state: names.get(r.city_state).map_or("?", String::as_str),
+        city_action: r.city_action.name(),
+        observed_violation: j.observed_violation,
+        true_violation: j.true_violation,
+        reward_vehicle: r.reward_vehicle,
+        reward_city: r.reward_city,
+        tx_bytes: r.tx_bytes,
+        full_bytes: r.full_bytes,
+        rx_objects: r.rx_objects,
+        free_space_reports: r.free_space,
+        lost_objects: r.lost_objects,
+    }
 }
 
 /// One row of a trace: one step.
@@ -171,8 +293,8 @@ pub struct TraceRow<'a> {
 pub struct Aggregate {
     /// Policy name.
     pub policy: String,
-    /// P_enter.
-    pub p_enter: f64,
+    /// P_enter (None: SUMO rows).
+    pub p_enter: Option<f64>,
     /// P_exit, where it has a meaning.
     pub p_exit: Option<f64>,
     /// Runs aggregated.
@@ -271,7 +393,9 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
         s.push_str(&format!(
             "| {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |\n",
             a.policy,
-            a.p_enter,
+            a.p_enter
+                .map(|p| p.to_string())
+                .unwrap_or_else(|| "–".into()),
             a.p_exit
                 .map(|p| p.to_string())
                 .unwrap_or_else(|| "–".into()),
@@ -289,78 +413,10 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
     s
 }
 
-/// One row of a co-simulation `summary.csv`: the evaluation columns of [`SummaryRow`] (with
-/// `p_enter` and `p_exit` empty: SUMO's demand files set the density), then the scenario and
-/// what SUMO itself reported.
-#[derive(Clone, Debug, Default, Serialize, PartialEq)]
-pub struct SumoSummaryRow {
-    /// learned, optimal, full or silent.
-    pub policy: String,
-    /// SUMO's `--seed`.
-    pub seed: u64,
-    /// Empty (the demand file sets the density).
-    pub p_enter: Option<f64>,
-    /// Empty.
-    pub p_exit: Option<f64>,
-    /// Steps the EV was controlled.
-    pub steps: u32,
-    /// Seconds from departure to arrival (empty if the EV did not arrive before SUMO's end).
-    pub travel_time: Option<f64>,
-    /// The EV arrived.
-    pub arrived: bool,
-    /// Objects the city sent.
-    pub tx_objects: u64,
-    /// Objects full transmission would have sent.
-    pub full_objects: u64,
-    /// Smallest judged distance to a known pedestrian (m).
-    pub min_observed_distance: Option<f64>,
-    /// Smallest judged distance to any pedestrian (m).
-    pub min_true_distance: Option<f64>,
-    /// Steps with an observed D_min violation.
-    pub observed_violations: u32,
-    /// Steps with a true D_min violation.
-    pub true_violations: u32,
-    /// Never true here: SUMO's end time ends a run (`arrived` says whether the EV made it).
-    pub truncated: bool,
-    /// Sum of vehicle rewards.
-    pub return_vehicle: f64,
-    /// Sum of city rewards.
-    pub return_city: f64,
-    /// Observed violations while the EV was in the cameras' range.
-    pub observed_violations_in_range: Option<u32>,
-    /// True violations while the EV was in the cameras' range.
-    pub true_violations_in_range: Option<u32>,
-    /// Observed violations no speed would have avoided.
-    pub unavoidable_violations: Option<u32>,
-    /// The `.sumocfg` file.
-    pub scenario: String,
-    /// The route files used (`--demand`, `--route-files` after `--`, or the config's).
-    pub demand: String,
-    /// Distinct EV–person collisions SUMO reported.
-    pub sumo_collisions: u32,
-    /// Extension: those while the EV was in the cameras' range.
-    pub sumo_collisions_in_range: u32,
-    /// SUMO's version.
-    pub sumo_version: String,
-    /// Bytes the city sent (messages encoded as in `crate::message`).
-    pub tx_bytes: u64,
-    /// Bytes full transmission would have sent.
-    pub full_bytes: u64,
-    /// Extension (grid, SUMO): objects the channel delivered to the EV (`crate::channel`;
-    /// empty on the cell road).
-    pub rx_objects: Option<u64>,
-    /// Extension (grid, SUMO): objects sent that never reached the EV (lost, dropped or
-    /// stale).
-    pub lost_objects: Option<u64>,
-    /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
-    /// the cell road).
-    pub free_space_reports: Option<u64>,
-}
-
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of
 /// first appearance: means over seeds, sums of violations and SUMO collisions.
-pub fn sumo_markdown_table(rows: &[(String, SumoSummaryRow)]) -> String {
-    let mut groups: Vec<(String, String, Vec<&SumoSummaryRow>)> = Vec::new();
+pub fn sumo_markdown_table(rows: &[(String, SummaryRow)]) -> String {
+    let mut groups: Vec<(String, String, Vec<&SummaryRow>)> = Vec::new();
     for (label, r) in rows {
         match groups.iter_mut().find(|g| g.0 == r.policy && &g.1 == label) {
             Some(g) => g.2.push(r),
@@ -375,7 +431,7 @@ pub fn sumo_markdown_table(rows: &[(String, SumoSummaryRow)]) -> String {
         let steps: u64 = rs.iter().map(|r| r.steps as u64).sum::<u64>().max(1);
         let tx: u64 = rs.iter().map(|r| r.tx_objects).sum();
         let full: u64 = rs.iter().map(|r| r.full_objects).sum();
-        let min = |f: &dyn Fn(&SumoSummaryRow) -> Option<f64>| {
+        let min = |f: &dyn Fn(&SummaryRow) -> Option<f64>| {
             rs.iter().filter_map(|r| f(r)).reduce(f64::min)
         };
         s.push_str(&format!(
@@ -389,8 +445,10 @@ pub fn sumo_markdown_table(rows: &[(String, SumoSummaryRow)]) -> String {
             cell(min(&|r| r.min_true_distance)),
             rs.iter().map(|r| r.observed_violations).sum::<u32>(),
             rs.iter().map(|r| r.true_violations).sum::<u32>(),
-            rs.iter().map(|r| r.sumo_collisions).sum::<u32>(),
-            rs.iter().map(|r| r.sumo_collisions_in_range).sum::<u32>(),
+            rs.iter().filter_map(|r| r.sumo_collisions).sum::<u32>(),
+            rs.iter()
+                .filter_map(|r| r.sumo_collisions_in_range)
+                .sum::<u32>(),
         ));
     }
     s

@@ -19,16 +19,10 @@
 use super::cells::{CellField, LazyCells};
 use super::chain::Chain;
 use super::config::RoadConfig;
+use crate::domain::Zone;
 use crate::error::Result;
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
-
-/// Zone of the EV relative to the city sensors.
-pub const BEFORE: usize = 0;
-/// The EV is inside the city's range.
-pub const IN: usize = 1;
-/// The EV has passed the city's range.
-pub const AFTER: usize = 2;
 
 /// What one move did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -92,13 +86,13 @@ impl<F: CellField> LineEnv<F> {
 
     /// Where the EV is relative to the city's range.
     #[inline]
-    pub fn zone(&self) -> usize {
+    pub fn zone(&self) -> Zone {
         if self.pos < self.cfg.city_first {
-            BEFORE
+            Zone::Before
         } else if self.pos <= self.cfg.city_last {
-            IN
+            Zone::In
         } else {
-            AFTER
+            Zone::After
         }
     }
 

@@ -1,10 +1,8 @@
-//! The paper's 1D cell road (§3): pedestrians, environment, the run loop, training and
-//! evaluation.
+//! The paper's 1D cell road (§3): pedestrians, environment, and the road as a pipeline world
+//! (trained and evaluated by [`crate::protocol`]).
 
 pub mod cells;
 pub mod chain;
 pub mod config;
 pub mod env;
-pub mod eval;
-pub mod run;
-pub mod train;
+pub mod world;

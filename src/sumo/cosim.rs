@@ -11,11 +11,11 @@
 //!    ahead, i.e. on the carriageway or stepping onto it;
 //!    the onboard sensor sees hazards with `0 < s − s_EV ≤ onboard_range`, the city those its
 //!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
-//! 3. the city and the vehicle decide exactly as on the grid ([`GridRules`]), on frames whose
+//! 3. the city and the vehicle decide exactly as on the grid (the one [`run_episode`]), on frames whose
 //!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
 //!    message passes through the same [`Channel`] as on the grid, on SUMO's clock (bandwidth
 //!    is per SUMO step), and the vehicle acts on what it delivers; a standard city
-//!    ([`CityPolicy::Cpm`], [`CityPolicy::Periodic`]) decides instead on SUMO's clock over
+//!    (`cpm`, `periodic`: any [`CityPolicy`]) decides instead on SUMO's clock over
 //!    every hazard its cameras see (ahead of the EV or not), its message taking the same path;
 //! 4. the step is judged as on the grid; SUMO's own collision reports are counted beside it;
 //! 5. the EV's speed is set with speed mode 32 (all of SUMO's checks off: the controller, not
@@ -27,16 +27,18 @@
 
 use super::bridge::{Backend, Bridge, Observation, Person};
 use super::runtime::Runtime;
-use crate::agent::city;
-use crate::agent::learning::{Policy, TablePolicy};
-use crate::agent::standard::{CpmCity, PeriodicCity};
+use crate::agent::learning::TablePolicy;
 use crate::channel::Channel;
+use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
-use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
+use crate::frame::{self, Detection, EgoState, ObjectClass, Sensor};
+use crate::frames::Frames;
 use crate::geometry::{Polyline, RoadPoint};
 use crate::grid::config::GridConfig;
-use crate::grid::run::{GridRules, GridStep, Judgement};
-use crate::road::env::{AFTER, BEFORE, IN};
+use crate::pipeline::{
+    run_episode, Advance, CityChoice, CityPolicy, Ending, Rules, Sight, StepRecord, Totals,
+    Transmission, World,
+};
 use std::collections::{HashMap, HashSet};
 
 /// What the controller needs besides the policies.
@@ -170,21 +172,12 @@ impl Projector {
     }
 }
 
-/// The city side of a co-simulation.
-#[derive(Clone, Debug)]
-pub enum CityPolicy {
-    /// A greedy table over the grid city states (learned or a grid baseline).
-    Table(TablePolicy),
-    /// ETSI CPM generation rules, on SUMO's clock.
-    Cpm(CpmCity),
-    /// Periodic broadcast of everything seen, on SUMO's clock.
-    Periodic(PeriodicCity),
-}
-
 /// One co-simulation run: totals, trace and what SUMO reported.
 pub struct CosimRun {
     /// One entry per controlled step (positions in metres along the route).
-    pub trace: Vec<GridStep>,
+    pub trace: Vec<StepRecord>,
+    /// The run's totals.
+    pub totals: Totals,
     /// SUMO time label of the step the EV appeared in.
     pub depart_time: f64,
     /// The EV arrived before SUMO's end.
@@ -201,15 +194,172 @@ pub struct CosimRun {
     pub cameras: usize,
 }
 
+/// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
+struct SumoWorld<'a> {
+    bridge: &'a Bridge,
+    proj: Projector,
+    span: Option<(f64, f64)>,
+    frames: Frames,
+    channel: Channel,
+    onboard_range: f64,
+    step_seconds: f64,
+    step_length: f64,
+    end: f64,
+    /// SUMO's time after the last observed step, and its label.
+    time: f64,
+    label: f64,
+    zone: Zone,
+    step: u32,
+    depart_time: Option<f64>,
+    collided: HashSet<(String, String)>,
+    collided_in_range: u32,
+}
+
+impl SumoWorld<'_> {
+    /// Fills the frames from one observation (only hazards enter frames).
+    fn fill(&mut self, ego: EgoState, near_ev: &[Person], cams: &[Vec<Person>]) {
+        let f = &mut self.frames;
+        for frame in [&mut f.onboard, &mut f.city, &mut f.truth] {
+            frame.time = self.label;
+            frame.ev = ego;
+            frame.objects.clear();
+        }
+        for p in near_ev {
+            if let Some(d) = self.proj.detection(p, Sensor::Truth) {
+                f.truth.objects.push(d);
+                let ahead = d.s - ego.s;
+                if ahead > 0.0 && ahead <= self.onboard_range {
+                    f.onboard.objects.push(Detection {
+                        sensor: Sensor::Onboard,
+                        ..d
+                    });
+                }
+            }
+        }
+        let mut in_view = HashSet::new();
+        for (k, persons) in cams.iter().enumerate() {
+            for p in persons {
+                if in_view.insert(p.id.clone()) {
+                    if let Some(d) = self.proj.detection(p, Sensor::Camera(k as u32)) {
+                        f.city.objects.push(d);
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl World for SumoWorld<'_> {
+    fn observe(&mut self) -> Result<Option<Sight>> {
+        let Observation {
+            time,
+            ev,
+            cameras,
+            near_ev,
+        } = self.bridge.observe()?;
+        let Some((x, y, speed, angle)) = ev else {
+            return Ok(None); // left the network without arriving (e.g. teleported away)
+        };
+        self.time = time;
+        self.label = time - self.step_length;
+        self.depart_time.get_or_insert(self.label);
+        let ego = self.proj.ego(x, y, speed, angle);
+        self.zone = match self.span {
+            Some((a, _)) if ego.s < a => Zone::Before,
+            Some((_, b)) if ego.s <= b => Zone::In,
+            Some(_) => Zone::After,
+            None => Zone::Before,
+        };
+        self.fill(ego, &near_ev, &cameras);
+        let city = &self.frames.city;
+        Ok(Some(Sight {
+            zone: self.zone,
+            nearest: frame::nearest_ahead(&ego, &city.objects).map(|(_, d)| d),
+            now: self.label,
+        }))
+    }
+
+    fn seen(&self) -> &[Detection] {
+        &self.frames.city.objects
+    }
+
+    fn transmit(&mut self, choice: &CityChoice, rules: &Rules) -> Result<Transmission> {
+        let clear_until = self.span.map(|(_, end)| end);
+        Ok(self.frames.transmit(
+            choice,
+            rules,
+            &mut self.channel,
+            (self.zone, self.label),
+            clear_until,
+        ))
+    }
+
+    fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
+        self.frames.vehicle_state(rules)
+    }
+
+    fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
+        let judgement = self.frames.judge(action, rules);
+        let command = rules.speeds[action.index()] / self.step_seconds; // m/s
+        let (done, hits) = self.bridge.act(command)?;
+        let in_range = self.zone == Zone::In;
+        for (collider, victim, with_person) in hits {
+            if with_person && self.collided.insert((collider, victim)) && in_range {
+                self.collided_in_range += 1;
+            }
+        }
+        let depart = self.depart_time.unwrap_or(self.label);
+        let advance = Advance {
+            time: depart + self.step as f64 * self.step_length,
+            position: self.frames.onboard.ev.s,
+            moved: command * self.step_length,
+            judgement,
+            pedestrians_in_range: Some(self.frames.city.objects.len() as u32),
+            ending: if done {
+                Ending::Arrived
+            } else if self.end >= 0.0 && self.time >= self.end {
+                Ending::Stopped
+            } else {
+                Ending::Continue
+            },
+        };
+        self.step += 1;
+        Ok(advance)
+    }
+}
+
+/// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
+fn wait_for_ev(bridge: &Bridge, ev: &str, end: f64) -> Result<()> {
+    let mut loaded = false;
+    loop {
+        let (t, now_loaded, departed, expected) = bridge.idle_step()?;
+        loaded |= now_loaded;
+        if departed {
+            return Ok(());
+        }
+        if (end >= 0.0 && t >= end) || (end < 0.0 && expected == 0) {
+            let why = if loaded {
+                "was loaded but never departed before the end of the simulation"
+            } else {
+                "never appeared: no vehicle with this id departs before the end of the simulation (check the route files)"
+            };
+            return Err(Error::input(
+                format!("--ev {ev}"),
+                format!("{why} (t = {t} s)"),
+            ));
+        }
+    }
+}
+
 /// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
 pub fn run(
     runtime: &Runtime,
     setup: &Setup,
     cfg: &GridConfig,
     vehicle: &TablePolicy,
-    city: &CityPolicy,
+    city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
-    let rules = GridRules::new(cfg);
+    let rules = Rules::from(cfg);
     let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
     let cameras = parse_cameras(bridge.cameras()?)?;
@@ -223,204 +373,55 @@ pub fn run(
     let step_length = bridge.delta_t()?;
     let end = bridge.end_time()?;
     bridge.set_ev(&setup.ev)?;
-
-    // Wait for the EV.
-    let mut loaded = false;
-    loop {
-        let (t, now_loaded, departed, expected) = bridge.idle_step()?;
-        loaded |= now_loaded;
-        if departed {
-            break;
-        }
-        if (end >= 0.0 && t >= end) || (end < 0.0 && expected == 0) {
-            let why = if loaded {
-                "was loaded but never departed before the end of the simulation"
-            } else {
-                "never appeared: no vehicle with this id departs before the end of the simulation (check the route files)"
-            };
-            return Err(Error::input(
-                format!("--ev {}", setup.ev),
-                format!("{why} (t = {t} s)"),
-            ));
-        }
-    }
+    wait_for_ev(&bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
     let path = Polyline::new(route.points, &format!("route of vehicle {:?}", setup.ev))?;
     let span = coverage(&path, &cameras);
-    let mut proj = Projector {
-        path,
-        hazard_half_width: setup.hazard_half_width.unwrap_or(route.lane_width / 2.0),
-        horizon: cfg.road.step_seconds,
-        ids: Ids::default(),
+    let mut world = SumoWorld {
+        bridge: &bridge,
+        proj: Projector {
+            path,
+            hazard_half_width: setup.hazard_half_width.unwrap_or(route.lane_width / 2.0),
+            horizon: cfg.road.step_seconds,
+            ids: Ids::default(),
+        },
+        span,
+        frames: Frames::default(),
+        channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
+        onboard_range: cfg.road.onboard_range,
+        step_seconds: cfg.road.step_seconds,
+        step_length,
+        end,
+        time: 0.0,
+        label: 0.0,
+        zone: Zone::Before,
+        step: 0,
+        depart_time: None,
+        collided: HashSet::new(),
+        collided_in_range: 0,
     };
-    let (mut vehicle, mut city) = (vehicle.clone(), city.clone());
-    let mut onboard = SemanticFrame::default();
-    let mut seen = SemanticFrame::default();
-    let mut truth = SemanticFrame::default();
-    let mut message = Vec::new();
-    let mut received = Vec::new();
-    let mut channel = Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed);
     let mut trace = Vec::new();
-    let mut collided: HashSet<(String, String)> = HashSet::new();
-    let mut collided_in_range = 0u32;
-    let mut depart_time = None;
-    let mut arrived = false;
-    for step in 0u32.. {
-        let Observation {
-            time,
-            ev,
-            cameras: cams,
-            near_ev,
-        } = bridge.observe()?;
-        let label = time - step_length;
-        let Some((x, y, speed, angle)) = ev else {
-            break; // left the network without arriving (e.g. teleported away)
-        };
-        depart_time.get_or_insert(label);
-        let ego = proj.ego(x, y, speed, angle);
-        let zone = match span {
-            Some((a, _)) if ego.s < a => BEFORE,
-            Some((_, b)) if ego.s <= b => IN,
-            Some(_) => AFTER,
-            None => BEFORE,
-        };
-        let in_range = zone == IN;
-        // frames
-        for f in [&mut onboard, &mut seen, &mut truth] {
-            f.time = label;
-            f.ev = ego;
-            f.objects.clear();
-        }
-        for p in &near_ev {
-            if let Some(d) = proj.detection(p, Sensor::Truth) {
-                truth.objects.push(d);
-                let ahead = d.s - ego.s;
-                if ahead > 0.0 && ahead <= cfg.road.onboard_range {
-                    onboard.objects.push(Detection {
-                        sensor: Sensor::Onboard,
-                        ..d
-                    });
-                }
-            }
-        }
-        let mut in_view = HashSet::new();
-        for (k, persons) in cams.iter().enumerate() {
-            for p in persons {
-                if in_view.insert(p.id.clone()) {
-                    if let Some(d) = proj.detection(p, Sensor::Camera(k as u32)) {
-                        seen.objects.push(d);
-                    }
-                }
-            }
-        }
-        // the city
-        let nearest_seen = frame::nearest_ahead(&ego, &seen.objects).map(|(_, d)| d);
-        let city_state = rules.city_states.index(zone, nearest_seen);
-        let city_action = match &mut city {
-            CityPolicy::Table(table) => {
-                let a = if rules.city_acts(zone, nearest_seen) {
-                    table.act(city_state)
-                } else {
-                    city::NONE
-                };
-                frame::city_message(&seen, a, &mut message);
-                a
-            }
-            CityPolicy::Cpm(c) => standard_action(c.decide(label, &seen.objects), &mut message),
-            CityPolicy::Periodic(c) => {
-                standard_action(c.decide(label, &seen.objects), &mut message)
-            }
-        };
-        let free = match (&city, span) {
-            (CityPolicy::Table(_), Some((_, end))) => {
-                rules.free_space(&seen, city_action, end, &mut message)
-            }
-            _ => 0,
-        };
-        let tx = message.len() as u32 - free;
-        let full = if in_range {
-            seen.objects
-                .iter()
-                .filter(|o| frame::ahead(&ego, o))
-                .count() as u32
-        } else {
-            0
-        };
-        // the channel
-        channel.send(label, &message, &rules.message);
-        let mut link = channel.deliver(label, &mut received);
-        link.rx_objects -= frame::free_space_count(&received); // objects only, like tx
-                                                               // the vehicle
-        let state = rules.vehicle_state(&onboard, &received);
-        let action = vehicle.act(state);
-        let metres = rules.speeds[action]; // per grid step
-        let Judgement {
-            min_observed,
-            min_true,
-            observed_violation,
-            true_violation,
-            unavoidable,
-        } = rules.judge(&ego, &[&onboard.objects, &received], &truth.objects, metres);
-        let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx + free);
-        let command = metres / cfg.road.step_seconds; // m/s
-        let (done, hits) = bridge.act(command)?;
-        for (collider, victim, with_person) in hits {
-            if with_person && collided.insert((collider, victim)) && in_range {
-                collided_in_range += 1;
-            }
-        }
-        trace.push(GridStep {
-            step,
-            position: ego.s,
-            speed: command * step_length,
-            state,
-            action,
-            city_state,
-            city_action,
-            in_city_range: in_range,
-            tx_objects: tx,
-            full_objects: full,
-            free_space: free,
-            rx_objects: link.rx_objects,
-            lost_objects: link.lost_objects,
-            pedestrians_in_range: seen.objects.len() as u32,
-            min_observed_distance: min_observed,
-            min_true_distance: min_true,
-            observed_violation,
-            true_violation,
-            unavoidable,
-            reward_vehicle,
-            reward_city,
-        });
-        if done {
-            arrived = true;
-            break;
-        }
-        if end >= 0.0 && time >= end {
-            break;
-        }
-    }
+    let mut vehicle = vehicle.clone();
+    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, _| {
+        trace.push(*r)
+    })?;
+    let (depart_time, collided, collided_in_range) = (
+        world.depart_time,
+        world.collided.len(),
+        world.collided_in_range,
+    );
     bridge.close()?;
     Ok(CosimRun {
         trace,
+        arrived: totals.arrived,
+        totals,
         depart_time: depart_time.unwrap_or(f64::NAN),
-        arrived,
         step_length,
-        sumo_collisions: collided.len() as u32,
+        sumo_collisions: collided as u32,
         sumo_collisions_in_range: collided_in_range,
         sumo_version,
         cameras: cameras.len(),
     })
-}
-
-/// Puts a standard city's objects into `message`; its trace action: ALL if it sent, else NONE.
-fn standard_action(objects: Vec<Detection>, message: &mut Vec<Detection>) -> usize {
-    *message = objects;
-    if message.is_empty() {
-        city::NONE
-    } else {
-        city::ALL
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,186 @@
+//! The semantic grid as a [`World`]: pedestrians, cameras and the channel, seen through
+//! frames (see [`super::env`] for the step order).
+
+use super::config::GridConfig;
+use super::env::GridEnv;
+use crate::agent::city::CityStates;
+use crate::agent::learning::LearningConfig;
+use crate::agent::standard::StandardCityConfig;
+use crate::channel::Channel;
+use crate::domain::{VehicleAction, VehicleState, Zone};
+use crate::error::Result;
+use crate::frame::{self, Detection};
+use crate::frames::Frames;
+use crate::pipeline::{Advance, CityChoice, Ending, Rules, Sight, Transmission, World};
+use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
+use crate::road::config::CityObjective;
+use crate::seed::derive;
+use crate::world::WorldKind;
+use rand_pcg::Pcg64Mcg;
+
+/// The stream tag of an evaluation run's channel (below the run's seed and P_enter, beside
+/// its pedestrian stream).
+pub const CHANNEL_STREAM: u64 = 0xC4A7;
+
+impl From<&GridConfig> for Rules {
+    fn from(cfg: &GridConfig) -> Self {
+        let v = &cfg.vehicle;
+        let c = &cfg.city.rewards;
+        Rules {
+            speeds: [0.0, v.slow_speed, v.fast_speed],
+            progress: [v.rewards.idle, v.rewards.slow, v.rewards.fast],
+            near: v.near,
+            far: v.far,
+            d_min: cfg.road.d_min,
+            standing_is_safe: cfg.road.standing_is_safe,
+            vehicle_collision: v.rewards.collision,
+            city_collision: c.collision,
+            no_transmission: c.no_transmission,
+            per_object: c.per_object,
+            progress_weight: match cfg.city.objective {
+                CityObjective::Team => c.vehicle_progress_weight,
+                CityObjective::Table3 => 0.0,
+            },
+            may_send_outside_range: cfg.city.may_send_outside_range,
+            free_space: cfg.city.free_space_reports,
+            message: cfg.message.clone(),
+            step_seconds: cfg.road.step_seconds,
+            city_states: CityStates::new(cfg.city.buckets.clone()),
+        }
+    }
+}
+
+/// The grid, its channel and the frames of the current step.
+pub struct GridWorld {
+    /// The road.
+    pub env: GridEnv,
+    /// The City → EV channel (reset with the road).
+    pub channel: Channel,
+    /// This step's frames.
+    pub frames: Frames,
+    zone: Zone,
+}
+
+impl GridWorld {
+    /// A world over `env` and `channel` (reset both before each run).
+    pub fn new(env: GridEnv, channel: Channel) -> Self {
+        GridWorld {
+            env,
+            channel,
+            frames: Frames::default(),
+            zone: Zone::Before,
+        }
+    }
+
+    fn now(&self) -> f64 {
+        self.env.t as f64 * self.env.config().step_seconds
+    }
+}
+
+impl World for GridWorld {
+    fn observe(&mut self) -> Result<Option<Sight>> {
+        self.zone = self.env.zone();
+        let f = &mut self.frames;
+        self.env.observe(&mut f.onboard, &mut f.city, &mut f.truth);
+        let nearest = frame::nearest_ahead(&f.city.ev, &f.city.objects).map(|(_, d)| d);
+        Ok(Some(Sight {
+            zone: self.zone,
+            nearest,
+            now: self.now(),
+        }))
+    }
+
+    fn seen(&self) -> &[Detection] {
+        &self.frames.city.objects
+    }
+
+    fn transmit(&mut self, choice: &CityChoice, rules: &Rules) -> Result<Transmission> {
+        let clock = (self.zone, self.now());
+        let clear_until = Some(self.env.config().city_range().1);
+        Ok(self
+            .frames
+            .transmit(choice, rules, &mut self.channel, clock, clear_until))
+    }
+
+    fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
+        self.frames.vehicle_state(rules)
+    }
+
+    fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
+        let judgement = self.frames.judge(action, rules);
+        let pedestrians_in_range = Some(self.env.pedestrians_in_range());
+        let (step, position) = (self.env.t, self.env.s);
+        let out = self.env.step(rules.speeds[action.index()]);
+        Ok(Advance {
+            time: step as f64 * rules.step_seconds,
+            position,
+            moved: out.moved,
+            judgement,
+            pedestrians_in_range,
+            ending: Ending::of(out.terminated, out.truncated),
+        })
+    }
+}
+
+impl Resettable for GridWorld {
+    fn reset(&mut self, density: Density, seeds: RunSeeds) -> Result<()> {
+        self.env.reset(density.p_enter, seeds.world)?;
+        self.channel.reset(seeds.channel);
+        Ok(())
+    }
+}
+
+impl Learnable for GridConfig {
+    type World = GridWorld;
+    const KIND: WorldKind = WorldKind::Grid;
+
+    fn from_toml(text: &str, source: &str) -> Result<Self> {
+        GridConfig::from_toml(text, source)
+    }
+
+    fn validate(&self) -> Result<()> {
+        GridConfig::validate(self)
+    }
+
+    fn rules(&self) -> Rules {
+        Rules::from(self)
+    }
+
+    fn learning(&self) -> &LearningConfig {
+        &self.learning
+    }
+
+    fn runs(&self) -> u32 {
+        self.training.runs
+    }
+
+    fn set_runs(&mut self, runs: u32) {
+        self.training.runs = runs;
+    }
+
+    fn draw(&self, protocol: &mut Pcg64Mcg) -> Density {
+        Density {
+            p_enter: uniform(protocol, self.training.p_enter),
+            p_exit: None,
+        }
+    }
+
+    fn world(&self, _measure: bool) -> GridWorld {
+        GridWorld::new(
+            GridEnv::new(&self.road),
+            Channel::new(&self.channel, self.road.step_seconds, 0),
+        )
+    }
+
+    fn eval_seeds(&self, density: Density, seed: u64) -> RunSeeds {
+        let p = density.p_enter.to_bits();
+        RunSeeds {
+            world: derive(seed, &[p]),
+            channel: derive(seed, &[p, CHANNEL_STREAM]),
+        }
+    }
+
+    fn standard(&self) -> Option<&StandardCityConfig> {
+        Some(&self.standard)
+    }
+}

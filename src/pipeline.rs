@@ -1,0 +1,558 @@
+//! The one step pipeline every world runs: decide-city → channel → vehicle → actuate → judge →
+//! reward → learn → record (ARCHITECTURE.md draws it).
+//!
+//! The city and the vehicle act one after the other within a step (the vehicle acts on what
+//! the city's message delivered), so the pipeline is not a gym-style `step(action)`: a
+//! [`World`] answers the pipeline's questions in order — what the city sees
+//! ([`World::observe`]), what a message carries and delivers ([`World::transmit`]), what the
+//! vehicle knows ([`World::vehicle_state`]), and how a move is judged and carried out
+//! ([`World::advance`]) — while [`run_episode`] owns decisions, rewards, learning and the
+//! record. Totals of a run are folded from its [`StepRecord`]s by [`Totals::add`], the only
+//! place that totals a run.
+
+use crate::agent::city::CityStates;
+use crate::agent::learning::Policy;
+use crate::agent::standard::{CpmCity, PeriodicCity};
+use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
+use crate::error::Result;
+use crate::frame::{self, Detection, EgoState, SemanticFrame};
+use crate::message::MessageConfig;
+use crate::metrics::min_option;
+
+/// Everything the pipeline needs from a world's config, resolved once.
+#[derive(Clone, Debug)]
+pub struct Rules {
+    /// Distance per step of idle, slow, fast (cells or metres).
+    pub speeds: [f64; 3],
+    /// Progress reward of idle, slow, fast.
+    pub progress: [f64; 3],
+    /// Table 1's `near` threshold.
+    pub near: f64,
+    /// Table 1's `far` threshold.
+    pub far: f64,
+    /// D_min.
+    pub d_min: f64,
+    /// A standing EV is never judged to violate D_min.
+    pub standing_is_safe: bool,
+    /// Vehicle reward of a true violation.
+    pub vehicle_collision: f64,
+    /// City reward of a true violation.
+    pub city_collision: f64,
+    /// City reward of a step without transmission.
+    pub no_transmission: f64,
+    /// City reward per object sent.
+    pub per_object: f64,
+    /// Weight of the vehicle's progress in the city's reward (0: Table 3 only).
+    pub progress_weight: f64,
+    /// The city may send while the EV is outside its range.
+    pub may_send_outside_range: bool,
+    /// Free-space reports are on.
+    pub free_space: bool,
+    /// Message sizes.
+    pub message: MessageConfig,
+    /// Seconds per step (the channel's clock: step `t` is at `t · step_seconds`).
+    pub step_seconds: f64,
+    /// The city's state space.
+    pub city_states: CityStates,
+}
+
+impl Rules {
+    /// Does the city decide this step? Only when it sees a pedestrian ahead and may send, or
+    /// (free-space reports on) whenever the EV is in range.
+    #[inline]
+    pub fn city_acts(&self, zone: Zone, nearest_seen: Option<f64>) -> bool {
+        if self.free_space && zone == Zone::In {
+            return true; // with nobody to report it may still report free space
+        }
+        nearest_seen.is_some() && (zone == Zone::In || self.may_send_outside_range)
+    }
+
+    /// The vehicle's and the city's reward for a step (Tables 4 and 5, team return); `reports`
+    /// counts every report sent, free-space ones included.
+    #[inline]
+    pub fn rewards(&self, action: VehicleAction, true_violation: bool, reports: u32) -> (f64, f64) {
+        let progress = self.progress[action.index()];
+        let r_vehicle = progress
+            + if true_violation {
+                self.vehicle_collision
+            } else {
+                0.0
+            };
+        let r_city = if true_violation {
+            self.city_collision
+        } else {
+            0.0
+        } + if reports == 0 {
+            self.no_transmission
+        } else {
+            self.per_object * reports as f64
+        } + self.progress_weight * progress;
+        (r_vehicle, r_city)
+    }
+
+    /// Judges a move of `speed` metres from frames (step order item 4): against the known
+    /// pedestrians (`known`: onboard ∪ received) and against every pedestrian (`truth`).
+    #[inline]
+    pub fn judge(
+        &self,
+        ev: &EgoState,
+        known: &[&[Detection]],
+        truth: &[Detection],
+        speed: f64,
+    ) -> Judgement {
+        let min_observed = frame::min_judged(ev, known, speed);
+        let min_true = frame::min_judged(ev, &[truth], speed);
+        let judged = !(self.standing_is_safe && speed == 0.0);
+        let below = |d: Option<f64>| matches!(d, Some(d) if d < self.d_min);
+        let observed_violation = judged && below(min_observed);
+        Judgement {
+            min_observed,
+            min_true,
+            observed_violation,
+            true_violation: judged && below(min_true),
+            unavoidable: Some(
+                observed_violation
+                    && self.speeds.iter().all(|&v| {
+                        !(self.standing_is_safe && v == 0.0)
+                            && below(frame::min_judged(ev, known, v))
+                    }),
+            ),
+        }
+    }
+
+    /// The vehicle's Table 1 state over what it knows (frames).
+    #[inline]
+    pub fn vehicle_state(&self, onboard: &SemanticFrame, received: &[Detection]) -> VehicleState {
+        frame::vehicle_state(
+            &onboard.ev,
+            &[&onboard.objects, received],
+            self.near,
+            self.far,
+        )
+    }
+
+    /// Adds a free-space report up to `clear_until` to `message` when they are on and apply
+    /// (see [`frame::add_free_space`]); returns the number added (0 or 1).
+    #[inline]
+    pub fn free_space(
+        &self,
+        seen: &SemanticFrame,
+        action: CityAction,
+        clear_until: f64,
+        message: &mut Vec<Detection>,
+    ) -> u32 {
+        (self.free_space && frame::add_free_space(seen, action, clear_until, message)) as u32
+    }
+}
+
+/// How a step is judged.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Judgement {
+    /// Smallest judged distance to a known pedestrian ahead.
+    pub min_observed: Option<f64>,
+    /// Smallest judged distance to any pedestrian ahead (when measured).
+    pub min_true: Option<f64>,
+    /// A known pedestrian ahead was judged closer than D_min.
+    pub observed_violation: bool,
+    /// Any pedestrian ahead was judged closer than D_min.
+    pub true_violation: bool,
+    /// An observed violation that no speed would have avoided (frame worlds; None on the cell
+    /// road, which does not judge it).
+    pub unavoidable: Option<bool>,
+}
+
+/// What the city sees at the start of a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sight {
+    /// Where the EV is relative to the city's coverage.
+    pub zone: Zone,
+    /// Distance to the nearest pedestrian the city sees ahead of the EV.
+    pub nearest: Option<f64>,
+    /// The world's clock (s): what a standard city decides on.
+    pub now: f64,
+}
+
+/// What a city decided: an action over the world's own picture (table cities), or the objects
+/// of a standard city's message.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CityChoice {
+    /// Send nothing, the nearest or all pedestrians ahead (built by the world).
+    Table(CityAction),
+    /// Exactly these objects (`cpm`, `periodic`).
+    Objects(Vec<Detection>),
+}
+
+impl CityChoice {
+    /// The action the trace records (`all` for a standard city that sent, else `none`).
+    pub fn action(&self) -> CityAction {
+        match self {
+            CityChoice::Table(a) => *a,
+            CityChoice::Objects(o) if o.is_empty() => CityAction::None,
+            CityChoice::Objects(_) => CityAction::All,
+        }
+    }
+}
+
+/// What the city's message carried this step and what the channel delivered.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Transmission {
+    /// Pedestrians the city sent.
+    pub tx: u32,
+    /// Free-space reports the city sent (None where the world has none).
+    pub free: Option<u32>,
+    /// Pedestrians full transmission would have sent.
+    pub full: u32,
+    /// Objects delivered to the EV this step (None: no channel).
+    pub rx: Option<u32>,
+    /// Objects found lost this step (None: no channel).
+    pub lost: Option<u32>,
+}
+
+/// How a step ends a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ending {
+    /// The run goes on.
+    Continue,
+    /// The EV reached its destination (terminal: learned as such).
+    Arrived,
+    /// The step cap was reached (not an end of the task: not learned).
+    Truncated,
+    /// The simulation ended first (SUMO's end time): neither arrived nor truncated.
+    Stopped,
+}
+
+impl Ending {
+    /// The ending of a world's move: arrived first, then the step cap.
+    #[inline]
+    pub fn of(arrived: bool, truncated: bool) -> Ending {
+        if arrived {
+            Ending::Arrived
+        } else if truncated {
+            Ending::Truncated
+        } else {
+            Ending::Continue
+        }
+    }
+}
+
+/// What a move did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Advance {
+    /// Trace time of the step (s).
+    pub time: f64,
+    /// The EV's position when it decided (cells or metres along its path).
+    pub position: f64,
+    /// Distance moved this step.
+    pub moved: f64,
+    /// How the move was judged.
+    pub judgement: Judgement,
+    /// Pedestrians the city's sensors see (None on the cell road).
+    pub pedestrians_in_range: Option<u32>,
+    /// Whether the run ends here.
+    pub ending: Ending,
+}
+
+/// A world the pipeline drives: the cell road, the semantic grid or SUMO. A world owns its
+/// state and never sees a policy.
+pub trait World {
+    /// Observes the step (step order item 1); None: the EV has left the world (SUMO).
+    fn observe(&mut self) -> Result<Option<Sight>>;
+    /// What the city's sensors see this step (the objects a standard city decides on).
+    fn seen(&self) -> &[Detection];
+    /// Builds the city's message for `choice`, counts it and passes it through the channel;
+    /// the world keeps what was delivered (item 2).
+    fn transmit(&mut self, choice: &CityChoice, rules: &Rules) -> Result<Transmission>;
+    /// The vehicle's Table 1 state over its onboard view and what was delivered (item 3).
+    fn vehicle_state(&mut self, rules: &Rules) -> VehicleState;
+    /// Judges the move of `action` and carries it out (items 4–6).
+    fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance>;
+}
+
+/// What a city decides a step on.
+#[derive(Clone, Copy, Debug)]
+pub struct CityInput<'a> {
+    /// The city's table state.
+    pub state: usize,
+    /// Whether a table city decides at all this step ([`Rules::city_acts`]).
+    pub acts: bool,
+    /// The world's clock (s).
+    pub now: f64,
+    /// What the city's sensors see.
+    pub seen: &'a [Detection],
+}
+
+/// A city: the learned table, the paper's baselines (tables), or a standard city.
+pub trait CityPolicy {
+    /// Decides the step.
+    fn decide(&mut self, input: &CityInput) -> CityChoice;
+    /// Learns from a step (tabular learners only).
+    fn learn(&mut self, _state: usize, _action: CityAction, _r: f64, _next: Option<usize>) {}
+    /// Called at the end of each run.
+    fn end_run(&mut self) {}
+}
+
+impl<P: Policy> CityPolicy for P {
+    #[inline]
+    fn decide(&mut self, input: &CityInput) -> CityChoice {
+        CityChoice::Table(if input.acts {
+            // Tables and learners only hold valid actions.
+            CityAction::from_index(self.act(input.state)).unwrap_or(CityAction::None)
+        } else {
+            CityAction::None
+        })
+    }
+
+    #[inline]
+    fn learn(&mut self, state: usize, action: CityAction, r: f64, next: Option<usize>) {
+        Policy::learn(self, state, action.index(), r, next);
+    }
+
+    fn end_run(&mut self) {
+        Policy::end_run(self);
+    }
+}
+
+impl CityPolicy for CpmCity {
+    fn decide(&mut self, input: &CityInput) -> CityChoice {
+        CityChoice::Objects(CpmCity::decide(self, input.now, input.seen))
+    }
+}
+
+impl CityPolicy for PeriodicCity {
+    fn decide(&mut self, input: &CityInput) -> CityChoice {
+        CityChoice::Objects(PeriodicCity::decide(self, input.now, input.seen))
+    }
+}
+
+/// One step, as every world records it (the trace's source).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepRecord {
+    /// Step index, from 0.
+    pub step: u32,
+    /// Trace time (s).
+    pub time: f64,
+    /// The EV's position when it decided.
+    pub position: f64,
+    /// Distance moved this step.
+    pub speed: f64,
+    /// Vehicle state.
+    pub state: VehicleState,
+    /// Vehicle action.
+    pub action: VehicleAction,
+    /// City state index.
+    pub city_state: usize,
+    /// City action.
+    pub city_action: CityAction,
+    /// The EV was in the city's range.
+    pub in_city_range: bool,
+    /// Pedestrians the city sent.
+    pub tx_objects: u32,
+    /// Pedestrians full transmission would have sent.
+    pub full_objects: u32,
+    /// Bytes of the city's message.
+    pub tx_bytes: u32,
+    /// Bytes of full transmission's message.
+    pub full_bytes: u32,
+    /// Free-space reports sent (None where the world has none).
+    pub free_space: Option<u32>,
+    /// Objects delivered to the EV (None: no channel).
+    pub rx_objects: Option<u32>,
+    /// Objects found lost (None: no channel).
+    pub lost_objects: Option<u32>,
+    /// Pedestrians the city's sensors see (None on the cell road).
+    pub pedestrians_in_range: Option<u32>,
+    /// How the move was judged.
+    pub judgement: Judgement,
+    /// Vehicle reward.
+    pub reward_vehicle: f64,
+    /// City reward.
+    pub reward_city: f64,
+}
+
+/// Totals of one run, folded from its step records.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Totals {
+    /// Steps taken.
+    pub steps: u32,
+    /// The EV arrived.
+    pub arrived: bool,
+    /// The run hit the step cap.
+    pub truncated: bool,
+    /// Sum of vehicle rewards.
+    pub return_vehicle: f64,
+    /// Sum of city rewards.
+    pub return_city: f64,
+    /// Pedestrians sent.
+    pub tx_objects: u64,
+    /// Pedestrians full transmission would have sent.
+    pub full_objects: u64,
+    /// Bytes sent.
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent.
+    pub full_bytes: u64,
+    /// Smallest judged distance to a known pedestrian.
+    pub min_observed_distance: Option<f64>,
+    /// Smallest judged distance to any pedestrian.
+    pub min_true_distance: Option<f64>,
+    /// Steps with an observed violation.
+    pub observed_violations: u32,
+    /// Steps with a true violation.
+    pub true_violations: u32,
+    /// Frame worlds only: in-range and unavoidable counts, channel and free-space totals.
+    pub extended: Option<Extended>,
+}
+
+/// The totals only frame worlds (grid, SUMO) have.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Extended {
+    /// Steps with an observed violation while the EV was in the city's range.
+    pub observed_violations_in_range: u32,
+    /// Steps with a true violation while the EV was in the city's range.
+    pub true_violations_in_range: u32,
+    /// Observed violations no speed would have avoided.
+    pub unavoidable_violations: u32,
+    /// Objects delivered to the EV.
+    pub rx_objects: u64,
+    /// Objects sent that never reached the EV.
+    pub lost_objects: u64,
+    /// Free-space reports sent.
+    pub free_space_reports: u64,
+}
+
+impl Totals {
+    /// Adds one step.
+    #[inline]
+    pub fn add(&mut self, r: &StepRecord) {
+        let j = &r.judgement;
+        self.steps += 1;
+        self.return_vehicle += r.reward_vehicle;
+        self.return_city += r.reward_city;
+        self.tx_objects += r.tx_objects as u64;
+        self.tx_bytes += r.tx_bytes as u64;
+        self.full_bytes += r.full_bytes as u64;
+        self.full_objects += r.full_objects as u64;
+        self.observed_violations += j.observed_violation as u32;
+        self.true_violations += j.true_violation as u32;
+        self.min_observed_distance = min_option(self.min_observed_distance, j.min_observed);
+        self.min_true_distance = min_option(self.min_true_distance, j.min_true);
+        if let Some(unavoidable) = j.unavoidable {
+            let e = self.extended.get_or_insert_with(Extended::default);
+            e.observed_violations_in_range += (j.observed_violation && r.in_city_range) as u32;
+            e.true_violations_in_range += (j.true_violation && r.in_city_range) as u32;
+            e.unavoidable_violations += unavoidable as u32;
+            e.rx_objects += r.rx_objects.unwrap_or(0) as u64;
+            e.lost_objects += r.lost_objects.unwrap_or(0) as u64;
+            e.free_space_reports += r.free_space.unwrap_or(0) as u64;
+        }
+    }
+
+    /// Totals of a whole trace.
+    pub fn of(trace: &[StepRecord]) -> Totals {
+        let mut t = Totals::default();
+        for r in trace {
+            t.add(r);
+        }
+        t
+    }
+}
+
+/// A transition waiting for its successor state before it is learned.
+type Pending = Option<(usize, usize, f64)>;
+
+/// Runs one episode from the world's current (reset) state; `on_step` sees every step.
+pub fn run_episode<W, C, V>(
+    world: &mut W,
+    rules: &Rules,
+    city: &mut C,
+    vehicle: &mut V,
+    mut on_step: impl FnMut(&StepRecord, &W),
+) -> Result<Totals>
+where
+    W: World,
+    C: CityPolicy + ?Sized,
+    V: Policy + ?Sized,
+{
+    let mut totals = Totals::default();
+    let (mut pending_city, mut pending_vehicle): (Pending, Pending) = (None, None);
+    let mut step = 0u32;
+    while let Some(sight) = world.observe()? {
+        // 2. the city decides and sends
+        let city_state = rules.city_states.index(sight.zone, sight.nearest);
+        if let Some((s, a, r)) = pending_city.take() {
+            let a = CityAction::from_index(a).unwrap_or(CityAction::None);
+            city.learn(s, a, r, Some(city_state));
+        }
+        let acts = rules.city_acts(sight.zone, sight.nearest);
+        let choice = city.decide(&CityInput {
+            state: city_state,
+            acts,
+            now: sight.now,
+            seen: world.seen(),
+        });
+        let sent = world.transmit(&choice, rules)?;
+        // 3. the vehicle acts on what it knows
+        let state = world.vehicle_state(rules);
+        if let Some((s, a, r)) = pending_vehicle.take() {
+            vehicle.learn(s, a, r, Some(state.index()));
+        }
+        let action =
+            VehicleAction::from_index(vehicle.act(state.index())).unwrap_or(VehicleAction::Idle);
+        // 4–6. judge, move
+        let moved = world.advance(action, rules)?;
+        // 7. rewards, record
+        let reports = sent.tx + sent.free.unwrap_or(0); // a free-space report is a report too
+        let (r_vehicle, r_city) = rules.rewards(action, moved.judgement.true_violation, reports);
+        let record = StepRecord {
+            step,
+            time: moved.time,
+            position: moved.position,
+            speed: moved.moved,
+            state,
+            action,
+            city_state,
+            city_action: choice.action(),
+            in_city_range: sight.zone == Zone::In,
+            tx_objects: sent.tx,
+            full_objects: sent.full,
+            tx_bytes: rules.message.bytes_with(sent.tx, sent.free.unwrap_or(0)),
+            full_bytes: rules.message.bytes(sent.full),
+            free_space: sent.free,
+            rx_objects: sent.rx,
+            lost_objects: sent.lost,
+            pedestrians_in_range: moved.pedestrians_in_range,
+            judgement: moved.judgement,
+            reward_vehicle: r_vehicle,
+            reward_city: r_city,
+        };
+        totals.add(&record);
+        on_step(&record, world);
+        step += 1;
+        // 8. learn
+        let city_action = choice.action();
+        match moved.ending {
+            Ending::Continue => {
+                pending_vehicle = Some((state.index(), action.index(), r_vehicle));
+                if acts {
+                    pending_city = Some((city_state, city_action.index(), r_city));
+                }
+            }
+            Ending::Arrived => {
+                vehicle.learn(state.index(), action.index(), r_vehicle, None);
+                if acts {
+                    city.learn(city_state, city_action, r_city, None);
+                }
+                totals.arrived = true;
+                break;
+            }
+            // Not an end of the task: the last transition has no successor and is not learned.
+            Ending::Truncated => {
+                totals.truncated = true;
+                break;
+            }
+            Ending::Stopped => break,
+        }
+    }
+    city.end_run();
+    vehicle.end_run();
+    Ok(totals)
+}

@@ -1,0 +1,322 @@
+//! Training and evaluation, written once for every learning world (the cell road and the
+//! semantic grid): a [`Learnable`] config says how to build, reset and seed its world; the
+//! protocol is the same.
+//!
+//! Training: `training.runs` runs, each with a density drawn uniformly from the config's
+//! ranges on the protocol stream (stream 0), the learners on streams 1 and 2, each run's world
+//! on streams 3 (pedestrians) and 4 (channel). Evaluation: every policy × density × seed in
+//! parallel; the pedestrians of a run depend on its seed and density only, so two policies that
+//! act alike see the same road.
+
+use crate::agent::learning::{learner_pair, LearningConfig, QLearner, TablePolicy};
+use crate::agent::standard::{CpmCity, PeriodicCity, StandardCityConfig};
+use crate::agent::vehicle;
+use crate::domain::CityAction;
+use crate::error::{Error, Result};
+use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
+use crate::pipeline::{run_episode, CityPolicy, Rules, StepRecord, Totals, World};
+use crate::seed::derive;
+use crate::world::WorldKind;
+use itertools::iproduct;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64Mcg;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+
+/// A run's pedestrian density: P_enter, and P_exit where the world has one (the cell road).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Density {
+    /// P_enter.
+    pub p_enter: f64,
+    /// P_exit (None: the world has none).
+    pub p_exit: Option<f64>,
+}
+
+/// The seeds of one run's world.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunSeeds {
+    /// The pedestrians' stream.
+    pub world: u64,
+    /// The channel's stream (worlds with a channel).
+    pub channel: u64,
+}
+
+/// A world that can be reset for a run.
+pub trait Resettable: World {
+    /// Starts a run at `density`.
+    fn reset(&mut self, density: Density, seeds: RunSeeds) -> Result<()>;
+}
+
+/// The config of a learning world: what the protocol needs to know about it.
+pub trait Learnable: Serialize + serde::de::DeserializeOwned + Sync + Default {
+    /// Parses a TOML config (`source` names it in errors; unknown keys are errors).
+    fn from_toml(text: &str, source: &str) -> Result<Self>;
+    /// The world it builds.
+    type World: Resettable;
+    /// Which world this is.
+    const KIND: WorldKind;
+    /// Checks every value (one line naming the bad key).
+    fn validate(&self) -> Result<()>;
+    /// The pipeline's rules.
+    fn rules(&self) -> Rules;
+    /// The learners' parameters.
+    fn learning(&self) -> &LearningConfig;
+    /// Training runs.
+    fn runs(&self) -> u32;
+    /// Sets the number of training runs.
+    fn set_runs(&mut self, runs: u32);
+    /// Draws a training run's density from the protocol stream.
+    fn draw(&self, protocol: &mut Pcg64Mcg) -> Density;
+    /// A new world; with `measure`, it counts full transmission and the true nearest
+    /// pedestrian every step (evaluation).
+    fn world(&self, measure: bool) -> Self::World;
+    /// The seeds of an evaluation run.
+    fn eval_seeds(&self, density: Density, seed: u64) -> RunSeeds;
+    /// The standard city baselines' parameters (None: the world has no detections for them).
+    fn standard(&self) -> Option<&StandardCityConfig>;
+}
+
+/// Draws uniformly from [lo, hi] (lo when the interval is a point).
+pub fn uniform(rng: &mut Pcg64Mcg, [lo, hi]: [f64; 2]) -> f64 {
+    if hi > lo {
+        lo + (hi - lo) * rng.random::<f64>()
+    } else {
+        lo
+    }
+}
+
+/// One row of `training.csv` (columns in this order are a public contract).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct TrainingRow {
+    /// Run index, from 0.
+    pub run: u32,
+    /// P_enter of the run.
+    pub p_enter: f64,
+    /// P_exit of the run (empty on the grid: pedestrians leave at the far kerb).
+    pub p_exit: Option<f64>,
+    /// Steps taken.
+    pub steps: u32,
+    /// The run hit the step cap.
+    pub truncated: bool,
+    /// Sum of vehicle rewards.
+    pub return_vehicle: f64,
+    /// Sum of city rewards.
+    pub return_city: f64,
+    /// Pedestrians sent by the city.
+    pub tx_objects: u64,
+    /// Vehicle ε at the end of the run.
+    pub epsilon_end: f64,
+    /// City ε at the end of the run (extension).
+    pub epsilon_city_end: f64,
+    /// Steps with a true D_min violation (extension).
+    pub true_violations: u32,
+}
+
+/// The two learners after training, and what each run did.
+pub struct Trained {
+    /// The vehicle's Q-learner.
+    pub vehicle: QLearner,
+    /// The city's Q-learner.
+    pub city: QLearner,
+    /// One row per run.
+    pub rows: Vec<TrainingRow>,
+    /// Total steps over all runs.
+    pub steps: u64,
+}
+
+/// Trains both agents for `cfg.runs()` runs from `seed`.
+pub fn train<C: Learnable>(cfg: &C, seed: u64) -> Result<Trained> {
+    train_in(cfg, seed, &mut cfg.world(false))
+}
+
+/// [`train`] in a given world (the benchmark compares pedestrian samplers).
+pub fn train_in<C: Learnable, W: Resettable>(cfg: &C, seed: u64, world: &mut W) -> Result<Trained> {
+    cfg.validate()?;
+    let rules = cfg.rules();
+    let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
+    let (mut vehicle, mut city) = learner_pair(seed, cfg.learning(), rules.city_states.len());
+    let mut rows = Vec::with_capacity(cfg.runs() as usize);
+    let mut steps = 0u64;
+    for run in 0..cfg.runs() {
+        let density = cfg.draw(&mut protocol);
+        let seeds = RunSeeds {
+            world: derive(seed, &[3, run as u64]),
+            channel: derive(seed, &[4, run as u64]),
+        };
+        world.reset(density, seeds)?;
+        let t = run_episode(world, &rules, &mut city, &mut vehicle, |_, _| {})?;
+        steps += t.steps as u64;
+        rows.push(TrainingRow {
+            run,
+            p_enter: density.p_enter,
+            p_exit: density.p_exit,
+            steps: t.steps,
+            truncated: t.truncated,
+            return_vehicle: t.return_vehicle,
+            return_city: t.return_city,
+            tx_objects: t.tx_objects,
+            epsilon_end: vehicle.epsilon,
+            epsilon_city_end: city.epsilon,
+            true_violations: t.true_violations,
+        });
+    }
+    Ok(Trained {
+        vehicle,
+        city,
+        rows,
+        steps,
+    })
+}
+
+/// The vehicle and city of a baseline or of a learned pair, as fixed tables. Refuses the
+/// standard city baselines (they are no table: see [`city_of`]).
+pub fn tables(
+    kind: PolicyKind,
+    rules: &Rules,
+    learned: Option<&(TablePolicy, TablePolicy)>,
+) -> Result<(TablePolicy, TablePolicy)> {
+    let cs = &rules.city_states;
+    let rule = TablePolicy(vehicle::table1());
+    match kind {
+        PolicyKind::Learned => learned
+            .cloned()
+            .ok_or_else(|| Error::input("--policy", "learned needs a policy file (policy.json)")),
+        PolicyKind::Optimal => Ok((rule, TablePolicy(cs.in_range_rule(CityAction::Nearest)))),
+        PolicyKind::Full => Ok((rule, TablePolicy(cs.in_range_rule(CityAction::All)))),
+        PolicyKind::Silent => Ok((rule, TablePolicy(vec![CityAction::None.index(); cs.len()]))),
+        PolicyKind::Cpm | PolicyKind::Periodic => Err(Error::input(
+            format!("--policy {}", kind.name()),
+            "a standard city is no table",
+        )),
+    }
+}
+
+/// The (vehicle, city) of a policy kind: tables, or a standard city with the Table 1 vehicle
+/// (or the learned pair's vehicle, if given) where the world has detections for it.
+pub fn pair_of(
+    kind: PolicyKind,
+    rules: &Rules,
+    learned: Option<&(TablePolicy, TablePolicy)>,
+    standard: Option<(&StandardCityConfig, f64)>,
+) -> Result<(TablePolicy, Box<dyn CityPolicy + Send>)> {
+    match kind {
+        PolicyKind::Cpm | PolicyKind::Periodic => {
+            let Some((cfg, step_seconds)) = standard else {
+                return Err(Error::input(
+                    format!("--policy {}", kind.name()),
+                    PolicyKind::STANDARD_OUTSIDE_FRAMES,
+                ));
+            };
+            let vehicle = match learned {
+                Some((v, _)) => v.clone(),
+                None => TablePolicy(vehicle::table1()),
+            };
+            Ok((vehicle, city_of(kind, cfg, step_seconds)))
+        }
+        _ => {
+            let (v, c) = tables(kind, rules, learned)?;
+            Ok((v, Box::new(c)))
+        }
+    }
+}
+
+/// A standard city (`cpm` or `periodic`; anything else: a silent table).
+fn city_of(
+    kind: PolicyKind,
+    cfg: &StandardCityConfig,
+    step_seconds: f64,
+) -> Box<dyn CityPolicy + Send> {
+    match kind {
+        PolicyKind::Cpm => Box::new(CpmCity::new(&cfg.cpm, step_seconds)),
+        PolicyKind::Periodic => Box::new(PeriodicCity::new(&cfg.periodic)),
+        _ => Box::new(TablePolicy(Vec::new())),
+    }
+}
+
+/// One evaluation run's key.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunKey {
+    /// Which policy.
+    pub policy: PolicyKind,
+    /// The density.
+    pub density: Density,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// The trace file name of a run: `trace_<policy>_<p_enter>[_<p_exit>]_<seed>.csv`.
+pub fn trace_name(k: &RunKey) -> String {
+    match k.density.p_exit {
+        Some(p_exit) => format!(
+            "trace_{}_{}_{}_{}.csv",
+            k.policy.name(),
+            k.density.p_enter,
+            p_exit,
+            k.seed
+        ),
+        None => format!(
+            "trace_{}_{}_{}.csv",
+            k.policy.name(),
+            k.density.p_enter,
+            k.seed
+        ),
+    }
+}
+
+/// Runs one evaluation run with a vehicle and a city, returning its totals and trace.
+pub fn run_one<C: Learnable>(
+    cfg: &C,
+    rules: &Rules,
+    key: &RunKey,
+    vehicle: &mut TablePolicy,
+    city: &mut (dyn CityPolicy + Send),
+) -> Result<(Totals, Vec<StepRecord>)> {
+    let mut world = cfg.world(true);
+    world.reset(key.density, cfg.eval_seeds(key.density, key.seed))?;
+    let mut trace = Vec::new();
+    let totals = run_episode(&mut world, rules, city, vehicle, |r, _| trace.push(*r))?;
+    Ok((totals, trace))
+}
+
+/// Every policy × density × seed, in this order.
+pub fn keys(policies: &[PolicyKind], densities: &[Density], seeds: &[u64]) -> Vec<RunKey> {
+    iproduct!(policies, densities, seeds)
+        .map(|(&policy, &density, &seed)| RunKey {
+            policy,
+            density,
+            seed,
+        })
+        .collect()
+}
+
+/// Evaluates every policy × density × seed in parallel, writes one trace per run into `out`,
+/// and returns the summary rows in that order.
+pub fn evaluate<C: Learnable>(
+    cfg: &C,
+    learned: Option<&(TablePolicy, TablePolicy)>,
+    policies: &[PolicyKind],
+    densities: &[Density],
+    seeds: &[u64],
+    out: &Path,
+) -> Result<Vec<SummaryRow>> {
+    let rules = cfg.rules();
+    let names = rules.city_states.names();
+    let standard = cfg.standard().map(|s| (s, rules.step_seconds));
+    keys(policies, densities, seeds)
+        .par_iter()
+        .map(|key| {
+            let (mut v, mut c) = pair_of(key.policy, &rules, learned, standard)?;
+            let (totals, trace) = run_one(cfg, &rules, key, &mut v, c.as_mut())?;
+            let rows: Vec<TraceRow> = trace.iter().map(|r| trace_row(&names, r)).collect();
+            crate::io::write_csv(&out.join(trace_name(key)), &rows)?;
+            Ok(SummaryRow::of_run(
+                key.policy,
+                key.seed,
+                Some(key.density),
+                &totals,
+                rules.step_seconds,
+            ))
+        })
+        .collect()
+}

@@ -1,0 +1,213 @@
+//! The cell road as a [`World`]: the EV, the lazily sampled pedestrians and the city's
+//! nearest-pedestrian view, in cells. The fast equivalent of frames: the road's agents need
+//! only the nearest known pedestrian and a count, so no frame is built.
+
+use super::cells::{CellField, LazyCells};
+use super::config::{CityObjective, LineConfig};
+use super::env::LineEnv;
+use crate::agent::city::CityStates;
+use crate::agent::learning::LearningConfig;
+use crate::agent::standard::StandardCityConfig;
+use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
+use crate::error::{Error, Result};
+use crate::frame::Detection;
+use crate::pipeline::{Advance, CityChoice, Ending, Judgement, Rules, Sight, Transmission, World};
+use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
+use crate::seed::derive;
+use crate::world::WorldKind;
+use rand_pcg::Pcg64Mcg;
+
+impl From<&LineConfig> for Rules {
+    fn from(cfg: &LineConfig) -> Self {
+        let v = &cfg.vehicle;
+        let c = &cfg.city.rewards;
+        Rules {
+            speeds: [0.0, v.slow_speed as f64, v.fast_speed as f64],
+            progress: [v.rewards.idle, v.rewards.slow, v.rewards.fast],
+            near: v.near as f64,
+            far: v.far as f64,
+            d_min: cfg.road.d_min as f64,
+            standing_is_safe: false, // the road judges every move itself (`LineEnv::step`)
+            vehicle_collision: v.rewards.collision,
+            city_collision: c.collision,
+            no_transmission: c.no_transmission,
+            per_object: c.per_object,
+            progress_weight: match cfg.city.objective {
+                CityObjective::Team => c.vehicle_progress_weight,
+                CityObjective::Table3 => 0.0,
+            },
+            may_send_outside_range: cfg.city.may_send_outside_range,
+            free_space: false,
+            message: cfg.message.clone(),
+            step_seconds: cfg.road.step_seconds,
+            city_states: CityStates::new(cfg.city.buckets.iter().map(|&b| b as f64).collect()),
+        }
+    }
+}
+
+/// The cell road and what its agents know this step.
+pub struct LineWorld<F: CellField = LazyCells> {
+    /// The road.
+    pub env: LineEnv<F>,
+    /// Count what full transmission would send and the true nearest pedestrian (evaluation;
+    /// costly, so training does not).
+    pub measure: bool,
+    zone: Zone,
+    onboard: Option<u32>,
+    seen: Option<u32>,
+    known: Option<u32>,
+}
+
+impl<F: CellField> LineWorld<F> {
+    /// A world over `env` (reset it before each run).
+    pub fn new(env: LineEnv<F>, measure: bool) -> Self {
+        LineWorld {
+            env,
+            measure,
+            zone: Zone::Before,
+            onboard: None,
+            seen: None,
+            known: None,
+        }
+    }
+}
+
+impl<F: CellField> World for LineWorld<F> {
+    #[inline]
+    fn observe(&mut self) -> Result<Option<Sight>> {
+        self.zone = self.env.zone();
+        self.onboard = self.env.onboard_nearest();
+        self.seen = self.env.city_nearest();
+        Ok(Some(Sight {
+            zone: self.zone,
+            nearest: self.seen.map(|d| d as f64),
+            now: self.env.t as f64 * self.env.config().step_seconds,
+        }))
+    }
+
+    fn seen(&self) -> &[Detection] {
+        &[]
+    }
+
+    #[inline]
+    fn transmit(&mut self, choice: &CityChoice, _rules: &Rules) -> Result<Transmission> {
+        let CityChoice::Table(action) = *choice else {
+            return Err(Error::input(
+                "--policy",
+                "cpm and periodic need detections with ids: use the grid or SUMO",
+            ));
+        };
+        let (tx, received) = match (action, self.seen) {
+            (_, None) | (CityAction::None, _) => (0, None),
+            (CityAction::Nearest, Some(d)) => (1, Some(d)),
+            (CityAction::All, Some(d)) => (self.env.city_count(), Some(d)),
+        };
+        let full = if self.measure && self.zone == Zone::In {
+            self.env.city_count()
+        } else {
+            0
+        };
+        self.known = match (self.onboard, received) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, None) => a,
+            (None, b) => b,
+        };
+        Ok(Transmission {
+            tx,
+            full,
+            ..Transmission::default()
+        })
+    }
+
+    #[inline]
+    fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
+        VehicleState::of(self.known.map(|d| d as f64), rules.near, rules.far)
+    }
+
+    #[inline]
+    fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
+        let (step, position) = (self.env.t, self.env.pos);
+        let out = self.env.step(
+            rules.speeds[action.index()] as u32,
+            self.known,
+            self.measure,
+        );
+        Ok(Advance {
+            time: step as f64 * rules.step_seconds,
+            position: position as f64,
+            moved: out.moved as f64,
+            judgement: Judgement {
+                min_observed: out.min_observed_distance.map(|d| d as f64),
+                min_true: out.min_true_distance.map(|d| d as f64),
+                observed_violation: out.observed_violation,
+                true_violation: out.true_violation,
+                unavoidable: None,
+            },
+            pedestrians_in_range: None,
+            ending: Ending::of(out.terminated, out.truncated),
+        })
+    }
+}
+
+impl<F: CellField> Resettable for LineWorld<F> {
+    fn reset(&mut self, density: Density, seeds: RunSeeds) -> Result<()> {
+        let p_exit = density
+            .p_exit
+            .ok_or_else(|| Error::input("p_exit", "the cell road needs P_exit"))?;
+        self.env.reset(density.p_enter, p_exit, seeds.world)
+    }
+}
+
+impl Learnable for LineConfig {
+    type World = LineWorld;
+    const KIND: WorldKind = WorldKind::Line;
+
+    fn from_toml(text: &str, source: &str) -> Result<Self> {
+        LineConfig::from_toml(text, source)
+    }
+
+    fn validate(&self) -> Result<()> {
+        LineConfig::validate(self)
+    }
+
+    fn rules(&self) -> Rules {
+        Rules::from(self)
+    }
+
+    fn learning(&self) -> &LearningConfig {
+        &self.learning
+    }
+
+    fn runs(&self) -> u32 {
+        self.training.runs
+    }
+
+    fn set_runs(&mut self, runs: u32) {
+        self.training.runs = runs;
+    }
+
+    fn draw(&self, protocol: &mut Pcg64Mcg) -> Density {
+        let p_enter = uniform(protocol, self.training.p_enter);
+        let p_exit = uniform(protocol, self.training.p_exit);
+        Density {
+            p_enter,
+            p_exit: Some(p_exit),
+        }
+    }
+
+    fn world(&self, measure: bool) -> LineWorld {
+        LineWorld::new(LineEnv::new(&self.road, LazyCells::new()), measure)
+    }
+
+    fn eval_seeds(&self, density: Density, seed: u64) -> RunSeeds {
+        let p_exit = density.p_exit.unwrap_or(f64::NAN);
+        RunSeeds {
+            world: derive(seed, &[density.p_enter.to_bits(), p_exit.to_bits()]),
+            channel: 0,
+        }
+    }
+
+    fn standard(&self) -> Option<&StandardCityConfig> {
+        None
+    }
+}
