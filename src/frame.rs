@@ -316,17 +316,21 @@ mod tests {
         let mut msg = Vec::new();
         assert!(add_free_space(&seen, CityAction::Nearest, 180.0, &mut msg));
         assert_eq!(msg[0].class, ObjectClass::FreeSpace);
-        assert_eq!(vehicle_state(&e, &[&msg], 4.0, 8.0), 3, "80 m clear: fast");
+        assert_eq!(
+            vehicle_state(&e, &[&msg], 4.0, 8.0),
+            VehicleState::S3,
+            "80 m clear: fast"
+        );
         let near_end = ev(175.0, 0.0);
         assert_eq!(
             vehicle_state(&near_end, &[&msg], 4.0, 8.0),
-            0,
+            VehicleState::S0,
             "5 m clear: no better than nothing"
         );
         let p = [ped(103.0, 0.0, 0.0)];
         assert_eq!(
             vehicle_state(&e, &[&msg, &p], 4.0, 8.0),
-            1,
+            VehicleState::S1,
             "a pedestrian beats free space"
         );
         assert_eq!(
@@ -373,8 +377,8 @@ mod tests {
         let e = ev(0.0, 0.0);
         let a = [ped(10.0, 0.0, 0.0)];
         let b = [ped(3.0, 0.0, 0.0)];
-        assert_eq!(vehicle_state(&e, &[&a], 4.0, 8.0), 3);
-        assert_eq!(vehicle_state(&e, &[&a, &b], 4.0, 8.0), 1);
-        assert_eq!(vehicle_state(&e, &[], 4.0, 8.0), 0);
+        assert_eq!(vehicle_state(&e, &[&a], 4.0, 8.0), VehicleState::S3);
+        assert_eq!(vehicle_state(&e, &[&a, &b], 4.0, 8.0), VehicleState::S1);
+        assert_eq!(vehicle_state(&e, &[], 4.0, 8.0), VehicleState::S0);
     }
 }

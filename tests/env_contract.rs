@@ -1,194 +1,163 @@
-//! One step contract for every environment (the cell road and the semantic grid): reset, step,
-//! terminated (arrived) vs truncated (step cap), positions never leave the road, frames in road
-//! coordinates with no object off the road, and determinism (same seed, same trace).
-//!
-//! The cell road keeps its own fast observation (it must stay above 5 M training steps/s); the
-//! adapter below turns it into a frame (EV and the nearest pedestrians it can see) for this
-//! test only.
+//! One step contract for every learning world, through the crate's own [`World`] trait and
+//! pipeline: arrival terminates and the step cap truncates (never both), positions never leave
+//! the road or move backwards, the grid's frames are in road coordinates with no object off the
+//! road, and determinism (same seed, same trace; another seed, another trace).
 
-use goalcom::frame::{Detection, EgoState, ObjectClass, SemanticFrame, Sensor};
+use goalcom::agent::learning::{Policy, TablePolicy};
+use goalcom::domain::CityAction;
+use goalcom::frame::Sensor;
 use goalcom::grid::config::GridConfig;
-use goalcom::grid::env::GridEnv;
-use goalcom::road::cells::LazyCells;
+use goalcom::pipeline::{run_episode, StepRecord, Totals};
+use goalcom::protocol::{Density, Learnable, Resettable, RunSeeds};
 use goalcom::road::config::LineConfig;
-use goalcom::road::env::LineEnv;
 
-/// What every environment offers the loop.
-trait Contract {
-    /// Road length (last position).
-    fn length(&self) -> f64;
-    /// Half width of the road (0 for the cell road).
-    fn half_width(&self) -> f64;
-    fn reset(&mut self, seed: u64);
-    /// Everything the environment reports now, as frames.
-    fn frames(&mut self) -> Vec<SemanticFrame>;
-    /// One step at action index `a` (0 idle, 1 slow, 2 fast): (terminated, truncated).
-    fn step(&mut self, a: usize) -> (bool, bool);
-}
+/// A vehicle that cycles through a fixed pattern of action indices.
+struct Pattern(Vec<usize>, usize);
 
-struct Line(LineEnv<LazyCells>);
-struct Grid(GridEnv);
-
-fn ped(s: f64, sensor: Sensor) -> Detection {
-    Detection {
-        id: s as u64,
-        class: ObjectClass::Pedestrian,
-        s,
-        d: 0.0,
-        v_s: 0.0,
-        v_d: 0.0,
-        sensor,
+impl Policy for Pattern {
+    fn act(&mut self, _state: usize) -> usize {
+        self.1 += 1;
+        self.0[(self.1 - 1) % self.0.len()]
     }
 }
 
-impl Contract for Line {
-    fn length(&self) -> f64 {
-        (self.0.config().cells - 1) as f64
-    }
-    fn half_width(&self) -> f64 {
-        0.0
-    }
-    fn reset(&mut self, seed: u64) {
-        self.0.reset(0.3, 0.5, seed).unwrap();
-    }
-    fn frames(&mut self) -> Vec<SemanticFrame> {
-        let pos = self.0.pos as f64;
-        let ev = EgoState {
-            s: pos,
-            ..Default::default()
-        };
-        let mut objects = Vec::new();
-        if let Some(d) = self.0.onboard_nearest() {
-            objects.push(ped(pos + d as f64, Sensor::Onboard));
-        }
-        if let Some(d) = self.0.city_nearest() {
-            objects.push(ped(pos + d as f64, Sensor::Camera(0)));
-        }
-        vec![SemanticFrame {
-            time: self.0.t as f64,
-            ev,
-            objects,
-        }]
-    }
-    fn step(&mut self, a: usize) -> (bool, bool) {
-        let o = self.0.step([0, 1, 5][a], None, true);
-        (o.terminated, o.truncated)
-    }
+/// Drives world `C` with `pattern` and a silent city; `check` sees every step's world.
+fn drive<C: Learnable>(
+    cfg: &C,
+    density: Density,
+    seed: u64,
+    pattern: &[usize],
+    mut check: impl FnMut(&StepRecord, &C::World),
+) -> (Vec<StepRecord>, Totals) {
+    let mut world = cfg.world(true);
+    let seeds = RunSeeds {
+        world: seed,
+        channel: seed,
+    };
+    world.reset(density, seeds).unwrap();
+    let rules = cfg.rules();
+    let mut city = TablePolicy(vec![CityAction::None.index(); rules.city_states.len()]);
+    let mut vehicle = Pattern(pattern.to_vec(), 0);
+    let mut trace = Vec::new();
+    let totals = run_episode(&mut world, &rules, &mut city, &mut vehicle, |r, w| {
+        check(r, w);
+        trace.push(*r)
+    })
+    .unwrap();
+    (trace, totals)
 }
 
-impl Contract for Grid {
-    fn length(&self) -> f64 {
-        self.0.config().length
-    }
-    fn half_width(&self) -> f64 {
-        self.0.half_width()
-    }
-    fn reset(&mut self, seed: u64) {
-        self.0.reset(0.45, seed).unwrap();
-    }
-    fn frames(&mut self) -> Vec<SemanticFrame> {
-        let (mut a, mut b, mut c) = Default::default();
-        self.0.observe(&mut a, &mut b, &mut c);
-        vec![a, b, c]
-    }
-    fn step(&mut self, a: usize) -> (bool, bool) {
-        let o = self.0.step([0.0, 1.0, 5.0][a]);
-        (o.terminated, o.truncated)
-    }
+fn line(step_cap: u32) -> LineConfig {
+    let mut c = LineConfig::default();
+    c.road.cells = 300;
+    c.road.city_first = 60;
+    c.road.city_last = 180;
+    c.road.step_cap = step_cap;
+    c
 }
 
-fn envs(step_cap: u32) -> Vec<(&'static str, Box<dyn Contract>)> {
-    let mut line = LineConfig::default();
-    line.road.cells = 300;
-    line.road.city_first = 60;
-    line.road.city_last = 180;
-    line.road.step_cap = step_cap;
-    let mut grid = GridConfig::default();
-    grid.road.step_cap = step_cap;
-    vec![
-        (
-            "line",
-            Box::new(Line(LineEnv::new(&line.road, LazyCells::new()))),
-        ),
-        ("grid", Box::new(Grid(GridEnv::new(&grid.road)))),
-    ]
+fn grid(step_cap: u32) -> GridConfig {
+    let mut c = GridConfig::default();
+    c.road.step_cap = step_cap;
+    c
 }
 
-/// Drives an environment with a fixed action pattern; returns the frames and how it ended.
-fn drive(env: &mut dyn Contract, seed: u64, pattern: &[usize]) -> (Vec<SemanticFrame>, bool, bool) {
-    env.reset(seed);
-    let mut all = Vec::new();
-    for i in 0.. {
-        let frames = env.frames();
-        all.extend(frames);
-        let (term, trunc) = env.step(pattern[i % pattern.len()]);
-        assert!(!(term && trunc), "terminated and truncated at once");
-        if term || trunc {
-            all.extend(env.frames());
-            return (all, term, trunc);
-        }
-    }
-    unreachable!()
+const LINE: Density = Density {
+    p_enter: 0.3,
+    p_exit: Some(0.5),
+};
+const GRID: Density = Density {
+    p_enter: 0.45,
+    p_exit: None,
+};
+
+/// The end of a run: where the EV got to, and how the run ended.
+fn ending(trace: &[StepRecord], t: &Totals) -> (f64, bool, bool) {
+    let last = trace.last().unwrap();
+    assert!(
+        !(t.arrived && t.truncated),
+        "terminated and truncated at once"
+    );
+    assert_eq!(t.steps as usize, trace.len());
+    (last.position + last.speed, t.arrived, t.truncated)
 }
 
 #[test]
 fn arrival_terminates_and_the_step_cap_truncates() {
-    for (name, mut env) in envs(10_000) {
-        let (frames, term, trunc) = drive(env.as_mut(), 1, &[2, 1, 0]);
-        assert!(term && !trunc, "{name}");
-        assert_eq!(frames.last().unwrap().ev.s, env.length(), "{name}");
-    }
-    for (name, mut env) in envs(7) {
-        let (frames, term, trunc) = drive(env.as_mut(), 1, &[1]);
-        assert!(!term && trunc, "{name}");
-        assert_eq!(frames.last().unwrap().ev.s, 7.0, "{name}");
+    let (tr, t) = drive(&line(10_000), LINE, 1, &[2, 1, 0], |_, _| {});
+    assert_eq!(ending(&tr, &t), (299.0, true, false), "line");
+    let (tr, t) = drive(&grid(10_000), GRID, 1, &[2, 1, 0], |_, _| {});
+    let length = grid(1).road.length;
+    assert_eq!(ending(&tr, &t), (length, true, false), "grid");
+    let (tr, t) = drive(&line(7), LINE, 1, &[1], |_, _| {});
+    assert_eq!(ending(&tr, &t), (7.0, false, true), "line");
+    let (tr, t) = drive(&grid(7), GRID, 1, &[1], |_, _| {});
+    assert_eq!(ending(&tr, &t), (7.0, false, true), "grid");
+}
+
+/// Positions never move backwards and stay on the road.
+fn on_the_road(trace: &[StepRecord], length: f64, name: &str) {
+    let mut last = 0.0;
+    for r in trace {
+        assert!(r.position >= last, "{name}: the EV moved backwards");
+        assert!((0.0..=length).contains(&(r.position + r.speed)), "{name}");
+        last = r.position;
     }
 }
 
 #[test]
-fn frames_are_in_road_coordinates_and_never_leave_the_road() {
-    for (name, mut env) in envs(10_000) {
-        for seed in 1..=5 {
-            let (frames, _, _) = drive(env.as_mut(), seed, &[0, 1, 2, 1]);
-            let mut last_s = 0.0;
-            for f in &frames {
-                assert!(f.ev.s >= last_s, "{name}: the EV moved backwards");
+fn positions_and_frames_stay_on_the_road() {
+    for seed in 1..=5 {
+        let (tr, _) = drive(&line(10_000), LINE, seed, &[0, 1, 2, 1], |_, _| {});
+        on_the_road(&tr, 299.0, "line");
+        let cfg = grid(10_000);
+        let length = cfg.road.length;
+        let (onboard, (a, b)) = (cfg.road.onboard_range, cfg.road.city_range());
+        let mut objects = 0;
+        let (tr, _) = drive(&cfg, GRID, seed, &[0, 1, 2, 1], |r, w| {
+            let (f, half) = (&w.frames, w.env.half_width());
+            assert_eq!(f.onboard.ev.s, r.position);
+            for o in f
+                .onboard
+                .objects
+                .iter()
+                .chain(&f.city.objects)
+                .chain(&f.truth.objects)
+            {
+                objects += 1;
                 assert!(
-                    (0.0..=env.length()).contains(&f.ev.s),
-                    "{name}: EV at {}",
-                    f.ev.s
+                    (0.0..=length).contains(&o.s) && o.d.abs() <= half,
+                    "grid: object at ({}, {}) is off the road",
+                    o.s,
+                    o.d
                 );
-                last_s = f.ev.s;
-                for o in &f.objects {
-                    assert!(
-                        (0.0..=env.length()).contains(&o.s) && o.d.abs() <= env.half_width(),
-                        "{name}: object at ({}, {}) is off the road",
-                        o.s,
-                        o.d
-                    );
-                    if o.sensor == Sensor::Onboard {
-                        assert!(
-                            o.s > f.ev.s && o.s - f.ev.s <= 2.0,
-                            "{name}: onboard at {}",
-                            o.s
-                        );
-                    }
-                    if let Sensor::Camera(_) = o.sensor {
-                        assert!((60.0..=180.0).contains(&o.s), "{name}: camera sees {}", o.s);
-                    }
+                match o.sensor {
+                    Sensor::Onboard => assert!(o.s > r.position && o.s - r.position <= onboard),
+                    Sensor::Camera(_) => assert!((a..=b).contains(&o.s), "camera sees {}", o.s),
+                    _ => {}
                 }
             }
-        }
+        });
+        on_the_road(&tr, length, "grid");
+        assert!(objects > 0, "seed {seed}: no pedestrian was checked");
     }
 }
 
 #[test]
 fn same_seed_same_trace() {
-    for (name, mut env) in envs(10_000) {
-        let a = drive(env.as_mut(), 42, &[1, 2, 0]);
-        let b = drive(env.as_mut(), 42, &[1, 2, 0]);
-        assert!(a == b, "{name}: two runs with seed 42 differ");
-        let c = drive(env.as_mut(), 43, &[1, 2, 0]);
-        assert!(a.0 != c.0, "{name}: seeds 42 and 43 give the same trace");
-    }
+    let pattern = [1, 2, 0];
+    let run_line = |seed| drive(&line(10_000), LINE, seed, &pattern, |_, _| {}).0;
+    assert_eq!(run_line(42), run_line(42), "line");
+    assert_ne!(
+        run_line(42),
+        run_line(43),
+        "line: seeds 42 and 43 give the same trace"
+    );
+    let run_grid = |seed| drive(&grid(10_000), GRID, seed, &pattern, |_, _| {}).0;
+    assert_eq!(run_grid(42), run_grid(42), "grid");
+    assert_ne!(
+        run_grid(42),
+        run_grid(43),
+        "grid: seeds 42 and 43 give the same trace"
+    );
 }
