@@ -66,17 +66,23 @@ fn densities(world: WorldKind, a: &EvalArgs) -> Result<Vec<Density>> {
 }
 
 /// Runs `eval` in world `C` and returns the summary rows (also written to `out/summary.csv`).
+/// A baseline name runs that baseline alone; `cpm` and `periodic` run wherever the world has
+/// detections for them (the grid), with the Table 1 vehicle.
 pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
     let densities = densities(C::KIND, a)?;
     let seeds = args::seeds("--seeds", a.seeds)?;
-    if PolicyKind::standard(a.policy).is_some() {
-        return Err(Error::input(
-            format!("--policy {}", a.policy),
-            PolicyKind::STANDARD_OUTSIDE_SUMO,
-        ));
-    }
-    let (cfg, learned, policies) = match PolicyKind::baseline(a.policy) {
-        Some(kind) => (super::train::config::<C>(a.config)?, None, vec![kind]),
+    let alone = PolicyKind::baseline(a.policy).or(PolicyKind::standard(a.policy));
+    let (cfg, learned, policies) = match alone {
+        Some(kind) => {
+            let cfg = super::train::config::<C>(a.config)?;
+            if PolicyKind::STANDARD.contains(&kind) && cfg.standard().is_none() {
+                return Err(Error::input(
+                    format!("--policy {}", a.policy),
+                    PolicyKind::STANDARD_OUTSIDE_FRAMES,
+                ));
+            }
+            (cfg, None, vec![kind])
+        }
         None => {
             if a.config.is_some() {
                 return Err(Error::input(
