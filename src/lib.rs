@@ -6,6 +6,7 @@
 pub mod agent;
 pub mod batch;
 pub mod channel;
+pub mod checks;
 pub mod cmd;
 pub mod domain;
 pub mod error;

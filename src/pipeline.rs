@@ -459,6 +459,72 @@ impl Totals {
 /// A transition waiting for its successor state before it is learned.
 type Pending = Option<(usize, usize, f64)>;
 
+/// The city's part of a step.
+struct CityStep {
+    state: usize,
+    acts: bool,
+    action: CityAction,
+    sent: Transmission,
+}
+
+/// Step order item 2: the city learns its previous transition, decides and sends.
+fn city_step<W, C>(
+    world: &mut W,
+    rules: &Rules,
+    city: &mut C,
+    sight: &Sight,
+    pending: &mut Pending,
+) -> Result<CityStep>
+where
+    W: World,
+    C: CityPolicy + ?Sized,
+{
+    let state = rules.city_states.index(sight.zone, sight.nearest);
+    if let Some((s, a, r)) = pending.take() {
+        city.learn(
+            s,
+            CityAction::from_index(a).unwrap_or(CityAction::None),
+            r,
+            Some(state),
+        );
+    }
+    let acts = rules.city_acts(sight.zone, sight.nearest);
+    let choice = city.decide(&CityInput {
+        state,
+        acts,
+        now: sight.now,
+        seen: world.seen(),
+    });
+    let sent = world.transmit(&choice, rules)?;
+    Ok(CityStep {
+        state,
+        acts,
+        action: choice.action(),
+        sent,
+    })
+}
+
+/// Learns the last transitions of a run that arrived (terminal: no successor).
+fn learn_terminal<C, V>(
+    city: &mut C,
+    vehicle: &mut V,
+    done: (usize, usize, f64),
+    city_done: Pending,
+) where
+    C: CityPolicy + ?Sized,
+    V: Policy + ?Sized,
+{
+    vehicle.learn(done.0, done.1, done.2, None);
+    if let Some((s, a, r)) = city_done {
+        city.learn(
+            s,
+            CityAction::from_index(a).unwrap_or(CityAction::None),
+            r,
+            None,
+        );
+    }
+}
+
 /// Runs one episode from the world's current (reset) state; `on_step` sees every step.
 pub fn run_episode<W, C, V>(
     world: &mut W,
@@ -477,19 +543,12 @@ where
     let mut step = 0u32;
     while let Some(sight) = world.observe()? {
         // 2. the city decides and sends
-        let city_state = rules.city_states.index(sight.zone, sight.nearest);
-        if let Some((s, a, r)) = pending_city.take() {
-            let a = CityAction::from_index(a).unwrap_or(CityAction::None);
-            city.learn(s, a, r, Some(city_state));
-        }
-        let acts = rules.city_acts(sight.zone, sight.nearest);
-        let choice = city.decide(&CityInput {
+        let CityStep {
             state: city_state,
             acts,
-            now: sight.now,
-            seen: world.seen(),
-        });
-        let sent = world.transmit(&choice, rules)?;
+            action: city_action,
+            sent,
+        } = city_step(world, rules, city, &sight, &mut pending_city)?;
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
         if let Some((s, a, r)) = pending_vehicle.take() {
@@ -510,7 +569,7 @@ where
             state,
             action,
             city_state,
-            city_action: choice.action(),
+            city_action,
             in_city_range: sight.zone == Zone::In,
             tx_objects: sent.tx,
             full_objects: sent.full,
@@ -528,19 +587,12 @@ where
         on_step(&record, world);
         step += 1;
         // 8. learn
-        let city_action = choice.action();
+        let done = (state.index(), action.index(), r_vehicle);
+        let city_done = acts.then_some((city_state, city_action.index(), r_city));
         match moved.ending {
-            Ending::Continue => {
-                pending_vehicle = Some((state.index(), action.index(), r_vehicle));
-                if acts {
-                    pending_city = Some((city_state, city_action.index(), r_city));
-                }
-            }
+            Ending::Continue => (pending_vehicle, pending_city) = (Some(done), city_done),
             Ending::Arrived => {
-                vehicle.learn(state.index(), action.index(), r_vehicle, None);
-                if acts {
-                    city.learn(city_state, city_action, r_city, None);
-                }
+                learn_terminal(city, vehicle, done, city_done);
                 totals.arrived = true;
                 break;
             }

@@ -77,6 +77,37 @@ pub trait Learnable: Serialize + serde::de::DeserializeOwned + Sync + Default {
     fn standard(&self) -> Option<&StandardCityConfig>;
 }
 
+/// The [`Learnable`] methods every world's config implements alike: its own `from_toml` and
+/// `validate`, `Rules::from`, the `learning` section and `training.runs`.
+#[macro_export]
+macro_rules! learnable_accessors {
+    () => {
+        fn from_toml(text: &str, source: &str) -> $crate::error::Result<Self> {
+            Self::from_toml(text, source)
+        }
+
+        fn validate(&self) -> $crate::error::Result<()> {
+            Self::validate(self)
+        }
+
+        fn rules(&self) -> $crate::pipeline::Rules {
+            $crate::pipeline::Rules::from(self)
+        }
+
+        fn learning(&self) -> &$crate::agent::learning::LearningConfig {
+            &self.learning
+        }
+
+        fn runs(&self) -> u32 {
+            self.training.runs
+        }
+
+        fn set_runs(&mut self, runs: u32) {
+            self.training.runs = runs;
+        }
+    };
+}
+
 /// Draws uniformly from [lo, hi] (lo when the interval is a point).
 pub fn uniform(rng: &mut Pcg64Mcg, [lo, hi]: [f64; 2]) -> f64 {
     if hi > lo {

@@ -23,6 +23,7 @@
 //! have kept D_min that step).
 
 use crate::agent::learning::LearningConfig;
+use crate::checks::{self, bad, positive};
 use crate::error::{check_probability, Error, Result};
 use crate::road::config::CityObjective;
 use serde::{Deserialize, Serialize};
@@ -247,17 +248,6 @@ impl Default for GridTrainingConfig {
     }
 }
 
-fn bad(key: &str, problem: impl Into<String>) -> Error {
-    Error::input(format!("config key {key}"), problem)
-}
-
-fn positive(key: &str, x: f64) -> Result<()> {
-    if !(x.is_finite() && x > 0.0) {
-        return Err(bad(key, format!("{x} is not a positive number")));
-    }
-    Ok(())
-}
-
 impl GridConfig {
     /// Parses a TOML config; unknown keys and bad values are errors naming `source`.
     pub fn from_toml(text: &str, source: &str) -> Result<GridConfig> {
@@ -273,8 +263,8 @@ impl GridConfig {
         toml::to_string(self).expect("config serialises")
     }
 
-    /// Checks every value; the error names the key.
-    pub fn validate(&self) -> Result<()> {
+    /// Checks `[road]` up to the step cap.
+    fn validate_road(&self) -> Result<()> {
         let r = &self.road;
         positive("road.length", r.length)?;
         positive("road.height", r.height)?;
@@ -328,72 +318,45 @@ impl GridConfig {
         }
         positive("road.onboard_range", r.onboard_range)?;
         positive("road.d_min", r.d_min)?;
-        if r.step_cap == 0 || r.step_cap == u32::MAX {
-            return Err(bad(
-                "road.step_cap",
-                format!("{} is not a usable step cap", r.step_cap),
-            ));
-        }
+        Ok(())
+    }
+
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        self.validate_road()?;
+        let r = &self.road;
+        checks::step_cap(r.step_cap)?;
         positive("road.step_seconds", r.step_seconds)?;
         let v = &self.vehicle;
         positive("vehicle.slow_speed", v.slow_speed)?;
-        if !(v.fast_speed.is_finite() && v.fast_speed > v.slow_speed) {
-            return Err(bad(
-                "vehicle.slow_speed/fast_speed",
-                format!("need 0 < slow ({}) < fast ({})", v.slow_speed, v.fast_speed),
-            ));
-        }
-        positive("vehicle.near", v.near)?;
-        if !(v.far.is_finite() && v.far > v.near) {
-            return Err(bad(
-                "vehicle.near/far",
-                format!("need 0 < near ({}) < far ({})", v.near, v.far),
-            ));
-        }
-        let vr = &v.rewards;
-        crate::road::config::finite(
-            "vehicle.rewards",
-            &[vr.collision, vr.idle, vr.slow, vr.fast],
+        checks::ordered(
+            "vehicle.slow_speed/fast_speed",
+            ["slow", "fast"],
+            v.slow_speed,
+            v.fast_speed,
         )?;
-        let c = &self.city;
-        if c.buckets.is_empty()
-            || c.buckets.iter().any(|b| !(b.is_finite() && *b > 0.0))
-            || c.buckets.windows(2).any(|w| w[0] >= w[1])
-        {
-            return Err(bad(
-                "city.buckets",
-                format!(
-                    "{:?} is not a strictly increasing list of positive distances",
-                    c.buckets
-                ),
-            ));
-        }
+        positive("vehicle.near", v.near)?;
+        checks::ordered("vehicle.near/far", ["near", "far"], v.near, v.far)?;
+        let (vr, c) = (&v.rewards, &self.city);
         let cr = &c.rewards;
-        crate::road::config::finite(
-            "city.rewards",
-            &[
+        checks::rewards(
+            [vr.collision, vr.idle, vr.slow, vr.fast],
+            [
                 cr.collision,
                 cr.no_transmission,
                 cr.per_object,
                 cr.vehicle_progress_weight,
             ],
         )?;
+        checks::buckets(&c.buckets, &format!("{:?}", c.buckets))?;
         self.learning.validate()?;
         self.message.validate()?;
         self.channel.validate(&self.message)?;
         let t = &self.training;
-        if t.runs == 0 {
-            return Err(bad("training.runs", "0 runs: need at least 1"));
-        }
-        check_probability("config key training.p_enter", t.p_enter[0])?;
-        check_probability("config key training.p_enter", t.p_enter[1])?;
-        if t.p_enter[0] > t.p_enter[1] {
-            return Err(bad(
-                "training.p_enter",
-                format!("[{}, {}] is not an interval", t.p_enter[0], t.p_enter[1]),
-            ));
-        }
-        Ok(())
+        checks::training(
+            t.runs,
+            &[("config key training.p_enter", "training.p_enter", t.p_enter)],
+        )
     }
 }
 

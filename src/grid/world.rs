@@ -4,7 +4,6 @@
 use super::config::GridConfig;
 use super::env::GridEnv;
 use crate::agent::city::CityStates;
-use crate::agent::learning::LearningConfig;
 use crate::agent::standard::StandardCityConfig;
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
@@ -134,29 +133,7 @@ impl Learnable for GridConfig {
     type World = GridWorld;
     const KIND: WorldKind = WorldKind::Grid;
 
-    fn from_toml(text: &str, source: &str) -> Result<Self> {
-        GridConfig::from_toml(text, source)
-    }
-
-    fn validate(&self) -> Result<()> {
-        GridConfig::validate(self)
-    }
-
-    fn rules(&self) -> Rules {
-        Rules::from(self)
-    }
-
-    fn learning(&self) -> &LearningConfig {
-        &self.learning
-    }
-
-    fn runs(&self) -> u32 {
-        self.training.runs
-    }
-
-    fn set_runs(&mut self, runs: u32) {
-        self.training.runs = runs;
-    }
+    crate::learnable_accessors!();
 
     fn draw(&self, protocol: &mut Pcg64Mcg) -> Density {
         Density {

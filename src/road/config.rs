@@ -3,7 +3,8 @@
 
 use super::chain::Initial;
 use crate::agent::learning::LearningConfig;
-use crate::error::{check_probability, Error, Result};
+use crate::checks::{self, bad};
+use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 
 /// Everything that defines a cell-road experiment.
@@ -203,10 +204,6 @@ impl Default for TrainingConfig {
     }
 }
 
-fn bad(key: &str, problem: impl Into<String>) -> Error {
-    Error::input(format!("config key {key}"), problem)
-}
-
 impl LineConfig {
     /// Parses a TOML config; unknown keys and bad values are errors naming `source`.
     pub fn from_toml(text: &str, source: &str) -> Result<LineConfig> {
@@ -245,12 +242,7 @@ impl LineConfig {
         if r.d_min == 0 {
             return Err(bad("road.d_min", "must be at least 1 cell"));
         }
-        if r.step_cap == 0 || r.step_cap == u32::MAX {
-            return Err(bad(
-                "road.step_cap",
-                format!("{} is not a usable step cap", r.step_cap),
-            ));
-        }
+        checks::step_cap(r.step_cap)?;
         if !(r.step_seconds.is_finite() && r.step_seconds > 0.0) {
             return Err(bad(
                 "road.step_seconds",
@@ -258,72 +250,43 @@ impl LineConfig {
             ));
         }
         let v = &self.vehicle;
-        if v.slow_speed == 0 || v.fast_speed <= v.slow_speed {
-            return Err(bad(
-                "vehicle.slow_speed/fast_speed",
-                format!("need 0 < slow ({}) < fast ({})", v.slow_speed, v.fast_speed),
-            ));
-        }
-        if v.near == 0 || v.far <= v.near {
-            return Err(bad(
-                "vehicle.near/far",
-                format!("need 0 < near ({}) < far ({})", v.near, v.far),
-            ));
-        }
-        let vr = &v.rewards;
-        finite(
-            "vehicle.rewards",
-            &[vr.collision, vr.idle, vr.slow, vr.fast],
+        let (slow, fast) = (v.slow_speed as f64, v.fast_speed as f64);
+        checks::ordered(
+            "vehicle.slow_speed/fast_speed",
+            ["slow", "fast"],
+            slow,
+            fast,
         )?;
-        let c = &self.city;
-        if c.buckets.is_empty() || c.buckets.windows(2).any(|w| w[0] >= w[1]) || c.buckets[0] == 0 {
-            return Err(bad(
-                "city.buckets",
-                format!(
-                    "{:?} is not a strictly increasing list of positive distances",
-                    c.buckets
-                ),
-            ));
-        }
+        checks::ordered(
+            "vehicle.near/far",
+            ["near", "far"],
+            v.near as f64,
+            v.far as f64,
+        )?;
+        let (vr, c) = (&v.rewards, &self.city);
         let cr = &c.rewards;
-        finite(
-            "city.rewards",
-            &[
+        let buckets: Vec<f64> = c.buckets.iter().map(|&b| b as f64).collect();
+        checks::rewards(
+            [vr.collision, vr.idle, vr.slow, vr.fast],
+            [
                 cr.collision,
                 cr.no_transmission,
                 cr.per_object,
                 cr.vehicle_progress_weight,
             ],
         )?;
+        checks::buckets(&buckets, &format!("{:?}", c.buckets))?;
         self.learning.validate()?;
         self.message.validate()?;
         let t = &self.training;
-        if t.runs == 0 {
-            return Err(bad("training.runs", "0 runs: need at least 1"));
-        }
-        for (key, range) in [
-            ("training.p_enter", t.p_enter),
-            ("training.p_exit", t.p_exit),
-        ] {
-            check_probability(key, range[0])?;
-            check_probability(key, range[1])?;
-            if range[0] > range[1] {
-                return Err(bad(
-                    key,
-                    format!("[{}, {}] is not an interval", range[0], range[1]),
-                ));
-            }
-        }
-        Ok(())
+        checks::training(
+            t.runs,
+            &[
+                ("training.p_enter", "training.p_enter", t.p_enter),
+                ("training.p_exit", "training.p_exit", t.p_exit),
+            ],
+        )
     }
-}
-
-/// Fails if any of `values` is not finite.
-pub(crate) fn finite(key: &str, values: &[f64]) -> Result<()> {
-    if values.iter().any(|x| !x.is_finite()) {
-        return Err(bad(key, "every reward must be a finite number"));
-    }
-    Ok(())
 }
 
 /// Collapses a multi-line parser message to one line.

@@ -6,7 +6,6 @@ use super::cells::{CellField, LazyCells};
 use super::config::{CityObjective, LineConfig};
 use super::env::LineEnv;
 use crate::agent::city::CityStates;
-use crate::agent::learning::LearningConfig;
 use crate::agent::standard::StandardCityConfig;
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
@@ -162,29 +161,7 @@ impl Learnable for LineConfig {
     type World = LineWorld;
     const KIND: WorldKind = WorldKind::Line;
 
-    fn from_toml(text: &str, source: &str) -> Result<Self> {
-        LineConfig::from_toml(text, source)
-    }
-
-    fn validate(&self) -> Result<()> {
-        LineConfig::validate(self)
-    }
-
-    fn rules(&self) -> Rules {
-        Rules::from(self)
-    }
-
-    fn learning(&self) -> &LearningConfig {
-        &self.learning
-    }
-
-    fn runs(&self) -> u32 {
-        self.training.runs
-    }
-
-    fn set_runs(&mut self, runs: u32) {
-        self.training.runs = runs;
-    }
+    crate::learnable_accessors!();
 
     fn draw(&self, protocol: &mut Pcg64Mcg) -> Density {
         let p_enter = uniform(protocol, self.training.p_enter);
