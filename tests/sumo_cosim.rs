@@ -460,7 +460,8 @@ fn sum(rs: &[&Run], col: &str) -> f64 {
 
 /// What the grid-trained pair does in SUMO on the default scenario (issue 4's list). The one
 /// claim that does not reproduce, travel time within 5% of the optimal policy, is checked in
-/// `paper_claim_travel_time_within_5_percent_of_optimal` (ignored; README gives the numbers).
+/// `paper_claim_travel_time_within_5_percent_of_optimal` (ignored; docs/results.md gives the
+/// numbers).
 #[test]
 fn learned_grid_policy_in_sumo() {
     let d = tempfile::tempdir().unwrap();
@@ -517,7 +518,8 @@ fn learned_grid_policy_in_sumo() {
 /// Issue 4 asks for the learned pair's mean travel time to be within 5% of the optimal
 /// policy's. Measured (grid policy of seed 1, seeds 1–5): the learned EV is far *faster* —
 /// normal 51.6 s vs 206.6 s, dense 75.6 s vs 194.6 s — because the grid vehicle learns
-/// S0 → fast (see README "What does not reproduce"). Run with `--ignored` to check again.
+/// S0 → fast (see docs/results.md, "What does not reproduce"). Run with `--ignored` to check
+/// again.
 #[test]
 #[ignore]
 fn paper_claim_travel_time_within_5_percent_of_optimal() {

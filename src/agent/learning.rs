@@ -33,12 +33,13 @@ pub struct LearningConfig {
     /// no arrival bonus, so a long horizon mostly measures how long the EV stays on the road;
     /// with γ = 0.9 the S2 choice (slow vs idle) becomes a near tie in dense runs. γ = 0.5
     /// (a horizon of about two steps) ranks actions by their near consequences, which is what
-    /// Tables 1–3 describe. README: "Learning choices" gives the numbers.
+    /// Tables 1–3 describe. docs/model.md, "Learning choices", gives the numbers.
     pub discount: f64,
     /// Initial Q-value of every state-action pair (default 50.0: optimistic, above any
     /// discounted return, so every action is tried before it is judged). With ε decaying per
     /// step, ε reaches its floor within the first run; from zero the pair can lock into a
-    /// city that never sends and a vehicle that never goes fast (README: "Learning choices").
+    /// city that never sends and a vehicle that never goes fast (docs/model.md, "Learning
+    /// choices").
     pub initial_q: f64,
 }
 

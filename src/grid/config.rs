@@ -78,7 +78,7 @@ pub struct GridRoadConfig {
     /// Is a step in which the EV stands still never a violation (default true)? D_min
     /// constrains the EV's moves (eq. 2 is a constraint on θ): a pedestrian who walks up to a
     /// standing EV is yielded to, not endangered. With `false` such steps count, and idle is
-    /// no longer safe in 2D (see the module docs and the README numbers).
+    /// no longer safe in 2D (see the module docs and the numbers in docs/model.md).
     pub standing_is_safe: bool,
     /// Steps after which a run that has not arrived is truncated (default 2000: eight times the
     /// slowest clear-road trip of 250 steps).

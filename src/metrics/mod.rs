@@ -1,5 +1,5 @@
 //! What every environment reports: the policy kinds, trace rows and summary rows. The column
-//! order of [`SummaryRow`] and [`TraceRow`] is a public contract (README: "Output files").
+//! order of [`SummaryRow`] and [`TraceRow`] is a public contract (docs/outputs.md).
 
 use serde::Serialize;
 

@@ -123,7 +123,8 @@ pub enum CityObjective {
     /// Eq. (1) as a joint objective: Table 3 terms plus the vehicle's progress terms
     /// (idle/slow/fast) times `vehicle_progress_weight`.
     Team,
-    /// Table 3 alone (the city never has a reason to send: see the README).
+    /// Table 3 alone (the city never has a reason to send: see docs/model.md, "Learning
+    /// choices").
     Table3,
 }
 
