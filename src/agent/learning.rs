@@ -126,7 +126,8 @@ pub struct QLearner {
 }
 
 impl QLearner {
-    /// A learner with all Q-values 0.
+    /// A learner with every Q-value at `cfg.initial_q` (optimistic: 50 by default; see
+    /// docs/model.md, "Learning choices").
     pub fn new(states: usize, actions: usize, cfg: &LearningConfig, rng: Pcg64Mcg) -> Self {
         QLearner {
             q: vec![cfg.initial_q; states * actions],
