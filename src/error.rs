@@ -8,6 +8,11 @@ pub enum Error {
     /// An input (a flag, a config key, a file's content) has a bad value.
     #[error("{input}: {problem}")]
     Input { input: String, problem: String },
+    /// SUMO, libsumo/traci or the embedded Python runtime behind them failed: a fault of the
+    /// simulator or its environment, not of a goalcom input. `message` keeps SUMO's (or
+    /// Python's) own text, on one line.
+    #[error("{context}: {message}")]
+    Sumo { context: String, message: String },
     /// Reading or writing a file failed.
     // The io error is part of the message, not a source (a field named `source` would be
     // one): `{:#}` would print it twice.
@@ -24,6 +29,14 @@ impl Error {
         Error::Input {
             input: input.into(),
             problem: problem.into(),
+        }
+    }
+
+    /// A failure of SUMO or of the Python runtime it runs in, in `context` (e.g. `sumo`).
+    pub fn sumo(context: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Sumo {
+            context: context.into(),
+            message: message.into(),
         }
     }
 

@@ -1,159 +1,179 @@
-"""goalcom's SUMO bridge: the few SUMO calls the co-simulation makes each step, batched so
-that one Rust -> Python crossing serves a whole step. The same code drives libsumo (in
-process) and traci (a sumo or sumo-gui process on a loopback port): both expose one API.
+"""goalcom's SUMO bridge: one `Session` per SUMO run, holding the backend module and the run's
+subscriptions. The calls the co-simulation makes each step are batched so that one Rust ->
+Python crossing serves a whole step. The same code drives libsumo (in process) and traci (a
+sumo or sumo-gui process on a loopback port): both expose one API.
 
-Loaded by src/sumo/bridge.rs; never imported by anything else.
+Every result is a dict whose keys are the field names of the Rust struct it becomes
+(`#[derive(FromPyObject)]` with `from_item_all` in src/sumo/runtime.rs and bridge.rs).
+
+Compiled once by src/sumo/runtime.rs (`Runtime::open`); never imported by anything else.
 """
 
+import contextlib
 import importlib
+import io
 import math
 
-S = None  # the libsumo or traci module
-C = None  # its constants
-PERSON_VARS = None
-CAMERAS = []  # POI ids with a context subscription, in camera order
-EV = None
 
+class Session:
+    """One SUMO run. A fresh Session per start: nothing of an earlier run (cameras, the EV)
+    survives into the next."""
 
-def setup(module):
-    """Selects the backend module ("libsumo" or "traci")."""
-    global S, C, PERSON_VARS
-    S = importlib.import_module(module)
-    C = getattr(S, "constants")
-    PERSON_VARS = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE, C.VAR_ROAD_ID]
+    def __init__(self, module):
+        """module: "libsumo" or "traci"."""
+        self.S = importlib.import_module(module)
+        self.C = self.S.constants
+        self.traci = module == "traci"
+        C = self.C
+        self.person_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE, C.VAR_ROAD_ID]
+        self.ev_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE]
+        self.cameras = []  # POI ids with a context subscription, in camera order
+        self.ev = None
 
-
-def start_traci(argv):
-    """Starts argv[0] (sumo or sumo-gui) on a free loopback port and connects to it (traci's
-    own "Retrying" chatter on stdout is swallowed)."""
-    import contextlib
-    import io
-
-    with contextlib.redirect_stdout(io.StringIO()):
-        S.start(argv)
-
-
-def version():
-    return S.getVersion()[1]
-
-
-def close():
-    try:
-        S.close()
-    except Exception:
-        pass
-
-
-def cameras():
-    """Every POI of type "camera": (id, x, y, raw range parameter)."""
-    out = []
-    for pid in S.poi.getIDList():
-        if S.poi.getType(pid) != "camera":
-            continue
-        x, y = S.poi.getPosition(pid)
-        out.append((pid, x, y, S.poi.getParameter(pid, "range")))
-    return out
-
-
-def subscribe_cameras(cams):
-    """cams: [(id, range)]; subscribes to the persons within range of each camera."""
-    global CAMERAS
-    CAMERAS = []
-    for pid, rng in cams:
-        S.poi.subscribeContext(pid, C.CMD_GET_PERSON_VARIABLE, rng, PERSON_VARS)
-        CAMERAS.append(pid)
-
-
-def end_time():
-    return S.simulation.getEndTime()
-
-
-def delta_t():
-    return S.simulation.getDeltaT()
-
-
-def idle_step():
-    """Advances one step before the EV exists. Returns (time, loaded, departed, expected)."""
-    S.simulationStep()
-    return (
-        S.simulation.getTime(),
-        EV in S.simulation.getLoadedIDList(),
-        EV in S.simulation.getDepartedIDList(),
-        S.simulation.getMinExpectedNumber(),
-    )
-
-
-def set_ev(ev):
-    global EV
-    EV = ev
-
-
-def ev_route(radius):
-    """Takes control of the EV and describes its path: the shape of the lane it can use on
-    every edge of its route (internal junction lanes are bridged by straight segments).
-    Returns (points, lane width of its first lane, vehicle class)."""
-    S.vehicle.setSpeedMode(EV, 32)  # all checks off: the controller owns the speed
-    S.vehicle.setLaneChangeMode(EV, 0)
-    vclass = S.vehicle.getVehicleClass(EV)
-    first = S.vehicle.getLaneID(EV)
-    points = []
-    width = S.lane.getWidth(first)
-    for edge in S.vehicle.getRoute(EV):
-        lane = None
-        if first.rsplit("_", 1)[0] == edge:
-            lane = first
+    def start(self, argv):
+        """Starts SUMO with argv (argv[0] is the program: "sumo" for libsumo, the sumo or
+        sumo-gui binary for traci, which runs it on a free loopback port; traci's own
+        "Retrying" chatter on stdout is swallowed)."""
+        if self.traci:
+            with contextlib.redirect_stdout(io.StringIO()):
+                self.S.start(argv)
         else:
-            for i in range(S.edge.getLaneNumber(edge)):
-                lid = "%s_%d" % (edge, i)
-                allowed = S.lane.getAllowed(lid)
-                if vclass in S.lane.getDisallowed(lid):
-                    continue
-                if not allowed or vclass in allowed:
-                    lane = lid
-                    break
-            if lane is None:
-                lane = "%s_0" % edge
-        points.extend(S.lane.getShape(lane))
-    S.vehicle.subscribeContext(EV, C.CMD_GET_PERSON_VARIABLE, radius, PERSON_VARS)
-    return points, width, vclass
+            self.S.start(argv)
 
+    def close(self):
+        self.S.close()
 
-def _persons(results):
-    out = []
-    for pid, v in results.items():
+    def version(self):
+        return self.S.getVersion()[1]
+
+    def time(self):
+        return self.S.simulation.getTime()
+
+    def end_time(self):
+        return self.S.simulation.getEndTime()
+
+    def delta_t(self):
+        return self.S.simulation.getDeltaT()
+
+    def step(self, speed):
+        """Sets the EV's speed (m/s) unless speed is None, advances one step and reports it
+        (Stepped): the time, vehicles still expected, whether the EV was loaded, departed or
+        arrived in this step, and the EV's collisions."""
+        S = self.S
+        if speed is not None:
+            S.vehicle.setSpeed(self.ev, speed)
+        S.simulationStep()
+        sim = S.simulation
+        ev = self.ev
+        return {
+            "time": sim.getTime(),
+            "expected": sim.getMinExpectedNumber(),
+            "ev_loaded": ev in sim.getLoadedIDList(),
+            "ev_departed": ev in sim.getDepartedIDList(),
+            "ev_arrived": ev in sim.getArrivedIDList(),
+            "collisions": self._collisions(),
+        }
+
+    def _collisions(self):
+        """The EV's collisions of the last step (Collision)."""
+        ev = self.ev
+        collisions = self.S.simulation.getCollisions() if ev is not None else ()
+        hits = []
+        if collisions:
+            persons = set(self.S.person.getIDList())
+            for c in collisions:
+                if ev in (c.collider, c.victim):
+                    other = c.victim if c.collider == ev else c.collider
+                    hits.append(
+                        {"collider": c.collider, "victim": c.victim, "with_person": other in persons}
+                    )
+        return hits
+
+    def cameras_found(self):
+        """Every POI of type "camera" (CameraPoi): id, position, raw range parameter."""
+        S = self.S
+        out = []
+        for pid in S.poi.getIDList():
+            if S.poi.getType(pid) != "camera":
+                continue
+            x, y = S.poi.getPosition(pid)
+            out.append({"id": pid, "x": x, "y": y, "range": S.poi.getParameter(pid, "range")})
+        return out
+
+    def subscribe_cameras(self, cams):
+        """cams: [(id, range)]; subscribes to the persons within range of each camera."""
+        self.cameras = []
+        for pid, rng in cams:
+            self.S.poi.subscribeContext(pid, self.C.CMD_GET_PERSON_VARIABLE, rng, self.person_vars)
+            self.cameras.append(pid)
+
+    def set_ev(self, ev):
+        self.ev = ev
+
+    def take_ev(self, radius):
+        """Takes control of the EV, subscribes to its position, speed and angle and to the
+        persons within radius of it, and describes its path (Route): the shape of the lane it
+        can use on every edge of its route (internal junction lanes are bridged by straight
+        segments), the width of its first lane and its vehicle class."""
+        S, ev = self.S, self.ev
+        S.vehicle.setSpeedMode(ev, 32)  # all checks off: the controller owns the speed
+        S.vehicle.setLaneChangeMode(ev, 0)
+        vclass = S.vehicle.getVehicleClass(ev)
+        first = S.vehicle.getLaneID(ev)
+        points = []
+        for edge in S.vehicle.getRoute(ev):
+            points.extend(S.lane.getShape(self._lane(edge, first, vclass)))
+        S.vehicle.subscribe(ev, self.ev_vars)
+        S.vehicle.subscribeContext(ev, self.C.CMD_GET_PERSON_VARIABLE, radius, self.person_vars)
+        return {"points": points, "lane_width": S.lane.getWidth(first), "vehicle_class": vclass}
+
+    def _lane(self, edge, first, vclass):
+        """The EV's lane on edge: its first lane there, else the first lane allowing vclass."""
+        S = self.S
+        if first.rsplit("_", 1)[0] == edge:
+            return first
+        for i in range(S.edge.getLaneNumber(edge)):
+            lid = "%s_%d" % (edge, i)
+            allowed = S.lane.getAllowed(lid)
+            if vclass in S.lane.getDisallowed(lid):
+                continue
+            if not allowed or vclass in allowed:
+                return lid
+        return "%s_0" % edge
+
+    def _persons(self, results):
+        C = self.C
+        out = []
+        for pid, v in results.items():
+            x, y = v[C.VAR_POSITION]
+            speed = v[C.VAR_SPEED]
+            a = math.radians(v[C.VAR_ANGLE])
+            out.append(
+                {
+                    "id": pid,
+                    "x": x,
+                    "y": y,
+                    "vx": speed * math.sin(a),
+                    "vy": speed * math.cos(a),
+                    "road": v[C.VAR_ROAD_ID],
+                }
+            )
+        return out
+
+    def observe(self):
+        """What the controller needs before it decides (Observation): the time, the EV (from
+        its subscription; None once it has left the network), the persons per camera and
+        those near the EV."""
+        S, C, ev = self.S, self.C, self.ev
+        t = S.simulation.getTime()
+        if ev not in S.vehicle.getIDList():
+            return {"time": t, "ev": None, "cameras": [], "near_ev": []}
+        v = S.vehicle.getSubscriptionResults(ev)
         x, y = v[C.VAR_POSITION]
-        speed = v[C.VAR_SPEED]
-        a = math.radians(v[C.VAR_ANGLE])
-        out.append((pid, x, y, speed * math.sin(a), speed * math.cos(a), v[C.VAR_ROAD_ID]))
-    return out
-
-
-def observe():
-    """What the controller needs before it decides: (time, ev or None, cameras, near_ev).
-    ev = (x, y, speed, angle); cameras = [persons per camera]; persons are
-    (id, x, y, vx, vy, road id)."""
-    t = S.simulation.getTime()
-    if EV not in S.vehicle.getIDList():
-        return t, None, [], []
-    x, y = S.vehicle.getPosition(EV)
-    ev = (x, y, S.vehicle.getSpeed(EV), S.vehicle.getAngle(EV))
-    cams = [_persons(S.poi.getContextSubscriptionResults(c) or {}) for c in CAMERAS]
-    near = _persons(S.vehicle.getContextSubscriptionResults(EV) or {})
-    return t, ev, cams, near
-
-
-def act(speed):
-    """Sets the EV's speed (m/s) and advances one step. Returns (arrived, collisions) with
-    collisions = [(collider, victim, the other party is a person)] involving the EV."""
-    S.vehicle.setSpeed(EV, speed)
-    S.simulationStep()
-    arrived = EV in S.simulation.getArrivedIDList()
-    hits = []
-    collisions = S.simulation.getCollisions()
-    if collisions:
-        persons = set(S.person.getIDList())
-        for c in collisions:
-            if EV in (c.collider, c.victim):
-                other = c.victim if c.collider == EV else c.collider
-                hits.append((c.collider, c.victim, other in persons))
-    return arrived, hits
+        poi = S.poi
+        return {
+            "time": t,
+            "ev": {"x": x, "y": y, "speed": v[C.VAR_SPEED], "angle": v[C.VAR_ANGLE]},
+            "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
+            "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
+        }

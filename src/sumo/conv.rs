@@ -1,4 +1,4 @@
-//! The foreign boundary: every Python exception becomes an `Error` here, as
+//! The foreign boundary: every Python exception becomes an `Error::Sumo` here, as
 //! `"<context>: <ExceptionType>: <message>"`, e.g.
 //! `sumo: TraCIException: Could not access configuration 'nope.sumocfg'.`
 
@@ -32,10 +32,10 @@ pub(crate) fn describe(py: Python<'_>, err: &PyErr) -> String {
 }
 
 /// Runs `f` with the interpreter attached (initialising it on first use, see [`initialize`])
-/// and converts a Python exception into `Error::Input { input: context, .. }`.
+/// and converts a Python exception into `Error::Sumo { context, .. }`.
 pub(crate) fn attach<T>(context: &str, f: impl FnOnce(Python<'_>) -> PyResult<T>) -> Result<T> {
     initialize()?;
-    Python::attach(|py| f(py).map_err(|e| Error::input(context, describe(py, &e))))
+    Python::attach(|py| f(py).map_err(|e| Error::sumo(context, describe(py, &e))))
 }
 
 /// Starts the embedded interpreter once per process, as if it were [`PYTHON`] itself.
@@ -87,7 +87,7 @@ pub(crate) fn initialize() -> Result<()> {
     })
     .clone()
     .map_err(|reason| {
-        Error::input(
+        Error::sumo(
             "python runtime",
             format!("cannot start the embedded Python as {PYTHON}: {reason}"),
         )

@@ -25,7 +25,7 @@
 //! are SUMO's own time labels (the state after the step from t to t + Δt is labelled t), so
 //! they line up with `--fcd-output`.
 
-use super::bridge::{Backend, Bridge, Observation, Person};
+use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Stepped};
 use super::runtime::Runtime;
 use crate::agent::city;
 use crate::agent::learning::{Policy, TablePolicy};
@@ -210,9 +210,15 @@ pub fn run(
     city: &CityPolicy,
 ) -> Result<CosimRun> {
     let rules = GridRules::new(cfg);
-    let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
+    let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
-    let cameras = parse_cameras(bridge.cameras()?)?;
+    let cameras = parse_cameras(
+        bridge
+            .cameras()?
+            .into_iter()
+            .map(|p| (p.id, p.x, p.y, p.range))
+            .collect(),
+    )?;
     if cameras.is_empty() {
         eprintln!(
             "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
@@ -227,7 +233,13 @@ pub fn run(
     // Wait for the EV.
     let mut loaded = false;
     loop {
-        let (t, now_loaded, departed, expected) = bridge.idle_step()?;
+        let Stepped {
+            time: t,
+            ev_loaded: now_loaded,
+            ev_departed: departed,
+            expected,
+            ..
+        } = bridge.idle_step()?;
         loaded |= now_loaded;
         if departed {
             break;
@@ -273,7 +285,7 @@ pub fn run(
             near_ev,
         } = bridge.observe()?;
         let label = time - step_length;
-        let Some((x, y, speed, angle)) = ev else {
+        let Some(EvState { x, y, speed, angle }) = ev else {
             break; // left the network without arriving (e.g. teleported away)
         };
         depart_time.get_or_insert(label);
@@ -363,8 +375,17 @@ pub fn run(
         } = rules.judge(&ego, &[&onboard.objects, &received], &truth.objects, metres);
         let (reward_vehicle, reward_city) = rules.rewards(action, true_violation, tx + free);
         let command = metres / cfg.road.step_seconds; // m/s
-        let (done, hits) = bridge.act(command)?;
-        for (collider, victim, with_person) in hits {
+        let Stepped {
+            ev_arrived: done,
+            collisions: hits,
+            ..
+        } = bridge.act(command)?;
+        for Collision {
+            collider,
+            victim,
+            with_person,
+        } in hits
+        {
             if with_person && collided.insert((collider, victim)) && in_range {
                 collided_in_range += 1;
             }

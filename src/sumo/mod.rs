@@ -1,9 +1,17 @@
-//! SUMO co-simulation through libsumo, embedded with pyo3. Every pyo3 call of the crate lives
-//! under this module; the rest of the crate sees only Rust types and `crate::error::Error`.
+//! SUMO co-simulation through libsumo (or traci), embedded with pyo3. Every pyo3 call of the
+//! crate lives under this module; the rest of the crate sees only Rust types and
+//! `crate::error::Error` (SUMO's and Python's failures as `Error::Sumo`).
 //!
 //! - `venv`: finds (or creates) the Python venv that has libsumo; pure Rust, no Python.
-//! - `runtime`: the embedded interpreter, `Runtime` and the `Simulation` handle.
-//! - `conv`: the one place where Python exceptions become `Error`.
+//! - `conv`: starts the embedded interpreter, and is the one place where Python exceptions
+//!   become `Error`.
+//! - `runtime`: `Runtime` (the venv, the interpreter, libsumo and `bridge.py` loaded once) and
+//!   `Simulation`, the one owner of a run's start, step and close on either backend; runs can
+//!   follow one another in one process.
+//! - `bridge` (+ `bridge.py`, its Python side): `Bridge`, a `Simulation` plus the EV and the
+//!   cameras, with typed results (`Observation`, `Person`, `EvState`, `Route`, `CameraPoi`;
+//!   `Stepped` and `Collision` from `runtime`).
+//! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
 
 pub mod bridge;
 mod conv;
@@ -11,5 +19,5 @@ pub mod cosim;
 pub mod runtime;
 pub mod venv;
 
-pub use runtime::{Runtime, Simulation};
+pub use runtime::{Backend, Runtime, Simulation, Stepped};
 pub use venv::{Search, Source, Venv};

@@ -1,38 +1,79 @@
-//! The embedded Python runtime and a minimal libsumo simulation handle.
+//! The embedded Python runtime and [`Simulation`], the one owner of a SUMO run's lifecycle.
 //!
 //! `Runtime` = a usable venv (see `super::venv`) + the interpreter (started on first use by
 //! `super::conv::initialize`, as the interpreter goalcom links against) with the venv's
-//! site-packages first on `sys.path` + the imported `libsumo` module. `Simulation` is the one running libsumo simulation of the
-//! process (libsumo holds a single simulation per process; a second `start` would silently
-//! replace the first, so `Runtime::start` refuses while a `Simulation` is alive).
+//! site-packages first on `sys.path` + the imported `libsumo` module + `bridge.py` compiled
+//! once.
 //!
-//! Python exceptions become `Error` only in `super::conv`; messages read
+//! `Simulation` starts, steps and closes SUMO, on either backend (libsumo in this process, or
+//! traci driving a `sumo`/`sumo-gui` process): the co-simulation (through
+//! `super::bridge::Bridge`, which adds the EV and the cameras) and the tests step through the
+//! same [`Simulation::step`]. Each start makes a fresh `bridge.py` `Session`, so runs follow one
+//! another in one process cleanly: close (or drop) one, start the next. libsumo holds a single
+//! simulation per process (a second `start` would silently replace the first), so `start`
+//! refuses while a `Simulation` is alive, on either backend.
+//!
+//! A failed start is always followed by closing SUMO: the `Simulation` exists before SUMO is
+//! asked to start, and dropping it closes (a panic included).
+//!
+//! Python exceptions become `Error::Sumo` only in `super::conv`; messages read
 //! `sumo: <ExceptionType>: <message>`. For a failed start libsumo only says
-//! `TraCIException: Process Error` and prints the reason on the C-level stderr, so `start`
-//! captures file descriptor 2 while libsumo loads, replays it to the real stderr after a good start and
-//! appends SUMO's `Error:` lines to the message.
+//! `TraCIException: Process Error` and prints the reason on the C-level stderr, so a libsumo
+//! start captures file descriptor 2 into an anonymous temporary file ([`StderrCapture`], which
+//! restores fd 2 when dropped, even on panic), replays it to the real stderr after a good start
+//! and appends SUMO's `Error:` lines to the message of a failed one. (traci's `sumo` is a child
+//! process that would inherit the redirection, so its stderr is left alone.)
 
 use super::conv;
 use super::venv::{self, Search, Venv, PYTHON_VERSION};
 use crate::error::{Error, Result};
+use pyo3::call::PyCallArgs;
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyModule};
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::ffi::CStr;
+use std::fs::File;
+use std::io::{self, Read, Seek, SeekFrom, Write};
+use std::os::fd::{AsFd, OwnedFd};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Error context of interpreter and import failures.
 const RUNTIME: &str = "python runtime";
-/// Error context of libsumo calls.
+/// Error context of SUMO calls.
 const SUMO: &str = "sumo";
+/// The Python side of every SUMO call (`Session`).
+const BRIDGE: &CStr = pyo3::ffi::c_str!(include_str!("bridge.py"));
 
 /// Whether a `Simulation` is alive in this process.
 static RUNNING: AtomicBool = AtomicBool::new(false);
 
-/// A venv with libsumo, and libsumo imported into the embedded interpreter.
+/// How SUMO is driven.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// libsumo, in this process (fastest).
+    Libsumo,
+    /// traci, driving a separate `sumo` (or `sumo-gui`) process over a loopback socket.
+    Traci {
+        /// Use `sumo-gui`.
+        gui: bool,
+    },
+}
+
+impl Backend {
+    /// The Python module that drives SUMO.
+    fn module(self) -> &'static str {
+        match self {
+            Backend::Libsumo => "libsumo",
+            Backend::Traci { .. } => "traci",
+        }
+    }
+}
+
+/// A venv with libsumo, libsumo imported into the embedded interpreter, and `bridge.py`.
 pub struct Runtime {
     venv: Venv,
     libsumo: Py<PyModule>,
+    bridge: Py<PyModule>,
 }
 
 impl Runtime {
@@ -41,13 +82,13 @@ impl Runtime {
         Runtime::open(venv::locate_or_install(&Search::from_env())?)
     }
 
-    /// Imports libsumo from `venv` into the embedded interpreter.
+    /// Imports libsumo from `venv` into the embedded interpreter and compiles `bridge.py`.
     pub fn open(venv: Venv) -> Result<Runtime> {
         let site = venv.site_packages();
         let site_str = site.to_str().ok_or_else(|| {
-            Error::input(RUNTIME, format!("{} is not valid UTF-8", site.display()))
+            Error::sumo(RUNTIME, format!("{} is not valid UTF-8", site.display()))
         })?;
-        let libsumo = conv::attach(RUNTIME, |py| {
+        let (libsumo, bridge) = conv::attach(RUNTIME, |py| {
             let sys = py.import("sys")?;
             let version = sys.getattr("version_info")?;
             let major: u32 = version.getattr("major")?.extract()?;
@@ -65,9 +106,15 @@ impl Runtime {
                 path.call_method1("remove", (site_str,))?;
             }
             path.insert(0, site_str)?;
-            Ok(py.import("libsumo")?.unbind())
+            let libsumo = py.import("libsumo")?.unbind();
+            let bridge = PyModule::from_code(py, BRIDGE, c"goalcom_bridge.py", c"goalcom_bridge")?;
+            Ok((libsumo, bridge.unbind()))
         })?;
-        Ok(Runtime { venv, libsumo })
+        Ok(Runtime {
+            venv,
+            libsumo,
+            bridge,
+        })
     }
 
     /// The venv in use.
@@ -87,161 +134,310 @@ impl Runtime {
         })
     }
 
-    /// Starts a simulation with SUMO's command-line `args` (without `argv[0]`; `"sumo"` is put
-    /// in front), e.g. `["-c", "sumo/default/normal.sumocfg"]`. A failed start is always
-    /// followed by `libsumo.close()`, and its error carries SUMO's own `Error:` lines.
-    pub fn start(&self, args: &[String]) -> Result<Simulation> {
-        conv::initialize()?; // done already by `open`; kept so no path attaches uninitialised
-        if RUNNING
+    /// SUMO's full command line on `backend`: `args` after the program (`"sumo"` for libsumo,
+    /// the venv's `sumo` or `sumo-gui` binary for traci).
+    fn argv(&self, backend: Backend, args: &[String]) -> Vec<String> {
+        let program = match backend {
+            Backend::Libsumo => "sumo".to_string(),
+            Backend::Traci { gui } => {
+                let mut binary = self.sumo_binary();
+                if gui {
+                    binary.set_file_name("sumo-gui");
+                }
+                binary.to_string_lossy().into_owned()
+            }
+        };
+        std::iter::once(program)
+            .chain(args.iter().cloned())
+            .collect()
+    }
+}
+
+/// What one step did (`Session.step` in `bridge.py`).
+#[derive(Clone, Debug, PartialEq, FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct Stepped {
+    /// Simulation time after the step (s).
+    pub time: f64,
+    /// Vehicles still running or waiting to be inserted (SUMO's "min expected number").
+    pub expected: i64,
+    /// The EV (see `Bridge::set_ev`) was loaded in this step.
+    pub ev_loaded: bool,
+    /// The EV departed in this step.
+    pub ev_departed: bool,
+    /// The EV arrived in this step.
+    pub ev_arrived: bool,
+    /// The collisions of this step that involve the EV.
+    pub collisions: Vec<Collision>,
+}
+
+/// A collision SUMO reported.
+#[derive(Clone, Debug, PartialEq, Eq, FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct Collision {
+    /// The colliding party's id.
+    pub collider: String,
+    /// The other party's id.
+    pub victim: String,
+    /// The party that is not the EV is a person.
+    pub with_person: bool,
+}
+
+/// The claim on this process's one simulation; dropping it frees the slot.
+struct Slot(());
+
+impl Slot {
+    fn claim() -> Result<Slot> {
+        RUNNING
             .compare_exchange(false, true, Ordering::SeqCst, Ordering::SeqCst)
-            .is_err()
-        {
-            return Err(Error::input(
-                SUMO,
-                "a simulation is already running in this process (libsumo holds one); close it \
-                 first",
-            ));
-        }
-        let started = Python::attach(|py| -> std::result::Result<Simulation, String> {
-            let libsumo = self.libsumo.bind(py);
-            let (result, captured) = with_captured_stderr(py, || {
-                let mut argv = vec!["sumo".to_string()];
-                argv.extend(args.iter().cloned());
-                libsumo.call_method1("start", (PyList::new(py, argv)?,))?;
-                let simulation = libsumo.getattr("simulation")?.unbind();
-                Ok(Simulation {
-                    libsumo: self.libsumo.clone_ref(py),
-                    simulation,
-                })
+            .map(|_| Slot(()))
+            .map_err(|_| {
+                Error::sumo(
+                    SUMO,
+                    "a simulation is already running in this process (libsumo holds one); \
+                     close it first",
+                )
             })
-            .map_err(|e| conv::describe(py, &e))?;
+    }
+}
+
+impl Drop for Slot {
+    fn drop(&mut self) {
+        RUNNING.store(false, Ordering::SeqCst);
+    }
+}
+
+/// A running SUMO simulation. Dropping it closes it.
+pub struct Simulation {
+    backend: Backend,
+    session: Py<PyAny>,
+    step: Py<PyAny>,
+    time: Py<PyAny>,
+    close: Py<PyAny>,
+    /// `Some` until closed.
+    slot: Option<Slot>,
+}
+
+impl Simulation {
+    /// Starts SUMO on `backend` with its command-line `args` (without `argv[0]`), e.g.
+    /// `["-c", "sumo/default/normal.sumocfg"]`. A failed start is always followed by closing
+    /// SUMO, and (on libsumo) its error carries SUMO's own `Error:` lines.
+    pub fn start(runtime: &Runtime, backend: Backend, args: &[String]) -> Result<Simulation> {
+        let slot = Slot::claim()?;
+        let sim = conv::attach(SUMO, |py| {
+            let session = runtime
+                .bridge
+                .bind(py)
+                .getattr("Session")?
+                .call1((backend.module(),))?;
+            let handle = |name: &str| session.getattr(name).map(Bound::unbind);
+            Ok(Simulation {
+                backend,
+                step: handle("step")?,
+                time: handle("time")?,
+                close: handle("close")?,
+                session: session.unbind(),
+                slot: Some(slot),
+            })
+        })?;
+        // From here on an error drops `sim`, which closes SUMO.
+        sim.launch(runtime.argv(backend, args))?;
+        Ok(sim)
+    }
+
+    /// Asks SUMO to start with `argv`.
+    fn launch(&self, argv: Vec<String>) -> Result<()> {
+        if self.backend != Backend::Libsumo {
+            return self.run("start", (argv,));
+        }
+        Python::attach(|py| {
+            let session = self.session.bind(py);
+            let (result, captured) =
+                with_captured_stderr(py, || session.call_method1("start", (argv,)))
+                    .map_err(|e| Error::sumo(SUMO, format!("cannot capture stderr: {e}")))?;
             match result {
-                Ok(sim) => {
+                Ok(_) => {
                     // Warnings of a good start go to the user as SUMO printed them; a failed
                     // start's reasons go into the one-line error instead.
                     if !captured.is_empty() {
-                        let mut err = std::io::stderr().lock();
+                        let mut err = io::stderr().lock();
                         let _ = err.write_all(captured.as_bytes());
                         let _ = err.flush();
                     }
-                    Ok(sim)
+                    Ok(())
                 }
                 Err(e) => {
-                    let _ = libsumo.call_method0("close");
                     let mut message = conv::describe(py, &e);
                     let reasons = sumo_errors(&captured);
                     if !reasons.is_empty() {
                         message = format!("{message} ({reasons})");
                     }
-                    Err(message)
+                    Err(Error::sumo(SUMO, message))
                 }
             }
-        });
-        started.map_err(|message| {
-            RUNNING.store(false, Ordering::SeqCst);
-            Error::input(SUMO, message)
-        })
-    }
-}
-
-/// The running libsumo simulation. Dropping it closes it.
-pub struct Simulation {
-    libsumo: Py<PyModule>,
-    simulation: Py<PyAny>,
-}
-
-impl Simulation {
-    /// Advances one step (`libsumo.simulationStep()`).
-    pub fn step(&mut self) -> Result<()> {
-        conv::attach(SUMO, |py| {
-            self.libsumo.bind(py).call_method0("simulationStep")?;
-            Ok(())
         })
     }
 
-    /// The simulation time in seconds: 0 after start, +step-length per step.
+    /// The backend this simulation runs on.
+    pub fn backend(&self) -> Backend {
+        self.backend
+    }
+
+    /// Advances one step.
+    pub fn step(&mut self) -> Result<Stepped> {
+        self.step_with(None)
+    }
+
+    /// Sets the EV's speed (m/s) unless `ev_speed` is `None`, then advances one step.
+    pub(crate) fn step_with(&mut self, ev_speed: Option<f64>) -> Result<Stepped> {
+        self.call(&self.step, (ev_speed,))
+    }
+
+    /// The simulation time in seconds: the configured begin after start, +Δt per step.
     pub fn time(&self) -> Result<f64> {
-        self.call_f64("getTime")
+        self.call(&self.time, ())
     }
 
-    /// The configured end time in seconds (`end`; libsumo keeps stepping past it if asked).
+    /// The configured end time in seconds (negative when none is set; SUMO keeps stepping
+    /// past it if asked).
     pub fn end_time(&self) -> Result<f64> {
-        self.call_f64("getEndTime")
+        self.call_method("end_time")
     }
 
-    fn call_f64(&self, method: &str) -> Result<f64> {
+    /// The step length (s).
+    pub fn delta_t(&self) -> Result<f64> {
+        self.call_method("delta_t")
+    }
+
+    /// SUMO's version string, e.g. `SUMO 1.28.0`.
+    pub fn version(&self) -> Result<String> {
+        self.call_method("version")
+    }
+
+    /// The `Session` method `name`, looked up once by a caller that keeps it.
+    pub(crate) fn handle(&self, name: &str) -> Result<Py<PyAny>> {
         conv::attach(SUMO, |py| {
-            self.simulation.bind(py).call_method0(method)?.extract()
+            self.session.bind(py).getattr(name).map(Bound::unbind)
         })
     }
 
-    /// Closes the simulation (`libsumo.close()`), reporting a failure.
-    pub fn close(mut self) -> Result<()> {
-        self.close_inner()
+    /// Calls `f` (a handle of this simulation's session) and extracts its result.
+    pub(crate) fn call<A, T>(&self, f: &Py<PyAny>, args: A) -> Result<T>
+    where
+        A: for<'py> PyCallArgs<'py>,
+        T: for<'a, 'py> FromPyObject<'a, 'py>,
+    {
+        conv::attach(SUMO, |py| {
+            f.bind(py).call1(args)?.extract().map_err(Into::into)
+        })
     }
 
-    fn close_inner(&mut self) -> Result<()> {
-        if !RUNNING.load(Ordering::SeqCst) {
+    /// Calls `f` for its effect only.
+    pub(crate) fn run_handle<A>(&self, f: &Py<PyAny>, args: A) -> Result<()>
+    where
+        A: for<'py> PyCallArgs<'py>,
+    {
+        conv::attach(SUMO, |py| f.bind(py).call1(args).map(drop))
+    }
+
+    /// Calls the session method `name` for its effect only (a one-off, not a per-step call).
+    fn run<A>(&self, name: &str, args: A) -> Result<()>
+    where
+        A: for<'py> PyCallArgs<'py>,
+    {
+        conv::attach(SUMO, |py| {
+            self.session.bind(py).call_method1(name, args).map(drop)
+        })
+    }
+
+    /// Calls the session method `name` without arguments (a one-off, not a per-step call).
+    fn call_method<T>(&self, name: &str) -> Result<T>
+    where
+        T: for<'a, 'py> FromPyObject<'a, 'py>,
+    {
+        conv::attach(SUMO, |py| {
+            self.session
+                .bind(py)
+                .call_method0(name)?
+                .extract()
+                .map_err(Into::into)
+        })
+    }
+
+    /// Closes the simulation, reporting a failure. Another may start afterwards.
+    pub fn close(mut self) -> Result<()> {
+        self.shutdown()
+    }
+
+    fn shutdown(&mut self) -> Result<()> {
+        let Some(slot) = self.slot.take() else {
             return Ok(());
-        }
-        let result = conv::attach(SUMO, |py| {
-            self.libsumo.bind(py).call_method0("close")?;
-            Ok(())
-        });
-        RUNNING.store(false, Ordering::SeqCst);
+        };
+        let result = self.run_handle(&self.close, ());
+        drop(slot);
         result
     }
 }
 
 impl Drop for Simulation {
     fn drop(&mut self) {
-        let _ = self.close_inner();
+        let _ = self.shutdown();
     }
 }
 
-/// Counter for unique capture file names within the process.
-static CAPTURES: AtomicU64 = AtomicU64::new(0);
+/// File descriptor 2 redirected into an anonymous temporary file; restored by
+/// [`StderrCapture::finish`] or, whatever happens (a panic included), on drop.
+struct StderrCapture {
+    file: File,
+    saved: OwnedFd,
+}
 
-/// Runs `f` with the process's file descriptor 2 redirected into a temporary file, then
-/// restores it and returns what was captured beside `f`'s
-/// result. The outer error is a failure of the redirection itself.
+impl StderrCapture {
+    fn begin() -> io::Result<StderrCapture> {
+        let _ = io::stderr().flush();
+        let file = tempfile::tempfile()?;
+        let saved = io::stderr().as_fd().try_clone_to_owned()?;
+        let capture = StderrCapture { file, saved };
+        rustix::stdio::dup2_stderr(capture.file.as_fd())?;
+        Ok(capture)
+    }
+
+    fn restore(&self) -> io::Result<()> {
+        rustix::stdio::dup2_stderr(self.saved.as_fd()).map_err(Into::into)
+    }
+
+    /// Restores fd 2 and returns what was written to it meanwhile.
+    fn finish(mut self) -> io::Result<String> {
+        self.restore()?;
+        let mut bytes = Vec::new();
+        self.file.seek(SeekFrom::Start(0))?;
+        self.file.read_to_end(&mut bytes)?;
+        Ok(String::from_utf8_lossy(&bytes).into_owned())
+    }
+}
+
+impl Drop for StderrCapture {
+    fn drop(&mut self) {
+        let _ = self.restore();
+    }
+}
+
+/// Runs `f` with fd 2 captured and returns `f`'s result beside what was captured. The outer
+/// error is a failure of the redirection itself.
 fn with_captured_stderr<T>(
     py: Python<'_>,
     f: impl FnOnce() -> PyResult<T>,
-) -> PyResult<(PyResult<T>, String)> {
-    let os = py.import("os")?;
-    let path = std::env::temp_dir().join(format!(
-        "goalcom-sumo-stderr-{}-{}.txt",
-        std::process::id(),
-        CAPTURES.fetch_add(1, Ordering::SeqCst)
-    ));
-    let flags: i32 = os.getattr("O_WRONLY")?.extract::<i32>()?
-        | os.getattr("O_CREAT")?.extract::<i32>()?
-        | os.getattr("O_TRUNC")?.extract::<i32>()?;
-    let _ = std::io::stderr().flush();
-    let _ = py.import("sys")?.getattr("stderr")?.call_method0("flush");
-    let file: i32 = os
-        .call_method1("open", (path_str(&path)?, flags, 0o600))?
-        .extract()?;
-    let saved: i32 = os.call_method1("dup", (2,))?.extract()?;
-    os.call_method1("dup2", (file, 2))?;
+) -> io::Result<(PyResult<T>, String)> {
+    let flush_python = || {
+        let _ = py
+            .import("sys")
+            .and_then(|sys| sys.getattr("stderr")?.call_method0("flush"));
+    };
+    flush_python();
+    let capture = StderrCapture::begin()?;
     let result = f();
-    let _ = py.import("sys")?.getattr("stderr")?.call_method0("flush");
-    let restored = os.call_method1("dup2", (saved, 2));
-    let _ = os.call_method1("close", (saved,));
-    let _ = os.call_method1("close", (file,));
-    restored?;
-    let captured = std::fs::read(&path)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    let _ = std::fs::remove_file(&path);
-    Ok((result, captured))
-}
-
-fn path_str(path: &Path) -> PyResult<&str> {
-    path.to_str().ok_or_else(|| {
-        pyo3::exceptions::PyValueError::new_err(format!("{} is not UTF-8", path.display()))
-    })
+    flush_python();
+    Ok((result, capture.finish()?))
 }
 
 /// SUMO's error messages in captured stderr, each on one line: an `Error: ` line and its
@@ -268,7 +464,11 @@ fn sumo_errors(captured: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::sumo_errors;
+    use super::{sumo_errors, StderrCapture};
+    use std::fs::File;
+    use std::io::{self, Write};
+    use std::os::fd::AsFd;
+    use std::os::unix::fs::MetadataExt;
 
     #[test]
     fn sumo_errors_are_joined_per_message() {
@@ -278,5 +478,36 @@ mod tests {
             "equal sign expected In file 'trunc.net.xml' At line/column 57/12.; Quitting (on error)."
         );
         assert_eq!(sumo_errors("Warning: only\n"), "");
+    }
+
+    /// The file fd 2 refers to now, and a handle writing to it.
+    fn fd2() -> ((u64, u64), File) {
+        let file = File::from(io::stderr().as_fd().try_clone_to_owned().unwrap());
+        let m = file.metadata().unwrap();
+        ((m.dev(), m.ino()), file)
+    }
+
+    #[test]
+    fn stderr_capture_captures_then_restores_fd_2() {
+        let (before, _) = fd2();
+        let capture = StderrCapture::begin().unwrap();
+        let (during, mut writer) = fd2();
+        assert_ne!(during, before, "fd 2 was not redirected");
+        writer.write_all(b"Error: from C\n").unwrap();
+        drop(writer);
+        assert_eq!(capture.finish().unwrap(), "Error: from C\n");
+        assert_eq!(fd2().0, before);
+    }
+
+    #[test]
+    fn stderr_is_restored_after_a_panic() {
+        let (before, _) = fd2();
+        let panicked = std::panic::catch_unwind(|| {
+            let _capture = StderrCapture::begin().unwrap();
+            assert_ne!(fd2().0, before, "fd 2 was not redirected");
+            panic!("inside the capture");
+        });
+        assert!(panicked.is_err());
+        assert_eq!(fd2().0, before, "fd 2 still points at the capture file");
     }
 }

@@ -185,7 +185,7 @@ pub fn locate_or_install(search: &Search) -> Result<Venv> {
         return Ok(venv);
     }
     let Some(project) = &search.project_root else {
-        return Err(Error::input(
+        return Err(Error::sumo(
             CONTEXT,
             format!(
                 "no venv with libsumo (GOALCOM_VENV and VIRTUAL_ENV unset or without libsumo) \
@@ -252,7 +252,7 @@ where
         if marker.exists() {
             fs::remove_dir_all(root).map_err(|e| Error::io(root, e))?;
         } else {
-            return Err(Error::input(
+            return Err(Error::sumo(
                 CONTEXT,
                 format!(
                     "{} exists but has no libsumo ({} missing); install into it with \
@@ -274,7 +274,7 @@ where
         if site_packages(root).join("libsumo").is_dir() {
             fs::remove_file(&marker).map_err(|e| Error::io(&marker, e))
         } else {
-            Err(Error::input(
+            Err(Error::sumo(
                 CONTEXT,
                 format!(
                     "installing into {} finished but {} is missing",
@@ -317,7 +317,7 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
         .stdin(Stdio::null())
         .output()
         .map_err(|e| {
-            Error::input(
+            Error::sumo(
                 CONTEXT,
                 format!(
                     "cannot run {PYTHON}, the Python goalcom was built against ({e}); reinstall \
@@ -327,7 +327,7 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
             )
         })?;
     if !out.status.success() {
-        return Err(Error::input(
+        return Err(Error::sumo(
             CONTEXT,
             format!(
                 "could not create {} with `{PYTHON} -m venv` ({}; {})",
@@ -343,9 +343,9 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
         .arg(requirements)
         .stdin(Stdio::null())
         .output()
-        .map_err(|e| Error::input(CONTEXT, format!("cannot run {} ({e})", pip.display())))?;
+        .map_err(|e| Error::sumo(CONTEXT, format!("cannot run {} ({e})", pip.display())))?;
     if !out.status.success() {
-        return Err(Error::input(
+        return Err(Error::sumo(
             CONTEXT,
             format!(
                 "could not install {} into {} (pip {}; {})",
@@ -413,7 +413,7 @@ mod tests {
         let root = dir.path().join(".venv");
         let err = ensure_venv(&root, |r| {
             fake_install(r)?; // half done: libsumo is there, but the install then fails
-            Err(Error::input(CONTEXT, "pip exited with exit status: 1"))
+            Err(Error::sumo(CONTEXT, "pip exited with exit status: 1"))
         })
         .unwrap_err();
         assert_eq!(
