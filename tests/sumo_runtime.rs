@@ -1,5 +1,6 @@
-//! The Python runtime layer against real libsumo: locating (and on first use installing) the
-//! venv, the version, stepping a real scenario, and the errors of failed starts.
+//! The Python runtime layer against real SUMO: locating (and on first use installing) the
+//! venv, the version, `Simulation` runs one after another in one process on both backends
+//! (start, step, close, restart), and the errors of failed starts, each followed by a good one.
 //!
 //! libsumo holds one simulation per process, so every scenario runs in a child process: this
 //! test binary re-executed with `GOALCOM_TEST_SCENARIO=<name>`, which makes the `scenario`
@@ -10,12 +11,14 @@
 //! `cargo test --release --test sumo_runtime bench -- --ignored --nocapture` prints the
 //! timings quoted in sumo/NOTES.md.
 
-use goalcom::sumo::{Runtime, Source};
+use goalcom::sumo::{Backend, Runtime, Simulation, Source};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::Instant;
 
 const SCENARIO: &str = "GOALCOM_TEST_SCENARIO";
+/// The folder with the failed-start cases' files, for the `failed_starts` child.
+const CASES: &str = "GOALCOM_TEST_CASES";
 
 fn project() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -49,7 +52,12 @@ fn child(name: &str, cwd: &Path, envs: &[(&str, &str)], removed: &[&str]) -> Out
 /// Runs scenario `name` in the checkout and returns its `key=value` result lines, failing with
 /// the child's output if it failed.
 fn run(name: &str) -> (Vec<(String, String)>, String) {
-    let out = child(name, &project(), &[], &[]);
+    results(child(name, &project(), &[], &[]), name)
+}
+
+/// The `key=value` result lines and the stderr of the child that ran scenario `name`, failing
+/// with its output if it failed.
+fn results(out: Output, name: &str) -> (Vec<(String, String)>, String) {
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
@@ -98,52 +106,20 @@ fn scenario() {
             result("venv", rt.venv().root.display());
             result("version", rt.sumo_version().unwrap());
         }
-        "run_normal" => {
+        "runs" => runs_scenario(),
+        "failed_starts" => {
             let rt = Runtime::locate_or_install().unwrap();
-            let args = vec!["-c".to_string(), config("normal.sumocfg")];
-            let mut sim = rt.start(&args).unwrap();
-            let second = rt
-                .start(&args)
-                .err()
-                .expect("a second start must be refused");
-            result("second_start", second);
-            result("t0", sim.time().unwrap());
-            result("end", sim.end_time().unwrap());
-            let mut last = sim.time().unwrap();
-            for _ in 0..20 {
-                sim.step().unwrap();
-                let t = sim.time().unwrap();
-                assert!(t > last, "time went from {last} to {t}");
-                last = t;
+            let dir = PathBuf::from(std::env::var(CASES).unwrap());
+            for case in failed_starts(&dir) {
+                let err = Simulation::start(&rt, Backend::Libsumo, &case.args)
+                    .err()
+                    .unwrap_or_else(|| panic!("{}: the start must fail", case.name));
+                result(&format!("error_{}", case.name), err);
+                // The failed start was closed: a good one works right after.
+                let mut sim = Simulation::start(&rt, Backend::Libsumo, &normal()).unwrap();
+                let stepped = sim.step().unwrap();
+                result(&format!("recovered_{}", case.name), stepped.time);
             }
-            result("t20", last);
-            sim.close().unwrap();
-            // libsumo starts again after close, from time 0.
-            let sim = rt.start(&args).unwrap();
-            result("restart_t0", sim.time().unwrap());
-            drop(sim); // Drop closes.
-            let sim = rt.start(&args).unwrap();
-            result("after_drop_t0", sim.time().unwrap());
-        }
-        "missing_cfg" => {
-            let rt = Runtime::locate_or_install().unwrap();
-            let dir = tempfile::tempdir().unwrap();
-            let missing = dir.path().join("nope.sumocfg");
-            let args = vec!["-c".to_string(), missing.to_string_lossy().into_owned()];
-            result("error", rt.start(&args).err().expect("must fail"));
-            // The failed start was closed: a good one works right after.
-            let mut sim = rt.start(&["-c".into(), config("normal.sumocfg")]).unwrap();
-            sim.step().unwrap();
-            result("recovered_t", sim.time().unwrap());
-        }
-        "broken_net" => {
-            let rt = Runtime::locate_or_install().unwrap();
-            let dir = tempfile::tempdir().unwrap();
-            let net = std::fs::read(project().join("sumo/default/road.net.xml")).unwrap();
-            let broken = dir.path().join("broken.net.xml");
-            std::fs::write(&broken, &net[..3000]).unwrap(); // cut inside an element
-            let args = vec!["-n".to_string(), broken.to_string_lossy().into_owned()];
-            result("error", rt.start(&args).err().expect("must fail"));
         }
         "pip_unreachable" => {
             // cwd is a fresh project whose pip index is unreachable.
@@ -155,10 +131,155 @@ fn scenario() {
     }
 }
 
+/// SUMO's options for the normal scenario.
+fn normal() -> Vec<String> {
+    vec!["-c".to_string(), config("normal.sumocfg")]
+}
+
+/// Steps `sim` `n` times, checking that each step advances the clock by Δt; returns the time.
+fn steps(sim: &mut Simulation, n: u32) -> f64 {
+    let dt = sim.delta_t().unwrap();
+    let mut last = sim.time().unwrap();
+    for _ in 0..n {
+        let stepped = sim.step().unwrap();
+        assert_eq!(stepped.time, last + dt, "a step from {last} s");
+        assert_eq!(sim.time().unwrap(), stepped.time);
+        assert!(!stepped.ev_loaded && !stepped.ev_departed && !stepped.ev_arrived);
+        assert!(stepped.collisions.is_empty(), "{stepped:?}");
+        last = stepped.time;
+    }
+    last
+}
+
+/// Runs after runs in one process: libsumo, a refused second start, close, restart, drop,
+/// traci, libsumo again.
+fn runs_scenario() {
+    let rt = Runtime::locate_or_install().unwrap();
+    let args = normal();
+    let mut sim = Simulation::start(&rt, Backend::Libsumo, &args).unwrap();
+    let second = Simulation::start(&rt, Backend::Traci { gui: false }, &args)
+        .err()
+        .expect("a second start must be refused");
+    result("second_start", second);
+    result("t0", sim.time().unwrap());
+    result("end", sim.end_time().unwrap());
+    result("t20", steps(&mut sim, 20));
+    sim.close().unwrap();
+    // libsumo starts again after close, from the beginning.
+    let mut sim = Simulation::start(&rt, Backend::Libsumo, &args).unwrap();
+    result("restart_t0", sim.time().unwrap());
+    steps(&mut sim, 3);
+    drop(sim); // Drop closes.
+    let mut sim = Simulation::start(&rt, Backend::Traci { gui: false }, &args).unwrap();
+    result("traci_t0", sim.time().unwrap());
+    result("traci_t20", steps(&mut sim, 20));
+    sim.close().unwrap();
+    let sim = Simulation::start(&rt, Backend::Libsumo, &args).unwrap();
+    result("after_traci_t0", sim.time().unwrap());
+    result("version", sim.version().unwrap());
+}
+
+/// A start that must fail: SUMO's options and what its one-line error must say.
+struct FailedStart {
+    name: &'static str,
+    args: Vec<String>,
+    /// The error's beginning.
+    starts: String,
+    /// Further parts it must contain.
+    contains: Vec<String>,
+}
+
+/// The failed-start cases over the files [`write_failed_start_files`] puts in `dir`.
+fn failed_starts(dir: &Path) -> Vec<FailedStart> {
+    let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
+    let (broken, cut_column) = broken_net(dir);
+    vec![
+        FailedStart {
+            name: "missing_cfg",
+            args: vec!["-c".into(), path("nope.sumocfg")],
+            starts: format!(
+                "sumo: TraCIException: Could not access configuration '{}'",
+                path("nope.sumocfg")
+            ),
+            contains: vec![],
+        },
+        FailedStart {
+            name: "broken_net",
+            args: vec!["-n".into(), broken.clone()],
+            starts: "sumo: TraCIException: Process Error (".into(),
+            contains: vec![
+                format!("In file '{broken}'"),
+                "At line/column ".into(),
+                format!("/{cut_column}.)"),
+            ],
+        },
+        FailedStart {
+            name: "cfg_names_missing_net",
+            args: vec!["-c".into(), path("nonet.sumocfg")],
+            starts: "sumo: TraCIException: Process Error (".into(),
+            contains: vec![path("missing.net.xml")],
+        },
+        FailedStart {
+            name: "bad_option_value",
+            args: [normal(), vec!["--step-length".into(), "fast".into()]].concat(),
+            starts: "sumo: TraCIException: ".into(),
+            contains: vec!["fast".into()],
+        },
+    ]
+}
+
+/// The path of the broken net in `dir` and the column where it ends (1-based: one past the
+/// last character of its last, cut, line), which is where SUMO's XML parser stops.
+fn broken_net(dir: &Path) -> (String, usize) {
+    let net = std::fs::read(project().join("sumo/default/road.net.xml")).unwrap();
+    let cut = &net[..BROKEN_NET_BYTES];
+    let last_line = cut.iter().rev().take_while(|&&b| b != b'\n').count();
+    let path = dir.join("broken.net.xml");
+    (path.to_string_lossy().into_owned(), last_line + 1)
+}
+
+/// Writes the files of the failed-start cases into `dir`.
+fn write_failed_start_files(dir: &Path) {
+    let net = std::fs::read(project().join("sumo/default/road.net.xml")).unwrap();
+    let (broken, _) = broken_net(dir);
+    std::fs::write(broken, &net[..BROKEN_NET_BYTES]).unwrap(); // cut inside an element
+    let cfg = std::fs::read_to_string(config("normal.sumocfg")).unwrap();
+    assert!(cfg.contains("road.net.xml"), "{cfg}");
+    std::fs::write(
+        dir.join("nonet.sumocfg"),
+        cfg.replace("road.net.xml", "missing.net.xml"),
+    )
+    .unwrap();
+}
+
+/// Where the broken net is cut: inside an element, not at a line end.
+const BROKEN_NET_BYTES: usize = 3000;
+
+/// The numeric `<key value="…"/>` of a .sumocfg; panics if it is missing or not a number.
+fn cfg_number(cfg: &str, key: &str) -> f64 {
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let raw = text
+        .split(&format!("<{key} value=\""))
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .unwrap_or_else(|| panic!("no <{key} value=...> in {cfg}"));
+    raw.parse()
+        .unwrap_or_else(|e| panic!("<{key} value={raw:?}> in {cfg}: {e}"))
+}
+
+/// The libsumo version `python/requirements.txt` pins.
+fn pinned_libsumo() -> String {
+    let req = std::fs::read_to_string(project().join("python/requirements.txt")).unwrap();
+    req.lines()
+        .find_map(|l| l.trim().strip_prefix("libsumo=="))
+        .unwrap_or_else(|| panic!("no libsumo== pin in python/requirements.txt"))
+        .to_string()
+}
+
 #[test]
 fn locate_installs_once_then_reuses_the_project_venv() {
     let (first, stderr) = run("locate");
-    assert_eq!(get(&first, "version"), "1.28.0");
+    assert_eq!(get(&first, "version"), pinned_libsumo());
     let venv = project().join(".venv");
     assert_eq!(get(&first, "venv"), venv.display().to_string());
     if get(&first, "source") == "Installed" {
@@ -190,26 +311,28 @@ fn embedded_python_does_not_depend_on_python3_on_path() {
         "{stdout}\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(stdout.contains("RESULT version=1.28.0"), "{stdout}");
+    let version = format!("RESULT version={}", pinned_libsumo());
+    assert!(stdout.contains(&version), "{stdout}");
 }
 
 #[test]
-fn normal_scenario_steps_and_closes() {
-    let (r, _) = run("run_normal");
-    assert_eq!(get(&r, "t0"), "0");
-    let cfg = std::fs::read_to_string(config("normal.sumocfg")).unwrap();
-    let end = cfg
-        .split("<end value=\"")
-        .nth(1)
-        .and_then(|rest| rest.split('"').next())
-        .unwrap();
-    assert_eq!(
-        get(&r, "end").parse::<f64>().unwrap(),
-        end.parse::<f64>().unwrap()
-    );
-    assert_eq!(get(&r, "t20"), "20");
-    assert_eq!(get(&r, "restart_t0"), "0");
-    assert_eq!(get(&r, "after_drop_t0"), "0");
+fn runs_follow_one_another_in_one_process_on_both_backends() {
+    let (r, _) = run("runs");
+    let cfg = config("normal.sumocfg");
+    let begin = cfg_number(&cfg, "begin");
+    let t20 = begin + 20.0 * cfg_number(&cfg, "step-length");
+    let number = |key: &str| -> f64 {
+        get(&r, key)
+            .parse()
+            .unwrap_or_else(|e| panic!("{key}={:?}: {e}", get(&r, key)))
+    };
+    assert_eq!(number("end"), cfg_number(&cfg, "end"));
+    for key in ["t0", "restart_t0", "traci_t0", "after_traci_t0"] {
+        assert_eq!(number(key), begin, "{key}");
+    }
+    assert_eq!(number("t20"), t20);
+    assert_eq!(number("traci_t20"), t20);
+    assert_eq!(get(&r, "version"), format!("SUMO {}", pinned_libsumo()));
     assert!(
         get(&r, "second_start").starts_with("sumo: a simulation is already running"),
         "{r:?}"
@@ -217,29 +340,28 @@ fn normal_scenario_steps_and_closes() {
 }
 
 #[test]
-fn missing_config_names_the_file() {
-    let (r, _) = run("missing_cfg");
-    let err = get(&r, "error");
-    assert!(
-        err.starts_with("sumo: TraCIException: Could not access configuration '"),
-        "{err}"
-    );
-    assert!(err.contains("nope.sumocfg"), "{err}");
-    assert_eq!(get(&r, "recovered_t"), "1");
-}
-
-#[test]
-fn malformed_net_gives_sumos_reason() {
-    let (r, stderr) = run("broken_net");
-    let err = get(&r, "error");
-    assert!(
-        err.starts_with("sumo: TraCIException: Process Error ("),
-        "{err}"
-    );
-    assert!(err.contains("In file '"), "{err}");
-    assert!(err.contains("broken.net.xml"), "{err}");
-    assert!(err.contains("At line/column"), "{err}");
-    // SUMO's reasons are in the one-line error, not printed a second time.
+fn failed_starts_give_sumos_reason_and_are_closed() {
+    let dir = tempfile::tempdir().unwrap();
+    write_failed_start_files(dir.path());
+    let cases_dir = dir.path().to_string_lossy().into_owned();
+    let out = child("failed_starts", &project(), &[(CASES, &cases_dir)], &[]);
+    let (r, stderr) = results(out, "failed_starts");
+    let cfg = config("normal.sumocfg");
+    let first_step = cfg_number(&cfg, "begin") + cfg_number(&cfg, "step-length");
+    for case in failed_starts(dir.path()) {
+        let err = get(&r, &format!("error_{}", case.name));
+        assert!(err.starts_with(&case.starts), "{}: {err}", case.name);
+        for part in &case.contains {
+            assert!(
+                err.contains(part.as_str()),
+                "{}: {err} lacks {part:?}",
+                case.name
+            );
+        }
+        let recovered = get(&r, &format!("recovered_{}", case.name));
+        assert_eq!(recovered.parse::<f64>(), Ok(first_step), "{}", case.name);
+    }
+    // SUMO's reasons are in the one-line errors, not printed a second time.
     assert!(!stderr.contains("Error: "), "{stderr}");
 }
 
@@ -249,7 +371,7 @@ fn unreachable_pip_fails_clearly_and_leaves_no_venv() {
     std::fs::create_dir_all(dir.path().join("python")).unwrap();
     std::fs::write(
         dir.path().join("python/requirements.txt"),
-        "libsumo==1.28.0\n",
+        format!("libsumo=={}\n", pinned_libsumo()),
     )
     .unwrap();
     let out = child(
@@ -280,7 +402,10 @@ fn unreachable_pip_fails_clearly_and_leaves_no_venv() {
         )),
         "{err}"
     );
-    assert!(err.contains("libsumo==1.28.0"), "{err}");
+    assert!(
+        err.contains(&format!("libsumo=={}", pinned_libsumo())),
+        "{err}"
+    );
     assert!(!venv.exists(), "a failed install left {}", venv.display());
     assert!(
         stderr.contains("goalcom: no Python venv with libsumo found"),
@@ -311,7 +436,7 @@ fn bench_scenario() {
     let mut end = 0.0;
     for round in 0..3 {
         let t = Instant::now();
-        let mut sim = rt.start(&args).unwrap();
+        let mut sim = Simulation::start(&rt, Backend::Libsumo, &args).unwrap();
         let start_s = t.elapsed().as_secs_f64();
         end = sim.end_time().unwrap();
         let t = Instant::now();
