@@ -26,7 +26,7 @@
 use crate::error::{Error, Result};
 use std::fs::{self, OpenOptions};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::time::Instant;
 
 /// The interpreter pyo3 links against (from `build.rs`); its `-m venv` creates the venv.
@@ -292,6 +292,22 @@ where
     result.map(|()| true)
 }
 
+/// Fails with `<what> (<who><exit status>; <last stderr line>)` unless `out` succeeded.
+fn succeeded(out: &Output, who: &str, what: impl FnOnce() -> String) -> Result<()> {
+    if out.status.success() {
+        return Ok(());
+    }
+    Err(Error::sumo(
+        CONTEXT,
+        format!(
+            "{} ({who}{}; {})",
+            what(),
+            out.status,
+            last_line(&out.stderr)
+        ),
+    ))
+}
+
 /// The last non-empty line of a child's output.
 fn last_line(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes)
@@ -326,17 +342,12 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
                 ),
             )
         })?;
-    if !out.status.success() {
-        return Err(Error::sumo(
-            CONTEXT,
-            format!(
-                "could not create {} with `{PYTHON} -m venv` ({}; {})",
-                root.display(),
-                out.status,
-                last_line(&out.stderr)
-            ),
-        ));
-    }
+    succeeded(&out, "", || {
+        format!(
+            "could not create {} with `{PYTHON} -m venv`",
+            root.display()
+        )
+    })?;
     let pip = root.join("bin").join("pip");
     let out = Command::new(&pip)
         .args(["install", "--disable-pip-version-check", "-r"])
@@ -344,18 +355,13 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
         .stdin(Stdio::null())
         .output()
         .map_err(|e| Error::sumo(CONTEXT, format!("cannot run {} ({e})", pip.display())))?;
-    if !out.status.success() {
-        return Err(Error::sumo(
-            CONTEXT,
-            format!(
-                "could not install {} into {} (pip {}; {})",
-                requirements.display(),
-                root.display(),
-                out.status,
-                last_line(&out.stderr)
-            ),
-        ));
-    }
+    succeeded(&out, "pip ", || {
+        format!(
+            "could not install {} into {}",
+            requirements.display(),
+            root.display()
+        )
+    })?;
     eprintln!(
         "goalcom: installed {} into {} in {:.0} s",
         requirements.display(),
