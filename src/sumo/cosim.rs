@@ -25,7 +25,7 @@
 //! are SUMO's own time labels (the state after the step from t to t + Δt is labelled t), so
 //! they line up with `--fcd-output`.
 
-use super::bridge::{Backend, Bridge, Observation, Person};
+use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Stepped};
 use super::runtime::Runtime;
 use crate::agent::learning::TablePolicy;
 use crate::channel::Channel;
@@ -196,7 +196,7 @@ pub struct CosimRun {
 
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
 struct SumoWorld<'a> {
-    bridge: &'a Bridge,
+    bridge: &'a mut Bridge,
     proj: Projector,
     span: Option<(f64, f64)>,
     frames: Frames,
@@ -257,7 +257,7 @@ impl World for SumoWorld<'_> {
             cameras,
             near_ev,
         } = self.bridge.observe()?;
-        let Some((x, y, speed, angle)) = ev else {
+        let Some(EvState { x, y, speed, angle }) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
         };
         self.time = time;
@@ -301,9 +301,18 @@ impl World for SumoWorld<'_> {
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let judgement = self.frames.judge(action, rules);
         let command = rules.speeds[action.index()] / self.step_seconds; // m/s
-        let (done, hits) = self.bridge.act(command)?;
+        let Stepped {
+            ev_arrived: done,
+            collisions,
+            ..
+        } = self.bridge.act(command)?;
         let in_range = self.zone == Zone::In;
-        for (collider, victim, with_person) in hits {
+        for Collision {
+            collider,
+            victim,
+            with_person,
+        } in collisions
+        {
             if with_person && self.collided.insert((collider, victim)) && in_range {
                 self.collided_in_range += 1;
             }
@@ -329,10 +338,16 @@ impl World for SumoWorld<'_> {
 }
 
 /// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
-fn wait_for_ev(bridge: &Bridge, ev: &str, end: f64) -> Result<()> {
+fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
     let mut loaded = false;
     loop {
-        let (t, now_loaded, departed, expected) = bridge.idle_step()?;
+        let Stepped {
+            time: t,
+            ev_loaded: now_loaded,
+            ev_departed: departed,
+            expected,
+            ..
+        } = bridge.idle_step()?;
         loaded |= now_loaded;
         if departed {
             return Ok(());
@@ -360,9 +375,15 @@ pub fn run(
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
     let rules = Rules::from(cfg);
-    let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
+    let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
-    let cameras = parse_cameras(bridge.cameras()?)?;
+    let cameras = parse_cameras(
+        bridge
+            .cameras()?
+            .into_iter()
+            .map(|p| (p.id, p.x, p.y, p.range))
+            .collect(),
+    )?;
     if cameras.is_empty() {
         eprintln!(
             "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
@@ -373,12 +394,12 @@ pub fn run(
     let step_length = bridge.delta_t()?;
     let end = bridge.end_time()?;
     bridge.set_ev(&setup.ev)?;
-    wait_for_ev(&bridge, &setup.ev, end)?;
+    wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
     let path = Polyline::new(route.points, &format!("route of vehicle {:?}", setup.ev))?;
     let span = coverage(&path, &cameras);
     let mut world = SumoWorld {
-        bridge: &bridge,
+        bridge: &mut bridge,
         proj: Projector {
             path,
             hazard_half_width: setup.hazard_half_width.unwrap_or(route.lane_width / 2.0),

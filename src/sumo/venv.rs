@@ -26,7 +26,7 @@
 use crate::error::{Error, Result};
 use std::fs::{self, OpenOptions};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::time::Instant;
 
 /// The interpreter pyo3 links against (from `build.rs`); its `-m venv` creates the venv.
@@ -185,7 +185,7 @@ pub fn locate_or_install(search: &Search) -> Result<Venv> {
         return Ok(venv);
     }
     let Some(project) = &search.project_root else {
-        return Err(Error::input(
+        return Err(Error::sumo(
             CONTEXT,
             format!(
                 "no venv with libsumo (GOALCOM_VENV and VIRTUAL_ENV unset or without libsumo) \
@@ -252,7 +252,7 @@ where
         if marker.exists() {
             fs::remove_dir_all(root).map_err(|e| Error::io(root, e))?;
         } else {
-            return Err(Error::input(
+            return Err(Error::sumo(
                 CONTEXT,
                 format!(
                     "{} exists but has no libsumo ({} missing); install into it with \
@@ -274,7 +274,7 @@ where
         if site_packages(root).join("libsumo").is_dir() {
             fs::remove_file(&marker).map_err(|e| Error::io(&marker, e))
         } else {
-            Err(Error::input(
+            Err(Error::sumo(
                 CONTEXT,
                 format!(
                     "installing into {} finished but {} is missing",
@@ -290,6 +290,22 @@ where
     }
     drop(lock);
     result.map(|()| true)
+}
+
+/// Fails with `<what> (<who><exit status>; <last stderr line>)` unless `out` succeeded.
+fn succeeded(out: &Output, who: &str, what: impl FnOnce() -> String) -> Result<()> {
+    if out.status.success() {
+        return Ok(());
+    }
+    Err(Error::sumo(
+        CONTEXT,
+        format!(
+            "{} ({who}{}; {})",
+            what(),
+            out.status,
+            last_line(&out.stderr)
+        ),
+    ))
 }
 
 /// The last non-empty line of a child's output.
@@ -317,7 +333,7 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
         .stdin(Stdio::null())
         .output()
         .map_err(|e| {
-            Error::input(
+            Error::sumo(
                 CONTEXT,
                 format!(
                     "cannot run {PYTHON}, the Python goalcom was built against ({e}); reinstall \
@@ -326,36 +342,26 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
                 ),
             )
         })?;
-    if !out.status.success() {
-        return Err(Error::input(
-            CONTEXT,
-            format!(
-                "could not create {} with `{PYTHON} -m venv` ({}; {})",
-                root.display(),
-                out.status,
-                last_line(&out.stderr)
-            ),
-        ));
-    }
+    succeeded(&out, "", || {
+        format!(
+            "could not create {} with `{PYTHON} -m venv`",
+            root.display()
+        )
+    })?;
     let pip = root.join("bin").join("pip");
     let out = Command::new(&pip)
         .args(["install", "--disable-pip-version-check", "-r"])
         .arg(requirements)
         .stdin(Stdio::null())
         .output()
-        .map_err(|e| Error::input(CONTEXT, format!("cannot run {} ({e})", pip.display())))?;
-    if !out.status.success() {
-        return Err(Error::input(
-            CONTEXT,
-            format!(
-                "could not install {} into {} (pip {}; {})",
-                requirements.display(),
-                root.display(),
-                out.status,
-                last_line(&out.stderr)
-            ),
-        ));
-    }
+        .map_err(|e| Error::sumo(CONTEXT, format!("cannot run {} ({e})", pip.display())))?;
+    succeeded(&out, "pip ", || {
+        format!(
+            "could not install {} into {}",
+            requirements.display(),
+            root.display()
+        )
+    })?;
     eprintln!(
         "goalcom: installed {} into {} in {:.0} s",
         requirements.display(),
@@ -413,7 +419,7 @@ mod tests {
         let root = dir.path().join(".venv");
         let err = ensure_venv(&root, |r| {
             fake_install(r)?; // half done: libsumo is there, but the install then fails
-            Err(Error::input(CONTEXT, "pip exited with exit status: 1"))
+            Err(Error::sumo(CONTEXT, "pip exited with exit status: 1"))
         })
         .unwrap_err();
         assert_eq!(
