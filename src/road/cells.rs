@@ -63,13 +63,26 @@ impl CellField for LazyCells {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn occupied(&mut self, c: u32, t: u32, rng: &mut Pcg64Mcg) -> bool {
-        let chain = self.chain.as_ref().expect("reset before use");
-        let cell = &mut self.cells[c as usize];
+        // The hot path: a cell whose drawn state still holds at t.
+        let cell = &self.cells[c as usize];
         if cell.generation == self.generation && t < cell.next_change {
             return cell.occupied;
         }
+        self.draw(c, t, rng)
+    }
+
+    #[inline]
+    fn advance(&mut self, _t: u32, _rng: &mut Pcg64Mcg) {}
+}
+
+impl LazyCells {
+    /// Draws cell `c`'s state at `t` and how long it holds (the sampler's slow path).
+    #[inline(never)]
+    fn draw(&mut self, c: u32, t: u32, rng: &mut Pcg64Mcg) -> bool {
+        let chain = self.chain.as_ref().expect("reset before use");
+        let cell = &mut self.cells[c as usize];
         let p = if cell.generation != self.generation {
             chain.marginal(t)
         } else {
@@ -85,9 +98,6 @@ impl CellField for LazyCells {
         };
         occupied
     }
-
-    #[inline]
-    fn advance(&mut self, _t: u32, _rng: &mut Pcg64Mcg) {}
 }
 
 /// Reference sampler: every cell steps through Φ every step (what a dense simulation does).
