@@ -415,7 +415,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let plan = match plan {
                 Some(p) => cmd::batch::PlanSource::File(p),
                 None => cmd::batch::PlanSource::Flags(Box::new(cmd::batch::FlagPlan {
-                    world: world.unwrap_or_default(),
+                    world: world.as_deref().map(cmd::batch::world_flag).transpose()?,
                     configs,
                     demands,
                     seeds,
@@ -433,7 +433,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 plan,
                 out: out.clone(),
                 jobs,
-                shard,
+                shard: shard.as_deref().map(str::parse).transpose()?,
                 dry_run,
             })?;
             if dry_run {
@@ -483,7 +483,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 },
         } => {
             let o = cmd::sweep::run_lambda(&cmd::sweep::SweepArgs {
-                world: &world,
+                world: cmd::batch::world_flag(&world)?,
                 values: &values,
                 seeds: &seeds,
                 train_seed,

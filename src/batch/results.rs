@@ -28,7 +28,7 @@
 //! (at the end). Columns that do not apply, and every summary column of a failed run, are
 //! empty.
 
-use super::plan::{options_text, rate_text, Run};
+use super::spec::{options_text, Run};
 use crate::error::{Error, Result};
 use crate::metrics::{SummaryRow, SumoSummaryRow};
 use std::collections::{HashMap, HashSet};
@@ -109,19 +109,21 @@ impl Row {
         error: &str,
         wall_seconds: f64,
     ) -> Row {
+        let sumo = run.spec.sumo();
+        let rate = |p: Option<f64>| p.map(|p| p.to_string()).unwrap_or_default();
         let values = columns()
             .iter()
             .map(|c| match c.as_str() {
                 "plan" => plan.to_string(),
                 "key" => run.key(),
-                "world" => run.world.name().to_string(),
-                "config" => run.config.clone(),
-                "demand" => run.demand.clone(),
+                "world" => run.world().name().to_string(),
+                "config" => sumo.map(|s| s.config.clone()).unwrap_or_default(),
+                "demand" => sumo.map(|s| s.demand.clone()).unwrap_or_default(),
                 "seed" => run.seed.to_string(),
                 "policy" => run.policy.clone(),
-                "options" => options_text(&run.options),
-                "p_enter" => rate_text(run.p_enter),
-                "p_exit" => rate_text(run.p_exit),
+                "options" => sumo.map(|s| options_text(&s.options)).unwrap_or_default(),
+                "p_enter" => rate(run.spec.p_enter()),
+                "p_exit" => rate(run.spec.p_exit()),
                 "status" => if summary.is_some() { "ok" } else { "failed" }.to_string(),
                 "error" => error.to_string(),
                 "wall_seconds" => format!("{wall_seconds:.3}"),

@@ -4,7 +4,7 @@
 //! when it fails), so a run killed half-way leaves only a `.tmp-` directory, which the next
 //! attempt at that run removes. Up to `jobs` workers run at once, each watched by a thread.
 
-use super::plan::Run;
+use super::spec::Run;
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 use std::fs;

@@ -5,8 +5,9 @@
 //! retries the failed ones (their old rows are dropped first). A run's files are in
 //! `DIR/runs/<hash>/` (`<hash>.failed/` for a failed run: its stdout and stderr).
 
-use crate::batch::{self, Plan, PlanSpec, Progress, ResultsFile, Row, Seeds, Shard, World};
+use crate::batch::{self, Plan, PlanSpec, Progress, ResultsFile, Row, Seeds, Shard};
 use crate::error::{Error, Result};
+use crate::world::WorldKind;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -23,8 +24,8 @@ pub enum PlanSource {
 /// axis of the product, as in a plan file; the options after `--` are one option set.
 #[derive(Clone, Debug, Default)]
 pub struct FlagPlan {
-    /// sumo, line or grid.
-    pub world: String,
+    /// sumo, line or grid (needed: the plan's world).
+    pub world: Option<WorldKind>,
     /// `.sumocfg` files.
     pub configs: Vec<String>,
     /// Route files (`""` = the config's own).
@@ -52,17 +53,9 @@ pub struct FlagPlan {
 impl FlagPlan {
     /// The plan these flags describe.
     pub fn spec(&self) -> Result<PlanSpec> {
-        let world = match self.world.as_str() {
-            "sumo" => World::Sumo,
-            "line" => World::Line,
-            "grid" => World::Grid,
-            w => {
-                return Err(Error::input(
-                    "--world",
-                    format!("{w:?} is not sumo, line or grid"),
-                ))
-            }
-        };
+        let world = self.world.ok_or_else(|| {
+            Error::input("--world", "is needed without --plan (sumo, line or grid)")
+        })?;
         let seeds = self
             .seeds
             .clone()
@@ -93,8 +86,8 @@ pub struct BatchArgs {
     pub out: PathBuf,
     /// Concurrent workers (default: the number of cores).
     pub jobs: Option<usize>,
-    /// `K/N`.
-    pub shard: Option<String>,
+    /// `--shard K/N`.
+    pub shard: Option<Shard>,
     /// List the runs (of the shard) and run nothing.
     pub dry_run: bool,
 }
@@ -120,6 +113,14 @@ pub struct BatchOutcome {
     pub listed: Vec<String>,
 }
 
+/// Parses `--world` (the error names the flag).
+pub fn world_flag(text: &str) -> Result<WorldKind> {
+    text.parse().map_err(|e| match e {
+        Error::Input { problem, .. } => Error::input("--world", problem),
+        e => e,
+    })
+}
+
 /// The default `--jobs`: the number of cores.
 pub fn default_jobs() -> usize {
     std::thread::available_parallelism()
@@ -134,12 +135,11 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
         Some(j) => j,
         None => default_jobs(),
     };
-    let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let plan = match &a.plan {
         PlanSource::File(p) => Plan::load(p)?,
         PlanSource::Flags(flags) => Plan::new(&flags.spec()?, Path::new(""), "batch flags")?,
     };
-    let runs = plan.shard(shard);
+    let runs = plan.shard(a.shard);
     let mut outcome = BatchOutcome {
         plan: plan.id.clone(),
         total: plan.runs.len(),
@@ -154,6 +154,50 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
         outcome.listed = runs.iter().map(|r| r.key()).collect();
         return Ok(outcome);
     }
+    let start = Instant::now();
+    let result = run_pending(a, jobs, &plan, &runs, &mut outcome);
+    outcome.seconds = start.elapsed().as_secs_f64();
+    result?;
+    Ok(outcome)
+}
+
+/// The line a batch starts with: the plan, the shard, what is already done, what runs.
+fn announce(
+    plan: &Plan,
+    shard: Option<Shard>,
+    outcome: &BatchOutcome,
+    retried: usize,
+    results: &Path,
+    pending: usize,
+    jobs: usize,
+) -> String {
+    format!(
+        "batch: plan {}: {} runs{}, {} already ok in {}{}; {} to run on {} job(s)",
+        plan.id,
+        plan.runs.len(),
+        shard
+            .map(|s| format!(", shard {s}: {}", outcome.in_shard))
+            .unwrap_or_default(),
+        outcome.skipped,
+        results.display(),
+        if retried > 0 {
+            format!(" ({retried} failed before: retried)")
+        } else {
+            String::new()
+        },
+        pending,
+        jobs.min(pending.max(1)),
+    )
+}
+
+/// Runs the runs of `runs` that `DIR/results.csv` does not have as ok, appending their rows.
+fn run_pending(
+    a: &BatchArgs,
+    jobs: usize,
+    plan: &Plan,
+    runs: &[&batch::Run],
+    outcome: &mut BatchOutcome,
+) -> Result<()> {
     let exe = std::env::current_exe().map_err(|e| Error::input("goalcom", e.to_string()))?;
     let runs_dir = a.out.join("runs");
     crate::io::ensure_dir(&runs_dir)?;
@@ -167,24 +211,15 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
         .collect();
     outcome.skipped = runs.len() - pending.len();
     let mut progress = Progress::new(pending.len());
-    progress.say(&format!(
-        "batch: plan {}: {} runs{}, {} already ok in {}{}; {} to run on {} job(s)",
-        plan.id,
-        plan.runs.len(),
-        shard
-            .map(|s| format!(", shard {}/{}: {}", s.k, s.n, runs.len()))
-            .unwrap_or_default(),
-        outcome.skipped,
-        results_path.display(),
-        if retried > 0 {
-            format!(" ({retried} failed before: retried)")
-        } else {
-            String::new()
-        },
+    progress.say(&announce(
+        plan,
+        a.shard,
+        outcome,
+        retried,
+        &results_path,
         pending.len(),
-        jobs.min(pending.len().max(1)),
+        jobs,
     ));
-    let start = Instant::now();
     let result = batch::run_pool(&pending, jobs, &exe, &runs_dir, |run, f| {
         let row = Row::new(&plan.id, run, f.summary.as_ref(), &f.error, f.wall_seconds);
         results.append(&row)?;
@@ -199,7 +234,5 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
         Ok(())
     });
     progress.finish();
-    outcome.seconds = start.elapsed().as_secs_f64();
-    result?;
-    Ok(outcome)
+    result
 }

@@ -19,69 +19,28 @@
 //! * `DIR/frontier.csv`: one row per λ, then one per baseline (columns: [`FrontierRow`]);
 //! * `DIR/frontier.png`: `python/plot.py --frontier` (travel time against objects per step).
 //!
-//! All inputs are checked before anything is written. The sweep is built in a hidden folder
-//! inside `DIR` and moved into place at the end, so a failed sweep leaves no partial output
-//! (and no `DIR` it created); a rerun replaces the files it writes.
+//! All inputs are checked before anything is written. The sweep is built in a staging folder
+//! next to `DIR` (`crate::batch::Staging`) and moved into place at the end, so a failed sweep
+//! leaves no partial output (and no `DIR` it created); a rerun replaces the files it writes.
 
 use super::args;
 use crate::agent::learning::TablePolicy;
+use crate::batch::axes::{default_p_enter, DEFAULT_P_EXIT};
+use crate::batch::Staging;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
+use crate::metrics::pool::pool;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::road::config::LineConfig;
+use crate::world::WorldKind;
 use rayon::prelude::*;
 use serde::Serialize;
-use std::fs;
 use std::path::{Path, PathBuf};
-
-/// The worlds a sweep trains in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum World {
-    /// The paper's 2D semantic grid (§4).
-    Grid,
-    /// The paper's 1D cell road (§3).
-    Line,
-}
-
-impl World {
-    /// Parses `--world`: `grid` or `line`.
-    pub fn parse(text: &str) -> Result<World> {
-        match text.trim() {
-            "grid" => Ok(World::Grid),
-            "line" => Ok(World::Line),
-            "sumo" => Err(Error::input(
-                "--world",
-                "\"sumo\" cannot be swept: SUMO runs policies trained on the grid (sweep \
-                 --world grid, then run a lambda_<λ>/policy.json with `goalcom sumo`)",
-            )),
-            other => Err(Error::input(
-                "--world",
-                format!("{other:?} is not a world (use grid or line)"),
-            )),
-        }
-    }
-
-    /// The name used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            World::Grid => "grid",
-            World::Line => "line",
-        }
-    }
-
-    /// The default `--p-enter`: the evaluation densities of `goalcom eval`.
-    pub fn default_p_enter(self) -> &'static str {
-        match self {
-            World::Grid => "0.35,0.45",
-            World::Line => "0.01,0.05",
-        }
-    }
-}
 
 /// Flags of `sweep lambda`.
 pub struct SweepArgs<'a> {
-    /// `grid` or `line`.
-    pub world: &'a str,
+    /// `grid` or `line` (`sumo` is refused: SUMO runs grid-trained policies).
+    pub world: WorldKind,
     /// Comma list of λ ≥ 0.
     pub values: &'a str,
     /// Evaluation seeds: `A..B` or a comma list.
@@ -161,37 +120,23 @@ impl FrontierRow {
         per_object: Option<f64>,
         rows: &[&SummaryRow],
     ) -> FrontierRow {
-        let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
-        let steps: u64 = rows.iter().map(|r| r.steps as u64).sum();
-        let tx: u64 = rows.iter().map(|r| r.tx_objects).sum();
-        let full: u64 = rows.iter().map(|r| r.full_objects).sum();
-        let per_step = |n: u64| {
-            if steps == 0 {
-                0.0
-            } else {
-                n as f64 / steps as f64
-            }
-        };
+        let p = pool(rows);
         FrontierRow {
             policy: policy.to_string(),
             lambda,
             per_object,
-            travel_time: (!times.is_empty())
-                .then(|| times.iter().sum::<f64>() / times.len() as f64),
-            tx_per_step: per_step(tx),
-            full_per_step: per_step(full),
-            tx_objects: tx,
-            steps,
-            arrived: times.len() as u64,
-            runs: rows.len() as u64,
-            observed_violations: rows.iter().map(|r| r.observed_violations as u64).sum(),
-            true_violations: rows.iter().map(|r| r.true_violations as u64).sum(),
-            observed_violations_in_range: rows
-                .iter()
-                .map(|r| r.observed_violations_in_range.map(u64::from))
-                .sum(),
-            tx_bytes_per_step: per_step(rows.iter().map(|r| r.tx_bytes).sum()),
-            full_bytes_per_step: per_step(rows.iter().map(|r| r.full_bytes).sum()),
+            travel_time: p.travel_time,
+            tx_per_step: p.per_step(p.tx_objects),
+            full_per_step: p.per_step(p.full_objects),
+            tx_objects: p.tx_objects,
+            steps: p.steps,
+            arrived: p.arrived,
+            runs: p.runs,
+            observed_violations: p.observed_violations,
+            true_violations: p.true_violations,
+            observed_violations_in_range: p.observed_violations_in_range,
+            tx_bytes_per_step: p.per_step(p.tx_bytes),
+            full_bytes_per_step: p.per_step(p.full_bytes),
         }
     }
 }
@@ -277,15 +222,34 @@ struct Plan {
     p_exits: Vec<f64>,
 }
 
+/// The world a sweep trains in: the grid or the cell road.
+fn trained_world(world: WorldKind) -> Result<WorldKind> {
+    if !world.trains() {
+        return Err(Error::input(
+            "--world",
+            format!(
+                "{world:?} cannot be swept: SUMO runs policies trained on the grid (sweep \
+                 --world grid, then run a lambda_<λ>/policy.json with `goalcom sumo`)",
+                world = world.name()
+            ),
+        ));
+    }
+    Ok(world)
+}
+
 fn plan(a: &SweepArgs) -> Result<Plan> {
-    let world = World::parse(a.world)?;
+    let world = trained_world(a.world)?;
     let lambdas = lambdas(a.values)?;
     let seeds = args::seeds("--seeds", a.seeds)?;
-    let p_enters = args::probabilities("--p-enter", a.p_enter.unwrap_or(world.default_p_enter()))?;
+    let p_enters = match a.p_enter {
+        Some(text) => args::probabilities("--p-enter", text)?,
+        None => default_p_enter(world).to_vec(),
+    };
     let p_exits = match (world, a.p_exit) {
-        (World::Line, p) => args::probabilities("--p-exit", p.unwrap_or("0.5"))?,
-        (World::Grid, None) => Vec::new(),
-        (World::Grid, Some(_)) => {
+        (WorldKind::Line, Some(text)) => args::probabilities("--p-exit", text)?,
+        (WorldKind::Line, None) => DEFAULT_P_EXIT.to_vec(),
+        (_, None) => Vec::new(),
+        (_, Some(_)) => {
             return Err(Error::input(
                 "--p-exit",
                 "the grid has no P_exit (pedestrians leave at the far kerb)",
@@ -293,8 +257,8 @@ fn plan(a: &SweepArgs) -> Result<Plan> {
         }
     };
     let mut base = match world {
-        World::Grid => Base::Grid(super::train::grid_config(a.config)?),
-        World::Line => Base::Line(args::line_config(a.config)?),
+        WorldKind::Line => Base::Line(args::line_config(a.config)?),
+        _ => Base::Grid(super::train::grid_config(a.config)?),
     };
     if let Some(runs) = a.runs {
         if runs == 0 {
@@ -328,72 +292,6 @@ fn plan(a: &SweepArgs) -> Result<Plan> {
         p_enters,
         p_exits,
     })
-}
-
-/// The sweep's working folder inside `out`: removed unless the sweep finishes, with `out` and
-/// the parents the sweep created for it (if they are empty).
-struct Staging {
-    dir: PathBuf,
-    out: PathBuf,
-    /// `out` and its ancestors that did not exist, innermost first.
-    created: Vec<PathBuf>,
-    done: bool,
-}
-
-impl Staging {
-    fn new(out: &Path) -> Result<Staging> {
-        let created: Vec<PathBuf> = out
-            .ancestors()
-            .take_while(|p| !p.as_os_str().is_empty() && !p.exists())
-            .map(Path::to_path_buf)
-            .collect();
-        let dir = out.join(format!(".sweep-{}.tmp", std::process::id()));
-        let s = Staging {
-            dir,
-            out: out.to_path_buf(),
-            created,
-            done: false,
-        };
-        crate::io::ensure_dir(out)?;
-        if s.dir.exists() {
-            fs::remove_dir_all(&s.dir).map_err(|e| Error::io(&s.dir, e))?;
-        }
-        fs::create_dir(&s.dir).map_err(|e| Error::io(&s.dir, e))?;
-        Ok(s)
-    }
-
-    /// Moves every entry of the working folder into `out`, replacing entries of the same name.
-    fn commit(mut self) -> Result<()> {
-        let mut names: Vec<_> = fs::read_dir(&self.dir)
-            .map_err(|e| Error::io(&self.dir, e))?
-            .map(|e| e.map(|e| e.file_name()))
-            .collect::<std::io::Result<_>>()
-            .map_err(|e| Error::io(&self.dir, e))?;
-        names.sort();
-        for name in names {
-            let (from, to) = (self.dir.join(&name), self.out.join(&name));
-            if to.is_dir() {
-                fs::remove_dir_all(&to).map_err(|e| Error::io(&to, e))?;
-            } else if to.exists() {
-                fs::remove_file(&to).map_err(|e| Error::io(&to, e))?;
-            }
-            fs::rename(&from, &to).map_err(|e| Error::io(&to, e))?;
-        }
-        fs::remove_dir(&self.dir).map_err(|e| Error::io(&self.dir, e))?;
-        self.done = true;
-        Ok(())
-    }
-}
-
-impl Drop for Staging {
-    fn drop(&mut self) {
-        if !self.done {
-            let _ = fs::remove_dir_all(&self.dir);
-            for d in &self.created {
-                let _ = fs::remove_dir(d); // only if empty
-            }
-        }
-    }
 }
 
 /// Trains at one λ into `dir` (policy.json, training.csv) and returns the greedy pair, loaded
@@ -450,7 +348,7 @@ pub fn run_lambda(a: &SweepArgs) -> Result<SweepOutcome> {
     let started = std::time::Instant::now();
     let p = plan(a)?;
     let stage = Staging::new(a.out)?;
-    let work = stage.dir.clone();
+    let work = stage.path().to_path_buf();
 
     let learned: Vec<FrontierRow> = p
         .lambdas
@@ -557,10 +455,20 @@ mod tests {
     }
 
     #[test]
-    fn worlds() {
-        assert_eq!(World::parse("grid").unwrap(), World::Grid);
-        assert_eq!(World::parse("line").unwrap(), World::Line);
-        assert!(World::parse("sumo").is_err());
-        assert!(World::parse("road").is_err());
+    fn only_trained_worlds_are_swept() {
+        for world in WorldKind::ALL {
+            match trained_world(world) {
+                Ok(w) => assert!(w.trains() && w == world),
+                Err(e) => {
+                    let e = e.to_string();
+                    assert!(!world.trains(), "{world}: {e}");
+                    assert!(
+                        e.starts_with("--world: ") && e.contains(world.name()),
+                        "{e}"
+                    );
+                    assert!(e.contains("trained on the grid"), "{e}");
+                }
+            }
+        }
     }
 }

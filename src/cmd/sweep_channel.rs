@@ -26,15 +26,18 @@
 
 use super::args;
 use super::eval::load_grid_policy;
+use crate::batch::axes::check_delay;
+use crate::batch::Staging;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::grid::eval::{run_one, summary_row, tables, GridKey};
 use crate::grid::run::GridRules;
+use crate::metrics::pool::pool;
 use crate::metrics::{PolicyKind, SummaryRow};
+use itertools::iproduct;
 use rayon::prelude::*;
 use serde::Serialize;
-use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Flags of `goalcom sweep channel`.
 pub struct SweepChannelArgs<'a> {
@@ -89,38 +92,29 @@ fn latencies(flag: &str, text: &str) -> Result<Vec<f64>> {
                 .trim()
                 .parse()
                 .map_err(|_| Error::input(flag, format!("{s:?} is not a number of seconds")))?;
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(Error::input(
-                    flag,
-                    format!("{x} is not a delay of 0 s or more"),
-                ));
-            }
+            check_delay(flag, x)?;
             Ok(x)
         })
         .collect()
 }
 
-/// Aggregates the runs of one (loss, latency, policy) cell.
+/// Pools the runs of one (loss, latency, policy) cell.
 fn aggregate(loss: f64, latency_s: f64, policy: &str, rows: &[&SummaryRow]) -> ChannelRow {
-    let steps = rows.iter().map(|r| r.steps as u64).sum::<u64>().max(1) as f64;
-    let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
+    let p = pool(rows);
     ChannelRow {
         loss,
         latency_s,
         policy: policy.to_string(),
-        travel_time: (!times.is_empty()).then(|| times.iter().sum::<f64>() / times.len() as f64),
-        tx_per_step: rows.iter().map(|r| r.tx_objects).sum::<u64>() as f64 / steps,
-        rx_per_step: rows.iter().filter_map(|r| r.rx_objects).sum::<u64>() as f64 / steps,
-        observed_violations: rows.iter().map(|r| r.observed_violations as u64).sum(),
-        true_violations: rows.iter().map(|r| r.true_violations as u64).sum(),
-        observed_violations_in_range: rows
-            .iter()
-            .filter_map(|r| r.observed_violations_in_range)
-            .map(u64::from)
-            .sum(),
-        arrived: rows.iter().filter(|r| r.arrived).count(),
-        runs: rows.len(),
-        tx_bytes_per_step: rows.iter().map(|r| r.tx_bytes).sum::<u64>() as f64 / steps,
+        travel_time: p.travel_time,
+        tx_per_step: p.per_step(p.tx_objects),
+        // Grid rows always carry the channel's and the range's counts.
+        rx_per_step: p.per_step(p.rx_objects.unwrap_or_default()),
+        observed_violations: p.observed_violations,
+        true_violations: p.true_violations,
+        observed_violations_in_range: p.observed_violations_in_range.unwrap_or_default(),
+        arrived: p.arrived as usize,
+        runs: p.runs as usize,
+        tx_bytes_per_step: p.per_step(p.tx_bytes),
     }
 }
 
@@ -132,33 +126,25 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
     let seeds = args::seeds("--seeds", a.seeds)?;
     let (base, learned) = load_grid_policy(a.policy)?;
     let policies = [PolicyKind::Learned, PolicyKind::Optimal];
-    let mut cells: Vec<(f64, f64, GridConfig)> = Vec::new();
-    for &loss in &losses {
-        for &latency_s in &lats {
+    let cells: Vec<(f64, f64, GridConfig)> = iproduct!(&losses, &lats)
+        .map(|(&loss, &latency_s)| {
             let mut cfg = base.clone();
             cfg.channel.loss = loss;
             cfg.channel.latency_s = latency_s;
             cfg.channel.validate(&cfg.message)?;
-            cells.push((loss, latency_s, cfg));
-        }
-    }
-    let mut jobs = Vec::new();
-    for (c, _) in cells.iter().enumerate() {
-        for &policy in &policies {
-            for &p_enter in &p_enters {
-                for &seed in &seeds {
-                    jobs.push((
-                        c,
-                        GridKey {
-                            policy,
-                            p_enter,
-                            seed,
-                        },
-                    ));
-                }
-            }
-        }
-    }
+            Ok((loss, latency_s, cfg))
+        })
+        .collect::<Result<_>>()?;
+    let jobs: Vec<(usize, GridKey)> = iproduct!(0..cells.len(), policies, &p_enters, &seeds)
+        .map(|(c, policy, &p_enter, &seed)| {
+            let key = GridKey {
+                policy,
+                p_enter,
+                seed,
+            };
+            (c, key)
+        })
+        .collect();
     let runs: Vec<(usize, SummaryRow)> = jobs
         .par_iter()
         .map(|(c, key)| {
@@ -185,38 +171,15 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
 }
 
 /// Writes `out/channel.csv` and draws `out/channel.png` from it (`python/plot.py --channel`).
-/// Like `sweep lambda`, both are made in a working folder inside `out` and moved in only when
-/// the plot succeeded: a failure leaves the earlier contents of `out` as they were, and removes
-/// `out` and the parents made for it if they are left empty.
+/// Like `sweep lambda`, both are made in a staging folder (`crate::batch::Staging`) and moved
+/// in only when the plot succeeded: a failure leaves the earlier contents of `out` as they
+/// were, and no `out` (nor parents made for it) that did not exist.
 fn write_and_plot(out: &Path, rows: &[ChannelRow]) -> Result<()> {
-    let created: Vec<PathBuf> = out
-        .ancestors()
-        .take_while(|p| !p.as_os_str().is_empty() && !p.exists())
-        .map(Path::to_path_buf)
-        .collect();
-    let work = out.join(format!(".sweep-channel-{}.tmp", std::process::id()));
-    let staged = (|| -> Result<()> {
-        crate::io::ensure_dir(out)?;
-        if work.exists() {
-            fs::remove_dir_all(&work).map_err(|e| Error::io(&work, e))?;
-        }
-        fs::create_dir(&work).map_err(|e| Error::io(&work, e))?;
-        let csv = work.join("channel.csv");
-        crate::io::write_csv(&csv, rows)?;
-        super::plot::channel(&csv, &work)?;
-        for name in ["channel.csv", "channel.png"] {
-            let to = out.join(name);
-            fs::rename(work.join(name), &to).map_err(|e| Error::io(&to, e))?;
-        }
-        fs::remove_dir(&work).map_err(|e| Error::io(&work, e))
-    })();
-    if staged.is_err() {
-        let _ = fs::remove_dir_all(&work);
-        for d in &created {
-            let _ = fs::remove_dir(d); // only if empty
-        }
-    }
-    staged
+    let stage = Staging::new(out)?;
+    let csv = stage.path().join("channel.csv");
+    crate::io::write_csv(&csv, rows)?;
+    super::plot::channel(&csv, stage.path())?;
+    stage.commit()
 }
 
 /// A markdown table of the sweep.

@@ -1,6 +1,8 @@
 //! What every environment reports: the policy kinds, trace rows and summary rows. The column
 //! order of [`SummaryRow`] and [`TraceRow`] is a public contract (README: "Output files").
 
+pub mod pool;
+
 use serde::Serialize;
 
 /// The policies an evaluation can run.

@@ -1,0 +1,245 @@
+//! One run of a plan: its policy and seed, and what its world needs ([`RunSpec`], one variant
+//! per world); its key, the name of its directory, and the worker's command line.
+
+use crate::metrics::PolicyKind;
+use crate::world::WorldKind;
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+
+/// The values of a SUMO run's axes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SumoRun {
+    /// The config as written in the plan.
+    pub config: String,
+    /// The demand as written (empty: the config's own).
+    pub demand: String,
+    /// Extra SUMO options.
+    pub options: Vec<String>,
+    /// City → EV loss (0 = the run's own channel).
+    pub loss: f64,
+    /// City → EV latency in seconds (0 = the run's own channel).
+    pub latency: f64,
+    /// Free-space reports on.
+    pub free_space: bool,
+    /// The vehicle's policy file as written (cpm/periodic runs only).
+    pub vehicle: Option<String>,
+}
+
+/// What a run runs, by world.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunSpec {
+    /// `goalcom sumo`.
+    Sumo(SumoRun),
+    /// `goalcom eval line`.
+    Line {
+        /// P_enter.
+        p_enter: f64,
+        /// P_exit.
+        p_exit: f64,
+    },
+    /// `goalcom eval grid`.
+    Grid {
+        /// P_enter.
+        p_enter: f64,
+    },
+}
+
+impl RunSpec {
+    /// The world.
+    pub fn world(&self) -> WorldKind {
+        match self {
+            RunSpec::Sumo(_) => WorldKind::Sumo,
+            RunSpec::Line { .. } => WorldKind::Line,
+            RunSpec::Grid { .. } => WorldKind::Grid,
+        }
+    }
+
+    /// The SUMO values, for a SUMO run.
+    pub fn sumo(&self) -> Option<&SumoRun> {
+        match self {
+            RunSpec::Sumo(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// P_enter (line, grid).
+    pub fn p_enter(&self) -> Option<f64> {
+        match self {
+            RunSpec::Sumo(_) => None,
+            RunSpec::Line { p_enter, .. } | RunSpec::Grid { p_enter } => Some(*p_enter),
+        }
+    }
+
+    /// P_exit (line).
+    pub fn p_exit(&self) -> Option<f64> {
+        match self {
+            RunSpec::Line { p_exit, .. } => Some(*p_exit),
+            _ => None,
+        }
+    }
+}
+
+/// One run of a plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// Position in the plan's order, from 0.
+    pub index: usize,
+    /// A baseline name or a policy file as written.
+    pub policy: String,
+    /// The seed.
+    pub seed: u64,
+    /// The world and its values.
+    pub spec: RunSpec,
+    /// The plan's directory, against which the paths resolve.
+    pub base: PathBuf,
+}
+
+/// Options as one string: space-separated, a token with a space or quote JSON-quoted.
+pub fn options_text(options: &[String]) -> String {
+    options
+        .iter()
+        .map(|o| {
+            if o.is_empty()
+                || o.chars()
+                    .any(|c| c.is_whitespace() || c == '"' || c == '\'')
+            {
+                serde_json::to_string(o).unwrap_or_default()
+            } else {
+                o.clone()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+impl SumoRun {
+    /// The key's part for the values that are not the default (so plans without them keep
+    /// their keys).
+    fn key_extra(&self) -> String {
+        let mut extra = String::new();
+        if let Some(v) = &self.vehicle {
+            extra.push_str(&format!(";vehicle={v}"));
+        }
+        if self.loss != 0.0 {
+            extra.push_str(&format!(";loss={}", self.loss));
+        }
+        if self.latency != 0.0 {
+            extra.push_str(&format!(";latency={}", self.latency));
+        }
+        if self.free_space {
+            extra.push_str(";free_space=true");
+        }
+        extra
+    }
+
+    /// `goalcom sumo …` for this run (paths resolved against `run.base`).
+    fn worker_args(&self, run: &Run, policy: OsString, out: &Path) -> Vec<OsString> {
+        let mut a: Vec<OsString> = vec!["sumo".into(), "-c".into(), run.resolve(&self.config)];
+        a.extend(["--policy".into(), policy]);
+        a.extend(["--seed".into(), run.seed.to_string().into()]);
+        if !self.demand.is_empty() {
+            a.extend(["--demand".into(), run.resolve(&self.demand)]);
+        }
+        if let Some(v) = &self.vehicle {
+            a.extend(["--vehicle".into(), run.resolve(v)]);
+        }
+        if self.loss != 0.0 {
+            a.extend(["--loss".into(), self.loss.to_string().into()]);
+        }
+        if self.latency != 0.0 {
+            a.extend(["--latency".into(), self.latency.to_string().into()]);
+        }
+        if self.free_space {
+            a.push("--free-space".into());
+        }
+        a.extend(["--out".into(), out.as_os_str().to_owned()]);
+        if !self.options.is_empty() {
+            a.push("--".into());
+            a.extend(self.options.iter().map(OsString::from));
+        }
+        a
+    }
+}
+
+impl Run {
+    /// The world.
+    pub fn world(&self) -> WorldKind {
+        self.spec.world()
+    }
+
+    /// The run's key: `world=…;` then the values that apply to its world.
+    pub fn key(&self) -> String {
+        let (policy, seed) = (&self.policy, self.seed);
+        match &self.spec {
+            RunSpec::Sumo(s) => format!(
+                "world=sumo;config={};demand={};options={};policy={policy}{};seed={seed}",
+                s.config,
+                s.demand,
+                options_text(&s.options),
+                s.key_extra()
+            ),
+            RunSpec::Line { p_enter, p_exit } => {
+                format!("world=line;policy={policy};p_enter={p_enter};p_exit={p_exit};seed={seed}")
+            }
+            RunSpec::Grid { p_enter } => {
+                format!("world=grid;policy={policy};p_enter={p_enter};seed={seed}")
+            }
+        }
+    }
+
+    /// 16 hex digits of the key's FNV-1a: the name of the run's directory.
+    pub fn hash(&self) -> String {
+        format!("{:016x}", super::fnv1a64(self.key().as_bytes()))
+    }
+
+    /// The named policy (a baseline or a standard city), if the policy is not a file.
+    fn named(&self) -> Option<PolicyKind> {
+        PolicyKind::baseline(&self.policy).or_else(|| PolicyKind::standard(&self.policy))
+    }
+
+    /// The policy kind whose summary row is this run's (`learned` for a policy file).
+    pub fn kind(&self) -> PolicyKind {
+        self.named().unwrap_or(PolicyKind::Learned)
+    }
+
+    fn resolve(&self, path: &str) -> OsString {
+        self.base.join(path).into_os_string()
+    }
+
+    /// The worker's arguments (after the executable), writing into `out`.
+    pub fn worker_args(&self, out: &Path) -> Vec<OsString> {
+        let policy: OsString = match self.named() {
+            Some(_) => self.policy.clone().into(),
+            None => self.resolve(&self.policy),
+        };
+        if let RunSpec::Sumo(s) = &self.spec {
+            return s.worker_args(self, policy, out);
+        }
+        let mut a: Vec<OsString> = vec!["eval".into(), self.world().name().into()];
+        a.extend(["--policy".into(), policy]);
+        if let Some(p) = self.spec.p_enter() {
+            a.extend(["--p-enter".into(), p.to_string().into()]);
+        }
+        if let Some(p) = self.spec.p_exit() {
+            a.extend(["--p-exit".into(), p.to_string().into()]);
+        }
+        a.extend(["--seeds".into(), self.seed.to_string().into()]);
+        a.extend(["--out".into(), out.as_os_str().to_owned()]);
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn options_are_quoted_when_needed() {
+        let options: Vec<String> = vec!["--end".into(), "120".into(), "a b".into()];
+        let quoted = serde_json::to_string(&options[2]).unwrap();
+        assert_eq!(
+            options_text(&options),
+            format!("{} {} {quoted}", options[0], options[1])
+        );
+    }
+}
