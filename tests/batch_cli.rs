@@ -6,6 +6,8 @@
 mod common;
 
 use common::{goalcom, ok, project, rows};
+use goalcom::batch::axes::default_p_enter;
+use goalcom::world::WorldKind;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -64,99 +66,140 @@ fn sumo_plan(dir: &Path, name: &str, configs: &[&str], seeds: u32, extra: &str) 
     path
 }
 
+/// A plan file's text: one `key = value` line per key, values as TOML.
+fn toml(keys: &[(&str, String)]) -> String {
+    keys.iter().map(|(k, v)| format!("{k} = {v}\n")).collect()
+}
+
+/// A TOML list of strings.
+fn strings(items: &[&str]) -> String {
+    let quoted: Vec<String> = items.iter().map(|i| format!("{i:?}")).collect();
+    format!("[{}]", quoted.join(", "))
+}
+
+/// `words` split on spaces, as arguments.
+fn words(text: &str) -> Vec<&str> {
+    text.split_whitespace().collect()
+}
+
 #[test]
 fn bad_plans_are_refused_before_any_run() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let p = |name: &str, text: &str| {
-        write(&dir.join(name), text);
-        name.to_string()
+    let normal = project().join("sumo/default/normal.sumocfg");
+    let normal = normal.to_str().unwrap();
+    let (missing, clever, rate, reserved) = ("nope.sumocfg", "clever", 1.5, "--seed");
+    let line = |extra: &[(&'static str, String)]| {
+        let mut keys = vec![
+            ("world", "\"line\"".to_string()),
+            ("seeds", "[1]".into()),
+            ("policies", strings(&["optimal"])),
+        ];
+        for (k, v) in extra {
+            match keys.iter_mut().find(|(have, _)| have == k) {
+                Some(kv) => kv.1 = v.clone(),
+                None => keys.push((k, v.clone())),
+            }
+        }
+        keys
     };
-    let cases = [
+    let sumo = |config: &str, extra: &[(&'static str, String)]| {
+        let mut keys = vec![
+            ("world", "\"sumo\"".to_string()),
+            ("configs", strings(&[config])),
+        ];
+        keys.extend(line(extra).into_iter().skip(1));
+        keys
+    };
+    // (plan, its keys, the key the error names, what it says of the value written)
+    let cases: Vec<(&str, Vec<(&str, String)>, &str, String)> = vec![
         (
-            p("missing.toml", "world = \"sumo\"\nconfigs = [\"nope.sumocfg\"]\nseeds = \"1..2\"\npolicies = [\"optimal\"]\n"),
-            "nope.sumocfg: no such file",
+            "missing",
+            sumo(missing, &[]),
+            "configs",
+            format!("{missing}: no such file"),
         ),
         (
-            p("unknown.toml", "world = \"line\"\nseeds = [1, 2]\npolicies = [\"optimal\", \"clever\"]\n"),
-            "unknown policy \"clever\"",
+            "unknown",
+            line(&[("policies", strings(&["optimal", clever]))]),
+            "policies",
+            format!("unknown policy {clever:?}"),
         ),
         (
-            p("typo.toml", "world = \"line\"\nseed = [1]\npolicies = [\"optimal\"]\n"),
-            "unknown field `seed`",
-        ),
-        (
-            p("twice.toml", "world = \"line\"\nseeds = [1, 1]\npolicies = [\"optimal\"]\n"),
             "twice",
+            line(&[("seeds", "[1, 1]".into())]),
+            "seeds",
+            "lists 1 twice".into(),
         ),
         (
-            p("rate.toml", "world = \"line\"\nseeds = [1]\np_enter = [1.5]\npolicies = [\"optimal\"]\n"),
-            "not a probability",
-        ),
-        (
-            p("sumo_rate.toml", &format!("world = \"sumo\"\nconfigs = [{:?}]\nseeds = [1]\np_enter = [0.1]\npolicies = [\"optimal\"]\n", project().join("sumo/default/normal.sumocfg").display().to_string())),
+            "rate",
+            line(&[("p_enter", format!("[{rate}]"))]),
             "p_enter",
+            format!("{rate} is not a probability"),
         ),
         (
-            p("seed_opt.toml", &format!("world = \"sumo\"\nconfigs = [{:?}]\nseeds = [1]\npolicies = [\"optimal\"]\nsumo_options = [[\"--seed\", \"3\"]]\n", project().join("sumo/default/normal.sumocfg").display().to_string())),
-            "--seed",
+            "grid_exit",
+            line(&[("world", "\"grid\"".into()), ("p_exit", "[0.5]".into())]),
+            "p_exit",
+            "the grid has no P_exit".into(),
+        ),
+        (
+            "sumo_rate",
+            sumo(normal, &[("p_enter", "[0.1]".into())]),
+            "p_enter",
+            "not to sumo".into(),
+        ),
+        (
+            "seed_opt",
+            sumo(
+                normal,
+                &[("sumo_options", format!("[{}]", strings(&[reserved, "3"])))],
+            ),
+            "sumo_options",
+            format!("{reserved} is set by the plan"),
         ),
     ];
-    for (plan, needle) in &cases {
-        let err = fails(dir, &["batch", "--plan", plan, "--out", "out"], needle);
-        assert!(err.contains(plan.as_str()), "{err} does not name {plan}");
+    for (name, keys, key, says) in &cases {
+        let plan = format!("{name}.toml");
+        write(&dir.join(&plan), &toml(keys));
+        let err = fails(dir, &["batch", "--plan", &plan, "--out", "out"], key);
+        assert!(err.contains(&format!("plan {plan}: {key}: ")), "{err}");
+        assert!(err.contains(says.as_str()), "{err} does not say {says:?}");
         assert_eq!(err.lines().count(), 1, "not one line: {err}");
         assert!(!dir.join("out").exists(), "{plan} created the output");
     }
-    write(
-        &dir.join("good.toml"),
-        "world = \"line\"\nseeds = [1]\npolicies = [\"optimal\"]\n",
+    // A misspelt key is named by the TOML reader.
+    let typo = "seed";
+    write(&dir.join("typo.toml"), &toml(&[(typo, "[1]".into())]));
+    fails(
+        dir,
+        &words("batch --plan typo.toml --out out"),
+        &format!("unknown field `{typo}`"),
     );
+    write(&dir.join("good.toml"), &toml(&line(&[])));
     for shard in ["3/2", "0/4", "1/0", "x"] {
-        fails(
-            dir,
-            &[
-                "batch",
-                "--plan",
-                "good.toml",
-                "--out",
-                "out",
-                "--shard",
-                shard,
-            ],
-            "--shard",
-        );
+        let args = format!("batch --plan good.toml --out out --shard {shard}");
+        fails(dir, &words(&args), &format!("--shard: {shard:?}"));
     }
     fails(
         dir,
-        &[
-            "batch",
-            "--plan",
-            "good.toml",
-            "--out",
-            "out",
-            "--jobs",
-            "0",
-        ],
+        &words("batch --plan good.toml --out out --jobs 0"),
         "--jobs",
     );
     fails(
         dir,
-        &["batch", "--plan", "absent.toml", "--out", "out"],
+        &words("batch --plan absent.toml --out out"),
         "absent.toml",
     );
     assert!(!dir.join("out").exists());
     // A policy file for another environment: a grid policy in a line plan.
-    ok(dir, &["train", "grid", "--runs", "2", "--out", "grid"]);
+    ok(dir, &words("train grid --runs 2 --out grid"));
+    let wrong = "grid/policy.json";
     write(
         &dir.join("wrong_env.toml"),
-        "world = \"line\"\nseeds = [1]\npolicies = [\"grid/policy.json\"]\n",
+        &toml(&line(&[("policies", strings(&[wrong]))])),
     );
-    fails(
-        dir,
-        &["batch", "--plan", "wrong_env.toml", "--out", "out"],
-        "grid/policy.json",
-    );
+    fails(dir, &words("batch --plan wrong_env.toml --out out"), wrong);
     assert!(!dir.join("out").exists());
 }
 
@@ -164,44 +207,49 @@ fn bad_plans_are_refused_before_any_run() {
 fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    ok(dir, &["train", "line", "--runs", "3", "--out", "train"]);
+    ok(dir, &words("train line --runs 3 --out train"));
     // Paths are relative to the plan's directory.
     std::fs::create_dir(dir.join("plans")).unwrap();
+    let (seeds, p_enter) = (3, [0.01, 0.05]);
+    let (learned_file, policies) = (
+        "../train/policy.json",
+        ["optimal", "silent", "../train/policy.json"],
+    );
+    let p_exit = goalcom::batch::axes::DEFAULT_P_EXIT[0];
     write(
         &dir.join("plans/line.toml"),
-        "world = \"line\"\nseeds = \"1..3\"\np_enter = [0.01, 0.05]\np_exit = [0.5]\npolicies = [\"optimal\", \"silent\", \"../train/policy.json\"]\n",
+        &toml(&[
+            ("world", "\"line\"".into()),
+            ("seeds", format!("\"1..{seeds}\"")),
+            ("p_enter", format!("{p_enter:?}")),
+            ("p_exit", format!("[{p_exit:?}]")),
+            ("policies", strings(&policies)),
+        ]),
     );
+    let total = seeds * p_enter.len() * policies.len();
     let plan = "plans/line.toml";
     let listed = ok(dir, &["batch", "--plan", plan, "--out", "all", "--dry-run"]);
-    assert_eq!(listed.lines().count(), 3 * 2 * 3);
+    assert_eq!(listed.lines().count(), total);
     assert!(!dir.join("all").exists(), "--dry-run wrote output");
     ok(
         dir,
         &["batch", "--plan", plan, "--out", "all", "--jobs", "2"],
     );
     let all = rows(&dir.join("all/results.csv"));
-    assert_eq!(all.len(), 18);
+    assert_eq!(all.len(), total);
     assert!(all
         .iter()
         .all(|r| r["status"] == "ok" && r["error"].is_empty()));
-    assert_eq!(
-        all.iter()
-            .map(|r| &r["plan"])
-            .collect::<BTreeSet<_>>()
-            .len(),
-        1
-    );
-    let learned: Vec<_> = all
-        .iter()
-        .filter(|r| r["policy"] == "../train/policy.json")
-        .collect();
-    assert_eq!(learned.len(), 6);
+    let plans: BTreeSet<_> = all.iter().map(|r| &r["plan"]).collect();
+    assert_eq!(plans.len(), 1);
+    let learned: Vec<_> = all.iter().filter(|r| r["policy"] == learned_file).collect();
+    assert_eq!(learned.len(), seeds * p_enter.len());
     assert!(learned
         .iter()
         .all(|r| !r["steps"].is_empty() && r["arrived"] == "true"));
     assert!(all
         .iter()
-        .all(|r| r["world"] == "line" && r["p_exit"] == "0.5"));
+        .all(|r| r["world"] == "line" && r["p_exit"] == p_exit.to_string()));
     assert!(all.iter().all(|r| r["sumo_version"].is_empty()));
     // The summary's values are the worker's: the same run by `eval line` gives the same row.
     ok(
@@ -237,8 +285,8 @@ fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
     // Resume: nothing new runs, and the file is unchanged.
     let before = std::fs::read(dir.join("all/results.csv")).unwrap();
     let out = ok(dir, &["batch", "--plan", plan, "--out", "all"]);
-    assert!(out.contains("0 of 18 runs"), "{out}");
-    assert!(out.contains("18 were already ok"), "{out}");
+    assert!(out.contains(&format!("0 of {total} runs")), "{out}");
+    assert!(out.contains(&format!("{total} were already ok")), "{out}");
     assert_eq!(std::fs::read(dir.join("all/results.csv")).unwrap(), before);
 
     // Shards 1/2 and 2/2 merge back into the whole plan.
@@ -252,7 +300,7 @@ fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
             "batch", "--plan", plan, "--out", "s2", "--shard", "2/2", "--jobs", "1",
         ],
     );
-    assert_eq!(rows(&dir.join("s1/results.csv")).len(), 9);
+    assert_eq!(rows(&dir.join("s1/results.csv")).len(), total.div_ceil(2));
     ok(dir, &["merge", "s1", "s2", "--out", "merged"]);
     let merged = rows(&dir.join("merged/results.csv"));
     assert_eq!(by_key(&merged), by_key(&all));
@@ -260,7 +308,7 @@ fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
     let o = goalcom(dir, &["merge", "s1", "s2", "s1", "--out", "merged2"]);
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("duplicate"));
-    assert_eq!(rows(&dir.join("merged2/results.csv")).len(), 18);
+    assert_eq!(rows(&dir.join("merged2/results.csv")).len(), total);
 
     // A conflict: the same key with another value.
     std::fs::create_dir(dir.join("tampered")).unwrap();
@@ -304,21 +352,15 @@ fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
         "another plan",
     );
     // Flags for the common case are the same plan as the file.
+    let flag_seeds = 2;
     let flags = ok(
         dir,
-        &[
-            "batch",
-            "--world",
-            "line",
-            "--seeds",
-            "1..2",
-            "--policies",
-            "optimal",
-            "--out",
-            "flags",
-        ],
+        &words(&format!(
+            "batch --world line --seeds 1..{flag_seeds} --policies optimal --out flags"
+        )),
     );
-    assert!(flags.contains("4 ok"), "{flags}");
+    let runs = flag_seeds * default_p_enter(WorldKind::Line).len();
+    assert!(flags.contains(&format!("{runs} ok")), "{flags}");
     assert_eq!(
         rows(&dir.join("flags/results.csv"))[0]["plan"],
         rows(&dir.join("other/results.csv"))[0]["plan"]
@@ -441,12 +483,14 @@ fn a_killed_batch_resumes_without_partial_rows() {
         .unwrap();
     // Kill the batch and its worker (one process group) once the first row is in.
     let results = dir.join("out/results.csv");
-    let start = std::time::Instant::now();
     while std::fs::read_to_string(&results)
         .map(|t| t.lines().count() < 2)
         .unwrap_or(true)
     {
-        assert!(start.elapsed().as_secs() < 60, "no row after 60 s");
+        // No clock: a batch that ends before its first row fails the test, not a timeout.
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the batch ended ({status}) before its first row");
+        }
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
     let killed = Command::new("kill")
@@ -521,48 +565,45 @@ fn sumo_plans_sweep_the_channel_loss() {
 fn channel_axes_are_checked_and_defaults_keep_the_plan_id() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let lossy = sumo_plan(
-        dir,
-        "lossy.toml",
-        &["normal.sumocfg"],
-        1,
-        "policies = [\"optimal\"]\nlosses = [1.5]",
-    );
-    let err = fails(
-        dir,
-        &["batch", "--plan", lossy.to_str().unwrap(), "--out", "out"],
-        "losses",
-    );
-    assert!(err.contains("not a probability"), "{err}");
-    assert!(!dir.join("out").exists());
-    for (name, extra, needle) in [
-        ("late.toml", "latencies = [-1.0]", "latencies"),
-        ("twice.toml", "losses = [0.1, 0.1]", "twice"),
-        ("free.toml", "free_space = [true, true]", "twice"),
-        ("veh.toml", "vehicle = \"nope.json\"", "vehicle"),
-    ] {
-        let p = sumo_plan(
+    // (key, value written, what the error says of it); the vehicle needs a cpm/periodic run.
+    let cases = [
+        ("losses", "[1.5]", "1.5 is not a probability".to_string()),
+        ("latencies", "[-1.0]", "-1 is not a delay".into()),
+        ("losses", "[0.1, 0.1]", format!("lists {:?} twice", "0.1")),
+        ("free_space", "[true, true]", "lists true twice".into()),
+        (
+            "vehicle",
+            "\"nope.json\"",
+            "drives the cpm and periodic runs only".into(),
+        ),
+    ];
+    for (i, (key, value, says)) in cases.iter().enumerate() {
+        let name = format!("case{i}.toml");
+        let extra = format!("policies = [\"optimal\"]\n{key} = {value}");
+        let p = sumo_plan(dir, &name, &["normal.sumocfg"], 1, &extra);
+        let p = p.to_str().unwrap();
+        let err = fails(
             dir,
-            name,
-            &["normal.sumocfg"],
-            1,
-            &format!("policies = [\"optimal\"]\n{extra}"),
+            &["batch", "--plan", p, "--out", "out"],
+            &format!("{key}: "),
         );
-        fails(
-            dir,
-            &["batch", "--plan", p.to_str().unwrap(), "--out", "out"],
-            needle,
-        );
+        assert!(err.contains(&format!("plan {p}: {key}: {says}")), "{err}");
         assert!(!dir.join("out").exists());
     }
+    let (key, world) = ("losses", "line");
     write(
         &dir.join("line.toml"),
-        "world = \"line\"\nseeds = [1]\npolicies = [\"optimal\"]\nlosses = [0.0, 0.5]\n",
+        &toml(&[
+            ("world", format!("{world:?}")),
+            ("seeds", "[1]".into()),
+            ("policies", strings(&["optimal"])),
+            (key, "[0.0, 0.5]".into()),
+        ]),
     );
     fails(
         dir,
-        &["batch", "--plan", "line.toml", "--out", "out"],
-        "losses: applies to sumo plans",
+        &words("batch --plan line.toml --out out"),
+        &format!("{key}: applies to sumo plans, not to {world}"),
     );
     assert!(!dir.join("out").exists());
     // Explicit defaults: the same plan id and keys as none.

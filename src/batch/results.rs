@@ -308,37 +308,37 @@ fn same_values(a: &Row, b: &Row) -> bool {
         .all(|(i, c)| c == "wall_seconds" || a.0.get(i) == b.0.get(i))
 }
 
-/// Combines the `results.csv` of `inputs` (directories holding one, or the files). Refuses
-/// results of different plans, and keys that are ok in two inputs with different values
-/// (conflicts, listed in the error).
-pub fn merge(inputs: &[PathBuf]) -> Result<MergeReport> {
-    let mut report = MergeReport::default();
-    let mut index: HashMap<String, usize> = HashMap::new();
-    let mut conflicts: Vec<String> = Vec::new();
-    let mut plan_of: Vec<(String, PathBuf)> = Vec::new();
-    let mut contents = Vec::new();
-    for input in inputs {
-        let path = if input.is_dir() {
-            input.join("results.csv")
-        } else {
-            input.clone()
-        };
-        if !path.is_file() {
-            return Err(Error::input(
-                input.display().to_string(),
-                "no results.csv here (give batch output directories or results.csv files)",
-            ));
-        }
-        let c = read(&path)?;
-        if c.partial {
-            report.partial.push(path.clone());
-        }
+/// The `results.csv` of each input (a directory holding one, or the file), with its path.
+fn read_inputs(inputs: &[PathBuf]) -> Result<Vec<(PathBuf, Contents)>> {
+    inputs
+        .iter()
+        .map(|input| {
+            let path = if input.is_dir() {
+                input.join("results.csv")
+            } else {
+                input.clone()
+            };
+            if !path.is_file() {
+                return Err(Error::input(
+                    input.display().to_string(),
+                    "no results.csv here (give batch output directories or results.csv files)",
+                ));
+            }
+            let c = read(&path)?;
+            Ok((path, c))
+        })
+        .collect()
+}
+
+/// The one plan of `inputs`' rows (empty if they have none); several plans are an error.
+fn one_plan(inputs: &[(PathBuf, Contents)]) -> Result<String> {
+    let mut plan_of: Vec<(&str, &Path)> = Vec::new();
+    for (path, c) in inputs {
         for r in &c.rows {
-            if !plan_of.iter().any(|(p, _)| p == r.get("plan")) {
-                plan_of.push((r.get("plan").to_string(), path.clone()));
+            if !plan_of.iter().any(|(p, _)| *p == r.get("plan")) {
+                plan_of.push((r.get("plan"), path));
             }
         }
-        contents.push(c);
     }
     if plan_of.len() > 1 {
         let list: Vec<String> = plan_of
@@ -353,30 +353,60 @@ pub fn merge(inputs: &[PathBuf]) -> Result<MergeReport> {
             ),
         ));
     }
-    report.plan = plan_of.first().map(|(p, _)| p.clone()).unwrap_or_default();
-    for c in contents {
+    Ok(plan_of
+        .first()
+        .map(|(p, _)| p.to_string())
+        .unwrap_or_default())
+}
+
+impl MergeReport {
+    /// Adds `row`: a new key, or another row of a key already kept. Returns the key if the two
+    /// are both ok with different values (a conflict).
+    fn add(&mut self, index: &mut HashMap<String, usize>, row: Row) -> Option<String> {
+        let key = row.get("key").to_string();
+        let Some(&i) = index.get(&key) else {
+            index.insert(key, self.rows.len());
+            self.rows.push(row);
+            return None;
+        };
+        let kept = &self.rows[i];
+        let (ok_kept, ok_new) = (kept.get("status") == "ok", row.get("status") == "ok");
+        if ok_kept && ok_new && !same_values(kept, &row) {
+            return Some(key);
+        }
+        if !ok_kept && ok_new {
+            self.rows[i] = row;
+        }
+        if ok_kept != ok_new {
+            self.recovered.push(key);
+        } else {
+            self.duplicates.push(key);
+        }
+        None
+    }
+}
+
+/// Combines the `results.csv` of `inputs` (directories holding one, or the files). Refuses
+/// results of different plans, and keys that are ok in two inputs with different values
+/// (conflicts, listed in the error).
+pub fn merge(inputs: &[PathBuf]) -> Result<MergeReport> {
+    let inputs = read_inputs(inputs)?;
+    let mut report = MergeReport {
+        plan: one_plan(&inputs)?,
+        partial: inputs
+            .iter()
+            .filter(|(_, c)| c.partial)
+            .map(|(p, _)| p.clone())
+            .collect(),
+        ..MergeReport::default()
+    };
+    let mut index: HashMap<String, usize> = HashMap::new();
+    let mut conflicts: Vec<String> = Vec::new();
+    for (_, c) in inputs {
         for row in c.rows {
-            let key = row.get("key").to_string();
-            match index.get(&key) {
-                None => {
-                    index.insert(key, report.rows.len());
-                    report.rows.push(row);
-                }
-                Some(&i) => {
-                    let kept = &report.rows[i];
-                    let (ok_kept, ok_new) = (kept.get("status") == "ok", row.get("status") == "ok");
-                    if ok_kept && ok_new && !same_values(kept, &row) {
-                        if !conflicts.contains(&key) {
-                            conflicts.push(key);
-                        }
-                    } else if !ok_kept && ok_new {
-                        report.recovered.push(key);
-                        report.rows[i] = row;
-                    } else if ok_kept && !ok_new {
-                        report.recovered.push(key);
-                    } else {
-                        report.duplicates.push(key);
-                    }
+            if let Some(key) = report.add(&mut index, row) {
+                if !conflicts.contains(&key) {
+                    conflicts.push(key);
                 }
             }
         }

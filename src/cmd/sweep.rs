@@ -405,39 +405,58 @@ pub fn run_lambda(a: &SweepArgs) -> Result<SweepOutcome> {
     })
 }
 
-fn cell(x: Option<f64>, digits: usize) -> String {
+/// An optional number with `digits` decimals, `–` when empty.
+pub(super) fn cell(x: Option<f64>, digits: usize) -> String {
     x.map(|v| format!("{v:.digits$}"))
         .unwrap_or_else(|| "–".into())
 }
 
-/// The frontier as a markdown table; the paper's λ = 1 is marked.
-pub fn markdown(rows: &[FrontierRow]) -> String {
-    let mut s = String::from(
-        "| policy | λ | per_object | travel time (s) | tx objects/step | full objects/step | arrived | observed violations | true violations |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
+/// A markdown table: the header, its rule, then one line per row of cells.
+pub(super) fn table(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let line = |cells: &[String]| format!("| {} |\n", cells.join(" | "));
+    let header: Vec<String> = header.iter().map(|h| h.to_string()).collect();
+    let mut s = line(&header);
+    s.push_str(&format!("|{}\n", "---|".repeat(header.len())));
     for r in rows {
-        let lambda = match r.lambda {
-            Some(1.0) => "1 (paper)".to_string(),
-            Some(l) => l.to_string(),
-            None => "–".into(),
-        };
-        s.push_str(&format!(
-            "| {} | {} | {} | {} | {:.3} | {:.3} | {}/{} | {} | {} |\n",
-            r.policy,
-            lambda,
-            r.per_object
-                .map(|x| x.to_string())
-                .unwrap_or_else(|| "–".into()),
-            cell(r.travel_time, 1),
-            r.tx_per_step,
-            r.full_per_step,
-            r.arrived,
-            r.runs,
-            r.observed_violations,
-            r.true_violations
-        ));
+        s.push_str(&line(&r));
     }
     s
+}
+
+/// The frontier as a markdown table; the paper's λ = 1 is marked.
+pub fn markdown(rows: &[FrontierRow]) -> String {
+    let header = [
+        "policy",
+        "λ",
+        "per_object",
+        "travel time (s)",
+        "tx objects/step",
+        "full objects/step",
+        "arrived",
+        "observed violations",
+        "true violations",
+    ];
+    table(
+        &header,
+        rows.iter().map(|r| {
+            let lambda = match r.lambda {
+                Some(1.0) => "1 (paper)".to_string(),
+                Some(l) => l.to_string(),
+                None => "–".into(),
+            };
+            vec![
+                r.policy.clone(),
+                lambda,
+                r.per_object.map_or_else(|| "–".into(), |x| x.to_string()),
+                cell(r.travel_time, 1),
+                format!("{:.3}", r.tx_per_step),
+                format!("{:.3}", r.full_per_step),
+                format!("{}/{}", r.arrived, r.runs),
+                r.observed_violations.to_string(),
+                r.true_violations.to_string(),
+            ]
+        }),
+    )
 }
 
 #[cfg(test)]

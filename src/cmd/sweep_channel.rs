@@ -184,28 +184,33 @@ fn write_and_plot(out: &Path, rows: &[ChannelRow]) -> Result<()> {
 
 /// A markdown table of the sweep.
 pub fn markdown_table(rows: &[ChannelRow]) -> String {
-    let mut s = String::from(
-        "| loss | latency (s) | policy | mean travel time (s) | tx objects/step | rx objects/step | observed violations | true violations | observed in range | arrived/runs |\n|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for r in rows {
-        s.push_str(&format!(
-            "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {}/{} |\n",
-            r.loss,
-            r.latency_s,
-            r.policy,
-            r.travel_time
-                .map(|t| format!("{t:.1}"))
-                .unwrap_or_else(|| "–".into()),
-            r.tx_per_step,
-            r.rx_per_step,
-            r.observed_violations,
-            r.true_violations,
-            r.observed_violations_in_range,
-            r.arrived,
-            r.runs
-        ));
-    }
-    s
+    let header = [
+        "loss",
+        "latency (s)",
+        "policy",
+        "mean travel time (s)",
+        "tx objects/step",
+        "rx objects/step",
+        "observed violations",
+        "true violations",
+        "observed in range",
+        "arrived/runs",
+    ];
+    let line = |r: &ChannelRow| {
+        vec![
+            r.loss.to_string(),
+            r.latency_s.to_string(),
+            r.policy.clone(),
+            super::sweep::cell(r.travel_time, 1),
+            format!("{:.3}", r.tx_per_step),
+            format!("{:.3}", r.rx_per_step),
+            r.observed_violations.to_string(),
+            r.true_violations.to_string(),
+            r.observed_violations_in_range.to_string(),
+            format!("{}/{}", r.arrived, r.runs),
+        ]
+    };
+    super::sweep::table(&header, rows.iter().map(line))
 }
 
 #[cfg(test)]
