@@ -4,11 +4,13 @@
 mod common;
 
 use common::{header, ok, project, rows};
+use goalcom::batch::axes::default_p_enter;
 use goalcom::grid::config::GridConfig;
 use goalcom::grid::eval::{run_one, tables, GridKey};
 use goalcom::grid::run::GridRules;
 use goalcom::grid::train::train;
 use goalcom::metrics::PolicyKind;
+use goalcom::world::WorldKind;
 
 #[test]
 fn the_default_channel_passes_every_report_through_unchanged() {
@@ -44,23 +46,13 @@ fn sweep_channel_columns_and_counts() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
     ok(dir, &["train", "grid", "--seed", "1", "--out", "t"]);
-    let out = ok(
-        dir,
-        &[
-            "sweep",
-            "channel",
-            "--policy",
-            "t/policy.json",
-            "--loss",
-            "0,0.5",
-            "--latency",
-            "0,2",
-            "--seeds",
-            "1..2",
-            "--out",
-            "s",
-        ],
+    let (losses, latencies, seeds) = (["0", "0.5"], ["0", "2"], 2);
+    let command = format!(
+        "sweep channel --policy t/policy.json --loss {} --latency {} --seeds 1..{seeds} --out s",
+        losses.join(","),
+        latencies.join(",")
     );
+    let out = ok(dir, &command.split_whitespace().collect::<Vec<_>>());
     assert!(out.contains("| loss |"), "{out}");
     let csv = dir.join("s/channel.csv");
     assert_eq!(
@@ -79,12 +71,14 @@ fn sweep_channel_columns_and_counts() {
         png.len()
     );
     let rs = rows(&csv);
-    assert_eq!(rs.len(), 2 * 2 * 2);
+    // One row per loss × latency × policy (learned, optimal).
+    assert_eq!(rs.len(), losses.len() * latencies.len() * 2);
+    let densities = default_p_enter(WorldKind::Grid).len();
     let f =
         |r: &std::collections::HashMap<String, String>, c: &str| -> f64 { r[c].parse().unwrap() };
     for r in &rs {
         assert!(f(r, "rx_per_step") <= f(r, "tx_per_step") + 1e-12, "{r:?}");
-        assert_eq!(r["runs"], "4"); // 2 P_enter × 2 seeds
+        assert_eq!(r["runs"], (densities * seeds).to_string(), "{r:?}");
         if r["loss"] == "0.0" && r["latency_s"] == "0.0" {
             assert_eq!(r["rx_per_step"], r["tx_per_step"], "{r:?}");
         }

@@ -6,6 +6,12 @@
 mod common;
 
 use common::{fails_one_line, header, ok, rows};
+use goalcom::batch::axes::default_p_enter;
+use goalcom::cmd::sweep::lambda_dir;
+use goalcom::grid::config::GridConfig;
+use goalcom::metrics::PolicyKind;
+use goalcom::road::config::LineConfig;
+use goalcom::world::WorldKind;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -38,9 +44,13 @@ fn only(dir: &Path, names: &[&str]) {
 fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let args = [
-        "sweep", "lambda", "--values", "0,1,8", "--seeds", "1..2", "--out", "sw",
-    ];
+    let (lambdas, seeds) = ([0.0, 1.0, 8.0], 2);
+    let values: Vec<String> = lambdas.iter().map(f64::to_string).collect();
+    let command = format!(
+        "sweep lambda --values {} --seeds 1..{seeds} --out sw",
+        values.join(",")
+    );
+    let args: Vec<&str> = command.split_whitespace().collect();
     let stdout = ok(dir, &args);
     assert!(stdout.contains("1 (paper)"), "{stdout}");
     let sw = dir.join("sw");
@@ -60,21 +70,23 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
     assert_eq!(header(&sw.join("frontier.csv")), COLUMNS);
     let f = rows(&sw.join("frontier.csv"));
     let policies: Vec<&str> = f.iter().map(|r| r["policy"].as_str()).collect();
-    assert_eq!(
-        policies,
-        ["learned", "learned", "learned", "optimal", "full", "silent"]
-    );
-    for (r, (lambda, per_object)) in f.iter().zip([(0.0, 0.0), (1.0, -2.0), (8.0, -16.0)]) {
+    let mut want = vec![PolicyKind::Learned.name(); lambdas.len()];
+    want.extend(PolicyKind::BASELINES.map(PolicyKind::name));
+    assert_eq!(policies, want);
+    // per_object = −λ·|per_object of the config| (the default config here).
+    let c0 = GridConfig::default().city.rewards.per_object.abs();
+    for (r, lambda) in f.iter().zip(lambdas) {
         assert_eq!(num(r, "lambda"), lambda);
-        assert_eq!(num(r, "per_object"), per_object);
+        assert_eq!(num(r, "per_object"), 0.0 - lambda * c0);
     }
-    for r in &f[3..] {
+    let densities = default_p_enter(WorldKind::Grid).len();
+    for r in &f[lambdas.len()..] {
         assert_eq!(r["lambda"], "", "{r:?}");
         assert_eq!(r["per_object"], "", "{r:?}");
     }
     for r in &f {
-        // 2 seeds × the 2 default densities; pooled rate = total objects / total steps.
-        assert_eq!(r["runs"], "4", "{r:?}");
+        // seeds × the default densities; pooled rate = total objects / total steps.
+        assert_eq!(num(r, "runs"), (seeds * densities) as f64, "{r:?}");
         let rate = num(r, "tx_objects") / num(r, "steps");
         assert!((num(r, "tx_per_step") - rate).abs() < 1e-12, "{r:?}");
         assert_ne!(r["observed_violations_in_range"], "", "{r:?}");
@@ -99,7 +111,7 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
 
     // Each λ's evaluation holds the learned pair only, exactly as `goalcom eval` runs it.
     let learned = rows(&sw.join("lambda_8/eval/summary.csv"));
-    assert_eq!(learned.len(), 4);
+    assert_eq!(learned.len(), seeds * densities);
     assert!(learned.iter().all(|r| r["policy"] == "learned"));
     ok(
         dir,
@@ -122,7 +134,7 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
 
     // The baselines are evaluated once, and equal `goalcom eval grid --policy <baseline>`.
     let base = rows(&sw.join("baselines/summary.csv"));
-    assert_eq!(base.len(), 3 * 4);
+    assert_eq!(base.len(), PolicyKind::BASELINES.len() * seeds * densities);
     ok(
         dir,
         &[
@@ -137,9 +149,11 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
         .collect();
     assert_eq!(optimal, eo);
     let sum = |col: &str| eo.iter().map(|r| num(r, col)).sum::<f64>();
-    assert_eq!(num(&f[3], "tx_objects"), sum("tx_objects"));
-    assert_eq!(num(&f[3], "steps"), sum("steps"));
-    assert_eq!(num(&f[3], "true_violations"), sum("true_violations"));
+    let pooled = &f[lambdas.len()];
+    assert_eq!(pooled["policy"], PolicyKind::Optimal.name());
+    for c in ["tx_objects", "steps", "true_violations"] {
+        assert_eq!(num(pooled, c), sum(c), "{c}");
+    }
 
     // The plot is a real PNG; a rerun into the same folder replaces it with the same bytes.
     let png = read(&sw.join("frontier.png"));
@@ -169,42 +183,42 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
 fn line_sweep_has_no_in_range_counts() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    ok(
-        dir,
-        &[
-            "sweep",
-            "lambda",
-            "--world",
-            "line",
-            "--values",
-            "0.5,4",
-            "--runs",
-            "30",
-            "--seeds",
-            "1",
-            "--p-enter",
-            "0.05",
-            "--out",
-            "sl",
-        ],
+    let (lambdas, runs) = ([0.5, 4.0], 30);
+    let command = format!(
+        "sweep lambda --world line --values {},{} --runs {runs} --seeds 1 --p-enter 0.05 --out sl",
+        lambdas[0], lambdas[1]
     );
+    ok(dir, &command.split_whitespace().collect::<Vec<_>>());
     let f = rows(&dir.join("sl/frontier.csv"));
-    assert_eq!(f.len(), 2 + 3);
-    assert_eq!(num(&f[0], "per_object"), -1.0);
-    assert_eq!(num(&f[1], "per_object"), -8.0);
+    assert_eq!(f.len(), lambdas.len() + PolicyKind::BASELINES.len());
+    let c0 = LineConfig::default().city.rewards.per_object.abs();
+    for (r, lambda) in f.iter().zip(lambdas) {
+        assert_eq!(num(r, "per_object"), 0.0 - lambda * c0);
+    }
     for r in &f {
+        // One seed × one density.
         assert_eq!(r["runs"], "1");
         assert_eq!(r["observed_violations_in_range"], "", "{r:?}");
     }
     let policy: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("sl/lambda_4/policy.json")).unwrap(),
+        &std::fs::read_to_string(
+            dir.join("sl")
+                .join(lambda_dir(lambdas[1]))
+                .join("policy.json"),
+        )
+        .unwrap(),
     )
     .unwrap();
     assert_eq!(policy["env"], "line");
-    assert_eq!(policy["runs"], 30);
-    assert_eq!(policy["config"]["city"]["rewards"]["per_object"], -8.0);
+    assert_eq!(policy["runs"], runs);
+    assert_eq!(
+        policy["config"]["city"]["rewards"]["per_object"],
+        0.0 - lambdas[1] * c0
+    );
     assert!(dir
-        .join("sl/lambda_0.5/eval/trace_learned_0.05_0.5_1.csv")
+        .join("sl")
+        .join(lambda_dir(lambdas[0]))
+        .join("eval/trace_learned_0.05_0.5_1.csv")
         .is_file());
     assert!(dir.join("sl/frontier.png").is_file());
 }
@@ -213,28 +227,49 @@ fn line_sweep_has_no_in_range_counts() {
 fn bad_input_is_one_line_and_leaves_no_folder() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let cases: &[(&[&str], &[&str])] = &[
-        (&["--values", "0,-1"], &["--values", "-1"]),
-        (&["--values", "NaN"], &["--values", "NaN"]),
-        (&["--values", "inf"], &["--values", "inf"]),
-        (&["--values", ""], &["--values", "empty"]),
-        (&["--values", "1,1"], &["--values", "twice"]),
-        (&["--values", "1,x"], &["--values", "\"x\""]),
-        (&["--world", "sumo"], &["--world", "sumo"]),
-        (&["--world", "road"], &["--world", "road"]),
-        (&["--seeds", "3..1"], &["--seeds"]),
-        (&["--p-enter", "1.5"], &["--p-enter", "1.5"]),
-        (&["--p-exit", "0.5"], &["--p-exit", "grid"]),
-        (&["--world", "line", "--p-exit", "NaN"], &["--p-exit"]),
-        (&["--runs", "0"], &["--runs"]),
-        (&["--config", "missing.toml"], &["missing.toml"]),
+    // (flags, whether the error repeats the last item of the last value, what it says); the
+    // error names the last flag.
+    let cases: &[(&[&str], bool, &str)] = &[
+        (&["--values", "0,-1"], true, "finite weight"),
+        (&["--values", "NaN"], true, "finite weight"),
+        (&["--values", "inf"], true, "finite weight"),
+        (&["--values", ""], false, "empty"),
+        (&["--values", "1,1"], true, "twice"),
+        (&["--values", "1,x"], true, "not a number"),
+        (&["--world", "sumo"], true, "trained on the grid"),
+        (&["--world", "road"], true, "not a world"),
+        (&["--seeds", "3..1"], true, "empty range"),
+        (&["--p-enter", "1.5"], true, "not a probability"),
+        (&["--p-exit", "0.5"], false, "the grid has no P_exit"),
+        (
+            &["--world", "line", "--p-exit", "NaN"],
+            true,
+            "not a probability",
+        ),
+        (&["--runs", "0"], true, "at least 1"),
     ];
-    for (extra, needles) in cases {
+    for (extra, echoed, says) in cases {
         let mut args = vec!["sweep", "lambda", "--out", "bad/sw"];
         args.extend_from_slice(extra);
-        fails_one_line(dir, &args, needles);
+        let [.., flag, value] = &extra[..] else {
+            unreachable!("every case ends in a flag and its value")
+        };
+        let item = value.rsplit(',').next().unwrap_or(value);
+        let err = fails_one_line(dir, &args, &[&format!("{flag}: "), says]);
+        assert!(
+            !echoed || err.contains(item),
+            "{err} does not name {item:?}"
+        );
         assert!(!dir.join("bad").exists(), "{args:?} left bad/");
     }
+    // A config file that is not there is named by its path.
+    let missing = "missing.toml";
+    fails_one_line(
+        dir,
+        &["sweep", "lambda", "--out", "bad/sw", "--config", missing],
+        &[missing],
+    );
+    assert!(!dir.join("bad").exists());
     // A config whose per-object cost is 0 has nothing to scale.
     std::fs::write(dir.join("free.toml"), "[city.rewards]\nper_object = 0.0\n").unwrap();
     fails_one_line(
