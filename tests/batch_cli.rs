@@ -9,7 +9,7 @@ use common::{goalcom, ok, project, rows};
 use goalcom::batch::axes::default_p_enter;
 use goalcom::world::WorldKind;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 /// A command that must fail with one error line naming `needle`, without a panic.
@@ -44,8 +44,9 @@ fn write(path: &Path, text: &str) {
     std::fs::write(path, text).unwrap();
 }
 
-/// A plan over the default SUMO scenarios: `configs` × seeds 1..`seeds` × `policies`.
-fn sumo_plan(dir: &Path, name: &str, configs: &[&str], seeds: u32, extra: &str) -> PathBuf {
+/// A plan over the default SUMO scenarios: `configs` × seeds 1..`seeds` × `policies`; returns
+/// its path.
+fn sumo_plan(dir: &Path, name: &str, configs: &[&str], seeds: u32, extra: &str) -> String {
     let configs: Vec<String> = configs
         .iter()
         .map(|c| {
@@ -63,13 +64,16 @@ fn sumo_plan(dir: &Path, name: &str, configs: &[&str], seeds: u32, extra: &str) 
             configs.join(", ")
         ),
     );
-    path
+    path.to_str().unwrap().to_string()
 }
 
 /// A plan file's text: one `key = value` line per key, values as TOML.
 fn toml(keys: &[(&str, String)]) -> String {
     keys.iter().map(|(k, v)| format!("{k} = {v}\n")).collect()
 }
+
+/// A plan's keys and their values as TOML.
+type Keys = Vec<(&'static str, String)>;
 
 /// A TOML list of strings.
 fn strings(items: &[&str]) -> String {
@@ -80,6 +84,11 @@ fn strings(items: &[&str]) -> String {
 /// `words` split on spaces, as arguments.
 fn words(text: &str) -> Vec<&str> {
     text.split_whitespace().collect()
+}
+
+/// `plan.toml` over `normal.sumocfg` with seeds 1..`seeds`; returns its path.
+fn normal_plan(dir: &Path, seeds: u32, extra: &str) -> String {
+    sumo_plan(dir, "plan.toml", &["normal.sumocfg"], seeds, extra)
 }
 
 #[test]
@@ -112,7 +121,7 @@ fn bad_plans_are_refused_before_any_run() {
         keys
     };
     // (plan, its keys, the key the error names, what it says of the value written)
-    let cases: Vec<(&str, Vec<(&str, String)>, &str, String)> = vec![
+    let cases: Vec<(&str, Keys, &str, String)> = vec![
         (
             "missing",
             sumo(missing, &[]),
@@ -254,18 +263,7 @@ fn line_plan_with_a_learned_policy_resumes_and_shards_merge_back() {
     // The summary's values are the worker's: the same run by `eval line` gives the same row.
     ok(
         dir,
-        &[
-            "eval",
-            "line",
-            "--policy",
-            "optimal",
-            "--p-enter",
-            "0.05",
-            "--seeds",
-            "2",
-            "--out",
-            "one",
-        ],
+        &words("eval line --policy optimal --p-enter 0.05 --seeds 2 --out one"),
     );
     let one = &rows(&dir.join("one/summary.csv"))[0];
     let same = all
@@ -375,14 +373,11 @@ fn a_failing_sumo_run_is_recorded_and_the_others_go_on() {
         &dir.join("broken.rou.xml"),
         "<routes><vehicle id=\"ev\" depart=\"x\"/>",
     );
-    let plan = sumo_plan(
+    let plan = &normal_plan(
         dir,
-        "plan.toml",
-        &["normal.sumocfg"],
         1,
         "demands = [\"\", \"broken.rou.xml\"]\npolicies = [\"optimal\"]",
     );
-    let plan = plan.to_str().unwrap();
     let err = fails(
         dir,
         &["batch", "--plan", plan, "--out", "out"],
@@ -424,14 +419,13 @@ fn a_failing_sumo_run_is_recorded_and_the_others_go_on() {
 fn one_or_two_jobs_give_the_same_results() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let plan = sumo_plan(
+    let plan = &sumo_plan(
         dir,
         "plan.toml",
         &["normal.sumocfg", "dense.sumocfg"],
         2,
         "policies = [\"optimal\", \"silent\"]",
     );
-    let plan = plan.to_str().unwrap();
     ok(
         dir,
         &["batch", "--plan", plan, "--out", "j1", "--jobs", "1"],
@@ -465,14 +459,8 @@ fn a_killed_batch_resumes_without_partial_rows() {
     use std::os::unix::process::CommandExt;
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let plan = sumo_plan(
-        dir,
-        "plan.toml",
-        &["normal.sumocfg"],
-        4,
-        "policies = [\"optimal\"]",
-    );
-    let plan = plan.to_str().unwrap();
+    let seeds = 4;
+    let plan = &normal_plan(dir, seeds, "policies = [\"optimal\"]");
     let mut child = Command::new(env!("CARGO_BIN_EXE_goalcom"))
         .current_dir(dir)
         .args(["batch", "--plan", plan, "--out", "out", "--jobs", "1"])
@@ -501,7 +489,7 @@ fn a_killed_batch_resumes_without_partial_rows() {
     let _ = child.wait();
     let partial = rows(&results);
     assert!(
-        !partial.is_empty() && partial.len() < 4,
+        !partial.is_empty() && partial.len() < seeds as usize,
         "{}",
         partial.len()
     );
@@ -512,16 +500,16 @@ fn a_killed_batch_resumes_without_partial_rows() {
         "{out}"
     );
     let all = rows(&results);
-    assert_eq!(all.len(), 4);
+    assert_eq!(all.len(), seeds as usize);
     assert_eq!(
         all.iter().map(|r| &r["key"]).collect::<BTreeSet<_>>().len(),
-        4
+        seeds as usize
     );
     let left: Vec<String> = std::fs::read_dir(dir.join("out/runs"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(left.len(), 4, "{left:?}");
+    assert_eq!(left.len(), seeds as usize, "{left:?}");
     assert!(left.iter().all(|n| n.len() == 16), "{left:?}");
 }
 
@@ -529,23 +517,18 @@ fn a_killed_batch_resumes_without_partial_rows() {
 fn sumo_plans_sweep_the_channel_loss() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    let plan = sumo_plan(
-        dir,
-        "plan.toml",
-        &["normal.sumocfg"],
-        2,
-        "policies = [\"optimal\"]\nlosses = [0.0, 0.5]",
-    );
-    let plan = plan.to_str().unwrap();
+    let (seeds, losses) = (2, [0.0, 0.5]);
+    let extra = format!("policies = [\"optimal\"]\nlosses = {losses:?}");
+    let plan = &normal_plan(dir, seeds, &extra);
     ok(dir, &["batch", "--plan", plan, "--out", "out"]);
     let r = rows(&dir.join("out/results.csv"));
-    assert_eq!(r.len(), 4);
+    assert_eq!(r.len(), seeds as usize * losses.len());
     assert!(r.iter().all(|r| r["status"] == "ok"), "{r:?}");
     let lossy: Vec<_> = r
         .iter()
-        .filter(|r| r["key"].contains(";loss=0.5"))
+        .filter(|r| r["key"].contains(&format!(";loss={}", losses[1])))
         .collect();
-    assert_eq!(lossy.len(), 2, "{r:?}");
+    assert_eq!(lossy.len(), seeds as usize, "{r:?}");
     for row in &lossy {
         let tx: u64 = row["tx_objects"].parse().unwrap();
         let rx: u64 = row["rx_objects"].parse().unwrap();
@@ -581,7 +564,7 @@ fn channel_axes_are_checked_and_defaults_keep_the_plan_id() {
         let name = format!("case{i}.toml");
         let extra = format!("policies = [\"optimal\"]\n{key} = {value}");
         let p = sumo_plan(dir, &name, &["normal.sumocfg"], 1, &extra);
-        let p = p.to_str().unwrap();
+        let p = p.as_str();
         let err = fails(
             dir,
             &["batch", "--plan", p, "--out", "out"],
@@ -629,9 +612,9 @@ fn channel_axes_are_checked_and_defaults_keep_the_plan_id() {
         "policies = [\"optimal\"]\nlosses = [0.3]",
     );
     let (a, b, c) = (
-        goalcom::batch::Plan::load(&plain).unwrap(),
-        goalcom::batch::Plan::load(&explicit).unwrap(),
-        goalcom::batch::Plan::load(&other).unwrap(),
+        goalcom::batch::Plan::load(Path::new(&plain)).unwrap(),
+        goalcom::batch::Plan::load(Path::new(&explicit)).unwrap(),
+        goalcom::batch::Plan::load(Path::new(&other)).unwrap(),
     );
     assert_eq!(a.id, b.id);
     assert_ne!(a.id, c.id);
@@ -646,32 +629,23 @@ fn a_plan_vehicle_drives_the_city_baselines_only() {
     let dir = d.path();
     ok(dir, &["train", "grid", "--runs", "2", "--out", "grid"]);
     ok(dir, &["train", "line", "--runs", "2", "--out", "line"]);
-    let wrong = sumo_plan(
+    let wrong = &sumo_plan(
         dir,
         "wrong.toml",
         &["normal.sumocfg"],
         1,
         "policies = [\"cpm\"]\nvehicle = \"line/policy.json\"",
     );
-    fails(
-        dir,
-        &["batch", "--plan", wrong.to_str().unwrap(), "--out", "out"],
-        "vehicle",
-    );
+    fails(dir, &["batch", "--plan", wrong, "--out", "out"], "vehicle");
     assert!(!dir.join("out").exists());
     // Relative to the plan file.
-    let plan = sumo_plan(
+    let plan = &normal_plan(
         dir,
-        "plan.toml",
-        &["normal.sumocfg"],
         1,
         "policies = [\"cpm\", \"optimal\"]\nvehicle = \"grid/policy.json\"\nlatencies = [1.0]",
     );
     let elsewhere = tempfile::tempdir().unwrap();
-    ok(
-        elsewhere.path(),
-        &["batch", "--plan", plan.to_str().unwrap(), "--out", "out"],
-    );
+    ok(elsewhere.path(), &["batch", "--plan", plan, "--out", "out"]);
     let r = rows(&elsewhere.path().join("out/results.csv"));
     assert_eq!(r.len(), 2);
     assert!(r.iter().all(|r| r["status"] == "ok"), "{r:?}");

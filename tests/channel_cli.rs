@@ -4,6 +4,11 @@
 mod common;
 
 use common::{header, ok, project, rows};
+
+/// `text` split on spaces, as arguments.
+fn words(text: &str) -> Vec<&str> {
+    text.split_whitespace().collect()
+}
 use goalcom::batch::axes::default_p_enter;
 use goalcom::grid::config::GridConfig;
 use goalcom::grid::eval::{run_one, tables, GridKey};
@@ -131,16 +136,7 @@ fn training_under_a_lossy_channel() {
     // The policy keeps its channel in evaluation: messages are lost.
     ok(
         dir,
-        &[
-            "eval",
-            "grid",
-            "--policy",
-            "t/policy.json",
-            "--seeds",
-            "1..2",
-            "--out",
-            "e",
-        ],
+        &words("eval grid --policy t/policy.json --seeds 1..2 --out e"),
     );
     let summary = rows(&dir.join("e/summary.csv"));
     let sum = |c: &str| -> u64 { summary.iter().map(|r| r[c].parse::<u64>().unwrap()).sum() };
@@ -162,21 +158,12 @@ fn training_under_a_lossy_channel() {
 fn a_lossy_sumo_run_receives_less_than_it_sends() {
     let d = tempfile::tempdir().unwrap();
     let cfg = project().join("sumo/default/dense.sumocfg");
+    let cfg = cfg.to_str().unwrap();
+    // The path stays one argument, whatever it holds.
+    let sumo = |flags: &'static str| [vec!["sumo", "-c", cfg], words(flags)].concat();
     let out = ok(
         d.path(),
-        &[
-            "sumo",
-            "-c",
-            cfg.to_str().unwrap(),
-            "--policy",
-            "full",
-            "--loss",
-            "0.5",
-            "--latency",
-            "1",
-            "--out",
-            "o",
-        ],
+        &sumo("--policy full --loss 0.5 --latency 1 --out o"),
     );
     assert!(out.contains("received"), "{out}");
     let summary = rows(&d.path().join("o/summary.csv"));
@@ -189,17 +176,5 @@ fn a_lossy_sumo_run_receives_less_than_it_sends() {
     assert!(tx > 0 && rx < tx && lost > 0 && rx + lost <= tx, "{r:?}");
     let trace = rows(&d.path().join("o/trace_full_1.csv"));
     assert!(trace.iter().any(|s| s["rx_objects"] != s["tx_objects"]));
-    common::fails_one_line(
-        d.path(),
-        &[
-            "sumo",
-            "-c",
-            cfg.to_str().unwrap(),
-            "--loss",
-            "NaN",
-            "--out",
-            "o2",
-        ],
-        &["--loss"],
-    );
+    common::fails_one_line(d.path(), &sumo("--loss NaN --out o2"), &["--loss"]);
 }

@@ -54,17 +54,10 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
     let stdout = ok(dir, &args);
     assert!(stdout.contains("1 (paper)"), "{stdout}");
     let sw = dir.join("sw");
-    only(
-        &sw,
-        &[
-            "baselines",
-            "frontier.csv",
-            "frontier.png",
-            "lambda_0",
-            "lambda_1",
-            "lambda_8",
-        ],
-    );
+    let mut written: Vec<String> = lambdas.iter().map(|&l| lambda_dir(l)).collect();
+    written.extend(["baselines", "frontier.csv", "frontier.png"].map(String::from));
+    let written: Vec<&str> = written.iter().map(String::as_str).collect();
+    only(&sw, &written);
 
     // frontier.csv: the columns, one row per λ in the given order, then the baselines.
     assert_eq!(header(&sw.join("frontier.csv")), COLUMNS);
@@ -166,17 +159,7 @@ fn grid_sweep_writes_the_frontier_with_the_paper_at_lambda_1() {
     ok(dir, &args);
     assert!(read(&sw.join("frontier.png")) == png, "PNG bytes differ");
     assert_eq!(read(&sw.join("frontier.csv")), csv);
-    only(
-        &sw,
-        &[
-            "baselines",
-            "frontier.csv",
-            "frontier.png",
-            "lambda_0",
-            "lambda_1",
-            "lambda_8",
-        ],
-    );
+    only(&sw, &written);
 }
 
 #[test]
