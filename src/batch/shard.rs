@@ -86,4 +86,22 @@ mod tests {
             assert_eq!(e.lines().count(), 1, "{e}");
         }
     }
+
+    #[test]
+    fn clap_takes_it_as_a_flag_type() {
+        let cmd = clap::Command::new("t").arg(
+            clap::Arg::new("shard")
+                .long("shard")
+                .value_parser(clap::value_parser!(Shard)),
+        );
+        let m = cmd
+            .clone()
+            .try_get_matches_from(["t", "--shard", "2/3"])
+            .unwrap();
+        assert_eq!(m.get_one::<Shard>("shard"), Some(&Shard { k: 2, n: 3 }));
+        let e = cmd
+            .try_get_matches_from(["t", "--shard", "3/2"])
+            .unwrap_err();
+        assert!(e.to_string().contains("K must be in 1..=2"), "{e}");
+    }
 }
