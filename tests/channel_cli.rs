@@ -4,11 +4,18 @@
 mod common;
 
 use common::{header, ok, project, rows};
+
+/// `text` split on spaces, as arguments.
+fn words(text: &str) -> Vec<&str> {
+    text.split_whitespace().collect()
+}
+use goalcom::batch::axes::default_p_enter;
 use goalcom::grid::config::GridConfig;
 use goalcom::grid::eval::{run_one, tables, GridKey};
 use goalcom::grid::run::GridRules;
 use goalcom::grid::train::train;
 use goalcom::metrics::PolicyKind;
+use goalcom::world::WorldKind;
 
 #[test]
 fn the_default_channel_passes_every_report_through_unchanged() {
@@ -44,23 +51,13 @@ fn sweep_channel_columns_and_counts() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
     ok(dir, &["train", "grid", "--seed", "1", "--out", "t"]);
-    let out = ok(
-        dir,
-        &[
-            "sweep",
-            "channel",
-            "--policy",
-            "t/policy.json",
-            "--loss",
-            "0,0.5",
-            "--latency",
-            "0,2",
-            "--seeds",
-            "1..2",
-            "--out",
-            "s",
-        ],
+    let (losses, latencies, seeds) = (["0", "0.5"], ["0", "2"], 2);
+    let command = format!(
+        "sweep channel --policy t/policy.json --loss {} --latency {} --seeds 1..{seeds} --out s",
+        losses.join(","),
+        latencies.join(",")
     );
+    let out = ok(dir, &command.split_whitespace().collect::<Vec<_>>());
     assert!(out.contains("| loss |"), "{out}");
     let csv = dir.join("s/channel.csv");
     assert_eq!(
@@ -79,12 +76,14 @@ fn sweep_channel_columns_and_counts() {
         png.len()
     );
     let rs = rows(&csv);
-    assert_eq!(rs.len(), 2 * 2 * 2);
+    // One row per loss × latency × policy (learned, optimal).
+    assert_eq!(rs.len(), losses.len() * latencies.len() * 2);
+    let densities = default_p_enter(WorldKind::Grid).len();
     let f =
         |r: &std::collections::HashMap<String, String>, c: &str| -> f64 { r[c].parse().unwrap() };
     for r in &rs {
         assert!(f(r, "rx_per_step") <= f(r, "tx_per_step") + 1e-12, "{r:?}");
-        assert_eq!(r["runs"], "4"); // 2 P_enter × 2 seeds
+        assert_eq!(r["runs"], (densities * seeds).to_string(), "{r:?}");
         if r["loss"] == "0.0" && r["latency_s"] == "0.0" {
             assert_eq!(r["rx_per_step"], r["tx_per_step"], "{r:?}");
         }
@@ -137,16 +136,7 @@ fn training_under_a_lossy_channel() {
     // The policy keeps its channel in evaluation: messages are lost.
     ok(
         dir,
-        &[
-            "eval",
-            "grid",
-            "--policy",
-            "t/policy.json",
-            "--seeds",
-            "1..2",
-            "--out",
-            "e",
-        ],
+        &words("eval grid --policy t/policy.json --seeds 1..2 --out e"),
     );
     let summary = rows(&dir.join("e/summary.csv"));
     let sum = |c: &str| -> u64 { summary.iter().map(|r| r[c].parse::<u64>().unwrap()).sum() };
@@ -168,21 +158,12 @@ fn training_under_a_lossy_channel() {
 fn a_lossy_sumo_run_receives_less_than_it_sends() {
     let d = tempfile::tempdir().unwrap();
     let cfg = project().join("sumo/default/dense.sumocfg");
+    let cfg = cfg.to_str().unwrap();
+    // The path stays one argument, whatever it holds.
+    let sumo = |flags: &'static str| [vec!["sumo", "-c", cfg], words(flags)].concat();
     let out = ok(
         d.path(),
-        &[
-            "sumo",
-            "-c",
-            cfg.to_str().unwrap(),
-            "--policy",
-            "full",
-            "--loss",
-            "0.5",
-            "--latency",
-            "1",
-            "--out",
-            "o",
-        ],
+        &sumo("--policy full --loss 0.5 --latency 1 --out o"),
     );
     assert!(out.contains("received"), "{out}");
     let summary = rows(&d.path().join("o/summary.csv"));
@@ -195,17 +176,5 @@ fn a_lossy_sumo_run_receives_less_than_it_sends() {
     assert!(tx > 0 && rx < tx && lost > 0 && rx + lost <= tx, "{r:?}");
     let trace = rows(&d.path().join("o/trace_full_1.csv"));
     assert!(trace.iter().any(|s| s["rx_objects"] != s["tx_objects"]));
-    common::fails_one_line(
-        d.path(),
-        &[
-            "sumo",
-            "-c",
-            cfg.to_str().unwrap(),
-            "--loss",
-            "NaN",
-            "--out",
-            "o2",
-        ],
-        &["--loss"],
-    );
+    common::fails_one_line(d.path(), &sumo("--loss NaN --out o2"), &["--loss"]);
 }

@@ -26,15 +26,18 @@
 
 use super::args;
 use super::eval::load_grid_policy;
+use crate::batch::axes::check_delay;
+use crate::batch::Staging;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
+use crate::metrics::pool::pool;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::pipeline::Rules;
-use crate::protocol::{keys, run_one, tables, Density};
+use crate::protocol::{run_one, tables, Density, RunKey};
+use itertools::iproduct;
 use rayon::prelude::*;
 use serde::Serialize;
-use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Flags of `goalcom sweep channel`.
 pub struct SweepChannelArgs<'a> {
@@ -89,38 +92,29 @@ fn latencies(flag: &str, text: &str) -> Result<Vec<f64>> {
                 .trim()
                 .parse()
                 .map_err(|_| Error::input(flag, format!("{s:?} is not a number of seconds")))?;
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(Error::input(
-                    flag,
-                    format!("{x} is not a delay of 0 s or more"),
-                ));
-            }
+            check_delay(flag, x)?;
             Ok(x)
         })
         .collect()
 }
 
-/// Aggregates the runs of one (loss, latency, policy) cell.
+/// Pools the runs of one (loss, latency, policy) cell.
 fn aggregate(loss: f64, latency_s: f64, policy: &str, rows: &[&SummaryRow]) -> ChannelRow {
-    let steps = rows.iter().map(|r| r.steps as u64).sum::<u64>().max(1) as f64;
-    let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
+    let p = pool(rows);
     ChannelRow {
         loss,
         latency_s,
         policy: policy.to_string(),
-        travel_time: (!times.is_empty()).then(|| times.iter().sum::<f64>() / times.len() as f64),
-        tx_per_step: rows.iter().map(|r| r.tx_objects).sum::<u64>() as f64 / steps,
-        rx_per_step: rows.iter().filter_map(|r| r.rx_objects).sum::<u64>() as f64 / steps,
-        observed_violations: rows.iter().map(|r| r.observed_violations as u64).sum(),
-        true_violations: rows.iter().map(|r| r.true_violations as u64).sum(),
-        observed_violations_in_range: rows
-            .iter()
-            .filter_map(|r| r.observed_violations_in_range)
-            .map(u64::from)
-            .sum(),
-        arrived: rows.iter().filter(|r| r.arrived).count(),
-        runs: rows.len(),
-        tx_bytes_per_step: rows.iter().map(|r| r.tx_bytes).sum::<u64>() as f64 / steps,
+        travel_time: p.travel_time,
+        tx_per_step: p.per_step(p.tx_objects),
+        // Grid rows always carry the channel's and the range's counts.
+        rx_per_step: p.per_step(p.rx_objects.unwrap_or_default()),
+        observed_violations: p.observed_violations,
+        true_violations: p.true_violations,
+        observed_violations_in_range: p.observed_violations_in_range.unwrap_or_default(),
+        arrived: p.arrived as usize,
+        runs: p.runs as usize,
+        tx_bytes_per_step: p.per_step(p.tx_bytes),
     }
 }
 
@@ -132,28 +126,29 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
     let seeds = args::seeds("--seeds", a.seeds)?;
     let (base, learned) = load_grid_policy(a.policy)?;
     let policies = [PolicyKind::Learned, PolicyKind::Optimal];
-    let mut cells: Vec<(f64, f64, GridConfig)> = Vec::new();
-    for &loss in &losses {
-        for &latency_s in &lats {
+    let cells: Vec<(f64, f64, GridConfig)> = iproduct!(&losses, &lats)
+        .map(|(&loss, &latency_s)| {
             let mut cfg = base.clone();
             cfg.channel.loss = loss;
             cfg.channel.latency_s = latency_s;
             cfg.channel.validate(&cfg.message)?;
-            cells.push((loss, latency_s, cfg));
-        }
-    }
-    let densities: Vec<Density> = p_enters
-        .iter()
-        .map(|&p_enter| Density {
-            p_enter,
-            p_exit: None,
+            Ok((loss, latency_s, cfg))
         })
-        .collect();
-    let jobs: Vec<_> = (0..cells.len())
-        .flat_map(|c| {
-            keys(&policies, &densities, &seeds)
-                .into_iter()
-                .map(move |k| (c, k))
+        .collect::<Result<_>>()?;
+    let jobs: Vec<(usize, RunKey)> = iproduct!(0..cells.len(), policies, &p_enters, &seeds)
+        .map(|(c, policy, &p_enter, &seed)| {
+            let density = Density {
+                p_enter,
+                p_exit: None,
+            };
+            (
+                c,
+                RunKey {
+                    policy,
+                    density,
+                    seed,
+                },
+            )
         })
         .collect();
     let runs: Vec<(usize, SummaryRow)> = jobs
@@ -191,64 +186,46 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
 }
 
 /// Writes `out/channel.csv` and draws `out/channel.png` from it (`python/plot.py --channel`).
-/// Like `sweep lambda`, both are made in a working folder inside `out` and moved in only when
-/// the plot succeeded: a failure leaves the earlier contents of `out` as they were, and removes
-/// `out` and the parents made for it if they are left empty.
+/// Like `sweep lambda`, both are made in a staging folder (`crate::batch::Staging`) and moved
+/// in only when the plot succeeded: a failure leaves the earlier contents of `out` as they
+/// were, and no `out` (nor parents made for it) that did not exist.
 fn write_and_plot(out: &Path, rows: &[ChannelRow]) -> Result<()> {
-    let created: Vec<PathBuf> = out
-        .ancestors()
-        .take_while(|p| !p.as_os_str().is_empty() && !p.exists())
-        .map(Path::to_path_buf)
-        .collect();
-    let work = out.join(format!(".sweep-channel-{}.tmp", std::process::id()));
-    let staged = (|| -> Result<()> {
-        crate::io::ensure_dir(out)?;
-        if work.exists() {
-            fs::remove_dir_all(&work).map_err(|e| Error::io(&work, e))?;
-        }
-        fs::create_dir(&work).map_err(|e| Error::io(&work, e))?;
-        let csv = work.join("channel.csv");
-        crate::io::write_csv(&csv, rows)?;
-        super::plot::channel(&csv, &work)?;
-        for name in ["channel.csv", "channel.png"] {
-            let to = out.join(name);
-            fs::rename(work.join(name), &to).map_err(|e| Error::io(&to, e))?;
-        }
-        fs::remove_dir(&work).map_err(|e| Error::io(&work, e))
-    })();
-    if staged.is_err() {
-        let _ = fs::remove_dir_all(&work);
-        for d in &created {
-            let _ = fs::remove_dir(d); // only if empty
-        }
-    }
-    staged
+    let stage = Staging::new(out)?;
+    let csv = stage.path().join("channel.csv");
+    crate::io::write_csv(&csv, rows)?;
+    super::plot::channel(&csv, stage.path())?;
+    stage.commit()
 }
 
 /// A markdown table of the sweep.
 pub fn markdown_table(rows: &[ChannelRow]) -> String {
-    let mut s = String::from(
-        "| loss | latency (s) | policy | mean travel time (s) | tx objects/step | rx objects/step | observed violations | true violations | observed in range | arrived/runs |\n|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for r in rows {
-        s.push_str(&format!(
-            "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {}/{} |\n",
-            r.loss,
-            r.latency_s,
-            r.policy,
-            r.travel_time
-                .map(|t| format!("{t:.1}"))
-                .unwrap_or_else(|| "–".into()),
-            r.tx_per_step,
-            r.rx_per_step,
-            r.observed_violations,
-            r.true_violations,
-            r.observed_violations_in_range,
-            r.arrived,
-            r.runs
-        ));
-    }
-    s
+    let header = [
+        "loss",
+        "latency (s)",
+        "policy",
+        "mean travel time (s)",
+        "tx objects/step",
+        "rx objects/step",
+        "observed violations",
+        "true violations",
+        "observed in range",
+        "arrived/runs",
+    ];
+    let line = |r: &ChannelRow| {
+        vec![
+            r.loss.to_string(),
+            r.latency_s.to_string(),
+            r.policy.clone(),
+            super::sweep::cell(r.travel_time, 1),
+            format!("{:.3}", r.tx_per_step),
+            format!("{:.3}", r.rx_per_step),
+            r.observed_violations.to_string(),
+            r.true_violations.to_string(),
+            r.observed_violations_in_range.to_string(),
+            format!("{}/{}", r.arrived, r.runs),
+        ]
+    };
+    super::sweep::table(&header, rows.iter().map(line))
 }
 
 #[cfg(test)]

@@ -1,6 +1,8 @@
 //! What every environment reports: the policy kinds, trace rows and summary rows. The column
 //! order of [`SummaryRow`] and [`TraceRow`] is a public contract (docs/outputs.md).
 
+pub mod pool;
+
 use crate::pipeline::{StepRecord, Totals};
 use crate::protocol::Density;
 use serde::Serialize;
