@@ -1,11 +1,128 @@
-//! `goalcom bench line|grid`: times the training protocol. Line: with the lazy sampler and, over a few
-//! runs, with the dense reference sampler; prints steps per second and the ratio.
+//! `goalcom bench line|grid|sumo`: times the training protocol. Line: with the lazy sampler
+//! and, over a few runs, with the dense reference sampler; prints steps per second and the
+//! ratio. Grid: the grid's protocol. SUMO: a whole co-simulation process against bare SUMO.
 
 use crate::error::Result;
 use crate::road::cells::{DenseCells, LazyCells};
 use crate::road::config::LineConfig;
 use crate::road::train::train_with;
+use crate::world::WorldKind;
+use std::fmt;
+use std::path::PathBuf;
 use std::time::Instant;
+
+/// `goalcom bench`.
+#[derive(clap::Args)]
+pub struct BenchArgs {
+    /// line: cell-road training, lazy vs dense pedestrian sampling; grid: semantic-grid
+    /// training; sumo: a whole co-simulation run vs bare `sumo -c` on the same config.
+    #[arg(value_enum)]
+    pub world: WorldKind,
+    /// Runs with the lazy sampler (the whole protocol by default).
+    #[arg(long, default_value_t = 1000)]
+    pub runs: u32,
+    /// Runs with the dense reference sampler.
+    #[arg(long, default_value_t = 3)]
+    pub dense_runs: u32,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// sumo: the .sumocfg to time (default: sumo/default/dense.sumocfg).
+    #[arg(short = 'c', long = "config")]
+    pub config: Option<PathBuf>,
+    /// sumo: repetitions of each command (the median is reported).
+    #[arg(long, default_value_t = 5)]
+    pub reps: u32,
+}
+
+impl BenchArgs {
+    /// Times what `world` asks for.
+    pub fn run(self) -> Result<BenchReport> {
+        Ok(match self.world {
+            WorldKind::Line => BenchReport::Line(line(self.runs, self.dense_runs, self.seed)?),
+            WorldKind::Grid => BenchReport::Grid(grid(self.runs, self.seed)?),
+            WorldKind::Sumo => {
+                let config = self
+                    .config
+                    .unwrap_or_else(|| PathBuf::from("sumo/default/dense.sumocfg"));
+                let timing = sumo(&config, self.reps)?;
+                BenchReport::Sumo {
+                    config,
+                    timing,
+                    reps: self.reps,
+                }
+            }
+        })
+    }
+}
+
+/// What `bench` measured.
+pub enum BenchReport {
+    /// Lazy (and dense) cell-road training.
+    Line(Vec<Timing>),
+    /// Semantic-grid training.
+    Grid(Timing),
+    /// A co-simulation process against bare SUMO.
+    Sumo {
+        /// The `.sumocfg` timed.
+        config: PathBuf,
+        /// The medians.
+        timing: SumoTiming,
+        /// Repetitions of each.
+        reps: u32,
+    },
+}
+
+impl fmt::Display for BenchReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BenchReport::Line(timings) => {
+                for t in timings {
+                    writeln!(
+                        f,
+                        "{:>5} sampler: {} runs, {} steps in {:.3} s = {:.0} steps/s",
+                        t.sampler,
+                        t.runs,
+                        t.steps,
+                        t.seconds,
+                        t.rate()
+                    )?;
+                }
+                match &timings[..] {
+                    [lazy, dense] => writeln!(
+                        f,
+                        "lazy / dense speed ratio: {:.0}x",
+                        lazy.rate() / dense.rate()
+                    ),
+                    _ => Ok(()),
+                }
+            }
+            BenchReport::Grid(t) => writeln!(
+                f,
+                "grid: {} runs, {} steps in {:.3} s = {:.0} steps/s",
+                t.runs,
+                t.steps,
+                t.seconds,
+                t.rate()
+            ),
+            BenchReport::Sumo {
+                config,
+                timing: b,
+                reps,
+            } => writeln!(
+                f,
+                "{}: bare sumo {:.3} s, goalcom sumo (libsumo, policy optimal) {:.3} s, ratio {:.2} (medians of {} runs each, whole processes)",
+                config.display(),
+                b.bare,
+                b.cosim,
+                b.cosim / b.bare,
+                reps
+            ),
+        }
+    }
+}
+
+impl super::report::Report for BenchReport {}
 
 /// One timed training.
 pub struct Timing {

@@ -1,6 +1,37 @@
-//! `goalcom config show <env>`: prints the full default config as TOML.
+//! `goalcom config show <world>`: prints the full default config as TOML.
 
+use super::args::not_sumo;
+use super::report::Text;
+use crate::error::Result;
 use crate::road::config::LineConfig;
+use crate::world::WorldKind;
+
+/// `goalcom config …`.
+#[derive(clap::Subcommand)]
+pub enum ConfigAction {
+    /// Print the full default config (TOML) that --config accepts.
+    Show {
+        /// line or grid.
+        #[arg(value_enum)]
+        world: WorldKind,
+    },
+}
+
+impl ConfigAction {
+    /// The config text.
+    pub fn run(self) -> Result<Text> {
+        let ConfigAction::Show { world } = self;
+        not_sumo(
+            "config show",
+            world,
+            "its config is the grid's (`goalcom config show grid`, for `goalcom sumo --grid-config`)",
+        )?;
+        Ok(Text(match world {
+            WorldKind::Line => show_line(),
+            _ => show_grid(),
+        }))
+    }
+}
 
 /// The default config of the cell road, as TOML.
 pub fn show_line() -> String {

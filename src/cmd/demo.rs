@@ -3,12 +3,50 @@
 //! grid-trained pair and the baselines in SUMO on the default scenario at normal and dense
 //! demand; draws the figures; writes `REPORT.md` and returns it.
 
-use super::eval::EvalArgs;
+use super::args::{Probability, Seeds};
+use super::cli_args::{Eval, Train};
 use super::sumo::SumoArgs;
 use crate::error::{Error, Result};
-use crate::metrics::{aggregate, markdown_table, sumo_markdown_table};
+use crate::metrics::sumo_markdown_table;
 use crate::sumo::bridge::Backend;
+use crate::world::WorldKind;
+use std::fmt;
 use std::path::{Path, PathBuf};
+
+/// `goalcom demo`.
+#[derive(clap::Args)]
+pub struct DemoArgs {
+    /// Output directory.
+    #[arg(long, default_value = "out/demo")]
+    pub out: PathBuf,
+}
+
+impl DemoArgs {
+    /// Runs the demo and returns its report.
+    pub fn run(self) -> Result<DemoReport> {
+        let text = run(&self.out)?;
+        Ok(DemoReport {
+            text,
+            report: self.out.join("REPORT.md"),
+        })
+    }
+}
+
+/// The demo's report (the text of `REPORT.md`) and where it went.
+pub struct DemoReport {
+    /// `REPORT.md`'s text.
+    pub text: String,
+    /// `REPORT.md`.
+    pub report: PathBuf,
+}
+
+impl fmt::Display for DemoReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}\nwrote {}\n", self.text, self.report.display())
+    }
+}
+
+impl super::report::Report for DemoReport {}
 
 fn sends(map: &serde_json::Map<String, serde_json::Value>) -> String {
     let v: Vec<String> = map
@@ -46,42 +84,61 @@ fn default_scenario() -> Result<PathBuf> {
     Ok(root.join("sumo").join("default"))
 }
 
-/// Runs the demo into `out` and returns the report text.
-pub fn run(out: &Path) -> Result<String> {
-    let started = std::time::Instant::now();
-    let scenario = default_scenario()?;
-
-    // Cell road.
-    let line = out.join("line");
-    let line_policy = line.join("train").join("policy.json");
-    let trained = super::train::run_line(None, None, 1, &line.join("train"))?;
-    let line_rows = super::eval::run_line(&EvalArgs {
-        policy: &line_policy.to_string_lossy(),
+/// Trains the pair of `world` (seed 1), evaluates it against the baselines (seeds 1–5 at the
+/// world's default densities), draws the figures, and returns the report's section.
+fn world_section(out: &Path, world: WorldKind) -> Result<String> {
+    let dir = out.join(world.name());
+    let trained = Train {
+        world,
+        runs: None,
+        seed: 1,
         config: None,
-        p_enter: "0.01,0.05",
-        p_exit: "0.5",
-        seeds: "1..5",
-        out: &line.join("eval"),
-    })?;
-    let line_figs = super::plot::run(&line.join("eval"))?;
-
-    // Semantic grid.
-    let grid = out.join("grid");
-    let grid_policy = grid.join("train").join("policy.json");
-    let grid_trained = super::train::run_grid(None, None, 1, &grid.join("train"))?;
-    let grid_rows = super::eval::run_grid(&EvalArgs {
-        policy: &grid_policy.to_string_lossy(),
+        out: dir.join("train"),
+    }
+    .run()?;
+    let evaluated = Eval {
+        world,
+        policy: trained.policy.to_string_lossy().into_owned(),
+        p_enter: None,
+        p_exit: vec![Probability(0.5)],
+        seeds: "1..5".parse::<Seeds>()?,
         config: None,
-        p_enter: "0.35,0.45",
-        p_exit: "",
-        seeds: "1..5",
-        out: &grid.join("eval"),
-    })?;
-    let grid_figs = super::plot::run(&grid.join("eval"))?;
+        out: dir.join("eval"),
+    }
+    .run()?;
+    let figs = super::plot::run(&dir.join("eval"))?;
+    let (heading, seconds, densities) = match world {
+        WorldKind::Line => (
+            "Cell road (paper §3)",
+            format!("{:.2}", trained.seconds),
+            "P_exit = 0.5",
+        ),
+        _ => (
+            "Semantic grid (paper §4)",
+            format!("{:.3}", trained.seconds),
+            "P_enter 0.35 and 0.45",
+        ),
+    };
+    let table = evaluated.table();
+    Ok(format!(
+        "## {heading}\n\n\
+         Trained {} runs (seed 1) in {seconds} s ({} steps). Learned vehicle policy: {}. \
+         The learned city sends in: {}.\n\n\
+         Evaluation at {densities}, seeds 1–5 (files in `{}/eval/`):\n\n{table}\n{}\n",
+        trained.file.runs,
+        trained.steps,
+        trained.file.vehicle.greedy_pairs().join(", "),
+        sends(&trained.file.city.greedy),
+        world.name(),
+        figures(out, &figs),
+    ))
+}
 
-    // SUMO: the grid-trained pair and the baselines, one simulation after another.
+/// Runs the grid-trained pair and the baselines in SUMO on the default scenario at normal and
+/// dense demand, seeds 1–5, one simulation after another; returns the report's section.
+fn sumo_section(out: &Path, scenario: &Path, grid_policy: &Path) -> Result<String> {
     let sumo = out.join("sumo");
-    let mut sumo_rows = Vec::new();
+    let mut rows = Vec::new();
     for density in ["normal", "dense"] {
         for policy in [
             grid_policy.to_string_lossy().into_owned(),
@@ -105,41 +162,29 @@ pub fn run(out: &Path) -> Result<String> {
                     free_space: false,
                     grid_config: None,
                 })?;
-                sumo_rows.push((density.to_string(), row));
+                rows.push((density.to_string(), row));
             }
         }
     }
-    let sumo_figs = super::plot::run(&sumo)?;
+    let figs = super::plot::run(&sumo)?;
+    Ok(format!(
+        "## SUMO co-simulation (the grid-trained pair, unchanged)\n\n\
+         Default scenario (`sumo/default`), SUMO seeds 1–5 (files in `sumo/`):\n\n{}\n{}\n",
+        sumo_markdown_table(&rows),
+        figures(out, &figs),
+    ))
+}
 
+/// Runs the demo into `out`, writes `out/REPORT.md` and returns its text.
+pub fn run(out: &Path) -> Result<String> {
+    let started = std::time::Instant::now();
+    let scenario = default_scenario()?;
+    let line = world_section(out, WorldKind::Line)?;
+    let grid = world_section(out, WorldKind::Grid)?;
+    let grid_policy = out.join("grid").join("train").join("policy.json");
+    let sumo = sumo_section(out, &scenario, &grid_policy)?;
     let report = format!(
-        "# goalcom demo report\n\n\
-         ## Cell road (paper §3)\n\n\
-         Trained {} runs (seed 1) in {:.2} s ({} steps). Learned vehicle policy: {}. \
-         The learned city sends in: {}.\n\n\
-         Evaluation at P_exit = 0.5, seeds 1–5 (files in `line/eval/`):\n\n{}\n{}\n\
-         ## Semantic grid (paper §4)\n\n\
-         Trained {} runs (seed 1) in {:.3} s ({} steps). Learned vehicle policy: {}. \
-         The learned city sends in: {}.\n\n\
-         Evaluation at P_enter 0.35 and 0.45, seeds 1–5 (files in `grid/eval/`):\n\n{}\n{}\n\
-         ## SUMO co-simulation (the grid-trained pair, unchanged)\n\n\
-         Default scenario (`sumo/default`), SUMO seeds 1–5 (files in `sumo/`):\n\n{}\n{}\n\
-         Whole demo: {:.1} s.\n",
-        trained.policy.runs,
-        trained.seconds,
-        trained.trained.steps,
-        trained.policy.vehicle.greedy_pairs().join(", "),
-        sends(&trained.policy.city.greedy),
-        markdown_table(&aggregate(&line_rows)),
-        figures(out, &line_figs),
-        grid_trained.policy.runs,
-        grid_trained.seconds,
-        grid_trained.trained.steps,
-        grid_trained.policy.vehicle.greedy_pairs().join(", "),
-        sends(&grid_trained.policy.city.greedy),
-        markdown_table(&aggregate(&grid_rows)),
-        figures(out, &grid_figs),
-        sumo_markdown_table(&sumo_rows),
-        figures(out, &sumo_figs),
+        "# goalcom demo report\n\n{line}{grid}{sumo}Whole demo: {:.1} s.\n",
         started.elapsed().as_secs_f64()
     );
     crate::io::write_atomic(&out.join("REPORT.md"), |w| w.write_all(report.as_bytes()))?;

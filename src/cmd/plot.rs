@@ -28,6 +28,51 @@ pub struct PlotOptions {
     pub d_min: Option<f64>,
 }
 
+/// `goalcom plot`.
+#[derive(clap::Args)]
+pub struct PlotArgs {
+    /// Output directory of `goalcom eval` (or a parent of several, e.g. one per density).
+    pub dir: PathBuf,
+    /// Where the PNGs go (default: DIR/figures).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// City range A,B in position units (default: line 2000,7500; grid and SUMO 60,180).
+    #[arg(long, num_args = 2, value_delimiter = ',')]
+    pub range: Option<Vec<f64>>,
+    /// D_min in position units (default: line 1; grid and SUMO 3).
+    #[arg(long)]
+    pub dmin: Option<f64>,
+}
+
+impl PlotArgs {
+    /// Draws the figures and reports the files written.
+    pub fn run(self) -> Result<Written> {
+        let range = match self.range.as_deref() {
+            Some(&[a, b]) => Some((a, b)),
+            _ => None,
+        };
+        let options = PlotOptions {
+            out: self.out,
+            range,
+            d_min: self.dmin,
+        };
+        run_with(&self.dir, &options).map(Written)
+    }
+}
+
+/// The files a command wrote, one `wrote PATH` line each.
+pub struct Written(pub Vec<PathBuf>);
+
+impl std::fmt::Display for Written {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0
+            .iter()
+            .try_for_each(|p| writeln!(f, "wrote {}", p.display()))
+    }
+}
+
+impl super::report::Report for Written {}
+
 /// Plots `dir` with the defaults into `dir/figures`; returns the PNGs written.
 pub fn run(dir: &Path) -> Result<Vec<PathBuf>> {
     run_with(dir, &PlotOptions::default())

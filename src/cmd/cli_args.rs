@@ -1,0 +1,523 @@
+//! The flags of `train`, `eval`, `sumo`, `batch`, `merge` and `sweep` (clap), and each
+//! command's `run`: it calls the command's entry point and returns its [`Report`]. The flags
+//! of `demo`, `plot`, `bench` and `config` live beside their commands.
+//!
+//! Typed values throughout: worlds are [`WorldKind`] (`ValueEnum`), seeds are [`Seeds`], list
+//! flags split on `,` (`value_delimiter`) into probabilities, delays or weights, each checked
+//! as it is parsed. Entry points that still take list flags as text get the parsed values
+//! printed back ([`joined`], `Seeds`'s `Display`), which parse to the same numbers.
+
+use super::args::{joined, not_sumo, numbers, Delay, Probability, Seeds};
+use super::report::{
+    BatchReport, ChannelReport, EvalReport, LambdaReport, MergeSummary, Report, SumoReport,
+    TrainReport,
+};
+use crate::error::{Error, Result};
+use crate::world::WorldKind;
+use std::fmt;
+use std::path::PathBuf;
+use std::str::FromStr;
+
+/// One line for a clap error about a value (`--seeds: "3..1" is an empty range …`), as
+/// goalcom prints its other errors; None for any other clap error (usage, help, version).
+pub fn value_error(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let arg = match e.get(ContextKind::InvalidArg)? {
+        ContextValue::String(s) => s.split(' ').next().unwrap_or(s).to_string(),
+        _ => return None,
+    };
+    match e.kind() {
+        ErrorKind::ValueValidation => {
+            let source = std::error::Error::source(e)?.downcast_ref::<Error>()?;
+            match source {
+                Error::Input { problem, .. } => Some(format!("{arg}: {problem}")),
+                other => Some(format!("{arg}: {other}")),
+            }
+        }
+        ErrorKind::InvalidValue => {
+            let value = match e.get(ContextKind::InvalidValue)? {
+                ContextValue::String(v) => v.clone(),
+                _ => return None,
+            };
+            match e.get(ContextKind::ValidValue)? {
+                ContextValue::Strings(valid) if !valid.is_empty() => Some(format!(
+                    "{arg}: {value:?} is not one of {}",
+                    valid.join(", ")
+                )),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
+}
+
+/// `goalcom train`.
+#[derive(clap::Args)]
+pub struct Train {
+    /// line or grid.
+    #[arg(value_enum)]
+    pub world: WorldKind,
+    /// Training runs (default: the config's, 1000).
+    #[arg(long)]
+    pub runs: Option<u32>,
+    /// Seed of every random stream.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// TOML config (see `goalcom config show line`).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl Train {
+    /// Trains and reports what was trained.
+    pub fn run(self) -> Result<TrainReport> {
+        not_sumo(
+            "train",
+            self.world,
+            "train on the grid, then run its policy.json with `goalcom sumo`",
+        )?;
+        let (config, out) = (self.config.as_deref(), &self.out);
+        let (file, steps, seconds) = match self.world {
+            WorldKind::Line => {
+                let o = super::train::run_line(config, self.runs, self.seed, out)?;
+                (o.policy, o.trained.steps, o.seconds)
+            }
+            _ => {
+                let o = super::train::run_grid(config, self.runs, self.seed, out)?;
+                (o.policy, o.trained.steps, o.seconds)
+            }
+        };
+        Ok(TrainReport {
+            world: self.world,
+            file,
+            steps,
+            seconds,
+            policy: self.out.join("policy.json"),
+        })
+    }
+}
+
+/// `goalcom eval`.
+#[derive(clap::Args)]
+pub struct Eval {
+    /// line or grid.
+    #[arg(value_enum)]
+    pub world: WorldKind,
+    /// A policy.json, or one of optimal, full, silent.
+    #[arg(long)]
+    pub policy: String,
+    /// Comma list of P_enter (default: line 0.01,0.05; grid 0.35,0.45).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub p_enter: Option<Vec<Probability>>,
+    /// Comma list of P_exit (line only; the grid has none).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.5",
+        allow_negative_numbers = true
+    )]
+    pub p_exit: Vec<Probability>,
+    /// Seeds: A..B (inclusive) or a comma list.
+    #[arg(long, default_value = "1..10", allow_hyphen_values = true)]
+    pub seeds: Seeds,
+    /// TOML config, for baselines (a policy file carries its own).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl Eval {
+    /// Evaluates and reports the aggregate table.
+    pub fn run(self) -> Result<EvalReport> {
+        not_sumo(
+            "eval",
+            self.world,
+            "evaluate in SUMO with `goalcom sumo` or `goalcom batch --world sumo`",
+        )?;
+        let p_enter = match (&self.p_enter, self.world) {
+            (Some(p), _) => joined(p),
+            (None, WorldKind::Line) => "0.01,0.05".into(),
+            (None, _) => "0.35,0.45".into(),
+        };
+        let a = super::eval::EvalArgs {
+            policy: &self.policy,
+            config: self.config.as_deref(),
+            p_enter: &p_enter,
+            p_exit: &joined(&self.p_exit),
+            seeds: &self.seeds.to_string(),
+            out: &self.out,
+        };
+        let rows = match self.world {
+            WorldKind::Line => super::eval::run_line(&a)?,
+            _ => super::eval::run_grid(&a)?,
+        };
+        Ok(EvalReport {
+            rows,
+            summary: self.out.join("summary.csv"),
+        })
+    }
+}
+
+/// How SUMO is driven.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum BackendArg {
+    /// libsumo in this process.
+    Libsumo,
+    /// traci and a separate sumo process.
+    Traci,
+}
+
+/// `goalcom sumo`.
+#[derive(clap::Args)]
+pub struct Sumo {
+    /// The .sumocfg to run.
+    #[arg(short = 'c', long = "config")]
+    pub config: PathBuf,
+    /// A grid policy.json, or one of optimal, full, silent (Table 1 vehicle), or one of the
+    /// standard city baselines cpm, periodic (vehicle from --vehicle).
+    #[arg(long, default_value = "optimal")]
+    pub policy: String,
+    /// With --policy cpm|periodic: the grid policy.json whose vehicle drives (default: the
+    /// Table 1 rule).
+    #[arg(long)]
+    pub vehicle: Option<PathBuf>,
+    /// The ego vehicle's id.
+    #[arg(long, default_value = "ev")]
+    pub ev: String,
+    /// Route file(s) replacing the config's (shorthand for -- --route-files FILE).
+    #[arg(long)]
+    pub demand: Option<PathBuf>,
+    /// SUMO's --seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// libsumo (in process) or traci (a sumo process on a free loopback port).
+    #[arg(long, value_enum, default_value_t = BackendArg::Libsumo)]
+    pub backend: BackendArg,
+    /// Watch in sumo-gui (needs a display; implies --backend traci).
+    #[arg(long)]
+    pub gui: bool,
+    /// Output directory.
+    #[arg(long, default_value = "out/sumo")]
+    pub out: PathBuf,
+    /// City → EV message loss probability (overrides the policy config's channel.loss).
+    #[arg(long, allow_negative_numbers = true)]
+    pub loss: Option<Probability>,
+    /// City → EV latency in seconds (overrides the policy config's channel.latency_s).
+    #[arg(long, allow_negative_numbers = true)]
+    pub latency: Option<Delay>,
+    /// Let the city send free-space reports ("road clear until s") when it sees nobody
+    /// ahead (overrides the policy config's city.free_space_reports).
+    #[arg(long)]
+    pub free_space: bool,
+    /// A grid config (TOML, see `goalcom config show grid`) for baseline runs: message
+    /// sizes, channel, free-space reports, cpm/periodic parameters.
+    #[arg(long)]
+    pub grid_config: Option<PathBuf>,
+    /// Options for SUMO, after `--`.
+    #[arg(last = true)]
+    pub sumo_options: Vec<String>,
+}
+
+impl Sumo {
+    /// Runs the co-simulation and reports its summary row.
+    pub fn run(self) -> Result<SumoReport> {
+        use crate::sumo::bridge::Backend;
+        let backend = match (self.backend, self.gui) {
+            (BackendArg::Libsumo, false) => Backend::Libsumo,
+            (_, gui) => Backend::Traci { gui },
+        };
+        let summary = self.out.join("summary.csv");
+        let row = super::sumo::run(&super::sumo::SumoArgs {
+            config: self.config,
+            policy: self.policy,
+            vehicle: self.vehicle,
+            ev: self.ev,
+            demand: self.demand,
+            seed: self.seed,
+            backend,
+            out: self.out,
+            sumo_options: self.sumo_options,
+            loss: self.loss.map(f64::from),
+            latency: self.latency.map(f64::from),
+            free_space: self.free_space,
+            grid_config: self.grid_config,
+        })?;
+        Ok(SumoReport { row, summary })
+    }
+}
+
+/// `goalcom batch`.
+#[derive(clap::Args)]
+pub struct Batch {
+    /// The plan (TOML). Without it, give --world and the axes as flags.
+    #[arg(long, required_unless_present = "world")]
+    pub plan: Option<PathBuf>,
+    /// Output directory (results.csv, runs/).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Concurrent worker processes (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Run only the K-th of N slices of the plan (runs with index % N == K-1).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// List the runs (of the shard) and run nothing.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// Without --plan: sumo, line or grid.
+    #[arg(long, value_enum, conflicts_with = "plan")]
+    pub world: Option<WorldKind>,
+    /// Without --plan: comma list of .sumocfg files.
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub configs: Vec<String>,
+    /// Without --plan: comma list of route files.
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub demands: Vec<String>,
+    /// Without --plan: seeds, A..B (inclusive) or a comma list.
+    #[arg(long, conflicts_with = "plan", allow_hyphen_values = true)]
+    pub seeds: Option<Seeds>,
+    /// Without --plan: comma list of policies (optimal, full, silent, policy files).
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub policies: Vec<String>,
+    /// Without --plan: comma list of P_enter (line, grid).
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub p_enter: Vec<Probability>,
+    /// Without --plan: comma list of P_exit (line).
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub p_exit: Vec<Probability>,
+    /// Without --plan: comma list of City → EV loss probabilities (sumo).
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub losses: Vec<Probability>,
+    /// Without --plan: comma list of City → EV latencies in seconds (sumo).
+    #[arg(long, value_delimiter = ',', conflicts_with = "plan")]
+    pub latencies: Vec<Delay>,
+    /// Without --plan: free-space reports, comma list of false/true (sumo).
+    #[arg(long = "free-space", value_delimiter = ',', conflicts_with = "plan")]
+    pub free_space_axis: Vec<bool>,
+    /// Without --plan: grid policy file whose vehicle drives the cpm/periodic runs (sumo).
+    #[arg(long, conflicts_with = "plan")]
+    pub vehicle: Option<String>,
+    /// Without --plan: one set of SUMO options, after `--`.
+    #[arg(last = true, conflicts_with = "plan")]
+    pub sumo_options: Vec<String>,
+}
+
+impl Batch {
+    /// Runs the plan and reports what ran (a failed run is the report's failure).
+    pub fn run(self) -> Result<BatchReport> {
+        use super::batch::{BatchArgs, FlagPlan, PlanSource};
+        let plan = match self.plan {
+            Some(p) => PlanSource::File(p),
+            None => PlanSource::Flags(Box::new(FlagPlan {
+                world: self.world.map(|w| w.name().to_string()).unwrap_or_default(),
+                configs: self.configs,
+                demands: self.demands,
+                seeds: self.seeds.map(|s| s.to_string()),
+                policies: self.policies,
+                p_enter: numbers(&self.p_enter),
+                p_exit: numbers(&self.p_exit),
+                sumo_options: self.sumo_options,
+                losses: numbers(&self.losses),
+                latencies: numbers(&self.latencies),
+                free_space: self.free_space_axis,
+                vehicle: self.vehicle,
+            })),
+        };
+        let outcome = super::batch::run(&BatchArgs {
+            plan,
+            out: self.out.clone(),
+            jobs: self.jobs,
+            shard: self.shard,
+            dry_run: self.dry_run,
+        })?;
+        Ok(BatchReport {
+            outcome,
+            dry_run: self.dry_run,
+            results: self.out.join("results.csv"),
+        })
+    }
+}
+
+/// `goalcom merge`.
+#[derive(clap::Args)]
+pub struct Merge {
+    /// Batch output directories (or results.csv files).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl Merge {
+    /// Merges and reports what was found.
+    pub fn run(self) -> Result<MergeSummary> {
+        let report = super::merge::run(&self.dirs, &self.out)?;
+        Ok(MergeSummary {
+            report,
+            inputs: self.dirs.len(),
+            out: self.out,
+        })
+    }
+}
+
+/// λ, the weight of the city's transmission cost: a finite number ≥ 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Weight(pub f64);
+
+impl FromStr for Weight {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Weight> {
+        let one = super::sweep::lambdas(s)?;
+        one.first()
+            .map(|&l| Weight(l))
+            .ok_or_else(|| Error::input("--values", format!("{s:?} is not a weight")))
+    }
+}
+
+impl fmt::Display for Weight {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+/// `goalcom sweep …`.
+#[derive(clap::Subcommand)]
+pub enum Sweep {
+    /// The λ trade-off of eq. (1): per λ, train the pair with the city's per-object cost
+    /// −λ·|per_object| (λ = 1: the paper's rewards), evaluate it, and write DIR/frontier.csv
+    /// and DIR/frontier.png (travel time against objects sent per step, with the baselines).
+    Lambda(LambdaSweep),
+    /// The City → EV channel: evaluate a grid policy (and the optimal baseline) for each loss
+    /// probability and latency; writes DIR/channel.csv.
+    Channel(ChannelSweep),
+}
+
+impl Sweep {
+    /// Runs the sweep.
+    pub fn run(self) -> Result<Box<dyn Report>> {
+        Ok(match self {
+            Sweep::Lambda(a) => Box::new(a.run()?),
+            Sweep::Channel(a) => Box::new(a.run()?),
+        })
+    }
+}
+
+/// `goalcom sweep lambda`.
+#[derive(clap::Args)]
+pub struct LambdaSweep {
+    /// grid or line.
+    #[arg(long, value_enum, default_value_t = WorldKind::Grid)]
+    pub world: WorldKind,
+    /// Comma list of λ ≥ 0.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,0.5,1,2,4,8",
+        allow_negative_numbers = true
+    )]
+    pub values: Vec<Weight>,
+    /// Evaluation seeds: A..B (inclusive) or a comma list.
+    #[arg(long, default_value = "1..5", allow_hyphen_values = true)]
+    pub seeds: Seeds,
+    /// Seed of every training run.
+    #[arg(long, default_value_t = 1)]
+    pub train_seed: u64,
+    /// Comma list of evaluation P_enter (default: line 0.01,0.05; grid 0.35,0.45).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub p_enter: Option<Vec<Probability>>,
+    /// Comma list of evaluation P_exit (line only; default 0.5).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub p_exit: Option<Vec<Probability>>,
+    /// Training runs per λ (default: the config's, 1000).
+    #[arg(long)]
+    pub runs: Option<u32>,
+    /// TOML config of the world (see `goalcom config show grid`).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl LambdaSweep {
+    /// Sweeps λ and reports the frontier.
+    pub fn run(self) -> Result<LambdaReport> {
+        let p_enter = self.p_enter.as_deref().map(joined);
+        let p_exit = self.p_exit.as_deref().map(joined);
+        let outcome = super::sweep::run_lambda(&super::sweep::SweepArgs {
+            world: self.world.name(),
+            values: &joined(&self.values),
+            seeds: &self.seeds.to_string(),
+            train_seed: self.train_seed,
+            p_enter: p_enter.as_deref(),
+            p_exit: p_exit.as_deref(),
+            runs: self.runs,
+            config: self.config.as_deref(),
+            out: &self.out,
+        })?;
+        Ok(LambdaReport(outcome))
+    }
+}
+
+/// `goalcom sweep channel`.
+#[derive(clap::Args)]
+pub struct ChannelSweep {
+    /// A grid policy.json.
+    #[arg(long)]
+    pub policy: PathBuf,
+    /// Comma list of loss probabilities.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,0.1,0.3,0.5",
+        allow_negative_numbers = true
+    )]
+    pub loss: Vec<Probability>,
+    /// Comma list of latencies (seconds).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,1,2",
+        allow_negative_numbers = true
+    )]
+    pub latency: Vec<Delay>,
+    /// Comma list of P_enter.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.35,0.45",
+        allow_negative_numbers = true
+    )]
+    pub p_enter: Vec<Probability>,
+    /// Seeds: A..B (inclusive) or a comma list.
+    #[arg(long, default_value = "1..5", allow_hyphen_values = true)]
+    pub seeds: Seeds,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl ChannelSweep {
+    /// Sweeps loss × latency and reports the table.
+    pub fn run(self) -> Result<ChannelReport> {
+        let rows = super::sweep_channel::run(&super::sweep_channel::SweepChannelArgs {
+            policy: &self.policy,
+            loss: &joined(&self.loss),
+            latency: &joined(&self.latency),
+            p_enter: &joined(&self.p_enter),
+            seeds: &self.seeds.to_string(),
+            out: &self.out,
+        })?;
+        Ok(ChannelReport {
+            rows,
+            csv: self.out.join("channel.csv"),
+        })
+    }
+}
