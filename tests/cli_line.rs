@@ -4,11 +4,13 @@
 mod common;
 
 use common::{header, ok};
-use std::path::Path;
+use goalcom::road::config::LineConfig;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
-/// Must fail with one line naming `needle` and leave nothing in `out` (if given).
-fn fails(dir: &Path, args: &[&str], needle: &str, out: Option<&str>) {
-    common::fails_one_line(dir, args, &[needle]);
+/// Must fail with one line naming every needle and leave nothing in `out` (if given).
+fn fails(dir: &Path, args: &[&str], needles: &[&str], out: Option<&str>) {
+    common::fails_one_line(dir, args, needles);
     if let Some(out) = out {
         let p = dir.join(out);
         let left: Vec<_> = std::fs::read_dir(&p)
@@ -18,45 +20,48 @@ fn fails(dir: &Path, args: &[&str], needle: &str, out: Option<&str>) {
     }
 }
 
+/// Training runs and seed of the binary's one trained pair.
+const RUNS: u32 = 30;
+const SEED: u64 = 9;
+
+/// `train line --runs RUNS --seed SEED`, once for every test here.
+fn trained() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    let (runs, seed) = (RUNS.to_string(), SEED.to_string());
+    common::train_once(&DIR, &["line", "--runs", &runs, "--seed", &seed])
+}
+
+/// `eval line --policy POLICY --seeds 1..2 EXTRA… --out OUT` in `dir`.
+fn eval(dir: &Path, policy: &Path, extra: &[&str], out: &str) {
+    let mut args = vec!["eval", "line", "--policy", policy.to_str().unwrap()];
+    args.extend(["--seeds", "1..2"]);
+    args.extend_from_slice(extra);
+    args.extend(["--out", out]);
+    ok(dir, &args);
+}
+
 #[test]
 fn train_and_eval_write_the_documented_files() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    ok(
-        dir,
-        &["train", "line", "--runs", "40", "--seed", "3", "--out", "t"],
-    );
-    assert!(header(&dir.join("t/training.csv")).starts_with(
+    let t = trained();
+    assert!(header(&t.join("training.csv")).starts_with(
         "run,p_enter,p_exit,steps,truncated,return_vehicle,return_city,tx_objects,epsilon_end"
     ));
-    let rows = std::fs::read_to_string(dir.join("t/training.csv"))
+    let rows = std::fs::read_to_string(t.join("training.csv"))
         .unwrap()
         .lines()
         .count();
-    assert_eq!(rows, 41);
+    assert_eq!(rows, 1 + RUNS as usize);
     let policy: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("t/policy.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(t.join("policy.json")).unwrap()).unwrap();
     for key in ["S0", "S1", "S2", "S3"] {
         assert!(policy["vehicle"]["greedy"][key].is_string(), "{key}");
     }
-    assert_eq!(policy["seed"], 3);
+    assert_eq!(policy["seed"], SEED);
     assert_eq!(policy["env"], "line");
     assert!(policy["city"]["greedy"]["in:d>5"].is_string());
-    ok(
-        dir,
-        &[
-            "eval",
-            "line",
-            "--policy",
-            "t/policy.json",
-            "--p-enter",
-            "0.05",
-            "--seeds",
-            "1..2",
-            "--out",
-            "e",
-        ],
-    );
+    eval(dir, &t.join("policy.json"), &["--p-enter", "0.05"], "e");
     assert!(header(&dir.join("e/summary.csv")).starts_with(
         "policy,seed,p_enter,p_exit,steps,travel_time,arrived,tx_objects,full_objects,min_observed_distance,min_true_distance,observed_violations,true_violations"
     ));
@@ -93,45 +98,38 @@ fn train_and_eval_write_the_documented_files() {
 fn same_seed_same_bytes() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    for out in ["a", "b"] {
-        ok(
-            dir,
-            &["train", "line", "--runs", "30", "--seed", "9", "--out", out],
-        );
-        ok(
-            dir,
-            &[
-                "eval",
-                "line",
-                "--policy",
-                &format!("{out}/policy.json"),
-                "--seeds",
-                "1..2",
-                "--out",
-                &format!("{out}/e"),
-            ],
-        );
+    let (runs, seed) = (RUNS.to_string(), SEED.to_string());
+    ok(
+        dir,
+        &[
+            "train", "line", "--runs", &runs, "--seed", &seed, "--out", "b",
+        ],
+    );
+    eval(dir, &trained().join("policy.json"), &[], "a/e");
+    eval(dir, &dir.join("b/policy.json"), &[], "b/e");
+    for f in ["policy.json", "training.csv"] {
+        let a = std::fs::read(trained().join(f)).unwrap();
+        let b = std::fs::read(dir.join("b").join(f)).unwrap();
+        assert!(a == b, "{f} differs between two runs with the same seed");
     }
-    let files = [
-        "policy.json",
-        "training.csv",
+    for f in [
         "e/summary.csv",
         "e/trace_learned_0.05_0.5_2.csv",
         "e/trace_full_0.01_0.5_1.csv",
-    ];
-    for f in files {
+    ] {
         let a = std::fs::read(dir.join("a").join(f)).unwrap();
         let b = std::fs::read(dir.join("b").join(f)).unwrap();
         assert!(a == b, "{f} differs between two runs with the same seed");
     }
+    let other = (SEED + 1).to_string();
     ok(
         dir,
         &[
-            "train", "line", "--runs", "30", "--seed", "10", "--out", "c",
+            "train", "line", "--runs", &runs, "--seed", &other, "--out", "c",
         ],
     );
     assert_ne!(
-        std::fs::read(dir.join("a/training.csv")).unwrap(),
+        std::fs::read(trained().join("training.csv")).unwrap(),
         std::fs::read(dir.join("c/training.csv")).unwrap()
     );
 }
@@ -141,19 +139,15 @@ fn config_show_round_trips() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
     let toml = ok(dir, &["config", "show", "line"]);
-    for key in [
-        "cells = 10000",
-        "city_first = 2000",
-        "city_last = 7500",
-        "d_min = 1",
-        "epsilon_decay = 0.9995",
-        "learning_rate = 0.01",
-        "collision = -50.0",
-        "collision = -20.0",
-    ] {
-        assert!(toml.contains(key), "{key} missing from\n{toml}");
-    }
-    std::fs::write(dir.join("c.toml"), toml.replace("runs = 1000", "runs = 5")).unwrap();
+    let defaults = LineConfig::default();
+    assert_eq!(
+        LineConfig::from_toml(&toml, "config show line").unwrap(),
+        defaults,
+        "{toml}"
+    );
+    let runs = format!("runs = {}", defaults.training.runs);
+    assert!(toml.contains(&runs), "{runs} missing from\n{toml}");
+    std::fs::write(dir.join("c.toml"), toml.replace(&runs, "runs = 5")).unwrap();
     ok(dir, &["train", "line", "--config", "c.toml", "--out", "t"]);
     assert_eq!(
         std::fs::read_to_string(dir.join("t/training.csv"))
@@ -168,104 +162,74 @@ fn config_show_round_trips() {
 fn bad_input_gets_one_clear_line() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    fails(
-        dir,
-        &["train", "line", "--runs", "0", "--out", "o"],
-        "--runs",
-        Some("o"),
-    );
-    fails(
-        dir,
-        &[
-            "eval",
-            "line",
-            "--policy",
-            "optimal",
-            "--p-enter",
-            "1.5",
-            "--out",
-            "o",
-        ],
-        "--p-enter",
-        Some("o"),
-    );
-    fails(
-        dir,
-        &[
-            "eval", "line", "--policy", "optimal", "--p-exit", "NaN", "--out", "o",
-        ],
-        "--p-exit",
-        Some("o"),
-    );
-    fails(
-        dir,
-        &[
-            "eval", "line", "--policy", "optimal", "--seeds", "5..1", "--out", "o",
-        ],
-        "--seeds",
-        Some("o"),
-    );
-    fails(
-        dir,
-        &["eval", "line", "--policy", "missing.json", "--out", "o"],
-        "missing.json",
-        Some("o"),
-    );
+    let defaults = LineConfig::default();
+    // Files with one bad key or value each, named by what the error must name.
+    std::fs::write(dir.join("bad.toml"), "[road]\ncels = 3\n").unwrap();
+    let p_exit = &defaults.training.p_exit;
+    let (lo, too_high) = (p_exit[0], 1.0 + p_exit[1]);
+    std::fs::write(
+        dir.join("badp.toml"),
+        format!("[training]\np_exit = [{lo:?}, {too_high:?}]\n"),
+    )
+    .unwrap();
     std::fs::write(
         dir.join("corrupt.json"),
         "{\"format\": \"goalcom-policy\", \"vers",
     )
     .unwrap();
-    fails(
-        dir,
-        &["eval", "line", "--policy", "corrupt.json", "--out", "o"],
-        "corrupt.json",
-        Some("o"),
-    );
-    std::fs::write(dir.join("bad.toml"), "[road]\ncels = 3\n").unwrap();
-    fails(
-        dir,
-        &["train", "line", "--config", "bad.toml", "--out", "o"],
-        "cels",
-        Some("o"),
-    );
-    std::fs::write(dir.join("badp.toml"), "[training]\np_exit = [0.0, 2.0]\n").unwrap();
-    fails(
-        dir,
-        &["train", "line", "--config", "badp.toml", "--out", "o"],
-        "training.p_exit",
-        Some("o"),
-    );
-    fails(
-        dir,
-        &["train", "line", "--config", "nowhere.toml", "--out", "o"],
-        "nowhere.toml",
-        Some("o"),
-    );
-
     // A policy file for another environment, and one whose table was edited.
-    ok(dir, &["train", "line", "--runs", "3", "--out", "t"]);
-    let text = std::fs::read_to_string(dir.join("t/policy.json")).unwrap();
+    let text = std::fs::read_to_string(trained().join("policy.json")).unwrap();
     std::fs::write(
         dir.join("grid.json"),
         text.replace("\"env\": \"line\"", "\"env\": \"grid\""),
     )
     .unwrap();
-    fails(
-        dir,
-        &["eval", "line", "--policy", "grid.json", "--out", "o"],
-        "grid",
-        Some("o"),
-    );
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["vehicle"]["q"][0] = serde_json::json!([1.0, 2.0]);
     std::fs::write(dir.join("short.json"), v.to_string()).unwrap();
-    fails(
-        dir,
-        &["eval", "line", "--policy", "short.json", "--out", "o"],
-        "q-table",
-        Some("o"),
-    );
+
+    let too_much = (1.0 + defaults.training.p_enter[1]).to_string();
+    let eval = |extra: &'static [&'static str]| [&["eval", "line"][..], extra].concat();
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (vec!["train", "line", "--runs", "0"], vec!["--runs", "0"]),
+        (
+            [eval(&["--policy", "optimal", "--p-enter"]), vec![&too_much]].concat(),
+            vec!["--p-enter", &too_much],
+        ),
+        (
+            eval(&["--policy", "optimal", "--p-exit", "NaN"]),
+            vec!["--p-exit", "NaN"],
+        ),
+        (
+            eval(&["--policy", "optimal", "--seeds", "5..1"]),
+            vec!["--seeds", "5..1"],
+        ),
+        (
+            eval(&["--policy", "optimal", "--seeds", "-2..1"]),
+            vec!["--seeds", "negative"],
+        ),
+        (eval(&["--policy", "missing.json"]), vec!["missing.json"]),
+        (eval(&["--policy", "corrupt.json"]), vec!["corrupt.json"]),
+        (
+            vec!["train", "line", "--config", "bad.toml"],
+            vec!["bad.toml", "cels"],
+        ),
+        (
+            vec!["train", "line", "--config", "badp.toml"],
+            vec!["training.p_exit"],
+        ),
+        (
+            vec!["train", "line", "--config", "nowhere.toml"],
+            vec!["nowhere.toml"],
+        ),
+        (eval(&["--policy", "grid.json"]), vec!["grid.json", "grid"]),
+        (eval(&["--policy", "short.json"]), vec!["q-table"]),
+        (vec!["train", "sumo"], vec!["train sumo", "grid"]),
+    ];
+    for (mut args, needles) in cases {
+        args.extend(["--out", "o"]);
+        fails(dir, &args, &needles, Some("o"));
+    }
 }
 
 #[test]

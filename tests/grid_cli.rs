@@ -4,7 +4,20 @@
 mod common;
 
 use common::{header, ok};
-use std::path::Path;
+use goalcom::grid::config::GridConfig;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// Training runs and seed of the binary's one trained grid pair.
+const RUNS: u32 = 50;
+const SEED: u64 = 2;
+
+/// `train grid --runs RUNS --seed SEED`, once for every test here.
+fn trained() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    let (runs, seed) = (RUNS.to_string(), SEED.to_string());
+    common::train_once(&DIR, &["grid", "--runs", &runs, "--seed", &seed])
+}
 
 /// Must fail with one line naming every needle and leave no output behind.
 fn fails(dir: &Path, args: &[&str], needles: &[&str]) {
@@ -16,22 +29,22 @@ fn fails(dir: &Path, args: &[&str], needles: &[&str]) {
 fn train_and_eval_grid_write_the_cell_road_files() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    ok(
-        dir,
-        &["train", "grid", "--runs", "50", "--seed", "2", "--out", "t"],
-    );
-    assert!(header(&dir.join("t/training.csv")).starts_with(
+    let t = trained();
+    let policy_file = t.join("policy.json");
+    let policy_file = policy_file.to_str().unwrap();
+    assert!(header(&t.join("training.csv")).starts_with(
         "run,p_enter,p_exit,steps,truncated,return_vehicle,return_city,tx_objects,epsilon_end"
     ));
-    let training = std::fs::read_to_string(dir.join("t/training.csv")).unwrap();
-    assert_eq!(training.lines().count(), 51);
+    let training = std::fs::read_to_string(t.join("training.csv")).unwrap();
+    assert_eq!(training.lines().count(), 1 + RUNS as usize);
     assert!(
         training.lines().nth(1).unwrap().split(',').nth(2) == Some(""),
         "p_exit not empty"
     );
     let policy: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("t/policy.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(t.join("policy.json")).unwrap()).unwrap();
     assert_eq!(policy["env"], "grid");
+    assert_eq!(policy["seed"], SEED);
     assert!(policy["city"]["greedy"]["in:d>8"].is_string());
     ok(
         dir,
@@ -39,7 +52,7 @@ fn train_and_eval_grid_write_the_cell_road_files() {
             "eval",
             "grid",
             "--policy",
-            "t/policy.json",
+            policy_file,
             "--seeds",
             "1..2",
             "--out",
@@ -59,10 +72,11 @@ fn train_and_eval_grid_write_the_cell_road_files() {
         );
     }
     // Same seed, same bytes.
+    let (runs, seed) = (RUNS.to_string(), SEED.to_string());
     ok(
         dir,
         &[
-            "train", "grid", "--runs", "50", "--seed", "2", "--out", "t2",
+            "train", "grid", "--runs", &runs, "--seed", &seed, "--out", "t2",
         ],
     );
     ok(
@@ -78,9 +92,9 @@ fn train_and_eval_grid_write_the_cell_road_files() {
             "e2",
         ],
     );
-    for f in ["t/policy.json", "t/training.csv"] {
-        let g = f.replace("t/", "t2/");
-        assert!(std::fs::read(dir.join(f)).unwrap() == std::fs::read(dir.join(g)).unwrap());
+    for f in ["policy.json", "training.csv"] {
+        let again = std::fs::read(dir.join("t2").join(f)).unwrap();
+        assert!(std::fs::read(t.join(f)).unwrap() == again, "{f} differs");
     }
     for f in ["summary.csv", "trace_learned_0.35_1.csv"] {
         assert!(
@@ -96,20 +110,15 @@ fn config_show_grid_round_trips() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
     let toml = ok(dir, &["config", "show", "grid"]);
-    for key in [
-        "length = 250.0",
-        "crosswalks = [90.0, 150.0]",
-        "p_crosswalk = 0.8",
-        "d_min = 3.0",
-        "near = 4.0",
-        "far = 8.0",
-        "collision = -200.0",
-        "collision = -50.0",
-        "epsilon_decay = 0.9995",
-    ] {
-        assert!(toml.contains(key), "{key} missing from\n{toml}");
-    }
-    std::fs::write(dir.join("c.toml"), toml.replace("runs = 1000", "runs = 4")).unwrap();
+    let defaults = GridConfig::default();
+    assert_eq!(
+        GridConfig::from_toml(&toml, "config show grid").unwrap(),
+        defaults,
+        "{toml}"
+    );
+    let runs = format!("runs = {}", defaults.training.runs);
+    assert!(toml.contains(&runs), "{runs} missing from\n{toml}");
+    std::fs::write(dir.join("c.toml"), toml.replace(&runs, "runs = 4")).unwrap();
     ok(dir, &["train", "grid", "--config", "c.toml", "--out", "t"]);
     let rows = std::fs::read_to_string(dir.join("t/training.csv")).unwrap();
     assert_eq!(rows.lines().count(), 5);
@@ -119,54 +128,40 @@ fn config_show_grid_round_trips() {
 fn bad_grid_input_gets_one_clear_line() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();
-    fails(
-        dir,
-        &["train", "grid", "--runs", "0", "--out", "o"],
-        &["--runs"],
-    );
-    fails(
-        dir,
-        &[
-            "eval",
-            "grid",
-            "--policy",
-            "optimal",
-            "--p-enter",
-            "1.5",
-            "--out",
-            "o",
-        ],
-        &["--p-enter"],
-    );
-    fails(
-        dir,
-        &[
-            "eval",
-            "grid",
-            "--policy",
-            "optimal",
-            "--p-enter=-0.1",
-            "--out",
-            "o",
-        ],
-        &["--p-enter"],
-    );
     std::fs::write(dir.join("bad.toml"), "[road]\ncrosswalk = [3.0]\n").unwrap();
-    fails(
-        dir,
-        &["train", "grid", "--config", "bad.toml", "--out", "o"],
-        &["bad.toml", "crosswalk"],
-    );
     ok(dir, &["train", "line", "--runs", "2", "--out", "l"]);
-    fails(
-        dir,
-        &["eval", "grid", "--policy", "l/policy.json", "--out", "o"],
-        &["l/policy.json", "line"],
-    );
-    ok(dir, &["train", "grid", "--runs", "2", "--out", "g"]);
-    fails(
-        dir,
-        &["eval", "line", "--policy", "g/policy.json", "--out", "o"],
-        &["g/policy.json", "grid"],
-    );
+    let grid = trained().join("policy.json");
+    let grid = grid.to_str().unwrap();
+    let defaults = GridConfig::default();
+    let too_much = (1.0 + defaults.training.p_enter[1]).to_string();
+    let below = format!("--p-enter={}", defaults.training.p_enter[0] - 0.1);
+    let eval = |world: &'static str, policy: &'static str| vec!["eval", world, "--policy", policy];
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (vec!["train", "grid", "--runs", "0"], vec!["--runs"]),
+        (
+            [eval("grid", "optimal"), vec!["--p-enter", &too_much]].concat(),
+            vec!["--p-enter", &too_much],
+        ),
+        (
+            [eval("grid", "optimal"), vec![&below]].concat(),
+            vec!["--p-enter"],
+        ),
+        (
+            vec!["train", "grid", "--config", "bad.toml"],
+            vec!["bad.toml", "crosswalk"],
+        ),
+        (eval("grid", "l/policy.json"), vec!["l/policy.json", "line"]),
+        (vec!["eval", "line", "--policy", grid], vec![grid, "grid"]),
+        (eval("sumo", "optimal"), vec!["eval sumo", "goalcom sumo"]),
+        (
+            vec!["config", "show", "sumo"],
+            vec!["config show sumo", "grid"],
+        ),
+    ];
+    for (mut args, needles) in cases {
+        if args[0] != "config" {
+            args.extend(["--out", "o"]);
+        }
+        fails(dir, &args, &needles);
+    }
 }

@@ -20,17 +20,22 @@ use goalcom::grid::eval::evaluate;
 use goalcom::grid::run::GridRules;
 use goalcom::grid::train::{train, GridTrained};
 use goalcom::metrics::{aggregate, PolicyKind, SummaryRow};
+use std::sync::OnceLock;
 
-fn trained_seeds() -> Vec<(u64, GridTrained)> {
-    let cfg = GridConfig::default();
-    std::thread::scope(|s| {
-        let handles: Vec<_> = (1..=5u64)
-            .map(|seed| {
-                let cfg = &cfg;
-                s.spawn(move || (seed, train(cfg, seed).unwrap()))
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
+/// The pairs of seeds 1–5, trained once for every test here.
+fn trained_seeds() -> &'static [(u64, GridTrained)] {
+    static TRAINED: OnceLock<Vec<(u64, GridTrained)>> = OnceLock::new();
+    TRAINED.get_or_init(|| {
+        let cfg = GridConfig::default();
+        std::thread::scope(|s| {
+            let handles: Vec<_> = (1..=5u64)
+                .map(|seed| {
+                    let cfg = &cfg;
+                    s.spawn(move || (seed, train(cfg, seed).unwrap()))
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        })
     })
 }
 
@@ -62,7 +67,7 @@ fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
             "seed {seed}: {greedy:?}"
         );
         let dir = tempfile::tempdir().unwrap();
-        let rows = eval(&t, dir.path());
+        let rows = eval(t, dir.path());
         assert!(
             rows.iter().all(|r| r.arrived),
             "seed {seed}: a run did not arrive"
@@ -154,7 +159,7 @@ fn learned_vehicle_is_table1_and_travel_time_within_2_percent() {
     for (seed, t) in trained_seeds() {
         assert_eq!(t.vehicle.greedy_table().0, vehicle::table1(), "seed {seed}");
         let dir = tempfile::tempdir().unwrap();
-        let aggs = aggregate(&eval(&t, dir.path()));
+        let aggs = aggregate(&eval(t, dir.path()));
         for p_enter in [0.35, 0.45] {
             let get = |name: &str| {
                 aggs.iter()

@@ -7,6 +7,7 @@ use common::{goalcom, ok, project, rows};
 use std::collections::HashMap;
 use std::path::Path;
 use std::process::Command;
+use std::sync::OnceLock;
 
 /// A fresh folder with a copy of the default scenario.
 fn scenario() -> tempfile::TempDir {
@@ -452,9 +453,27 @@ fn default_scenario_runs(dir: &Path, policy_file: &Path) -> Vec<Run> {
     results.into_inner().unwrap()
 }
 
+/// The runs of the grid pair trained once (`train grid --seed 1`) and the baselines on the
+/// default scenario, for every test here.
+fn default_runs() -> &'static [Run] {
+    static RUNS: OnceLock<(tempfile::TempDir, Vec<Run>)> = OnceLock::new();
+    let (_, runs) = RUNS.get_or_init(|| {
+        let d = tempfile::tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
+        ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
+        let runs = default_scenario_runs(d.path(), &d.path().join("g/policy.json"));
+        (d, runs)
+    });
+    runs
+}
+
+/// The sum of column `col` over `rs`; every value must be a number.
 fn sum(rs: &[&Run], col: &str) -> f64 {
     rs.iter()
-        .map(|r| r.1[col].parse::<f64>().unwrap_or(0.0))
+        .map(|r| {
+            r.1[col]
+                .parse::<f64>()
+                .unwrap_or_else(|e| panic!("{col} = {:?} ({}): {e}", r.1[col], r.0))
+        })
         .sum()
 }
 
@@ -463,9 +482,7 @@ fn sum(rs: &[&Run], col: &str) -> f64 {
 /// `paper_claim_travel_time_within_5_percent_of_optimal` (ignored; README gives the numbers).
 #[test]
 fn learned_grid_policy_in_sumo() {
-    let d = tempfile::tempdir().unwrap();
-    ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
-    let all = default_scenario_runs(d.path(), &d.path().join("g/policy.json"));
+    let all = default_runs();
     for dens in ["normal", "dense"] {
         let of = |p: &str| -> Vec<_> {
             all.iter()
@@ -521,9 +538,7 @@ fn learned_grid_policy_in_sumo() {
 #[test]
 #[ignore]
 fn paper_claim_travel_time_within_5_percent_of_optimal() {
-    let d = tempfile::tempdir().unwrap();
-    ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
-    let all = default_scenario_runs(d.path(), &d.path().join("g/policy.json"));
+    let all = default_runs();
     for dens in ["normal", "dense"] {
         let of = |p: &str| -> Vec<_> {
             all.iter()

@@ -110,15 +110,10 @@ pub struct Eval {
     #[arg(long)]
     pub policy: String,
     /// Comma list of P_enter (default: line 0.01,0.05; grid 0.35,0.45).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',')]
     pub p_enter: Option<Vec<Probability>>,
     /// Comma list of P_exit (line only; the grid has none).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0.5",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0.5")]
     pub p_exit: Vec<Probability>,
     /// Seeds: A..B (inclusive) or a comma list.
     #[arg(long, default_value = "1..10", allow_hyphen_values = true)]
@@ -205,10 +200,10 @@ pub struct Sumo {
     #[arg(long, default_value = "out/sumo")]
     pub out: PathBuf,
     /// City → EV message loss probability (overrides the policy config's channel.loss).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long)]
     pub loss: Option<Probability>,
     /// City → EV latency in seconds (overrides the policy config's channel.latency_s).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long)]
     pub latency: Option<Delay>,
     /// Let the city send free-space reports ("road clear until s") when it sees nobody
     /// ahead (overrides the policy config's city.free_space_reports).
@@ -416,12 +411,7 @@ pub struct LambdaSweep {
     #[arg(long, value_enum, default_value_t = WorldKind::Grid)]
     pub world: WorldKind,
     /// Comma list of λ ≥ 0.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0,0.5,1,2,4,8",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,2,4,8")]
     pub values: Vec<Weight>,
     /// Evaluation seeds: A..B (inclusive) or a comma list.
     #[arg(long, default_value = "1..5", allow_hyphen_values = true)]
@@ -430,10 +420,10 @@ pub struct LambdaSweep {
     #[arg(long, default_value_t = 1)]
     pub train_seed: u64,
     /// Comma list of evaluation P_enter (default: line 0.01,0.05; grid 0.35,0.45).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',')]
     pub p_enter: Option<Vec<Probability>>,
     /// Comma list of evaluation P_exit (line only; default 0.5).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',')]
     pub p_exit: Option<Vec<Probability>>,
     /// Training runs per λ (default: the config's, 1000).
     #[arg(long)]
@@ -473,28 +463,13 @@ pub struct ChannelSweep {
     #[arg(long)]
     pub policy: PathBuf,
     /// Comma list of loss probabilities.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0,0.1,0.3,0.5",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0,0.1,0.3,0.5")]
     pub loss: Vec<Probability>,
     /// Comma list of latencies (seconds).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0,1,2",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0,1,2")]
     pub latency: Vec<Delay>,
     /// Comma list of P_enter.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0.35,0.45",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0.35,0.45")]
     pub p_enter: Vec<Probability>,
     /// Seeds: A..B (inclusive) or a comma list.
     #[arg(long, default_value = "1..5", allow_hyphen_values = true)]

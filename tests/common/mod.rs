@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::OnceLock;
 
 /// The checkout (where `sumo/` and `python/` are).
 pub fn project() -> PathBuf {
@@ -28,6 +29,23 @@ pub fn ok(dir: &Path, args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// `goalcom train ARGS… --out DIR` once per test binary: the first caller trains, every other
+/// test of the binary reads the same DIR. DIR is under cargo's target tmp dir and is kept (a
+/// static is never dropped; `cargo clean` removes it).
+pub fn train_once(cell: &'static OnceLock<PathBuf>, args: &[&str]) -> &'static Path {
+    cell.get_or_init(|| {
+        let dir = tempfile::tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+            .unwrap()
+            .keep();
+        let out = dir.to_str().unwrap();
+        let mut all = vec!["train"];
+        all.extend_from_slice(args);
+        all.extend(["--out", out]);
+        ok(&dir, &all);
+        dir
+    })
 }
 
 /// Runs a command that must fail without a panic, with exactly one line on stderr naming
