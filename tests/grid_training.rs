@@ -14,6 +14,8 @@
 //! after 1,000 runs the city's three actions there are tied within 0.02 (optimistic start, α =
 //! 0.01, ~1,400 visits) and seeds 3 and 4 pick "all" (up to 3 objects in one step).
 
+mod common;
+
 use goalcom::agent::{city, vehicle};
 use goalcom::grid::config::GridConfig;
 use goalcom::grid::eval::evaluate;
@@ -27,15 +29,7 @@ fn trained_seeds() -> &'static [(u64, GridTrained)] {
     static TRAINED: OnceLock<Vec<(u64, GridTrained)>> = OnceLock::new();
     TRAINED.get_or_init(|| {
         let cfg = GridConfig::default();
-        std::thread::scope(|s| {
-            let handles: Vec<_> = (1..=5u64)
-                .map(|seed| {
-                    let cfg = &cfg;
-                    s.spawn(move || (seed, train(cfg, seed).unwrap()))
-                })
-                .collect();
-            handles.into_iter().map(|h| h.join().unwrap()).collect()
-        })
+        common::seeds_1_to_5(|seed| train(&cfg, seed).unwrap())
     })
 }
 

@@ -1,6 +1,8 @@
 //! What training on the cell road must show (issue 2), learned from the paper's protocol
 //! (1,000 runs, P_enter and P_exit from U[0, 0.5]) for seeds 1–5.
 
+mod common;
+
 use goalcom::agent::city;
 use goalcom::agent::vehicle;
 use goalcom::metrics::{aggregate, PolicyKind};
@@ -11,15 +13,7 @@ use goalcom::road::train::{train, Trained};
 
 fn trained_seeds() -> Vec<(u64, Trained)> {
     let cfg = LineConfig::default();
-    std::thread::scope(|s| {
-        let handles: Vec<_> = (1..=5u64)
-            .map(|seed| {
-                let cfg = &cfg;
-                s.spawn(move || (seed, train(cfg, seed).unwrap()))
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
-    })
+    common::seeds_1_to_5(|seed| train(&cfg, seed).unwrap())
 }
 
 #[test]

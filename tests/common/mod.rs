@@ -48,6 +48,19 @@ pub fn train_once(cell: &'static OnceLock<PathBuf>, args: &[&str]) -> &'static P
     })
 }
 
+/// `train(seed)` for seeds 1–5, one thread each; (seed, what it returned) in seed order.
+pub fn seeds_1_to_5<T: Send>(train: impl Fn(u64) -> T + Sync) -> Vec<(u64, T)> {
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (1..=5u64)
+            .map(|seed| {
+                let train = &train;
+                s.spawn(move || (seed, train(seed)))
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    })
+}
+
 /// Runs a command that must fail without a panic, with exactly one line on stderr naming
 /// every one of `needles`; returns that line.
 pub fn fails_one_line(dir: &Path, args: &[&str], needles: &[&str]) -> String {
