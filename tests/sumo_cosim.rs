@@ -38,125 +38,93 @@ fn fails(dir: &Path, args: &[&str], needle: &str) {
 fn bad_input_and_faults_get_one_clear_line() {
     let s = scenario();
     let d = s.path();
-    fails(
-        d,
-        &["sumo", "-c", "nope.sumocfg", "--out", "o"],
-        "nope.sumocfg",
-    );
-    edit(
-        d,
-        "normal.sumocfg",
-        "nonet.sumocfg",
-        &[("road.net.xml", "missing.net.xml")],
-    );
-    fails(
-        d,
-        &["sumo", "-c", "nonet.sumocfg", "--out", "o"],
-        "missing.net.xml",
-    );
-    edit(
-        d,
-        "normal.sumocfg",
-        "norou.sumocfg",
-        &[("demand_normal.rou.xml", "missing.rou.xml")],
-    );
-    fails(
-        d,
-        &["sumo", "-c", "norou.sumocfg", "--out", "o"],
-        "missing.rou.xml",
-    );
-    fails(
-        d,
-        &[
-            "sumo",
-            "-c",
+    // Broken copies of the default scenario: (new file, from, replace what, with what).
+    let far = "far";
+    let far_range = format!("<param key=\"range\" value=\"{far}\"/>");
+    let broken = [
+        (
+            "nonet.sumocfg",
             "normal.sumocfg",
-            "--demand",
-            "gone.rou.xml",
-            "--out",
-            "o",
-        ],
-        "gone.rou.xml",
-    );
-    let text = std::fs::read_to_string(d.join("road.net.xml")).unwrap();
-    std::fs::write(d.join("road.net.xml"), &text[..text.len() / 2]).unwrap();
-    fails(
-        d,
-        &["sumo", "-c", "normal.sumocfg", "--out", "o"],
-        "road.net.xml",
-    );
-    std::fs::write(d.join("road.net.xml"), text).unwrap();
-    edit(
-        d,
-        "demand_normal.rou.xml",
-        "badedge.rou.xml",
-        &[("<route edges=\"r000", "<route edges=\"nosuch r000")],
-    );
-    fails(
-        d,
-        &[
-            "sumo",
-            "-c",
+            "road.net.xml",
+            "missing.net.xml",
+        ),
+        (
+            "norou.sumocfg",
             "normal.sumocfg",
-            "--demand",
+            "demand_normal.rou.xml",
+            "missing.rou.xml",
+        ),
+        (
+            "halfnet.sumocfg",
+            "normal.sumocfg",
+            "road.net.xml",
+            "half.net.xml",
+        ),
+        (
             "badedge.rou.xml",
-            "--out",
-            "o",
-        ],
-        "nosuch",
-    );
-    fails(
-        d,
-        &[
-            "sumo",
-            "-c",
-            "normal.sumocfg",
-            "--ev",
-            "nobody",
-            "--out",
-            "o",
-        ],
-        "--ev nobody",
-    );
-    edit(
-        d,
-        "demand_normal.rou.xml",
-        "late.rou.xml",
-        &[("depart=\"30\"", "depart=\"2000\"")],
-    );
-    fails(
-        d,
-        &[
-            "sumo",
-            "-c",
-            "normal.sumocfg",
-            "--demand",
+            "demand_normal.rou.xml",
+            "<route edges=\"r000",
+            "<route edges=\"nosuch r000",
+        ),
+        (
             "late.rou.xml",
-            "--out",
-            "o",
-        ],
-        "--ev ev",
-    );
-    edit(
-        d,
-        "cameras.add.xml",
-        "badcam.add.xml",
-        &[(
+            "demand_normal.rou.xml",
+            "depart=\"30\"",
+            "depart=\"2000\"",
+        ),
+        (
+            "badcam.add.xml",
+            "cameras.add.xml",
             "<param key=\"range\" value=\"31\"/>",
-            "<param key=\"range\" value=\"far\"/>",
-        )],
-    );
-    edit(
-        d,
-        "normal.sumocfg",
-        "badcam.sumocfg",
-        &[("cameras.add.xml", "badcam.add.xml")],
-    );
-    fails(
-        d,
-        &["sumo", "-c", "badcam.sumocfg", "--out", "o"],
-        "range \"far\"",
-    );
+            &far_range,
+        ),
+        (
+            "badcam.sumocfg",
+            "normal.sumocfg",
+            "cameras.add.xml",
+            "badcam.add.xml",
+        ),
+    ];
+    for (to, from, a, b) in broken {
+        edit(d, from, to, &[(a, b)]);
+    }
+    let net = std::fs::read_to_string(d.join("road.net.xml")).unwrap();
+    std::fs::write(d.join("half.net.xml"), &net[..net.len() / 2]).unwrap();
+    ok(d, &["train", "line", "--runs", "2", "--out", "line"]);
+    let sumo = |extra: &[&'static str]| [&["sumo", "-c"][..], extra].concat();
+    let range = format!("range {far:?}");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (sumo(&["nope.sumocfg"]), "nope.sumocfg"),
+        (sumo(&["nonet.sumocfg"]), "missing.net.xml"),
+        (sumo(&["norou.sumocfg"]), "missing.rou.xml"),
+        (sumo(&["halfnet.sumocfg"]), "half.net.xml"),
+        (
+            sumo(&["normal.sumocfg", "--demand", "gone.rou.xml"]),
+            "gone.rou.xml",
+        ),
+        (
+            sumo(&["normal.sumocfg", "--demand", "badedge.rou.xml"]),
+            "nosuch",
+        ),
+        (sumo(&["normal.sumocfg", "--ev", "nobody"]), "--ev nobody"),
+        // The EV departs after the last step: `--ev`'s default names it.
+        (
+            sumo(&["normal.sumocfg", "--demand", "late.rou.xml"]),
+            "--ev ev",
+        ),
+        (sumo(&["badcam.sumocfg"]), &range),
+        // A cell-road policy is not a grid policy.
+        (
+            sumo(&["normal.sumocfg", "--policy", "line/policy.json"]),
+            "line",
+        ),
+        (sumo(&["normal.sumocfg", "--loss", "2"]), "--loss"),
+        (sumo(&["normal.sumocfg", "--latency=-1"]), "--latency"),
+    ];
+    for (mut args, needle) in cases {
+        args.extend(["--out", "o"]);
+        fails(d, &args, needle);
+    }
     let o = Command::new(env!("CARGO_BIN_EXE_goalcom"))
         .current_dir(d)
         .env_remove("DISPLAY")
@@ -165,21 +133,6 @@ fn bad_input_and_faults_get_one_clear_line() {
         .output()
         .unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("display"));
-    // A cell-road policy is not a grid policy.
-    ok(d, &["train", "line", "--runs", "2", "--out", "line"]);
-    fails(
-        d,
-        &[
-            "sumo",
-            "-c",
-            "normal.sumocfg",
-            "--policy",
-            "line/policy.json",
-            "--out",
-            "o",
-        ],
-        "line",
-    );
     // A venv without libsumo named by GOALCOM_VENV.
     let empty = tempfile::tempdir().unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_goalcom"))
