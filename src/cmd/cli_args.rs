@@ -496,3 +496,49 @@ impl ChannelSweep {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser, Debug)]
+    struct Flags {
+        #[arg(long, allow_hyphen_values = true)]
+        seeds: Option<Seeds>,
+        #[arg(long, value_delimiter = ',')]
+        p: Vec<Probability>,
+        #[arg(long, value_enum)]
+        world: Option<WorldKind>,
+    }
+
+    fn line(args: &[&str]) -> Option<String> {
+        let e = Flags::try_parse_from([&["t"][..], args].concat()).unwrap_err();
+        value_error(&e)
+    }
+
+    #[test]
+    fn a_bad_value_is_one_line_naming_the_flag_and_the_parsers_problem() {
+        for (flag, value, parsed) in [
+            ("--seeds", "3..1", "3..1".parse::<Seeds>().err()),
+            ("--seeds", "-1", "-1".parse::<Seeds>().err()),
+            ("--p", "1.5", "1.5".parse::<Probability>().err()),
+        ] {
+            let Some(Error::Input { problem, .. }) = parsed else {
+                panic!("{value} parsed")
+            };
+            assert_eq!(line(&[flag, value]), Some(format!("{flag}: {problem}")));
+        }
+        let world = line(&["--world", "road"]).unwrap();
+        assert!(world.starts_with("--world: \"road\""), "{world}");
+        for w in WorldKind::ALL {
+            assert!(world.contains(w.name()), "{world}");
+        }
+    }
+
+    #[test]
+    fn other_usage_errors_are_clap_s() {
+        assert_eq!(line(&["--seeds"]), None);
+        assert_eq!(line(&["--nope"]), None);
+    }
+}
