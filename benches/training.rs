@@ -5,9 +5,11 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use goalcom::grid::config::GridConfig;
+use goalcom::protocol::{train, train_in};
 use goalcom::road::cells::{DenseCells, LazyCells};
 use goalcom::road::config::LineConfig;
-use goalcom::road::train::train_with;
+use goalcom::road::env::LineEnv;
+use goalcom::road::world::LineWorld;
 use std::hint::black_box;
 
 /// A config of `runs` training runs.
@@ -23,8 +25,16 @@ fn cell_road(c: &mut Criterion) {
     for (name, runs) in [("lazy", 20), ("dense", 1)] {
         let cfg = line(runs);
         let train = || match name {
-            "lazy" => train_with(&cfg, 1, LazyCells::new()),
-            _ => train_with(&cfg, 1, DenseCells::new()),
+            "lazy" => train_in(
+                &cfg,
+                1,
+                &mut LineWorld::new(LineEnv::new(&cfg.road, LazyCells::new()), false),
+            ),
+            _ => train_in(
+                &cfg,
+                1,
+                &mut LineWorld::new(LineEnv::new(&cfg.road, DenseCells::new()), false),
+            ),
         };
         // Throughput in steps: the same seed takes the same steps every time.
         let steps = train().expect("the default config trains").steps;
@@ -41,11 +51,9 @@ fn grid(c: &mut Criterion) {
     cfg.training.runs = 200;
     let mut g = c.benchmark_group("grid training");
     g.sample_size(10);
-    let trained = goalcom::grid::train::train(&cfg, 1).expect("the default config trains");
+    let trained = train(&cfg, 1).expect("the default config trains");
     g.throughput(Throughput::Elements(trained.steps));
-    g.bench_function("200 runs", |b| {
-        b.iter(|| black_box(goalcom::grid::train::train(&cfg, 1).is_ok()))
-    });
+    g.bench_function("200 runs", |b| b.iter(|| black_box(train(&cfg, 1).is_ok())));
     g.finish();
 }
 

@@ -33,6 +33,27 @@ pub struct Density {
     pub p_exit: Option<f64>,
 }
 
+impl Density {
+    /// Every P_enter × P_exit (None: the world has no P_exit), P_enter outermost.
+    pub fn list(p_enters: &[f64], p_exits: Option<&[f64]>) -> Vec<Density> {
+        match p_exits {
+            None => p_enters
+                .iter()
+                .map(|&p_enter| Density {
+                    p_enter,
+                    p_exit: None,
+                })
+                .collect(),
+            Some(p_exits) => iproduct!(p_enters, p_exits)
+                .map(|(&p_enter, &p_exit)| Density {
+                    p_enter,
+                    p_exit: Some(p_exit),
+                })
+                .collect(),
+        }
+    }
+}
+
 /// The seeds of one run's world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RunSeeds {

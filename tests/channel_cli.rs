@@ -11,10 +11,8 @@ fn words(text: &str) -> Vec<&str> {
 }
 use goalcom::batch::axes::default_p_enter;
 use goalcom::grid::config::GridConfig;
-use goalcom::grid::eval::{run_one, tables, GridKey};
-use goalcom::grid::run::GridRules;
-use goalcom::grid::train::train;
 use goalcom::metrics::PolicyKind;
+use goalcom::protocol::{run_one, tables, train, Density, Learnable, RunKey};
 use goalcom::world::WorldKind;
 
 #[test]
@@ -24,20 +22,24 @@ fn the_default_channel_passes_every_report_through_unchanged() {
     let cfg = GridConfig::default();
     let t = train(&cfg, 1).unwrap();
     let learned = (t.vehicle.greedy_table(), t.city.greedy_table());
-    let rules = GridRules::new(&cfg);
+    let rules = cfg.rules();
     for kind in [PolicyKind::Learned, PolicyKind::Optimal, PolicyKind::Full] {
-        let pair = tables(kind, &rules, Some(&learned));
+        let (mut vehicle, mut city) = tables(kind, &rules, Some(&learned)).unwrap();
         for (p_enter, seed) in [(0.35, 1), (0.45, 2)] {
-            let key = GridKey {
+            let key = RunKey {
                 policy: kind,
-                p_enter,
+                density: Density {
+                    p_enter,
+                    p_exit: None,
+                },
                 seed,
             };
-            let (stats, trace) = run_one(&cfg, &rules, &key, &pair).unwrap();
+            let (stats, trace) = run_one(&cfg, &rules, &key, &mut vehicle, &mut city).unwrap();
             assert!(trace
                 .iter()
-                .all(|s| s.rx_objects == s.tx_objects && s.lost_objects == 0));
-            assert_eq!(stats.rx_objects, stats.tx_objects);
+                .all(|s| s.rx_objects == Some(s.tx_objects) && s.lost_objects == Some(0)));
+            let delivered = stats.extended.unwrap().rx_objects;
+            assert_eq!(delivered, stats.tx_objects);
             assert!(
                 stats.tx_objects > 0,
                 "{kind:?}: nothing was sent, nothing was tested"

@@ -3,8 +3,8 @@
 //! through the covered stretch, at the cost of the reports' bytes.
 
 use goalcom::grid::config::GridConfig;
-use goalcom::grid::eval::evaluate;
 use goalcom::metrics::{aggregate, PolicyKind};
+use goalcom::protocol::{evaluate, Density};
 
 #[test]
 fn free_space_reports_speed_up_the_table1_vehicle_on_a_sparse_road() {
@@ -18,7 +18,10 @@ fn free_space_reports_speed_up_the_table1_vehicle_on_a_sparse_road() {
             &cfg,
             None,
             &[PolicyKind::Optimal],
-            &[0.05],
+            &[Density {
+                p_enter: 0.05,
+                p_exit: None,
+            }],
             &seeds,
             dir.path(),
         )

@@ -16,24 +16,23 @@
 
 mod common;
 
-use goalcom::agent::{city, vehicle};
+use goalcom::agent::vehicle;
+use goalcom::domain::{CityAction, Zone};
 use goalcom::grid::config::GridConfig;
-use goalcom::grid::eval::evaluate;
-use goalcom::grid::run::GridRules;
-use goalcom::grid::train::{train, GridTrained};
 use goalcom::metrics::{aggregate, PolicyKind, SummaryRow};
+use goalcom::protocol::{evaluate, train, Density, Learnable, Trained};
 use std::sync::OnceLock;
 
 /// The pairs of seeds 1–5, trained once for every test here.
-fn trained_seeds() -> &'static [(u64, GridTrained)] {
-    static TRAINED: OnceLock<Vec<(u64, GridTrained)>> = OnceLock::new();
+fn trained_seeds() -> &'static [(u64, Trained)] {
+    static TRAINED: OnceLock<Vec<(u64, Trained)>> = OnceLock::new();
     TRAINED.get_or_init(|| {
         let cfg = GridConfig::default();
         common::seeds_1_to_5(|seed| train(&cfg, seed).unwrap())
     })
 }
 
-fn eval(t: &GridTrained, dir: &std::path::Path) -> Vec<SummaryRow> {
+fn eval(t: &Trained, dir: &std::path::Path) -> Vec<SummaryRow> {
     let pair = (t.vehicle.greedy_table(), t.city.greedy_table());
     let policies = [PolicyKind::Learned, PolicyKind::Optimal, PolicyKind::Silent];
     let seeds: Vec<u64> = (1..=10).collect();
@@ -41,7 +40,7 @@ fn eval(t: &GridTrained, dir: &std::path::Path) -> Vec<SummaryRow> {
         &GridConfig::default(),
         Some(&pair),
         &policies,
-        &[0.35, 0.45],
+        &Density::list(&[0.35, 0.45], None),
         &seeds,
         dir,
     )
@@ -51,7 +50,7 @@ fn eval(t: &GridTrained, dir: &std::path::Path) -> Vec<SummaryRow> {
 #[test]
 fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
     let cfg = GridConfig::default();
-    let rules = GridRules::new(&cfg);
+    let rules = cfg.rules();
     for (seed, t) in trained_seeds() {
         // Table 1 where the EV knows of a pedestrian: S1 idle, S2 slow, S3 fast.
         let greedy = t.vehicle.greedy_table().0;
@@ -70,7 +69,7 @@ fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
         for p_enter in [0.35, 0.45] {
             let pick = |name: &str| {
                 rows.iter()
-                    .filter(|r| r.policy == name && r.p_enter == p_enter)
+                    .filter(|r| r.policy == name && r.p_enter == Some(p_enter))
                     .collect::<Vec<_>>()
             };
             let (learned, optimal) = (pick("learned"), pick("optimal"));
@@ -88,7 +87,7 @@ fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
             assert_eq!(in_range, 0, "seed {seed} p_enter {p_enter}");
             let get = |name: &str| {
                 aggs.iter()
-                    .find(|a| a.policy == name && a.p_enter == p_enter)
+                    .find(|a| a.policy == name && a.p_enter == Some(p_enter))
                     .unwrap()
                     .travel_time
                     .unwrap()
@@ -134,10 +133,10 @@ fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
         for (s, &a) in t.city.greedy_table().0.iter().enumerate() {
             let acted: u64 = t.city.visits[s * 3..s * 3 + 3].iter().sum();
             let redundant = rules.city_states.names()[s] == "in:d<=2";
-            if acted > 100 && rules.city_states.zone_of(s) == city::IN_RANGE && !redundant {
+            if acted > 100 && rules.city_states.zone_of(s) == Some(Zone::In) && !redundant {
                 assert_ne!(
                     a,
-                    city::ALL,
+                    CityAction::All.index(),
                     "seed {seed}: {}",
                     rules.city_states.names()[s]
                 );
@@ -157,7 +156,7 @@ fn learned_vehicle_is_table1_and_travel_time_within_2_percent() {
         for p_enter in [0.35, 0.45] {
             let get = |name: &str| {
                 aggs.iter()
-                    .find(|a| a.policy == name && a.p_enter == p_enter)
+                    .find(|a| a.policy == name && a.p_enter == Some(p_enter))
                     .unwrap()
                     .travel_time
                     .unwrap()

@@ -3,13 +3,11 @@
 
 mod common;
 
-use goalcom::agent::city;
 use goalcom::agent::vehicle;
+use goalcom::domain::{CityAction, Zone};
 use goalcom::metrics::{aggregate, PolicyKind};
+use goalcom::protocol::{evaluate, train, Density, Learnable, Trained};
 use goalcom::road::config::LineConfig;
-use goalcom::road::eval::evaluate;
-use goalcom::road::run::Rules;
-use goalcom::road::train::{train, Trained};
 
 fn trained_seeds() -> Vec<(u64, Trained)> {
     let cfg = LineConfig::default();
@@ -19,7 +17,7 @@ fn trained_seeds() -> Vec<(u64, Trained)> {
 #[test]
 fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
     let cfg = LineConfig::default();
-    let rules = Rules::new(&cfg);
+    let rules = cfg.rules();
     let names = rules.city_states.names();
     for (seed, t) in trained_seeds() {
         // Table 1, learned.
@@ -38,14 +36,14 @@ fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
             }
             assert_ne!(
                 a,
-                city::ALL,
+                CityAction::All.index(),
                 "seed {seed}: city sends everything in {}",
                 names[s]
             );
-            if rules.city_states.zone_of(s) != city::IN_RANGE {
+            if rules.city_states.zone_of(s) != Some(Zone::In) {
                 assert_eq!(
                     a,
-                    city::NONE,
+                    CityAction::None.index(),
                     "seed {seed}: city sends outside its range in {}",
                     names[s]
                 );
@@ -60,8 +58,7 @@ fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
             &cfg,
             Some(&pair),
             &policies,
-            &[0.01, 0.05],
-            &[0.5],
+            &Density::list(&[0.01, 0.05], Some(&[0.5])),
             &seeds,
             dir.path(),
         )
@@ -74,7 +71,7 @@ fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
         for p_enter in [0.01, 0.05] {
             let get = |name: &str| {
                 aggs.iter()
-                    .find(|a| a.policy == name && a.p_enter == p_enter)
+                    .find(|a| a.policy == name && a.p_enter == Some(p_enter))
                     .unwrap()
             };
             let (learned, optimal, silent) = (get("learned"), get("optimal"), get("silent"));
@@ -131,13 +128,13 @@ fn table3_only_city_never_sends() {
     cfg.training.runs = 300;
     let t = train(&cfg, 1).unwrap();
     let greedy = t.city.greedy_table().0;
-    let rules = Rules::new(&cfg);
+    let rules = cfg.rules();
     for (s, &a) in greedy.iter().enumerate() {
         let acted: u64 = t.city.visits[s * 3..s * 3 + 3].iter().sum();
         if acted > 0 {
             assert_eq!(
                 a,
-                city::NONE,
+                CityAction::None.index(),
                 "a Table-3-only city sends in {}",
                 rules.city_states.names()[s]
             );

@@ -92,16 +92,30 @@ fn standard_city_baselines_send_at_their_rates() {
 }
 
 #[test]
-fn standard_city_baselines_are_sumo_only() {
+fn standard_city_baselines_need_detections() {
     let d = tempfile::tempdir().unwrap();
     for policy in ["cpm", "periodic"] {
-        for world in ["grid", "line"] {
-            common::fails_one_line(
-                d.path(),
-                &["eval", world, "--policy", policy, "--out", "o"],
-                &[policy, "use goalcom sumo"],
-            );
-        }
+        // The cell road has no detections with ids: refused in one line, nothing written.
+        common::fails_one_line(
+            d.path(),
+            &["eval", "line", "--policy", policy, "--out", "o"],
+            &[policy, "use the grid or SUMO"],
+        );
+        // The grid has them: the standard city runs there, beside the Table 1 vehicle.
+        let out = format!("g_{policy}");
+        common::ok(
+            d.path(),
+            &[
+                "eval", "grid", "--policy", policy, "--seeds", "1..2", "--out", &out,
+            ],
+        );
+        let rows = common::rows(&d.path().join(&out).join("summary.csv"));
+        assert_eq!(rows.len(), 4, "{policy}: 2 densities × 2 seeds");
+        let sent: u64 = rows
+            .iter()
+            .map(|r| r["tx_objects"].parse::<u64>().unwrap())
+            .sum();
+        assert!(sent > 0, "{policy}: the grid's standard city sent nothing");
     }
     let cfg = project().join("sumo/default/normal.sumocfg");
     common::fails_one_line(

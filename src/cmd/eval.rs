@@ -10,7 +10,6 @@ use crate::policy::PolicyFile;
 use crate::protocol::{evaluate, Density, Learnable};
 use crate::road::config::LineConfig;
 use crate::world::WorldKind;
-use itertools::iproduct;
 use std::path::Path;
 
 /// Flags of `eval`.
@@ -48,21 +47,10 @@ pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TableP
 fn densities(world: WorldKind, a: &EvalArgs) -> Result<Vec<Density>> {
     let p_enters = args::probabilities("--p-enter", a.p_enter)?;
     if world != WorldKind::Line {
-        return Ok(p_enters
-            .into_iter()
-            .map(|p_enter| Density {
-                p_enter,
-                p_exit: None,
-            })
-            .collect());
+        return Ok(Density::list(&p_enters, None));
     }
     let p_exits = args::probabilities("--p-exit", a.p_exit)?;
-    Ok(iproduct!(p_enters, p_exits)
-        .map(|(p_enter, p_exit)| Density {
-            p_enter,
-            p_exit: Some(p_exit),
-        })
-        .collect())
+    Ok(Density::list(&p_enters, Some(&p_exits)))
 }
 
 /// Runs `eval` in world `C` and returns the summary rows (also written to `out/summary.csv`).

@@ -325,21 +325,9 @@ fn evaluate(
     dir: &Path,
 ) -> Result<Vec<SummaryRow>> {
     crate::io::ensure_dir(dir)?;
-    let densities: Vec<crate::protocol::Density> = match cfg {
-        Base::Grid(_) => p
-            .p_enters
-            .iter()
-            .map(|&p_enter| crate::protocol::Density {
-                p_enter,
-                p_exit: None,
-            })
-            .collect(),
-        Base::Line(_) => itertools::iproduct!(&p.p_enters, &p.p_exits)
-            .map(|(&p_enter, &p_exit)| crate::protocol::Density {
-                p_enter,
-                p_exit: Some(p_exit),
-            })
-            .collect(),
+    let densities = match cfg {
+        Base::Grid(_) => crate::protocol::Density::list(&p.p_enters, None),
+        Base::Line(_) => crate::protocol::Density::list(&p.p_enters, Some(&p.p_exits)),
     };
     let rows = match cfg {
         Base::Grid(c) => {
