@@ -5,6 +5,7 @@
 # scripts/golden.sh /tmp/b.sha256 && diff /tmp/a.sha256 /tmp/b.sha256 (outputs are kept in /tmp/goalcom-golden)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+ROOT=$(pwd -P)
 # one run at a time on this machine (the folder is fixed)
 exec 9>/tmp/goalcom-golden.lock; flock 9
 SHA=$(realpath -m "${1:?usage: scripts/golden.sh SHAFILE}")
@@ -66,6 +67,7 @@ if rows:
 PY
 done
 # timings are not outputs
+find . -name summary.csv -exec sed -i "s#$ROOT/#ROOT/#g" {} +
 sed -i -E "s#$OUT#OUT#g; s/[0-9]+(\.[0-9]+)? ?(s|ms)\b/T/g; /venv|installed/d" stdout.log stderr.log commands.log demo/REPORT.md
 find . -type f | LC_ALL=C sort | xargs sha256sum > "$SHA"
 wc -l < "$SHA"
