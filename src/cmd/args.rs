@@ -23,6 +23,23 @@ impl Seeds {
     }
 }
 
+/// One seed as `--seed` takes it: a whole number from 0 up, a negative one refused in words
+/// (clap's own message would suggest `-- -1`, which fails too).
+pub fn seed(text: &str) -> Result<u64> {
+    let s = text.trim();
+    match (s.parse::<u64>(), s.strip_prefix('-')) {
+        (Ok(n), _) => Ok(n),
+        (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(Error::input(
+            "seed",
+            format!("{s} is negative: seeds are whole numbers from 0 up"),
+        )),
+        _ => Err(Error::input(
+            "seed",
+            format!("{s:?} is not a whole number from 0 up"),
+        )),
+    }
+}
+
 impl FromStr for Seeds {
     type Err = Error;
 
@@ -32,13 +49,12 @@ impl FromStr for Seeds {
         };
         let num = |s: &str| {
             let s = s.trim();
-            match (s.parse::<u64>(), s.strip_prefix('-')) {
-                (Ok(n), _) => Ok(n),
-                (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(bad(format!(
+            seed(s).map_err(|_| match s.strip_prefix('-') {
+                Some(n) if n.parse::<u64>().is_ok() => bad(format!(
                     "has the negative seed {s}: seeds are whole numbers from 0 up"
-                ))),
-                _ => Err(bad("is not a list of seeds".into())),
-            }
+                )),
+                _ => bad("is not a list of seeds".into()),
+            })
         };
         let list = match text.split_once("..") {
             Some((a, b)) => {

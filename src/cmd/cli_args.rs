@@ -7,7 +7,7 @@
 //! as it is parsed. Entry points that still take list flags as text get the parsed values
 //! printed back ([`joined`], `Seeds`'s `Display`), which parse to the same numbers.
 
-use super::args::{joined, not_sumo, numbers, Delay, Probability, Seeds};
+use super::args::{self, joined, not_sumo, numbers, Delay, Probability, Seeds};
 use super::report::{
     BatchReport, ChannelReport, EvalReport, LambdaReport, MergeSummary, Report, SumoReport,
     TrainReport,
@@ -61,7 +61,7 @@ pub struct Train {
     #[arg(long)]
     pub runs: Option<u32>,
     /// Seed of every random stream.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = args::seed, allow_hyphen_values = true)]
     pub seed: u64,
     /// TOML config (see `goalcom config show line`).
     #[arg(long)]
@@ -417,7 +417,7 @@ pub struct LambdaSweep {
     #[arg(long, default_value = "1..5", allow_hyphen_values = true)]
     pub seeds: Seeds,
     /// Seed of every training run.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = args::seed, allow_hyphen_values = true)]
     pub train_seed: u64,
     /// Comma list of evaluation P_enter (default: line 0.01,0.05; grid 0.35,0.45).
     #[arg(long, value_delimiter = ',')]
