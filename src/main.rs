@@ -49,6 +49,9 @@ enum Command {
     Demo(cmd::demo::DemoArgs),
     /// Measure training speed (steps per second), lazy vs dense pedestrian sampling.
     Bench(cmd::bench::BenchArgs),
+    /// Check what the co-simulation needs (Python, the venv, libsumo, SUMO, system libraries,
+    /// a display) and say what to install.
+    Doctor(cmd::doctor::DoctorArgs),
 }
 
 /// Runs the command and returns its report.
@@ -64,6 +67,7 @@ fn dispatch(command: Command) -> goalcom::error::Result<Box<dyn Report>> {
         Command::Config { action } => Box::new(action.run()?),
         Command::Demo(a) => Box::new(a.run()?),
         Command::Bench(a) => Box::new(a.run()?),
+        Command::Doctor(a) => Box::new(a.run()?),
     })
 }
 

@@ -8,6 +8,7 @@ pub mod bench;
 pub mod cli_args;
 pub mod config;
 pub mod demo;
+pub mod doctor;
 pub mod eval;
 pub mod merge;
 pub mod plot;
