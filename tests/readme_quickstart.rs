@@ -1,0 +1,72 @@
+//! The README's quickstart runs as written: every `sh` block of its "Quickstart" section, with
+//! the plan of its `toml` block saved as `plan.toml`, in a fresh folder that holds the shipped
+//! scenarios (`sumo/`), with `goalcom` on PATH. A failing command fails the test with the
+//! command's output.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+/// The fenced blocks of `lang` in the README section that starts with `heading`.
+fn blocks(readme: &str, heading: &str, lang: &str) -> Vec<String> {
+    let start = readme.find(heading).expect("the README has a quickstart");
+    let section = &readme[start..];
+    let end = section[heading.len()..]
+        .find("\n## ")
+        .map_or(section.len(), |i| i + heading.len());
+    let mut out = Vec::new();
+    let mut lines = section[..end].lines();
+    while let Some(line) = lines.next() {
+        if line.trim() == format!("```{lang}") {
+            let body: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
+            out.push(body.join("\n"));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_quickstart_command_runs_as_written() {
+    let project = common::project();
+    let readme = std::fs::read_to_string(project.join("README.md")).unwrap();
+    let heading = "## Quickstart";
+    let scripts = blocks(&readme, heading, "sh");
+    let plans = blocks(&readme, heading, "toml");
+    assert!(scripts.len() >= 3, "the quickstart lost its commands");
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    std::os::unix::fs::symlink(project.join("sumo"), dir.join("sumo")).unwrap();
+    if let Some(plan) = plans.first() {
+        std::fs::write(dir.join("plan.toml"), plan).unwrap();
+    }
+    let bin = Path::new(env!("CARGO_BIN_EXE_goalcom")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    for script in scripts {
+        let out = Command::new("sh")
+            .arg("-ec")
+            .arg(&script)
+            .current_dir(dir)
+            .env("PATH", &path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "README quickstart failed:\n{script}\n--- stdout\n{}\n--- stderr\n{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // What the quickstart says it writes.
+    for file in [
+        "out/grid/policy.json",
+        "out/normal/summary.csv",
+        "out/batch/results.csv",
+    ] {
+        assert!(dir.join(file).is_file(), "{file} was not written");
+    }
+}
