@@ -220,7 +220,7 @@ fn bad_input_is_one_line_and_leaves_no_folder() {
         (&["--values", "1,1"], true, "twice"),
         (&["--values", "1,x"], true, "not a number"),
         (&["--world", "sumo"], true, "trained on the grid"),
-        (&["--world", "road"], true, "not a world"),
+        (&["--world", "road"], true, "is not one of line, grid, sumo"),
         (&["--seeds", "3..1"], true, "empty range"),
         (&["--p-enter", "1.5"], true, "not a probability"),
         (&["--p-exit", "0.5"], false, "the grid has no P_exit"),
