@@ -49,6 +49,9 @@ enum Command {
     Demo(cmd::demo::DemoArgs),
     /// Measure training speed (steps per second), lazy vs dense pedestrian sampling.
     Bench(cmd::bench::BenchArgs),
+    /// A persistent batch worker: runs the requests of `goalcom batch` on stdin (internal).
+    #[command(name = "batch-worker", hide = true)]
+    BatchWorker,
 }
 
 /// Runs the command and returns its report.
@@ -64,6 +67,10 @@ fn dispatch(command: Command) -> goalcom::error::Result<Box<dyn Report>> {
         Command::Config { action } => Box::new(action.run()?),
         Command::Demo(a) => Box::new(a.run()?),
         Command::Bench(a) => Box::new(a.run()?),
+        Command::BatchWorker => {
+            goalcom::batch::worker::serve()?;
+            Box::new(cmd::report::Text(String::new()))
+        }
     })
 }
 

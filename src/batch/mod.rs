@@ -1,13 +1,14 @@
 //! Batch evaluation: a plan (configs × demands × seeds × policies × SUMO options, or the cell
-//! road's and the grid's rates × seeds × policies) run as one worker process per run, with a
-//! resumable `results.csv`, deterministic shards and their merge.
+//! road's and the grid's rates × seeds × policies) run by persistent worker processes (many
+//! runs each), with a resumable `results.csv`, deterministic shards and their merge.
 //!
 //! - `plan.rs`: the plan file, its runs in order and the plan id.
 //! - `axes.rs`: the checks of a plan, one validator per world, and the product of its axes.
 //! - `spec.rs`: one run (its world's values as a [`RunSpec`]), its key and worker command.
 //! - `shard.rs`: `--shard K/N`.
 //! - `results.rs`: the columns of `results.csv`, reading, appending, merging.
-//! - `run.rs`: one run as a worker process, and the pool that runs them.
+//! - `run.rs`: one run on a worker, and the pool of workers that runs them.
+//! - `worker.rs`: the persistent worker (`goalcom batch-worker`) and its protocol.
 //! - `progress.rs`: the progress bar, or plain log lines.
 //! - `staging.rs`: an output folder built aside and moved into place whole (the sweeps).
 
@@ -19,11 +20,12 @@ pub mod run;
 pub mod shard;
 pub mod spec;
 pub mod staging;
+pub mod worker;
 
 pub use plan::{fnv1a64, Plan, PlanSpec, Seeds};
 pub use progress::Progress;
 pub use results::{columns, MergeReport, ResultsFile, Row};
-pub use run::{execute, run_pool, Finished};
+pub use run::{run_pool, Finished, PoolOptions, PoolReport};
 pub use shard::Shard;
 pub use spec::{options_text, Run, RunSpec, SumoRun};
 pub use staging::Staging;

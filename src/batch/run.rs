@@ -1,18 +1,22 @@
-//! One run = one worker process (libsumo holds one simulation per process): this executable
-//! with the run's subcommand (`sumo …` or `eval line|grid …`), writing into
-//! `runs/.tmp-<hash>/`, renamed to `runs/<hash>/` when it succeeds (to `runs/<hash>.failed/`
-//! when it fails), so a run killed half-way leaves only a `.tmp-` directory, which the next
-//! attempt at that run removes. Up to `jobs` workers run at once, each watched by a thread.
+//! One run = one request to a persistent worker process (`super::worker`): this executable's
+//! `batch-worker`, which runs the run's subcommand (`sumo …` or `eval line|grid …`) writing
+//! into `runs/.tmp-<hash>/`, renamed to `runs/<hash>/` when it succeeds (to
+//! `runs/<hash>.failed/` when it fails), so a run killed half-way leaves only a `.tmp-`
+//! directory, which the next attempt at that run removes. Up to `jobs` workers run at once,
+//! each driven by a thread; a worker serves runs until the batch ends, or until it has served
+//! `runs_per_worker` of them (1 = a fresh process per run), or until a run crashes it or
+//! outlives the run timeout: then it is killed, the run is failed, and the next run gets a new
+//! worker.
 
 use super::spec::Run;
+use super::worker::{string_args, Request, Worker};
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// How a run ended.
 #[derive(Clone, Debug)]
@@ -33,16 +37,6 @@ fn remove(dir: &Path) -> Result<()> {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(dir, e)),
         _ => Ok(()),
     }
-}
-
-/// The last non-empty line of a worker's stderr, without the binary's `goalcom: error: `.
-fn last_line(text: &str) -> Option<String> {
-    let line = text.lines().map(str::trim).rfind(|l| !l.is_empty())?;
-    Some(
-        line.strip_prefix("goalcom: error: ")
-            .unwrap_or(line)
-            .to_string(),
-    )
 }
 
 /// The row of `summary.csv` in `dir` whose `policy` is the run's kind.
@@ -70,9 +64,67 @@ fn summary_row(dir: &Path, run: &Run) -> std::result::Result<HashMap<String, Str
     Err(format!("{}: no row of policy {want}", path.display()))
 }
 
-/// Runs `run` as a worker (`exe`), its files under `runs_dir`. Only a failure to manage the
-/// run's directories is an error; a failing worker is a [`Finished`] without summary.
-pub fn execute(run: &Run, exe: &Path, runs_dir: &Path) -> Result<Finished> {
+/// How the pool runs its workers.
+#[derive(Clone, Debug)]
+pub struct PoolOptions {
+    /// Workers at once.
+    pub jobs: usize,
+    /// This executable (its `batch-worker` serves the runs).
+    pub exe: PathBuf,
+    /// `DIR/runs`.
+    pub runs_dir: PathBuf,
+    /// Runs a worker serves before it is replaced (None: no limit; 1: a process per run).
+    pub runs_per_worker: Option<usize>,
+    /// The longest a run may take (None: no limit).
+    pub timeout: Option<Duration>,
+}
+
+/// One pool thread's worker, started when needed and replaced when it must be.
+struct Slot<'a> {
+    options: &'a PoolOptions,
+    worker: Option<Worker>,
+    /// Workers this slot started.
+    started: usize,
+}
+
+impl Slot<'_> {
+    /// Runs `req` on this slot's worker (starting one if needed).
+    fn run(&mut self, req: &Request) -> std::result::Result<(), String> {
+        let limit = self.options.runs_per_worker.unwrap_or(usize::MAX);
+        if self.worker.as_ref().is_some_and(|w| w.runs >= limit) {
+            if let Some(w) = self.worker.take() {
+                w.finish();
+            }
+        }
+        let worker = match &mut self.worker {
+            Some(w) => w,
+            empty => {
+                self.started += 1;
+                empty.insert(Worker::spawn(&self.options.exe)?)
+            }
+        };
+        worker.run(req, self.options.timeout).map_err(|(e, alive)| {
+            if !alive {
+                if let Some(mut w) = self.worker.take() {
+                    w.kill();
+                }
+            }
+            e
+        })
+    }
+
+    fn finish(self) -> usize {
+        if let Some(w) = self.worker {
+            w.finish();
+        }
+        self.started
+    }
+}
+
+/// Runs `run` on `slot`'s worker, its files under `runs_dir`. Only a failure to manage the
+/// run's directories is an error; a failing run is a [`Finished`] without summary.
+fn execute(run: &Run, slot: &mut Slot) -> Result<Finished> {
+    let runs_dir = &slot.options.runs_dir;
     let hash = run.hash();
     let tmp = runs_dir.join(format!(".tmp-{hash}"));
     let done = runs_dir.join(&hash);
@@ -81,24 +133,19 @@ pub fn execute(run: &Run, exe: &Path, runs_dir: &Path) -> Result<Finished> {
     fs::create_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
     let out_path = tmp.join("stdout.txt");
     let err_path = tmp.join("stderr.txt");
-    let open = |p: &Path| fs::File::create(p).map_err(|e| Error::io(p, e));
-    let (out, err) = (open(&out_path)?, open(&err_path)?);
     let start = Instant::now();
-    let status = Command::new(exe)
-        .args(run.worker_args(&tmp))
-        .stdin(Stdio::null())
-        .stdout(out)
-        .stderr(err)
-        .status();
+    let result = string_args(&run.worker_args(&tmp)).and_then(|args| {
+        slot.run(&Request {
+            key: run.key(),
+            args,
+            stdout: out_path.clone(),
+            stderr: err_path.clone(),
+        })
+    });
     let wall_seconds = start.elapsed().as_secs_f64();
-    let stderr = fs::read_to_string(&err_path).unwrap_or_default();
-    let result = match status {
-        Err(e) => Err(format!("cannot start worker {}: {e}", exe.display())),
-        Ok(s) if !s.success() => {
-            Err(last_line(&stderr).unwrap_or_else(|| format!("worker ended with {s}")))
-        }
-        Ok(_) => summary_row(&tmp, run).map_err(|e| format!("worker wrote no usable summary: {e}")),
-    };
+    let result = result.and_then(|()| {
+        summary_row(&tmp, run).map_err(|e| format!("worker wrote no usable summary: {e}"))
+    });
     for p in [&out_path, &err_path] {
         if fs::metadata(p).is_ok_and(|m| m.len() == 0) {
             let _ = fs::remove_file(p);
@@ -119,37 +166,50 @@ pub fn execute(run: &Run, exe: &Path, runs_dir: &Path) -> Result<Finished> {
     })
 }
 
-/// Runs `runs` with up to `jobs` workers at once and calls `on_done` (on this thread, in order
-/// of completion) for each. After an error (from `on_done` or from managing a run's directory)
-/// no further run starts; the running ones finish and the first error is returned.
-pub fn run_pool<F>(
-    runs: &[&Run],
-    jobs: usize,
-    exe: &Path,
-    runs_dir: &Path,
-    mut on_done: F,
-) -> Result<()>
+/// What the pool did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PoolReport {
+    /// Jobs (pool threads) that ran at least one run.
+    pub jobs: usize,
+    /// Worker processes started.
+    pub workers: usize,
+}
+
+/// Runs `runs` with up to `options.jobs` workers at once and calls `on_done` (on this thread,
+/// in order of completion) for each. After an error (from `on_done` or from managing a run's
+/// directory) no further run starts; the running ones finish and the first error is returned.
+pub fn run_pool<F>(runs: &[&Run], options: &PoolOptions, mut on_done: F) -> Result<PoolReport>
 where
     F: FnMut(&Run, Finished) -> Result<()>,
 {
     let next = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<(usize, Result<Finished>)>();
+    let jobs = options.jobs.max(1).min(runs.len());
     std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1).min(runs.len().max(1)) {
-            let tx = tx.clone();
-            let (next, stop) = (&next, &stop);
-            scope.spawn(move || loop {
-                if stop.load(Ordering::SeqCst) {
-                    break;
-                }
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                let Some(run) = runs.get(i) else { break };
-                if tx.send((i, execute(run, exe, runs_dir))).is_err() {
-                    break;
-                }
-            });
-        }
+        let threads: Vec<_> = (0..jobs)
+            .map(|_| {
+                let tx = tx.clone();
+                let (next, stop) = (&next, &stop);
+                scope.spawn(move || {
+                    let mut slot = Slot {
+                        options,
+                        worker: None,
+                        started: 0,
+                    };
+                    let mut ran = false;
+                    while !stop.load(Ordering::SeqCst) {
+                        let i = next.fetch_add(1, Ordering::SeqCst);
+                        let Some(run) = runs.get(i) else { break };
+                        ran = true;
+                        if tx.send((i, execute(run, &mut slot))).is_err() {
+                            break;
+                        }
+                    }
+                    (ran, slot.finish())
+                })
+            })
+            .collect();
         drop(tx);
         let mut first: Option<Error> = None;
         for (i, finished) in rx {
@@ -159,20 +219,27 @@ where
                 first.get_or_insert(e);
             }
         }
-        first.map_or(Ok(()), Err)
+        let mut report = PoolReport::default();
+        for t in threads {
+            let (ran, started) = t.join().unwrap_or((false, 0));
+            report.jobs += usize::from(ran);
+            report.workers += started;
+        }
+        first.map_or(Ok(report), Err)
     })
 }
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::super::worker::last_line_of;
 
     #[test]
     fn error_line() {
-        assert_eq!(
-            last_line("Warning: x\ngoalcom: error: sumo: bad\n\n").as_deref(),
-            Some("sumo: bad")
-        );
-        assert_eq!(last_line(" \n"), None);
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("stderr.txt");
+        std::fs::write(&p, "Warning: x\ngoalcom: error: sumo: bad\n\n").unwrap();
+        assert_eq!(last_line_of(&p).as_deref(), Some("sumo: bad"));
+        std::fs::write(&p, " \n").unwrap();
+        assert_eq!(last_line_of(&p), None);
     }
 }

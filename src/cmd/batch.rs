@@ -1,5 +1,6 @@
-//! `goalcom batch`: runs every run of a plan (or of one shard of it) as its own worker process,
-//! appending one row per finished run to `DIR/results.csv` (columns: `batch::results`).
+//! `goalcom batch`: runs every run of a plan (or of one shard of it) on up to `--jobs`
+//! persistent worker processes (`batch::worker`), appending one row per finished run to
+//! `DIR/results.csv` (columns: `batch::results`).
 //!
 //! Running the same plan into the same DIR again skips the runs whose row says `ok` and
 //! retries the failed ones (their old rows are dropped first). A run's files are in
@@ -10,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::world::WorldKind;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Where the plan comes from.
 pub enum PlanSource {
@@ -90,6 +91,12 @@ pub struct BatchArgs {
     pub shard: Option<Shard>,
     /// List the runs (of the shard) and run nothing.
     pub dry_run: bool,
+    /// Runs a worker process serves before it is replaced (None: no limit; 1: one process per
+    /// run).
+    pub runs_per_worker: Option<usize>,
+    /// The longest a run may take before its worker is killed and the run failed (None: no
+    /// limit).
+    pub run_timeout: Option<Duration>,
 }
 
 /// What a batch did.
@@ -107,6 +114,11 @@ pub struct BatchOutcome {
     pub ok: usize,
     /// Runs that ran and failed.
     pub failed: usize,
+    /// Jobs that ran runs (at most `--jobs`, at most the runs to run).
+    pub jobs: usize,
+    /// Worker processes started (more than `jobs` when runs crashed or timed out workers, or
+    /// with `--runs-per-worker`).
+    pub workers: usize,
     /// Wall-clock seconds.
     pub seconds: f64,
     /// With `--dry-run`: the keys that would run.
@@ -147,11 +159,15 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
         skipped: 0,
         ok: 0,
         failed: 0,
+        jobs: 0,
+        workers: 0,
         seconds: 0.0,
         listed: vec![],
     };
     if a.dry_run {
         outcome.listed = runs.iter().map(|r| r.key()).collect();
+        // stdout stays one key per line; the count goes beside it.
+        eprintln!("{}", dry_run_line(&plan, a.shard, runs.len(), jobs));
         return Ok(outcome);
     }
     let start = Instant::now();
@@ -159,6 +175,19 @@ pub fn run(a: &BatchArgs) -> Result<BatchOutcome> {
     outcome.seconds = start.elapsed().as_secs_f64();
     result?;
     Ok(outcome)
+}
+
+/// What a dry run would do, in one line.
+fn dry_run_line(plan: &Plan, shard: Option<Shard>, runs: usize, jobs: usize) -> String {
+    format!(
+        "batch: plan {}: {} runs{}; dry run: would run {runs} (less those already ok in --out) on up to {} job(s)",
+        plan.id,
+        plan.runs.len(),
+        shard
+            .map(|s| format!(", shard {s}: {runs}"))
+            .unwrap_or_default(),
+        jobs.min(runs),
+    )
 }
 
 /// The line a batch starts with: the plan, the shard, what is already done, what runs.
@@ -172,7 +201,7 @@ fn announce(
     jobs: usize,
 ) -> String {
     format!(
-        "batch: plan {}: {} runs{}, {} already ok in {}{}; {} to run on {} job(s)",
+        "batch: plan {}: {} runs{}, {} already ok in {}{}; {}",
         plan.id,
         plan.runs.len(),
         shard
@@ -185,8 +214,10 @@ fn announce(
         } else {
             String::new()
         },
-        pending,
-        jobs.min(pending.max(1)),
+        match pending {
+            0 => "nothing to run".to_string(),
+            n => format!("{n} to run on {} job(s)", jobs.min(n)),
+        }
     )
 }
 
@@ -220,7 +251,14 @@ fn run_pending(
         pending.len(),
         jobs,
     ));
-    let result = batch::run_pool(&pending, jobs, &exe, &runs_dir, |run, f| {
+    let options = batch::PoolOptions {
+        jobs,
+        exe,
+        runs_dir,
+        runs_per_worker: a.runs_per_worker,
+        timeout: a.run_timeout,
+    };
+    let result = batch::run_pool(&pending, &options, |run, f| {
         let row = Row::new(&plan.id, run, f.summary.as_ref(), &f.error, f.wall_seconds);
         results.append(&row)?;
         let ok = f.summary.is_some();
@@ -234,5 +272,8 @@ fn run_pending(
         Ok(())
     });
     progress.finish();
-    result
+    let pool = result?;
+    outcome.jobs = pool.jobs;
+    outcome.workers = pool.workers;
+    Ok(())
 }

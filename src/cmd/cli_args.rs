@@ -255,9 +255,17 @@ pub struct Batch {
     /// Output directory (results.csv, runs/).
     #[arg(long)]
     pub out: PathBuf,
-    /// Concurrent worker processes (default: the number of cores).
+    /// Concurrent worker processes (default: the number of cores). Each runs many runs.
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Runs a worker process serves before a fresh one replaces it (default: no limit;
+    /// 1 = one process per run).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub runs_per_worker: Option<u64>,
+    /// Seconds a run may take before its worker is killed and the run recorded failed
+    /// (default 3600; 0 = no limit).
+    #[arg(long, value_name = "SECONDS", default_value = "3600")]
+    pub run_timeout: super::args::Delay,
     /// Run only the K-th of N slices of the plan (runs with index % N == K-1).
     #[arg(long, value_name = "K/N")]
     pub shard: Option<crate::batch::Shard>,
@@ -329,6 +337,10 @@ impl Batch {
             jobs: self.jobs,
             shard: self.shard,
             dry_run: self.dry_run,
+            runs_per_worker: self.runs_per_worker.map(|n| n as usize),
+            run_timeout: Some(f64::from(self.run_timeout))
+                .filter(|s| *s > 0.0)
+                .map(std::time::Duration::from_secs_f64),
         })?;
         Ok(BatchReport {
             outcome,

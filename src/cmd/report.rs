@@ -142,11 +142,13 @@ impl fmt::Display for BatchReport {
         }
         writeln!(
             f,
-            "batch: plan {}: {} of {} runs in this shard ran in {:.1} s: {} ok, {} failed; {} were already ok; wrote {}",
+            "batch: plan {}: {} of {} runs in this shard ran in {:.1} s on {} job(s) ({} worker process(es)): {} ok, {} failed; {} were already ok; wrote {}",
             o.plan,
             o.ok + o.failed,
             o.in_shard,
             o.seconds,
+            o.jobs,
+            o.workers,
             o.ok,
             o.failed,
             o.skipped,

@@ -106,6 +106,13 @@ impl Runtime {
                 path.call_method1("remove", (site_str,))?;
             }
             path.insert(0, site_str)?;
+            // A lean start: libsumo imports traci, traci sumolib, and sumolib numpy if it can
+            // (only for sumolib.statistics, which falls back to math). Simulating needs no
+            // numpy, and importing it is a third of the start-up (docs/performance.md).
+            let modules = sys.getattr("modules")?;
+            if !modules.contains("numpy")? {
+                modules.set_item("numpy", py.None())?;
+            }
             let libsumo = py.import("libsumo")?.unbind();
             let bridge = PyModule::from_code(py, BRIDGE, c"goalcom_bridge.py", c"goalcom_bridge")?;
             Ok((libsumo, bridge.unbind()))
