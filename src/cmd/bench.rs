@@ -1,25 +1,31 @@
-//! `goalcom bench line|grid|sumo`: times the training protocol. Line: with the lazy sampler
-//! and, over a few runs, with the dense reference sampler; prints steps per second and the
-//! ratio. Grid: the grid's protocol. SUMO: a whole co-simulation process against bare SUMO.
+//! `goalcom bench line|grid|sumo|batch`: times the training protocol. Line: with the lazy
+//! sampler and, over a few runs, with the dense reference sampler; prints steps per second and
+//! the ratio. Grid: the grid's protocol. SUMO: a whole co-simulation process against bare SUMO
+//! over the same simulated time (SUMO's `--end` = the time the co-simulation stopped at), with
+//! the start-up and the per-step cost of each. Batch: `goalcom batch` of a plan against bare
+//! `sumo` running the same simulations (same configs, seeds and end times) at the same
+//! parallelism, and against one worker process per run.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::protocol::{train, train_in};
 use crate::road::cells::{DenseCells, LazyCells};
 use crate::road::config::LineConfig;
 use crate::road::env::LineEnv;
 use crate::road::world::LineWorld;
-use crate::world::WorldKind;
+use crate::sumo::venv::{self, Search, Venv};
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
 use std::time::Instant;
 
 /// `goalcom bench`.
 #[derive(clap::Args)]
 pub struct BenchArgs {
     /// line: cell-road training, lazy vs dense pedestrian sampling; grid: semantic-grid
-    /// training; sumo: a whole co-simulation run vs bare `sumo -c` on the same config.
+    /// training; sumo: a whole co-simulation run vs bare `sumo -c` on the same config and
+    /// simulated time; batch: `goalcom batch --plan` vs bare `sumo` on the same simulations.
     #[arg(value_enum)]
-    pub world: WorldKind,
+    pub world: BenchWhat,
     /// Runs with the lazy sampler (the whole protocol by default).
     #[arg(long, default_value_t = 1000)]
     pub runs: u32,
@@ -32,18 +38,44 @@ pub struct BenchArgs {
     /// sumo: the .sumocfg to time (default: sumo/default/dense.sumocfg).
     #[arg(short = 'c', long = "config")]
     pub config: Option<PathBuf>,
-    /// sumo: repetitions of each command (the median is reported).
+    /// sumo, batch: repetitions of each command (the median is reported).
     #[arg(long, default_value_t = 5)]
     pub reps: u32,
+    /// batch: the plan to time (default: plans/bench.toml, 2 configs × 10 seeds × optimal).
+    #[arg(long)]
+    pub plan: Option<PathBuf>,
+    /// batch: parallel jobs, for the batch and for bare sumo alike (default: the cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+}
+
+/// What `goalcom bench` times.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum BenchWhat {
+    /// Cell-road training.
+    Line,
+    /// Semantic-grid training.
+    Grid,
+    /// One co-simulation process against bare SUMO.
+    Sumo,
+    /// A batch against bare SUMO on the same simulations.
+    Batch,
 }
 
 impl BenchArgs {
     /// Times what `world` asks for.
     pub fn run(self) -> Result<BenchReport> {
         Ok(match self.world {
-            WorldKind::Line => BenchReport::Line(line(self.runs, self.dense_runs, self.seed)?),
-            WorldKind::Grid => BenchReport::Grid(grid(self.runs, self.seed)?),
-            WorldKind::Sumo => {
+            BenchWhat::Line => BenchReport::Line(line(self.runs, self.dense_runs, self.seed)?),
+            BenchWhat::Grid => BenchReport::Grid(grid(self.runs, self.seed)?),
+            BenchWhat::Batch => {
+                let plan = self
+                    .plan
+                    .unwrap_or_else(|| PathBuf::from("plans/bench.toml"));
+                let jobs = self.jobs.unwrap_or_else(super::batch::default_jobs).max(1);
+                BenchReport::Batch(super::bench_batch::batch(&plan, jobs, self.reps)?)
+            }
+            BenchWhat::Sumo => {
                 let config = self
                     .config
                     .unwrap_or_else(|| PathBuf::from("sumo/default/dense.sumocfg"));
@@ -64,6 +96,8 @@ pub enum BenchReport {
     Line(Vec<Timing>),
     /// Semantic-grid training.
     Grid(Timing),
+    /// A batch against bare SUMO.
+    Batch(super::bench_batch::BatchTiming),
     /// A co-simulation process against bare SUMO.
     Sumo {
         /// The `.sumocfg` timed.
@@ -107,19 +141,36 @@ impl fmt::Display for BenchReport {
                 t.seconds,
                 t.rate()
             ),
+            BenchReport::Batch(b) => write!(f, "{b}"),
             BenchReport::Sumo {
                 config,
                 timing: b,
                 reps,
-            } => writeln!(
-                f,
-                "{}: bare sumo {:.3} s, goalcom sumo (libsumo, policy optimal) {:.3} s, ratio {:.2} (medians of {} runs each, whole processes)",
-                config.display(),
-                b.bare,
-                b.cosim,
-                b.cosim / b.bare,
-                reps
-            ),
+            } => {
+                writeln!(
+                    f,
+                    "{}: {} simulated s ({} SUMO steps), medians of {reps} whole processes each",
+                    config.display(),
+                    b.simulated,
+                    b.steps
+                )?;
+                for (who, t) in [("bare sumo", &b.bare), ("goalcom sumo", &b.cosim)] {
+                    writeln!(
+                        f,
+                        "  {who:<13} {:.3} s: start-up {:.3} s + {:.3} ms/step",
+                        t.full,
+                        t.start,
+                        t.per_step(b.steps) * 1e3
+                    )?;
+                }
+                writeln!(
+                    f,
+                    "  ratio {:.2} (start-up {:.2}, per step {:.2})",
+                    b.cosim.full / b.bare.full,
+                    b.cosim.start / b.bare.start,
+                    b.cosim.per_step(b.steps) / b.bare.per_step(b.steps)
+                )
+            }
         }
     }
 }
@@ -194,79 +245,162 @@ pub fn grid(runs: u32, seed: u64) -> Result<Timing> {
     })
 }
 
-/// Medians of whole-process wall times (seconds).
-pub struct SumoTiming {
-    /// `<venv>/bin/sumo -c CFG --seed 1`.
-    pub bare: f64,
-    /// `goalcom sumo -c CFG --policy optimal --seed 1`.
-    pub cosim: f64,
+/// Medians of one program's whole-process wall times (seconds).
+pub struct Phases {
+    /// A run that stops after its first step: start-up, one step, close.
+    pub start: f64,
+    /// The whole run.
+    pub full: f64,
 }
 
-fn median(mut times: Vec<f64>) -> f64 {
+impl Phases {
+    /// Seconds per step beyond the start-up.
+    pub fn per_step(&self, steps: u64) -> f64 {
+        (self.full - self.start).max(0.0) / steps.max(1) as f64
+    }
+}
+
+/// A co-simulation against bare SUMO over the same simulated time.
+pub struct SumoTiming {
+    /// Simulated seconds (the config's begin to the time the co-simulation stopped).
+    pub simulated: f64,
+    /// SUMO steps in that time.
+    pub steps: u64,
+    /// The venv's sumo executable: `sumo -c CFG --seed 1 --collision.check-junctions true
+    /// --end T`.
+    pub bare: Phases,
+    /// `goalcom sumo -c CFG --policy optimal --seed 1`.
+    pub cosim: Phases,
+}
+
+/// The median (the upper one of an even count).
+pub fn median(mut times: Vec<f64>) -> f64 {
     times.sort_by(f64::total_cmp);
     times[times.len() / 2]
 }
 
-fn timed(run: impl FnOnce() -> Result<()>) -> Result<f64> {
+/// Wall seconds of `run`.
+pub fn timed(run: impl FnOnce() -> Result<()>) -> Result<f64> {
     let t = Instant::now();
     run()?;
     Ok(t.elapsed().as_secs_f64())
 }
 
-fn status(what: &str, s: std::io::Result<std::process::ExitStatus>) -> Result<()> {
-    match s {
-        Ok(s) if s.success() => Ok(()),
-        Ok(s) => Err(crate::error::Error::input(what, format!("exited with {s}"))),
-        Err(e) => Err(crate::error::Error::input(what, e.to_string())),
+/// Runs `cmd` (output discarded but for stderr); fails unless it succeeds, or unless it
+/// fails with `allowed` on its stderr.
+pub fn run_quiet(what: &str, cmd: &mut Command, allowed: Option<&str>) -> Result<()> {
+    let out = cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .output()
+        .map_err(|e| Error::input(what, e.to_string()))?;
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if out.status.success() || allowed.is_some_and(|a| stderr.contains(a)) {
+        return Ok(());
+    }
+    let last = stderr.lines().rfind(|l| !l.trim().is_empty()).unwrap_or("");
+    Err(Error::input(
+        what,
+        format!("exited with {}: {last}", out.status),
+    ))
+}
+
+/// The simulated time a co-simulation trace ends at (the last step's time + one step) and the
+/// step length.
+pub fn trace_end(trace: &Path) -> Result<(f64, f64)> {
+    let bad = |why: String| Error::input(trace.display().to_string(), why);
+    let mut r = csv::Reader::from_path(trace).map_err(|e| bad(e.to_string()))?;
+    let col = r
+        .headers()
+        .map_err(|e| bad(e.to_string()))?
+        .iter()
+        .position(|c| c == "time")
+        .ok_or_else(|| bad("no time column".into()))?;
+    let mut times = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| bad(e.to_string()))?;
+        let t: f64 = rec
+            .get(col)
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| bad("a time that is not a number".into()))?;
+        times.push(t);
+    }
+    match times[..] {
+        [.., a, b] => Ok((b + (b - a), b - a)),
+        [b] => Ok((b + 1.0, 1.0)),
+        [] => Err(bad("no steps".into())),
     }
 }
 
-/// Times a whole co-simulation process against bare `sumo -c` on the same config, `reps`
-/// times each, alternating, so machine noise hits both alike.
-pub fn sumo(config: &std::path::Path, reps: u32) -> Result<SumoTiming> {
-    use std::process::{Command, Stdio};
-    let runtime = crate::sumo::Runtime::locate_or_install()?;
-    let sumo = runtime.sumo_binary();
-    let me =
-        std::env::current_exe().map_err(|e| crate::error::Error::io("goalcom executable", e))?;
+/// Times a whole co-simulation process against bare `sumo -c` on the same config and over the
+/// same simulated time, `reps` times each, alternating, so machine noise hits both alike. The
+/// start-up of each is a run stopped after one step (`--end` = begin + one step; the
+/// co-simulation then fails with "never appeared", as its EV departs later).
+pub fn sumo(config: &Path, reps: u32) -> Result<SumoTiming> {
+    let venv = venv::locate_or_install(&Search::from_env())?;
+    let me = std::env::current_exe().map_err(|e| Error::io("goalcom executable", e))?;
     let out = std::env::temp_dir().join(format!("goalcom-bench-{}", std::process::id()));
-    let (mut bare, mut cosim) = (Vec::new(), Vec::new());
+    let cosim = |end: Option<f64>| {
+        let mut c = Command::new(&me);
+        c.arg("sumo").arg("-c").arg(config);
+        c.args(["--policy", "optimal", "--seed", "1", "--out"])
+            .arg(&out);
+        if let Some(end) = end {
+            c.args(["--", "--end", &end.to_string()]);
+        }
+        c
+    };
+    let bare = |end: f64| {
+        let mut c = bare_sumo(&venv);
+        c.arg("-c").arg(config);
+        c.args(["--seed", "1", "--collision.check-junctions", "true"]);
+        c.args(["--end", &end.to_string()]);
+        c
+    };
+    run_quiet("goalcom sumo", &mut cosim(None), None)?;
+    let (end, dt) = trace_end(&out.join("trace_optimal_1.csv"))?;
+    let begin = config_begin(config);
+    let steps = ((end - begin) / dt).round().max(1.0) as u64;
+    let never = Some("never appeared");
+    let mut t: [Vec<f64>; 4] = Default::default();
     for _ in 0..reps.max(1) {
-        bare.push(timed(|| {
-            status(
-                "bare sumo",
-                Command::new(&sumo)
-                    .args([
-                        "-c".as_ref(),
-                        config.as_os_str(),
-                        "--seed".as_ref(),
-                        "1".as_ref(),
-                    ])
-                    .stdout(Stdio::null())
-                    .status(),
-            )
+        t[0].push(timed(|| {
+            run_quiet("bare sumo", &mut bare(begin + dt), None)
         })?);
-        cosim.push(timed(|| {
-            status(
-                "goalcom sumo",
-                Command::new(&me)
-                    .args([
-                        "sumo".as_ref(),
-                        "-c".as_ref(),
-                        config.as_os_str(),
-                        "--policy".as_ref(),
-                        "optimal".as_ref(),
-                        "--out".as_ref(),
-                        out.as_os_str(),
-                    ])
-                    .stdout(Stdio::null())
-                    .status(),
-            )
+        t[1].push(timed(|| run_quiet("bare sumo", &mut bare(end), None))?);
+        t[2].push(timed(|| {
+            run_quiet("goalcom sumo", &mut cosim(Some(begin + dt)), never)
         })?);
+        t[3].push(timed(|| run_quiet("goalcom sumo", &mut cosim(None), None))?);
     }
     let _ = std::fs::remove_dir_all(&out);
+    let [a, b, c, d] = t.map(median);
     Ok(SumoTiming {
-        bare: median(bare),
-        cosim: median(cosim),
+        simulated: end - begin,
+        steps,
+        bare: Phases { start: a, full: b },
+        cosim: Phases { start: c, full: d },
     })
+}
+
+/// Bare SUMO: the venv's `sumo` executable with its `SUMO_HOME` (what the launcher runs, without
+/// the launcher's own Python start).
+pub fn bare_sumo(venv: &Venv) -> Command {
+    let mut c = Command::new(venv.sumo_executable());
+    c.env("SUMO_HOME", venv.sumo_home());
+    c
+}
+
+/// The `<begin value=…>` of a `.sumocfg` (0 if none).
+pub fn config_begin(config: &Path) -> f64 {
+    let text = std::fs::read_to_string(config).unwrap_or_default();
+    text.find("<begin")
+        .and_then(|i| {
+            let rest = &text[i..];
+            let v = rest.find("value=\"")? + 7;
+            let end = rest[v..].find('"')?;
+            rest[v..v + end].parse().ok()
+        })
+        .unwrap_or(0.0)
 }

@@ -5,6 +5,7 @@
 pub mod args;
 pub mod batch;
 pub mod bench;
+pub mod bench_batch;
 pub mod cli_args;
 pub mod config;
 pub mod demo;

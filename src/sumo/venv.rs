@@ -75,9 +75,21 @@ impl Venv {
         self.root.join("bin").join("python")
     }
 
-    /// The venv's `sumo` launcher (from eclipse-sumo; sets SUMO_HOME and execs the binary).
+    /// The venv's `sumo` launcher (from eclipse-sumo; a Python script that sets SUMO_HOME and
+    /// runs the binary as its child).
     pub fn sumo_binary(&self) -> PathBuf {
         self.root.join("bin").join("sumo")
+    }
+
+    /// The eclipse-sumo wheel's SUMO_HOME (its `bin/`, `data/`), as the launcher sets it.
+    pub fn sumo_home(&self) -> PathBuf {
+        self.site_packages().join("sumo")
+    }
+
+    /// The `sumo` executable itself, without the launcher's Python start (run it with
+    /// `SUMO_HOME` = [`Venv::sumo_home`]): bare SUMO, for benchmarks.
+    pub fn sumo_executable(&self) -> PathBuf {
+        self.sumo_home().join("bin").join("sumo")
     }
 }
 
