@@ -30,7 +30,7 @@ enum Command {
     /// Draw the paper's figures (PNG) from the CSVs of `eval` or a SUMO run in DIR.
     Plot(cmd::plot::PlotArgs),
     /// Run a plan: configs × demands × seeds × policies × SUMO options (or rates × seeds ×
-    /// policies on the cell road and the grid), one worker process per run. DIR/results.csv
+    /// policies on the cell road and the grid) on persistent worker processes. DIR/results.csv
     /// gets one row per run as it finishes; running again skips the runs already ok.
     Batch(cli_args::Batch),
     /// Combine the results.csv of shards of one plan into OUT/results.csv.

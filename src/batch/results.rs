@@ -17,7 +17,7 @@
 //! | `steps` … `unavoidable_violations` | the run's `summary.csv` columns, as documented there |
 //! | `sumo_collisions`, `sumo_collisions_in_range` | SUMO's own collision counts (sumo only) |
 //! | `status` | `ok` or `failed` |
-//! | `error` | a failed run's one-line message (the worker's last stderr line); else empty |
+//! | `error` | a failed run's one-line message (its error; `worker died (…): …` or `timed out after … s` when it crashed or hung its worker); else empty |
 //! | `wall_seconds` | the worker's wall-clock time |
 //! | `goalcom_version` | the version that ran it |
 //! | `sumo_version` | SUMO's version (sumo runs that got that far; else empty) |

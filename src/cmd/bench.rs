@@ -404,3 +404,22 @@ pub fn config_begin(config: &Path) -> f64 {
         })
         .unwrap_or(0.0)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_trace_ends_one_step_after_its_last_row() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("trace.csv");
+        std::fs::write(&p, "step,time\n0,30.0\n1,30.5\n2,31.0\n").unwrap();
+        assert_eq!(trace_end(&p).unwrap(), (31.5, 0.5));
+        std::fs::write(&p, "step,time\n").unwrap();
+        assert!(trace_end(&p).unwrap_err().to_string().contains("no steps"));
+        let cfg = dir.path().join("a.sumocfg");
+        std::fs::write(&cfg, "<time><begin value=\"12\"/></time>").unwrap();
+        assert_eq!(config_begin(&cfg), 12.0);
+        assert_eq!(config_begin(&dir.path().join("none")), 0.0);
+    }
+}
