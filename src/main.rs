@@ -30,7 +30,7 @@ enum Command {
     /// Draw the paper's figures (PNG) from the CSVs of `eval` or a SUMO run in DIR.
     Plot(cmd::plot::PlotArgs),
     /// Run a plan: configs × demands × seeds × policies × SUMO options (or rates × seeds ×
-    /// policies on the cell road and the grid), one worker process per run. DIR/results.csv
+    /// policies on the cell road and the grid) on persistent worker processes. DIR/results.csv
     /// gets one row per run as it finishes; running again skips the runs already ok.
     Batch(cli_args::Batch),
     /// Combine the results.csv of shards of one plan into OUT/results.csv.
@@ -52,6 +52,9 @@ enum Command {
     /// Check what the co-simulation needs (Python, the venv, libsumo, SUMO, system libraries,
     /// a display) and say what to install.
     Doctor(cmd::doctor::DoctorArgs),
+    /// A persistent batch worker: runs the requests of `goalcom batch` on stdin (internal).
+    #[command(name = "batch-worker", hide = true)]
+    BatchWorker,
 }
 
 /// Runs the command and returns its report.
@@ -68,6 +71,10 @@ fn dispatch(command: Command) -> goalcom::error::Result<Box<dyn Report>> {
         Command::Demo(a) => Box::new(a.run()?),
         Command::Bench(a) => Box::new(a.run()?),
         Command::Doctor(a) => Box::new(a.run()?),
+        Command::BatchWorker => {
+            goalcom::batch::worker::serve()?;
+            Box::new(cmd::report::Text(String::new()))
+        }
     })
 }
 
