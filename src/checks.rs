@@ -16,6 +16,14 @@ pub fn positive(key: &str, x: f64) -> Result<()> {
     Ok(())
 }
 
+/// A finite number ≥ 0.
+pub fn non_negative(key: &str, x: f64) -> Result<()> {
+    if !(x.is_finite() && x >= 0.0) {
+        return Err(bad(key, format!("{x} is not a number ≥ 0")));
+    }
+    Ok(())
+}
+
 /// Every reward a finite number.
 pub fn finite(key: &str, values: &[f64]) -> Result<()> {
     if values.iter().any(|x| !x.is_finite()) {

@@ -49,6 +49,19 @@ pub struct EgoState {
     pub v_s: f64,
     /// Lateral velocity (m/step).
     pub v_d: f64,
+    /// Length of the EV's body (m; 0 with `width` 0: a point). The body spans `s − length ..=
+    /// s` along the path (`s` is the front bumper, SUMO's vehicle position) and `d ± width/2`.
+    pub length: f64,
+    /// Width of the EV's body (m).
+    pub width: f64,
+}
+
+impl EgoState {
+    /// Has the world given the EV a body (a point otherwise)?
+    #[inline]
+    pub fn has_body(&self) -> bool {
+        self.length > 0.0 || self.width > 0.0
+    }
 }
 
 /// One detected object.
@@ -264,9 +277,8 @@ mod tests {
     fn ev(s: f64, v_s: f64) -> EgoState {
         EgoState {
             s,
-            d: 0.0,
             v_s,
-            v_d: 0.0,
+            ..EgoState::default()
         }
     }
 

@@ -15,9 +15,10 @@ use crate::agent::learning::Policy;
 use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
 use crate::error::Result;
-use crate::frame::{self, Detection, EgoState, SemanticFrame};
+use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame};
 use crate::message::MessageConfig;
 use crate::metrics::min_option;
+use crate::metrics::severity::{self, Body};
 
 /// Everything the pipeline needs from a world's config, resolved once.
 #[derive(Clone, Debug)]
@@ -54,6 +55,13 @@ pub struct Rules {
     pub step_seconds: f64,
     /// The city's state space.
     pub city_states: CityStates,
+    /// The EV's body where the world's frames give it none (grid: `road.ev_length`,
+    /// `road.ev_width`; a point on the cell road).
+    pub body: Body,
+    /// A step whose body-to-person distance falls below this is a close pass (m).
+    pub close_pass_distance: f64,
+    /// An encounter whose time-to-collision falls below this is a conflict (s).
+    pub conflict_ttc: f64,
 }
 
 impl Rules {
@@ -117,6 +125,52 @@ impl Rules {
                             && below(frame::min_judged(ev, known, v))
                     }),
             ),
+            ..Judgement::default()
+        }
+    }
+
+    /// The severity of a move of `speed` metres against every person in `truth`
+    /// ([`crate::metrics::severity`]): the smallest body-to-person distance during the step,
+    /// whether it is a close pass, and the smallest time-to-collision (s); the ids of the
+    /// persons whose TTC is below the conflict threshold go into `conflicting` (cleared first).
+    /// Like D_min, a standing EV (with `standing_is_safe`) is not judged: a person who walks up
+    /// to it is yielded to.
+    pub fn severity(
+        &self,
+        ev: &EgoState,
+        truth: &[Detection],
+        speed: f64,
+        conflicting: &mut Vec<u64>,
+    ) -> Judgement {
+        let body = if ev.has_body() {
+            Body {
+                length: ev.length,
+                width: ev.width,
+            }
+        } else {
+            self.body
+        };
+        conflicting.clear();
+        let (mut closest, mut ttc): (Option<f64>, Option<f64>) = (None, None);
+        let judged = !(self.standing_is_safe && speed == 0.0);
+        for o in truth
+            .iter()
+            .filter(|o| judged && o.class != ObjectClass::FreeSpace)
+        {
+            let r = (o.s - ev.s, o.d - ev.d);
+            let u = (o.v_s - speed, o.v_d);
+            closest = min_option(closest, Some(severity::closest_approach(&body, r, u)));
+            let t = severity::time_to_collision(&body, r, u).map(|t| t * self.step_seconds);
+            if t.is_some_and(|t| t < self.conflict_ttc) {
+                conflicting.push(o.id);
+            }
+            ttc = min_option(ttc, t);
+        }
+        Judgement {
+            min_body_distance: closest,
+            close_pass: closest.is_some_and(|d| d < self.close_pass_distance),
+            min_ttc: ttc,
+            ..Judgement::default()
         }
     }
 
@@ -159,6 +213,15 @@ pub struct Judgement {
     /// An observed violation that no speed would have avoided (frame worlds; None on the cell
     /// road, which does not judge it).
     pub unavoidable: Option<bool>,
+    /// Frame worlds: the smallest distance between the EV's body and any person during the
+    /// move (both at constant velocity; [`crate::metrics::severity::closest_approach`]).
+    pub min_body_distance: Option<f64>,
+    /// Frame worlds: `min_body_distance` fell below the close-pass threshold.
+    pub close_pass: bool,
+    /// Frame worlds: the smallest time-to-collision with any person at the step's start (s).
+    pub min_ttc: Option<f64>,
+    /// Frame worlds: conflicts (encounters with TTC below the threshold) that began this step.
+    pub conflicts: u32,
 }
 
 /// What the city sees at the start of a step.
@@ -180,6 +243,9 @@ pub enum CityChoice {
     Table(CityAction),
     /// Exactly these objects (`cpm`, `periodic`).
     Objects(Vec<Detection>),
+    /// Full transmission: every object the city's sensors see this step, ahead of the EV or
+    /// not, in range or not (the paper's baseline of Figs. 5 and 11).
+    Full,
 }
 
 impl CityChoice {
@@ -188,7 +254,7 @@ impl CityChoice {
         match self {
             CityChoice::Table(a) => *a,
             CityChoice::Objects(o) if o.is_empty() => CityAction::None,
-            CityChoice::Objects(_) => CityAction::All,
+            CityChoice::Objects(_) | CityChoice::Full => CityAction::All,
         }
     }
 }
@@ -200,7 +266,7 @@ pub struct Transmission {
     pub tx: u32,
     /// Free-space reports the city sent (None where the world has none).
     pub free: Option<u32>,
-    /// Pedestrians full transmission would have sent.
+    /// Objects full transmission would have sent: every object the city's sensors see.
     pub full: u32,
     /// Objects delivered to the EV this step (None: no channel).
     pub rx: Option<u32>,
@@ -312,6 +378,16 @@ impl<P: Policy> CityPolicy for P {
     }
 }
 
+/// The `full` baseline's city: all sensor data, every step ([`CityChoice::Full`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FullCity;
+
+impl CityPolicy for FullCity {
+    fn decide(&mut self, _input: &CityInput) -> CityChoice {
+        CityChoice::Full
+    }
+}
+
 impl CityPolicy for CpmCity {
     fn decide(&mut self, input: &CityInput) -> CityChoice {
         CityChoice::Objects(CpmCity::decide(self, input.now, input.seen))
@@ -347,7 +423,7 @@ pub struct StepRecord {
     pub in_city_range: bool,
     /// Pedestrians the city sent.
     pub tx_objects: u32,
-    /// Pedestrians full transmission would have sent.
+    /// Objects full transmission would have sent (everything the city's sensors see).
     pub full_objects: u32,
     /// Bytes of the city's message.
     pub tx_bytes: u32,
@@ -384,7 +460,7 @@ pub struct Totals {
     pub return_city: f64,
     /// Pedestrians sent.
     pub tx_objects: u64,
-    /// Pedestrians full transmission would have sent.
+    /// Objects full transmission would have sent (everything the city's sensors saw).
     pub full_objects: u64,
     /// Bytes sent.
     pub tx_bytes: u64,
@@ -417,6 +493,16 @@ pub struct Extended {
     pub lost_objects: u64,
     /// Free-space reports sent.
     pub free_space_reports: u64,
+    /// Metres driven.
+    pub distance_m: f64,
+    /// Steps with a close pass (body-to-person distance below the threshold).
+    pub close_passes: u32,
+    /// Conflicts: encounters whose TTC fell below the threshold.
+    pub conflicts: u32,
+    /// The smallest TTC of the run (s).
+    pub min_ttc: Option<f64>,
+    /// The smallest body-to-person distance of the run (m).
+    pub min_body_distance: Option<f64>,
 }
 
 impl Totals {
@@ -443,6 +529,11 @@ impl Totals {
             e.rx_objects += r.rx_objects.unwrap_or(0) as u64;
             e.lost_objects += r.lost_objects.unwrap_or(0) as u64;
             e.free_space_reports += r.free_space.unwrap_or(0) as u64;
+            e.distance_m += r.speed;
+            e.close_passes += j.close_pass as u32;
+            e.conflicts += j.conflicts;
+            e.min_ttc = min_option(e.min_ttc, j.min_ttc);
+            e.min_body_distance = min_option(e.min_body_distance, j.min_body_distance);
         }
     }
 

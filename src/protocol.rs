@@ -14,7 +14,7 @@ use crate::agent::vehicle;
 use crate::domain::CityAction;
 use crate::error::{Error, Result};
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
-use crate::pipeline::{run_episode, CityPolicy, Rules, StepRecord, Totals, World};
+use crate::pipeline::{run_episode, CityPolicy, FullCity, Rules, StepRecord, Totals, World};
 use crate::seed::derive;
 use crate::world::WorldKind;
 use itertools::iproduct;
@@ -221,8 +221,8 @@ pub fn train_in<C: Learnable, W: Resettable>(cfg: &C, seed: u64, world: &mut W) 
     })
 }
 
-/// The vehicle and city of a baseline or of a learned pair, as fixed tables. Refuses the
-/// standard city baselines (they are no table: see [`city_of`]).
+/// The vehicle and city of a baseline or of a learned pair, as fixed tables. Refuses `full`
+/// and the standard city baselines (they are no table: see [`pair_of`]).
 pub fn tables(
     kind: PolicyKind,
     rules: &Rules,
@@ -235,17 +235,17 @@ pub fn tables(
             .cloned()
             .ok_or_else(|| Error::input("--policy", "learned needs a policy file (policy.json)")),
         PolicyKind::Optimal => Ok((rule, TablePolicy(cs.in_range_rule(CityAction::Nearest)))),
-        PolicyKind::Full => Ok((rule, TablePolicy(cs.in_range_rule(CityAction::All)))),
         PolicyKind::Silent => Ok((rule, TablePolicy(vec![CityAction::None.index(); cs.len()]))),
-        PolicyKind::Cpm | PolicyKind::Periodic => Err(Error::input(
+        PolicyKind::Full | PolicyKind::Cpm | PolicyKind::Periodic => Err(Error::input(
             format!("--policy {}", kind.name()),
             "a standard city is no table",
         )),
     }
 }
 
-/// The (vehicle, city) of a policy kind: tables, or a standard city with the Table 1 vehicle
-/// (or the learned pair's vehicle, if given) where the world has detections for it.
+/// The (vehicle, city) of a policy kind: tables; full transmission ([`FullCity`]) with the
+/// Table 1 vehicle; or a standard city with the Table 1 vehicle (or the learned pair's
+/// vehicle, if given) where the world has detections for it.
 pub fn pair_of(
     kind: PolicyKind,
     rules: &Rules,
@@ -266,6 +266,7 @@ pub fn pair_of(
             };
             Ok((vehicle, city_of(kind, cfg, step_seconds)))
         }
+        PolicyKind::Full => Ok((TablePolicy(vehicle::table1()), Box::new(FullCity))),
         _ => {
             let (v, c) = tables(kind, rules, learned)?;
             Ok((v, Box::new(c)))

@@ -12,7 +12,7 @@ fn words(text: &str) -> Vec<&str> {
 use goalcom::batch::axes::default_p_enter;
 use goalcom::grid::config::GridConfig;
 use goalcom::metrics::PolicyKind;
-use goalcom::protocol::{run_one, tables, train, Density, Learnable, RunKey};
+use goalcom::protocol::{pair_of, run_one, train, Density, Learnable, RunKey};
 use goalcom::world::WorldKind;
 
 #[test]
@@ -24,7 +24,7 @@ fn the_default_channel_passes_every_report_through_unchanged() {
     let learned = (t.vehicle.greedy_table(), t.city.greedy_table());
     let rules = cfg.rules();
     for kind in [PolicyKind::Learned, PolicyKind::Optimal, PolicyKind::Full] {
-        let (mut vehicle, mut city) = tables(kind, &rules, Some(&learned)).unwrap();
+        let (mut vehicle, mut city) = pair_of(kind, &rules, Some(&learned), None).unwrap();
         for (p_enter, seed) in [(0.35, 1), (0.45, 2)] {
             let key = RunKey {
                 policy: kind,
@@ -34,7 +34,7 @@ fn the_default_channel_passes_every_report_through_unchanged() {
                 },
                 seed,
             };
-            let (stats, trace) = run_one(&cfg, &rules, &key, &mut vehicle, &mut city).unwrap();
+            let (stats, trace) = run_one(&cfg, &rules, &key, &mut vehicle, city.as_mut()).unwrap();
             assert!(trace
                 .iter()
                 .all(|s| s.rx_objects == Some(s.tx_objects) && s.lost_objects == Some(0)));

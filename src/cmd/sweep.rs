@@ -191,6 +191,7 @@ pub fn lambda_dir(lambda: f64) -> String {
 
 /// The config a sweep starts from, of either world.
 #[derive(Clone)]
+#[allow(clippy::large_enum_variant)] // one per sweep
 enum Base {
     Grid(GridConfig),
     Line(LineConfig),

@@ -33,7 +33,7 @@ use crate::grid::config::GridConfig;
 use crate::metrics::pool::pool;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::pipeline::Rules;
-use crate::protocol::{run_one, tables, Density, RunKey};
+use crate::protocol::{pair_of, run_one, Density, RunKey};
 use itertools::iproduct;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -156,8 +156,8 @@ pub fn run(a: &SweepChannelArgs) -> Result<Vec<ChannelRow>> {
         .map(|(c, key)| {
             let cfg = &cells[*c].2;
             let rules = Rules::from(cfg);
-            let (mut v, mut city) = tables(key.policy, &rules, Some(&learned))?;
-            let (totals, _) = run_one(cfg, &rules, key, &mut v, &mut city)?;
+            let (mut v, mut city) = pair_of(key.policy, &rules, Some(&learned), None)?;
+            let (totals, _) = run_one(cfg, &rules, key, &mut v, city.as_mut())?;
             Ok((
                 *c,
                 SummaryRow::of_run(

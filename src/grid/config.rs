@@ -86,6 +86,20 @@ pub struct GridRoadConfig {
     pub step_cap: u32,
     /// Seconds per step (default 1.0; speeds are in m per step).
     pub step_seconds: f64,
+    /// Length of the EV's body in metres, behind its position `s` (its front bumper): what
+    /// the severity measures (close passes, time-to-collision) are taken against (default 5:
+    /// SUMO's default passenger car). 0 with `ev_width` 0 is a point. SUMO runs take the body
+    /// from the EV's vType where the co-simulation gives it.
+    pub ev_length: f64,
+    /// Width of the EV's body in metres, centred on its path (default 1.8: SUMO's default
+    /// passenger car).
+    pub ev_width: f64,
+    /// A step whose smallest body-to-person distance is below this many metres is a close
+    /// pass (default 1).
+    pub close_pass_distance: f64,
+    /// An encounter with a person whose time-to-collision falls below this many seconds is a
+    /// conflict (default 1.5: the SSAM default; see `crate::metrics::severity`).
+    pub conflict_ttc: f64,
 }
 
 impl Default for GridRoadConfig {
@@ -103,6 +117,10 @@ impl Default for GridRoadConfig {
             standing_is_safe: true,
             step_cap: 2000,
             step_seconds: 1.0,
+            ev_length: 5.0,
+            ev_width: 1.8,
+            close_pass_distance: 1.0,
+            conflict_ttc: 1.5,
         }
     }
 }
@@ -318,7 +336,10 @@ impl GridConfig {
         }
         positive("road.onboard_range", r.onboard_range)?;
         positive("road.d_min", r.d_min)?;
-        Ok(())
+        checks::non_negative("road.ev_length", r.ev_length)?;
+        checks::non_negative("road.ev_width", r.ev_width)?;
+        positive("road.close_pass_distance", r.close_pass_distance)?;
+        positive("road.conflict_ttc", r.conflict_ttc)
     }
 
     /// Checks every value; the error names the key.
@@ -387,6 +408,8 @@ mod tests {
             ),
             ("[road]\nwalk_speed = [1.0, 0.5]\n", "road.walk_speed"),
             ("[road]\np_crosswalk = 1.5\n", "road.p_crosswalk"),
+            ("[road]\nev_length = -1.0\n", "road.ev_length"),
+            ("[road]\nconflict_ttc = 0.0\n", "road.conflict_ttc"),
             ("[training]\np_enter = [0.0, 2.0]\n", "training.p_enter"),
             ("[vehicle]\nnear = 9.0\n", "vehicle.near/far"),
             ("[channel]\nloss = 1.5\n", "channel.loss"),

@@ -146,6 +146,8 @@ impl GridEnv {
             d: 0.0,
             v_s: self.v,
             v_d: 0.0,
+            length: self.cfg.ev_length,
+            width: self.cfg.ev_width,
         }
     }
 

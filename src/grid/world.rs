@@ -10,6 +10,7 @@ use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::Result;
 use crate::frame::{self, Detection};
 use crate::frames::Frames;
+use crate::metrics::severity::Body;
 use crate::pipeline::{Advance, CityChoice, Ending, Rules, Sight, Transmission, World};
 use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
 use crate::road::config::CityObjective;
@@ -45,6 +46,12 @@ impl From<&GridConfig> for Rules {
             message: cfg.message.clone(),
             step_seconds: cfg.road.step_seconds,
             city_states: CityStates::new(cfg.city.buckets.clone()),
+            body: Body {
+                length: cfg.road.ev_length,
+                width: cfg.road.ev_width,
+            },
+            close_pass_distance: cfg.road.close_pass_distance,
+            conflict_ttc: cfg.road.conflict_ttc,
         }
     }
 }
@@ -125,6 +132,7 @@ impl Resettable for GridWorld {
     fn reset(&mut self, density: Density, seeds: RunSeeds) -> Result<()> {
         self.env.reset(density.p_enter, seeds.world)?;
         self.channel.reset(seeds.channel);
+        self.frames.begin_run();
         Ok(())
     }
 }

@@ -2,6 +2,7 @@
 //! order of [`SummaryRow`] and [`TraceRow`] is a public contract (docs/outputs.md).
 
 pub mod pool;
+pub mod severity;
 
 use crate::pipeline::{StepRecord, Totals};
 use crate::protocol::Density;
@@ -134,6 +135,19 @@ pub struct SummaryRow {
     pub lost_objects: Option<u64>,
     /// Free-space reports the city sent (grid and SUMO; empty on the cell road).
     pub free_space_reports: Option<u64>,
+    /// Extension (grid, SUMO): metres driven (empty on the cell road, which counts cells).
+    pub distance_m: Option<f64>,
+    /// Extension (grid, SUMO): steps whose smallest distance between the EV's body and a
+    /// person fell below `road.close_pass_distance` (1 m).
+    pub close_passes: Option<u32>,
+    /// Extension (grid, SUMO): the smallest time-to-collision between the EV's body and any
+    /// person, both at constant velocity (s; empty if no course ever converged).
+    pub min_ttc: Option<f64>,
+    /// Extension (grid, SUMO): encounters with a person whose TTC fell below
+    /// `road.conflict_ttc` (1.5 s), each counted once.
+    pub conflicts: Option<u32>,
+    /// Extension (grid, SUMO): the smallest distance between the EV's body and any person (m).
+    pub min_body_distance: Option<f64>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.
@@ -187,6 +201,11 @@ impl SummaryRow {
             rx_objects: e.map(|e| e.rx_objects),
             lost_objects: e.map(|e| e.lost_objects),
             free_space_reports: e.map(|e| e.free_space_reports),
+            distance_m: e.map(|e| e.distance_m),
+            close_passes: e.map(|e| e.close_passes),
+            min_ttc: e.and_then(|e| e.min_ttc),
+            conflicts: e.map(|e| e.conflicts),
+            min_body_distance: e.and_then(|e| e.min_body_distance),
             ..SummaryRow::default()
         }
     }
@@ -234,6 +253,10 @@ pub fn trace_row<'a>(names: &'a [String], r: &StepRecord) -> TraceRow<'a> {
         rx_objects: r.rx_objects,
         free_space_reports: r.free_space,
         lost_objects: r.lost_objects,
+        body_distance: j.min_body_distance,
+        close_pass: j.unavoidable.map(|_| j.close_pass),
+        ttc: j.min_ttc,
+        conflicts: j.unavoidable.map(|_| j.conflicts),
     }
 }
 
@@ -288,10 +311,20 @@ pub struct TraceRow<'a> {
     /// Free-space reports the city sent (grid and SUMO with `city.free_space_reports`; empty on
     /// the cell road).
     pub free_space_reports: Option<u32>,
+    /// Smallest distance between the EV's body and any person during the move (m; grid and
+    /// SUMO; empty with nobody about).
+    pub body_distance: Option<f64>,
+    /// `body_distance` fell below `road.close_pass_distance` (grid and SUMO).
+    pub close_pass: Option<bool>,
+    /// Smallest time-to-collision with any person at the step's start (s; empty: no course
+    /// converges).
+    pub ttc: Option<f64>,
+    /// Conflicts (encounters with TTC below `road.conflict_ttc`) that began this step.
+    pub conflicts: Option<u32>,
 }
 
-/// Mean over seeds of one policy at one density.
-#[derive(Clone, Debug, PartialEq)]
+/// What a group of runs (one policy at one density or demand) adds up to: one table row.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Aggregate {
     /// Policy name.
     pub policy: String,
@@ -305,10 +338,22 @@ pub struct Aggregate {
     pub arrived: usize,
     /// Mean travel time of the runs that arrived (seconds).
     pub travel_time: Option<f64>,
+    /// Mean steps of the runs that arrived.
+    pub travel_steps: Option<f64>,
+    /// Steps over every run.
+    pub steps: u64,
     /// Objects sent per step.
     pub tx_per_step: f64,
-    /// Objects full transmission would send per step.
+    /// Objects full transmission would send per step (over the same steps).
     pub full_per_step: f64,
+    /// Objects sent.
+    pub tx_objects: u64,
+    /// Objects full transmission would have sent over the same steps.
+    pub full_objects: u64,
+    /// Bytes sent.
+    pub tx_bytes: u64,
+    /// Bytes full transmission would have sent over the same steps.
+    pub full_bytes: u64,
     /// Smallest observed distance over the runs.
     pub min_observed_distance: Option<f64>,
     /// Smallest true distance over the runs.
@@ -317,6 +362,84 @@ pub struct Aggregate {
     pub observed_violations: u64,
     /// True violations, summed.
     pub true_violations: u64,
+    /// True violations while the EV was outside the cameras' range (frame worlds).
+    pub true_violations_outside: Option<u64>,
+    /// Kilometres driven (frame worlds).
+    pub km: Option<f64>,
+    /// Close passes (frame worlds).
+    pub close_passes: Option<u64>,
+    /// Conflicts (frame worlds).
+    pub conflicts: Option<u64>,
+    /// Smallest time-to-collision over the runs (s).
+    pub min_ttc: Option<f64>,
+    /// SUMO's EV–person collisions (SUMO rows).
+    pub sumo_collisions: Option<u64>,
+    /// Those in camera range.
+    pub sumo_collisions_in_range: Option<u64>,
+}
+
+/// `a + b` where either is present.
+fn add_option<T: std::ops::Add<Output = T> + Copy>(a: Option<T>, b: Option<T>) -> Option<T> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x + y),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+impl Aggregate {
+    /// Adds one run.
+    fn add(&mut self, r: &SummaryRow) {
+        self.runs += 1;
+        if let Some(t) = r.travel_time {
+            self.arrived += 1;
+            self.travel_time = add_option(self.travel_time, Some(t));
+            self.travel_steps = add_option(self.travel_steps, Some(r.steps as f64));
+        }
+        self.steps += r.steps as u64;
+        self.tx_objects += r.tx_objects;
+        self.full_objects += r.full_objects;
+        self.tx_bytes += r.tx_bytes;
+        self.full_bytes += r.full_bytes;
+        self.min_observed_distance =
+            min_option(self.min_observed_distance, r.min_observed_distance);
+        self.min_true_distance = min_option(self.min_true_distance, r.min_true_distance);
+        self.observed_violations += r.observed_violations as u64;
+        self.true_violations += r.true_violations as u64;
+        let outside = r
+            .true_violations_in_range
+            .map(|i| (r.true_violations - i) as u64);
+        self.true_violations_outside = add_option(self.true_violations_outside, outside);
+        self.km = add_option(self.km, r.distance_m.map(|m| m / 1000.0));
+        self.close_passes = add_option(self.close_passes, r.close_passes.map(u64::from));
+        self.conflicts = add_option(self.conflicts, r.conflicts.map(u64::from));
+        self.min_ttc = min_option(self.min_ttc, r.min_ttc);
+        let sumo = |c: Option<u32>| c.map(u64::from);
+        self.sumo_collisions = add_option(self.sumo_collisions, sumo(r.sumo_collisions));
+        self.sumo_collisions_in_range = add_option(
+            self.sumo_collisions_in_range,
+            sumo(r.sumo_collisions_in_range),
+        );
+    }
+
+    /// Turns the sums into means.
+    fn finish(mut self) -> Aggregate {
+        let arrived = self.arrived.max(1) as f64;
+        self.travel_time = self.travel_time.map(|t| t / arrived);
+        self.travel_steps = self.travel_steps.map(|t| t / arrived);
+        let steps = self.steps.max(1) as f64;
+        self.tx_per_step = self.tx_objects as f64 / steps;
+        self.full_per_step = self.full_objects as f64 / steps;
+        self
+    }
+
+    /// `count` per kilometre driven ("–" where either is unknown or nothing was driven).
+    pub fn per_km(&self, count: Option<u64>) -> Option<f64> {
+        match (count, self.km) {
+            (Some(n), Some(km)) if km > 0.0 => Some(n as f64 / km),
+            _ => None,
+        }
+    }
 }
 
 /// The smaller of two optional values (a missing one does not count).
@@ -328,129 +451,134 @@ pub fn min_option<T: PartialOrd + Copy>(a: Option<T>, b: Option<T>) -> Option<T>
     }
 }
 
-/// Groups summary rows by (policy, p_enter, p_exit), in order of first appearance.
-pub fn aggregate(rows: &[SummaryRow]) -> Vec<Aggregate> {
-    let mut out: Vec<(Aggregate, f64, u64)> = Vec::new();
-    for r in rows {
-        let i = match out.iter().position(|(a, _, _)| {
-            a.policy == r.policy && a.p_enter == r.p_enter && a.p_exit == r.p_exit
-        }) {
+/// Groups keyed rows by key, in order of first appearance.
+fn group<'a, K: PartialEq>(
+    rows: impl IntoIterator<Item = (K, &'a SummaryRow)>,
+) -> Vec<(K, Aggregate)> {
+    let mut out: Vec<(K, Aggregate)> = Vec::new();
+    for (k, r) in rows {
+        let i = match out.iter().position(|(g, _)| *g == k) {
             Some(i) => i,
             None => {
-                out.push((
-                    Aggregate {
-                        policy: r.policy.clone(),
-                        p_enter: r.p_enter,
-                        p_exit: r.p_exit,
-                        runs: 0,
-                        arrived: 0,
-                        travel_time: None,
-                        tx_per_step: 0.0,
-                        full_per_step: 0.0,
-                        min_observed_distance: None,
-                        min_true_distance: None,
-                        observed_violations: 0,
-                        true_violations: 0,
-                    },
-                    0.0,
-                    0,
-                ));
+                let a = Aggregate {
+                    policy: r.policy.clone(),
+                    p_enter: r.p_enter,
+                    p_exit: r.p_exit,
+                    ..Aggregate::default()
+                };
+                out.push((k, a));
                 out.len() - 1
             }
         };
-        let (a, time_sum, steps) = &mut out[i];
-        a.runs += 1;
-        if let Some(t) = r.travel_time {
-            a.arrived += 1;
-            *time_sum += t;
-        }
-        *steps += r.steps as u64;
-        a.tx_per_step += r.tx_objects as f64;
-        a.full_per_step += r.full_objects as f64;
-        a.min_observed_distance = min_option(a.min_observed_distance, r.min_observed_distance);
-        a.min_true_distance = min_option(a.min_true_distance, r.min_true_distance);
-        a.observed_violations += r.observed_violations as u64;
-        a.true_violations += r.true_violations as u64;
+        out[i].1.add(r);
     }
-    out.into_iter()
-        .map(|(mut a, time_sum, steps)| {
-            a.travel_time = (a.arrived > 0).then(|| time_sum / a.arrived as f64);
-            a.tx_per_step /= steps.max(1) as f64;
-            a.full_per_step /= steps.max(1) as f64;
-            a
-        })
-        .collect()
+    out.into_iter().map(|(k, a)| (k, a.finish())).collect()
+}
+
+/// Groups summary rows by (policy, p_enter, p_exit), in order of first appearance.
+pub fn aggregate(rows: &[SummaryRow]) -> Vec<Aggregate> {
+    group(
+        rows.iter()
+            .map(|r| ((r.policy.clone(), r.p_enter, r.p_exit), r)),
+    )
+    .into_iter()
+    .map(|(_, a)| a)
+    .collect()
 }
 
 fn cell(x: Option<f64>) -> String {
     x.map(|v| format!("{v:.1}")).unwrap_or_else(|| "–".into())
 }
 
-/// A markdown table of aggregates.
+fn cell2(x: Option<f64>) -> String {
+    x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "–".into())
+}
+
+/// `part` as a percentage of `whole` ("–" if whole is 0).
+pub fn percent(part: u64, whole: u64) -> String {
+    if whole == 0 {
+        return "–".into();
+    }
+    let p = 100.0 * part as f64 / whole as f64;
+    if p < 10.0 {
+        format!("{p:.2} %")
+    } else {
+        format!("{p:.1} %")
+    }
+}
+
+/// The columns both tables share after the group's own: transmissions against full over the
+/// same steps, distances and violations, and the severity measures per km.
+const SHARED_HEADER: &str = "objects/step | full objects/step | objects vs full | bytes vs full | min true distance (m) | observed violations | true violations (outside camera range) | km | true violations/km | close passes/km | conflicts/km | min TTC (s)";
+
+fn shared_cells(a: &Aggregate) -> String {
+    format!(
+        "{:.3} | {:.3} | {} | {} | {} | {} | {} ({}) | {} | {} | {} | {} | {}",
+        a.tx_per_step,
+        a.full_per_step,
+        percent(a.tx_objects, a.full_objects),
+        percent(a.tx_bytes, a.full_bytes),
+        cell(a.min_true_distance),
+        a.observed_violations,
+        a.true_violations,
+        a.true_violations_outside
+            .map_or_else(|| "–".into(), |n| n.to_string()),
+        cell2(a.km),
+        cell2(a.per_km(Some(a.true_violations))),
+        cell2(a.per_km(a.close_passes)),
+        cell2(a.per_km(a.conflicts)),
+        cell(a.min_ttc),
+    )
+}
+
+fn separator(columns: usize) -> String {
+    format!("|{}\n", "---|".repeat(columns))
+}
+
+/// A markdown table of aggregates. Travel times are in steps on the cell road (rows with a
+/// P_exit), in seconds elsewhere.
 pub fn markdown_table(aggs: &[Aggregate]) -> String {
-    let mut s = String::from(
-        "| policy | p_enter | p_exit | runs | arrived | mean travel time (s) | tx objects/step | full objects/step | min observed distance | min true distance | observed violations | true violations |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    let line = aggs.iter().any(|a| a.p_exit.is_some());
+    let unit = if line { "steps" } else { "s" };
+    let mut s = format!(
+        "| policy | p_enter | p_exit | runs | arrived | mean travel time ({unit}) | {SHARED_HEADER} |\n"
     );
+    s.push_str(&separator(6 + SHARED_HEADER.split('|').count()));
+    let dash = |p: Option<f64>| p.map(|p| p.to_string()).unwrap_or_else(|| "–".into());
     for a in aggs {
+        let time = if line { a.travel_steps } else { a.travel_time };
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} |\n",
             a.policy,
-            a.p_enter
-                .map(|p| p.to_string())
-                .unwrap_or_else(|| "–".into()),
-            a.p_exit
-                .map(|p| p.to_string())
-                .unwrap_or_else(|| "–".into()),
+            dash(a.p_enter),
+            dash(a.p_exit),
             a.runs,
             a.arrived,
-            cell(a.travel_time),
-            a.tx_per_step,
-            a.full_per_step,
-            cell(a.min_observed_distance),
-            cell(a.min_true_distance),
-            a.observed_violations,
-            a.true_violations
+            cell(time),
+            shared_cells(a),
         ));
     }
     s
 }
 
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of
-/// first appearance: means over seeds, sums of violations and SUMO collisions.
+/// first appearance: means over seeds, sums of violations and SUMO collisions, rates per km.
 pub fn sumo_markdown_table(rows: &[(String, SummaryRow)]) -> String {
-    let mut groups: Vec<(String, String, Vec<&SummaryRow>)> = Vec::new();
-    for (label, r) in rows {
-        match groups.iter_mut().find(|g| g.0 == r.policy && &g.1 == label) {
-            Some(g) => g.2.push(r),
-            None => groups.push((r.policy.clone(), label.clone(), vec![r])),
-        }
-    }
-    let mut s = String::from(
-        "| policy | demand | runs | arrived | mean travel time (s) | tx objects/step | full objects/step | min observed distance (m) | min true distance (m) | observed violations | true violations | SUMO collisions (in camera range) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    let groups = group(rows.iter().map(|(label, r)| ((r.policy.clone(), label), r)));
+    let mut s = format!(
+        "| policy | demand | runs | arrived | mean travel time (s) | {SHARED_HEADER} | SUMO collisions (in camera range) | SUMO collisions/km |\n"
     );
-    for (policy, label, rs) in groups {
-        let arrived: Vec<f64> = rs.iter().filter_map(|r| r.travel_time).collect();
-        let steps: u64 = rs.iter().map(|r| r.steps as u64).sum::<u64>().max(1);
-        let tx: u64 = rs.iter().map(|r| r.tx_objects).sum();
-        let full: u64 = rs.iter().map(|r| r.full_objects).sum();
-        let min = |f: &dyn Fn(&SummaryRow) -> Option<f64>| {
-            rs.iter().filter_map(|r| f(r)).reduce(f64::min)
-        };
+    s.push_str(&separator(7 + SHARED_HEADER.split('|').count()));
+    for ((policy, label), a) in groups {
         s.push_str(&format!(
-            "| {policy} | {label} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} | {} ({}) |\n",
-            rs.len(),
-            arrived.len(),
-            cell((!arrived.is_empty()).then(|| arrived.iter().sum::<f64>() / arrived.len() as f64)),
-            tx as f64 / steps as f64,
-            full as f64 / steps as f64,
-            cell(min(&|r| r.min_observed_distance)),
-            cell(min(&|r| r.min_true_distance)),
-            rs.iter().map(|r| r.observed_violations).sum::<u32>(),
-            rs.iter().map(|r| r.true_violations).sum::<u32>(),
-            rs.iter().filter_map(|r| r.sumo_collisions).sum::<u32>(),
-            rs.iter()
-                .filter_map(|r| r.sumo_collisions_in_range)
-                .sum::<u32>(),
+            "| {policy} | {label} | {} | {} | {} | {} | {} ({}) | {} |\n",
+            a.runs,
+            a.arrived,
+            cell(a.travel_time),
+            shared_cells(&a),
+            a.sumo_collisions.unwrap_or(0),
+            a.sumo_collisions_in_range.unwrap_or(0),
+            cell2(a.per_km(a.sumo_collisions)),
         ));
     }
     s

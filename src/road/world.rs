@@ -10,6 +10,7 @@ use crate::agent::standard::StandardCityConfig;
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
 use crate::frame::Detection;
+use crate::metrics::severity::Body;
 use crate::pipeline::{Advance, CityChoice, Ending, Judgement, Rules, Sight, Transmission, World};
 use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
 use crate::seed::derive;
@@ -40,6 +41,9 @@ impl From<&LineConfig> for Rules {
             message: cfg.message.clone(),
             step_seconds: cfg.road.step_seconds,
             city_states: CityStates::new(cfg.city.buckets.iter().map(|&b| b as f64).collect()),
+            body: Body::default(), // severity is a frame worlds' measure
+            close_pass_distance: 1.0,
+            conflict_ttc: 1.5,
         }
     }
 }
@@ -90,19 +94,25 @@ impl<F: CellField> World for LineWorld<F> {
 
     #[inline]
     fn transmit(&mut self, choice: &CityChoice, _rules: &Rules) -> Result<Transmission> {
-        let CityChoice::Table(action) = *choice else {
-            return Err(Error::input(
-                "--policy",
-                "cpm and periodic need detections with ids: use the grid or SUMO",
-            ));
+        let action = match choice {
+            CityChoice::Table(action) => Some(*action),
+            CityChoice::Full => None,
+            CityChoice::Objects(_) => {
+                return Err(Error::input(
+                    "--policy",
+                    "cpm and periodic need detections with ids: use the grid or SUMO",
+                ))
+            }
         };
         let (tx, received) = match (action, self.seen) {
-            (_, None) | (CityAction::None, _) => (0, None),
-            (CityAction::Nearest, Some(d)) => (1, Some(d)),
-            (CityAction::All, Some(d)) => (self.env.city_count(), Some(d)),
+            (None, _) => (self.env.city_count_all(), self.seen),
+            (_, None) | (Some(CityAction::None), _) => (0, None),
+            (Some(CityAction::Nearest), Some(d)) => (1, Some(d)),
+            (Some(CityAction::All), Some(d)) => (self.env.city_count(), Some(d)),
         };
-        let full = if self.measure && self.zone == Zone::In {
-            self.env.city_count()
+        // The paper's full transmission: every pedestrian the city sees, every step.
+        let full = if self.measure {
+            self.env.city_count_all()
         } else {
             0
         };
@@ -141,6 +151,7 @@ impl<F: CellField> World for LineWorld<F> {
                 observed_violation: out.observed_violation,
                 true_violation: out.true_violation,
                 unavoidable: None,
+                ..Judgement::default()
             },
             pedestrians_in_range: None,
             ending: Ending::of(out.terminated, out.truncated),

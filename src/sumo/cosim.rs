@@ -168,6 +168,7 @@ impl Projector {
             d: r.d,
             v_s: v_s * self.horizon,
             v_d: v_d * self.horizon,
+            ..EgoState::default()
         }
     }
 }
