@@ -7,7 +7,8 @@
 //! seed 1). The learned pair is therefore much *faster* than the optimal expected policy
 //! (mean 102 s vs 213 s at 0.35, 124 s vs 266 s at 0.45, seed 1), with no observed violation
 //! but a few true ones outside the cameras' range. The two claims this breaks (vehicle equal
-//! to Table 1 in S0; travel time within 2% of optimal) are in the ignored test below.
+//! to Table 1 in S0; travel time within 2% of optimal) are asserted the other way round in
+//! the last test; `tests/reproduce.rs` has the variant that reproduces them.
 //!
 //! "At most one pedestrian per step" holds except in city state `in:d<=2`, where the nearest
 //! pedestrian is within the EV's own 2 m sensor range, so sending changes nothing for the EV:
@@ -17,7 +18,7 @@
 mod common;
 
 use goalcom::agent::vehicle;
-use goalcom::domain::{CityAction, Zone};
+use goalcom::domain::{CityAction, VehicleAction, Zone};
 use goalcom::grid::config::GridConfig;
 use goalcom::metrics::{aggregate, PolicyKind, SummaryRow};
 use goalcom::protocol::{evaluate, train, Density, Learnable, Trained};
@@ -145,12 +146,15 @@ fn learned_pair_is_safe_sparing_and_fast_for_seeds_1_to_5() {
     }
 }
 
-/// The two claims that do not reproduce (see the module docs for the measured numbers).
+/// What is true at the paper's values instead of the two claims that do not reproduce (see the
+/// module docs; `tests/reproduce.rs` has the variant that reproduces them): the vehicle takes
+/// S0 → fast and is much faster than optimal; and over the same steps full transmission (all
+/// sensor data, every step) sends more than 3× the learned city's objects.
 #[test]
-#[ignore = "does not reproduce: the learned vehicle goes fast in S0 and beats optimal by ~50%"]
-fn learned_vehicle_is_table1_and_travel_time_within_2_percent() {
+fn at_the_paper_values_the_vehicle_takes_s0_fast_and_beats_optimal() {
     for (seed, t) in trained_seeds() {
-        assert_eq!(t.vehicle.greedy_table().0, vehicle::table1(), "seed {seed}");
+        let greedy = t.vehicle.greedy_table().0;
+        assert_eq!(greedy[0], VehicleAction::Fast.index(), "seed {seed}");
         let dir = tempfile::tempdir().unwrap();
         let aggs = aggregate(&eval(t, dir.path()));
         for p_enter in [0.35, 0.45] {
@@ -158,11 +162,16 @@ fn learned_vehicle_is_table1_and_travel_time_within_2_percent() {
                 aggs.iter()
                     .find(|a| a.policy == name && a.p_enter == Some(p_enter))
                     .unwrap()
-                    .travel_time
-                    .unwrap()
             };
-            let (tl, to) = (get("learned"), get("optimal"));
-            assert!((tl - to).abs() <= 0.02 * to, "seed {seed}: {tl} vs {to}");
+            let (l, o) = (get("learned"), get("optimal"));
+            let (tl, to) = (l.travel_time.unwrap(), o.travel_time.unwrap());
+            assert!(tl < 0.8 * to, "seed {seed} {p_enter}: {tl} vs {to}");
+            assert!(
+                l.full_objects > 3 * l.tx_objects,
+                "seed {seed} {p_enter}: full {} vs sent {}",
+                l.full_objects,
+                l.tx_objects
+            );
         }
     }
 }

@@ -295,11 +295,14 @@ fn a_rotated_network_gives_the_same_run() {
         "travel_time",
         "arrived",
         "tx_objects",
-        "full_objects",
         "observed_violations",
     ] {
         assert_eq!(a[col], b[col], "{col}");
     }
+    // full_objects counts every camera detection of every step: a person on the edge of what
+    // the cameras see may fall either side of it under rotation (seed 2: one step of 181).
+    let full = |r: &HashMap<String, String>| r["full_objects"].parse::<i64>().unwrap();
+    assert!((full(a) - full(b)).abs() <= 1, "full_objects");
     let (x, y): (f64, f64) = (
         a["min_true_distance"].parse().unwrap(),
         b["min_true_distance"].parse().unwrap(),
@@ -431,9 +434,9 @@ fn sum(rs: &[&Run], col: &str) -> f64 {
 }
 
 /// What the grid-trained pair does in SUMO on the default scenario (issue 4's list). The one
-/// claim that does not reproduce, travel time within 5% of the optimal policy, is checked in
-/// `paper_claim_travel_time_within_5_percent_of_optimal` (ignored; docs/results.md gives the
-/// numbers).
+/// claim that does not reproduce at the paper's values, travel time within 5% of the optimal
+/// policy, is asserted the other way round, and reproduced by the variant, in
+/// `tests/reproduce.rs` (docs/results.md gives the numbers).
 #[test]
 fn learned_grid_policy_in_sumo() {
     let all = default_runs();
@@ -482,31 +485,5 @@ fn learned_grid_policy_in_sumo() {
             );
         }
         assert!(sum(&full, "tx_objects") > sum(&learned, "tx_objects"));
-    }
-}
-
-/// Issue 4 asks for the learned pair's mean travel time to be within 5% of the optimal
-/// policy's. Measured (grid policy of seed 1, seeds 1–5): the learned EV is far *faster* —
-/// normal 51.6 s vs 206.6 s, dense 75.6 s vs 194.6 s — because the grid vehicle learns
-/// S0 → fast (see docs/results.md, "What does not reproduce"). Run with `--ignored` to check
-/// again.
-#[test]
-#[ignore]
-fn paper_claim_travel_time_within_5_percent_of_optimal() {
-    let all = default_runs();
-    for dens in ["normal", "dense"] {
-        let of = |p: &str| -> Vec<_> {
-            all.iter()
-                .filter(|r| r.0 == dens && r.1["policy"] == p)
-                .collect()
-        };
-        let (l, o) = (
-            sum(&of("learned"), "travel_time"),
-            sum(&of("optimal"), "travel_time"),
-        );
-        assert!(
-            (l - o).abs() <= 0.05 * o,
-            "{dens}: learned {l} vs optimal {o}"
-        );
     }
 }

@@ -138,12 +138,6 @@ impl<F: CellField> LineEnv<F> {
         }
     }
 
-    /// Number of pedestrians the city sees anywhere in its cells (ahead of the EV or not).
-    pub fn city_count_all(&mut self) -> u32 {
-        let (from, to) = (self.cfg.city_first, self.cfg.city_last);
-        (from..=to).filter(|&c| self.occupied(c)).count() as u32
-    }
-
     /// Moves the EV `speed` cells (step order items 4–6); `known_nearest` is the distance to
     /// the nearest pedestrian the EV knew of. With `measure`, also finds the true nearest.
     pub fn step(&mut self, speed: u32, known_nearest: Option<u32>, measure: bool) -> MoveOutcome {

@@ -104,15 +104,18 @@ impl<F: CellField> World for LineWorld<F> {
                 ))
             }
         };
+        // Full transmission on the cell road: every pedestrian the city sees ahead of the EV
+        // while it is in range (counting all 5,500 city cells every step would make an
+        // evaluation about ten times slower; docs/outputs.md).
+        let full_now = self.zone == Zone::In;
         let (tx, received) = match (action, self.seen) {
-            (None, _) => (self.env.city_count_all(), self.seen),
-            (_, None) | (Some(CityAction::None), _) => (0, None),
+            (None, Some(d)) if full_now => (self.env.city_count(), Some(d)),
+            (None, _) | (_, None) | (Some(CityAction::None), _) => (0, None),
             (Some(CityAction::Nearest), Some(d)) => (1, Some(d)),
             (Some(CityAction::All), Some(d)) => (self.env.city_count(), Some(d)),
         };
-        // The paper's full transmission: every pedestrian the city sees, every step.
-        let full = if self.measure {
-            self.env.city_count_all()
+        let full = if self.measure && full_now {
+            self.env.city_count()
         } else {
             0
         };
