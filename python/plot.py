@@ -17,14 +17,18 @@ The world of each directory is told from its files:
 Figures (one PNG per kind and world, one panel per density, lowest seed with a learned trace):
   fig_position_<world>.png       EV position vs time, learned/optimal/silent, city range lines
                                  (paper Figs. 4 and 10)
-  fig_transmissions_<world>.png  objects the city sent per step, learned vs full, in-range
-                                 steps shaded (Figs. 5 and 11)
+  fig_transmissions_<world>.png  objects the city sent per step, learned vs what full
+                                 transmission (every object every camera sees, every step)
+                                 would have sent over the same steps of the same run, with the
+                                 reduction printed ("learned sends X % of full's objects");
+                                 in-range steps shaded (Figs. 5 and 11)
   fig_distance_<world>.png       learned min observed/true distance vs time with D_min
                                  (Figs. 6 and 12)
   fig_summary_<world>.png        from summary.csv/results.csv with >= 2 seeds: travel time and
                                  objects per step per policy and density (and bytes per step
                                  when the CSV has tx_bytes); bars = mean, whiskers = min-max
-                                 over seeds
+                                 over seeds; each rate bar is labelled with its share of
+                                 full transmission over the same steps
 
 With --frontier, the input is the `frontier.csv` of `goalcom sweep lambda` (one row per weight
 λ of the city's transmission cost, then one per baseline) and the one figure is
@@ -453,34 +457,36 @@ def bytes_note(values):
     return f", {sum(values) / len(values):,.4g} B/step"
 
 
+def share(part, whole):
+    """`part` as a percentage of `whole`, to three significant digits."""
+    return f"{100.0 * part / whole:.3g} %" if whole else "–"
+
+
+def reduction(tx, full, tx_bytes, full_bytes):
+    """`learned sends X % of full's objects (Y % of its bytes)` over the same steps."""
+    text = f"learned sends {share(sum(tx), sum(full))} of full's objects"
+    if tx_bytes and full_bytes:
+        text += f" ({share(sum(tx_bytes), sum(full_bytes))} of its bytes)"
+    return text + " over the same steps"
+
+
 def fig_transmissions(world, runs, out_dir):
     name, _, _, _ = WORLDS[world]
     fig, axes = panels(len(runs))
     for ax, (key, seed, traces) in zip(axes, runs):
         ref = traces.get("learned") or next(iter(traces.values()))
-        # What full transmission sends: the `full` run if there is one, else what it would
-        # have sent over the learned run's steps.
-        if "full" in traces:
-            full_run, full_label = traces["full"], "full transmission"
-            full, full_bytes = full_run.tx, full_run.tx_bytes
-        else:
-            full_run, full_label = ref, "full transmission (same steps)"
-            full, full_bytes = ref.full, ref.full_bytes
-        shown = [("learned", ref), ("full", full_run)] if "learned" in traces else [("full", full_run)]
+        # What full transmission (all sensor data, every step) would have sent over the same
+        # steps of the same run: the reference run's own `full_objects` column.
+        full_run, full_label = ref, "full, same steps"
+        full, full_bytes = ref.full, ref.full_bytes
+        shown = [("learned", ref)] if "learned" in traces else [("full", full_run)]
         # A run of thousands of steps is unreadable step by step: draw means over blocks of
         # about 1/150 of the run (the totals in the legend are exact).
         width = max(1, max(len(t.time) for _, t in shown) // 150)
         # Each run has its own in-range steps (policies drive at different speeds).
-        ranges = {p: spans(t.time, t.in_range) for p, t in shown}
-        if len(ranges) == 2 and ranges["learned"] == ranges["full"]:
-            for i, (a, b) in enumerate(ranges["learned"]):
-                ax.axvspan(a, b, color="0.88", zorder=0,
-                           label="EV in city range (learned and full)" if i == 0 else None)
-        else:
-            for p, sp in ranges.items():
-                for i, (a, b) in enumerate(sp):
-                    ax.axvspan(a, b, color=COLOURS[p], alpha=0.10, zorder=0,
-                               label=f"{p} EV in city range" if i == 0 else None)
+        for i, (a, b) in enumerate(spans(ref.time, ref.in_range)):
+            ax.axvspan(a, b, color="0.88", zorder=0,
+                       label="EV in city range" if i == 0 else None)
         steps = max(len(full), 1)
         ft, fm = block_means(full_run.time, full, width)
         ax.plot(ft, fm, color=COLOURS["full"], linewidth=0.9, drawstyle="steps-post",
@@ -493,6 +499,9 @@ def fig_transmissions(world, runs, out_dir):
             ax.plot(lt, lm, color=COLOURS["learned"], linewidth=1.4, drawstyle="steps-post",
                     label=f"learned city: {sum(t.tx):,.0f} sent, {sum(t.tx) / n:.3g}/step"
                     + bytes_note(t.tx_bytes))
+            note = "\n" + reduction(t.tx, full, t.tx_bytes, full_bytes)
+        else:
+            note = ""
         ax.set_yscale("symlog", linthresh=0.1, linscale=0.5)
         ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
         ax.set_ylim(bottom=0, top=max(2.0, max(fm + [0.0]) * 3))
@@ -500,9 +509,10 @@ def fig_transmissions(world, runs, out_dir):
         ax.set_xlabel("time (s)")
         ax.set_ylabel("objects sent per step"
                       + (f" (mean over {width} steps)" if width > 1 else "") + ", symlog")
-        ax.set_title(f"{density_label(world, key)}, seed {seed}")
+        ax.set_title(f"{density_label(world, key)}, seed {seed}{note}", fontsize=10)
         ax.grid(True, axis="y", alpha=0.3)
-        legend_below(ax)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=9,
+                  frameon=False)
     title(fig, f"{name}: city transmissions per step")
     return save(fig, out_dir, f"fig_transmissions_{world}.png")
 
@@ -621,7 +631,7 @@ def fig_summary(world, data, out_dir):
     seeds_seen = set()
     for j, p in enumerate(policies):
         xs, t_mean, t_err, o_mean, o_err, notes = [], [], [], [], [], []
-        b_mean, b_err = [], []
+        b_mean, b_err, o_share, b_share = [], [], [], []
         for i, key in enumerate(densities):
             rs = groups.get((key, p))
             if not rs:
@@ -642,12 +652,16 @@ def fig_summary(world, data, out_dir):
             notes.append((x, max(times) if times else 0.0, m if times else 0.0, len(times), len(rs)))
             o_mean.append(pooled)
             o_err.append((pooled - min(per_run), max(per_run) - pooled))
+            full_sum = sum(float(r.get("full_objects") or 0) for r in rs)
+            o_share.append(share(sum(float(r["tx_objects"]) for r in rs), full_sum))
             positive += [v for v in per_run + [pooled] if v > 0]
             if with_bytes:
                 b_run = [float(r["tx_bytes"]) / max(float(r["steps"]), 1.0) for r in rs]
                 b_pool = sum(float(r["tx_bytes"]) for r in rs) / max(sum(float(r["steps"]) for r in rs), 1.0)
                 b_mean.append(b_pool)
                 b_err.append((b_pool - min(b_run), max(b_run) - b_pool))
+                full_b = sum(float(r.get("full_bytes") or 0) for r in rs)
+                b_share.append(share(sum(float(r["tx_bytes"]) for r in rs), full_b))
                 positive_b += [v for v in b_run + [b_pool] if v > 0]
         base = p.split(" ")[0]
         colour = COLOURS.get(p, COLOURS.get(base, "0.5")) if p == base else PALETTE[j % len(PALETTE)]
@@ -659,14 +673,17 @@ def fig_summary(world, data, out_dir):
                 text += f"\n{arrived}/{n} arr."
             ax_t.annotate(text, (x, top), xytext=(0, 3), textcoords="offset points", ha="center",
                           va="bottom", fontsize=7)
-        rate_bars = [(ax_o, o_mean, o_err)] + ([(ax_b, b_mean, b_err)] if with_bytes else [])
-        for ax_r, r_mean, r_err in rate_bars:
+        rate_bars = [(ax_o, o_mean, o_err, o_share)]
+        rate_bars += [(ax_b, b_mean, b_err, b_share)] if with_bytes else []
+        for ax_r, r_mean, r_err, r_share in rate_bars:
             ax_r.bar(xs, r_mean, width * 0.92, color=colour, label=p,
                      yerr=list(zip(*r_err)) if r_err else None, capsize=3, ecolor="0.2")
-            for x, m, (_, hi) in zip(xs, r_mean, r_err):
+            for x, m, (_, hi), sh in zip(xs, r_mean, r_err, r_share):
                 if m > 0:
-                    ax_r.annotate(f"{m:.3g}", (x, m + hi), xytext=(0, 3), textcoords="offset points",
-                                  ha="center", va="bottom", fontsize=7)
+                    # The value, and its share of what full would have sent over the same steps.
+                    ax_r.annotate(f"{m:.3g}\n{sh}", (x, m + hi), xytext=(0, 3),
+                                  textcoords="offset points", ha="center", va="bottom",
+                                  fontsize=6)
     labels = [density_label(world, k).replace(", ", "\n") for k in densities]
     for ax in axes:
         ax.set_xticks(range(len(densities)))
@@ -680,7 +697,8 @@ def fig_summary(world, data, out_dir):
         ax_t.legend(loc="upper center", ncol=len(policies), fontsize=9)
     log_rates(ax_o, positive)
     ax_o.set_ylabel("objects sent per step (log)")
-    ax_o.set_title("city transmissions")
+    ax_o.set_title("city transmissions (labels: value, % of full over the same steps)",
+                   fontsize=9)
     if not variants:
         ax_o.legend(loc="upper center", ncol=len(policies), fontsize=9)
     if with_bytes:

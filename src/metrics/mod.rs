@@ -486,11 +486,13 @@ pub fn aggregate(rows: &[SummaryRow]) -> Vec<Aggregate> {
     .collect()
 }
 
-fn cell(x: Option<f64>) -> String {
+/// `x` with one decimal, or `–`.
+pub fn cell(x: Option<f64>) -> String {
     x.map(|v| format!("{v:.1}")).unwrap_or_else(|| "–".into())
 }
 
-fn cell2(x: Option<f64>) -> String {
+/// `x` with two decimals, or `–`.
+pub fn cell2(x: Option<f64>) -> String {
     x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "–".into())
 }
 
@@ -509,7 +511,7 @@ pub fn percent(part: u64, whole: u64) -> String {
 
 /// The columns both tables share after the group's own: transmissions against full over the
 /// same steps, distances and violations, and the severity measures per km.
-const SHARED_HEADER: &str = "objects/step | full objects/step | objects vs full | bytes vs full | min true distance (m) | observed violations | true violations (outside camera range) | km | true violations/km | close passes/km | conflicts/km | min TTC (s)";
+const SHARED_HEADER: &str = "objects/step | full objects/step | objects vs full | bytes vs full | min true distance | observed violations | true violations (outside camera range) | km | true violations/km | close passes/km | conflicts/km | min TTC (s)";
 
 fn shared_cells(a: &Aggregate) -> String {
     format!(
@@ -561,17 +563,29 @@ pub fn markdown_table(aggs: &[Aggregate]) -> String {
     s
 }
 
+/// Co-simulation rows grouped by (policy, demand label), in order of first appearance.
+pub fn aggregate_labelled(rows: &[(String, SummaryRow)]) -> Vec<(String, Aggregate)> {
+    group(
+        rows.iter()
+            .map(|(label, r)| ((r.policy.clone(), label.clone()), r)),
+    )
+    .into_iter()
+    .map(|((_, label), a)| (label, a))
+    .collect()
+}
+
 /// A markdown table of co-simulation runs, grouped by (policy, demand label) in order of
 /// first appearance: means over seeds, sums of violations and SUMO collisions, rates per km.
 pub fn sumo_markdown_table(rows: &[(String, SummaryRow)]) -> String {
-    let groups = group(rows.iter().map(|(label, r)| ((r.policy.clone(), label), r)));
+    let groups = aggregate_labelled(rows);
     let mut s = format!(
         "| policy | demand | runs | arrived | mean travel time (s) | {SHARED_HEADER} | SUMO collisions (in camera range) | SUMO collisions/km |\n"
     );
     s.push_str(&separator(7 + SHARED_HEADER.split('|').count()));
-    for ((policy, label), a) in groups {
+    for (label, a) in groups {
         s.push_str(&format!(
-            "| {policy} | {label} | {} | {} | {} | {} | {} ({}) | {} |\n",
+            "| {} | {label} | {} | {} | {} | {} | {} ({}) | {} |\n",
+            a.policy,
             a.runs,
             a.arrived,
             cell(a.travel_time),
