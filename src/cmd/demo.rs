@@ -337,10 +337,13 @@ travel times in seconds.\n\n";
         )
     }
 
+    /// SUMO rows with their demand label.
+    type Labelled = [(String, SummaryRow)];
+
     /// The learned pair of each config against optimal, on the grid and in SUMO.
     pub fn side_by_side(
         (grid, variant): (&[SummaryRow], &[SummaryRow]),
-        (sumo, sumo_variant): (&[(String, SummaryRow)], &[(String, SummaryRow)]),
+        (sumo, sumo_variant): (&Labelled, &Labelled),
     ) -> String {
         let mut s = String::from(
             "## The paper's values and the reproducing variant, side by side\n\n\
