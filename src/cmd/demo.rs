@@ -284,11 +284,13 @@ the paper's values, where one claim does not reproduce, and with the reproducing
 - **optimal**: the paper's optimal expected policy: Table 1 vehicle; the city sends the \
 nearest pedestrian ahead of the EV while the EV is in the cameras' range.\n\
 - **full**: full transmission, the paper's baseline: Table 1 vehicle; the city sends every \
-object every camera sees, every step. Every run's `full objects/step` is what full \
-transmission would have sent over that run's own steps, so `objects vs full` compares equal \
-work.\n\
+object every camera sees, every step (grid and SUMO; on the cell road, every pedestrian the \
+city sees ahead of the EV while it is in range: counting all 5,500 city cells every step \
+would make an evaluation about ten times slower). Every run's `full objects/step` is what \
+full transmission would have sent over that run's own steps, so `objects vs full` compares \
+equal work.\n\
 - **silent**: Table 1 vehicle; the city sends nothing.\n\
-- **cpm**, **periodic** (SUMO only, not run here): the city follows ETSI CPM generation rules, \
+- **cpm**, **periodic** (grid and SUMO, not run here): the city follows ETSI CPM generation rules, \
 or broadcasts everything at 10 Hz.\n\
 - **Vehicle states (Table 1)**: the nearest known pedestrian ahead is unknown (**S0**: slow), \
 within `near` (**S1**: idle), between `near` and `far` (**S2**: slow), beyond `far` (**S3**: \
