@@ -360,15 +360,7 @@ impl GridConfig {
         checks::ordered("vehicle.near/far", ["near", "far"], v.near, v.far)?;
         let (vr, c) = (&v.rewards, &self.city);
         let cr = &c.rewards;
-        checks::rewards(
-            [vr.collision, vr.idle, vr.slow, vr.fast],
-            [
-                cr.collision,
-                cr.no_transmission,
-                cr.per_object,
-                cr.vehicle_progress_weight,
-            ],
-        )?;
+        checks::rewards(vr.values(), cr.values())?;
         checks::buckets(&c.buckets, &format!("{:?}", c.buckets))?;
         self.learning.validate()?;
         self.message.validate()?;
@@ -450,5 +442,24 @@ mod tests {
         assert_eq!(c.vehicle.rewards.collision, -200.0);
         let c = GridConfig::from_toml("[city.rewards]\nper_object = -1.0\n", "x").unwrap();
         assert_eq!(c.city.rewards.collision, -50.0);
+    }
+}
+
+impl GridVehicleRewards {
+    /// `[collision, idle, slow, fast]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [self.collision, self.idle, self.slow, self.fast]
+    }
+}
+
+impl GridCityRewards {
+    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.collision,
+            self.no_transmission,
+            self.per_object,
+            self.vehicle_progress_weight,
+        ]
     }
 }

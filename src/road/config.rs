@@ -267,15 +267,7 @@ impl LineConfig {
         let (vr, c) = (&v.rewards, &self.city);
         let cr = &c.rewards;
         let buckets: Vec<f64> = c.buckets.iter().map(|&b| b as f64).collect();
-        checks::rewards(
-            [vr.collision, vr.idle, vr.slow, vr.fast],
-            [
-                cr.collision,
-                cr.no_transmission,
-                cr.per_object,
-                cr.vehicle_progress_weight,
-            ],
-        )?;
+        checks::rewards(vr.values(), cr.values())?;
         checks::buckets(&buckets, &format!("{:?}", c.buckets))?;
         self.learning.validate()?;
         self.message.validate()?;
@@ -329,5 +321,24 @@ mod tests {
         assert_eq!(cfg.road.cells, 500);
         assert_eq!(cfg.road.d_min, 1);
         assert_eq!(cfg.vehicle, VehicleConfig::default());
+    }
+}
+
+impl VehicleRewards {
+    /// `[collision, idle, slow, fast]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [self.collision, self.idle, self.slow, self.fast]
+    }
+}
+
+impl CityRewards {
+    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.collision,
+            self.no_transmission,
+            self.per_object,
+            self.vehicle_progress_weight,
+        ]
     }
 }
