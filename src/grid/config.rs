@@ -373,6 +373,25 @@ impl GridConfig {
     }
 }
 
+impl GridVehicleRewards {
+    /// `[collision, idle, slow, fast]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [self.collision, self.idle, self.slow, self.fast]
+    }
+}
+
+impl GridCityRewards {
+    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.collision,
+            self.no_transmission,
+            self.per_object,
+            self.vehicle_progress_weight,
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -442,24 +461,5 @@ mod tests {
         assert_eq!(c.vehicle.rewards.collision, -200.0);
         let c = GridConfig::from_toml("[city.rewards]\nper_object = -1.0\n", "x").unwrap();
         assert_eq!(c.city.rewards.collision, -50.0);
-    }
-}
-
-impl GridVehicleRewards {
-    /// `[collision, idle, slow, fast]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [self.collision, self.idle, self.slow, self.fast]
-    }
-}
-
-impl GridCityRewards {
-    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [
-            self.collision,
-            self.no_transmission,
-            self.per_object,
-            self.vehicle_progress_weight,
-        ]
     }
 }

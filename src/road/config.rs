@@ -287,6 +287,25 @@ pub(crate) fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
+impl VehicleRewards {
+    /// `[collision, idle, slow, fast]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [self.collision, self.idle, self.slow, self.fast]
+    }
+}
+
+impl CityRewards {
+    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.collision,
+            self.no_transmission,
+            self.per_object,
+            self.vehicle_progress_weight,
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -321,24 +340,5 @@ mod tests {
         assert_eq!(cfg.road.cells, 500);
         assert_eq!(cfg.road.d_min, 1);
         assert_eq!(cfg.vehicle, VehicleConfig::default());
-    }
-}
-
-impl VehicleRewards {
-    /// `[collision, idle, slow, fast]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [self.collision, self.idle, self.slow, self.fast]
-    }
-}
-
-impl CityRewards {
-    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [
-            self.collision,
-            self.no_transmission,
-            self.per_object,
-            self.vehicle_progress_weight,
-        ]
     }
 }
