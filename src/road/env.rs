@@ -102,7 +102,7 @@ impl<F: CellField> LineEnv<F> {
     }
 
     /// Distance to the first occupied cell in `from ..= to`, from the EV.
-    #[inline]
+    #[inline(always)]
     fn first_occupied(&mut self, from: u32, to: u32) -> Option<u32> {
         (from..=to)
             .find(|&c| self.occupied(c))
@@ -110,7 +110,7 @@ impl<F: CellField> LineEnv<F> {
     }
 
     /// Distance to the nearest pedestrian the onboard sensor sees.
-    #[inline]
+    #[inline(always)]
     pub fn onboard_nearest(&mut self) -> Option<u32> {
         let last = (self.pos + self.cfg.onboard_range).min(self.cfg.cells - 1);
         self.first_occupied(self.pos + 1, last)
@@ -124,7 +124,7 @@ impl<F: CellField> LineEnv<F> {
     }
 
     /// Distance to the nearest pedestrian the city sees ahead of the EV.
-    #[inline]
+    #[inline(always)]
     pub fn city_nearest(&mut self) -> Option<u32> {
         let (from, to) = self.city_span()?;
         self.first_occupied(from, to)
