@@ -142,10 +142,11 @@ impl fmt::Display for BatchReport {
         }
         writeln!(
             f,
-            "batch: plan {}: {} of {} runs in this shard ran in {:.1} s on {} job(s) ({} worker process(es)): {} ok, {} failed; {} were already ok; wrote {}",
+            "batch: plan {}: {} of {} runs{} ran in {:.1} s on {} job(s) ({} worker process(es)): {} ok, {} failed; {} were already ok; wrote {}",
             o.plan,
             o.ok + o.failed,
             o.in_shard,
+            if o.in_shard < o.total { " in this shard" } else { "" },
             o.seconds,
             o.jobs,
             o.workers,
