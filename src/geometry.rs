@@ -60,6 +60,29 @@ impl Polyline {
         })
     }
 
+    /// A polyline through the points of `pieces` in order (e.g. the lane shapes of a route),
+    /// and each piece's arc-length range `[first point, last point]` on it.
+    pub fn from_pieces(pieces: &[Vec<Xy>], what: &str) -> Result<(Polyline, Vec<(f64, f64)>)> {
+        let mut ranges = Vec::with_capacity(pieces.len());
+        let mut last: Option<Xy> = None;
+        let mut acc = 0.0;
+        for piece in pieces {
+            let mut first = None;
+            for &p in piece {
+                if let Some(q) = last {
+                    if p.0.is_finite() && p.1.is_finite() {
+                        acc += dist(q, p);
+                    }
+                }
+                first.get_or_insert(acc);
+                last = Some(p);
+            }
+            ranges.push((first.unwrap_or(acc), acc));
+        }
+        let line = Polyline::new(pieces.iter().flatten().copied(), what)?;
+        Ok((line, ranges))
+    }
+
     /// Total length (metres).
     pub fn length(&self) -> f64 {
         *self.cumulative.last().expect("two points")
@@ -93,9 +116,20 @@ impl Polyline {
     /// Projects a world point onto the path: the nearest point on any segment gives `s`, the
     /// signed distance to it gives `d`. Beyond either end, the end segment is extended.
     pub fn project(&self, q: Xy) -> RoadPoint {
+        self.project_within(q, f64::NEG_INFINITY, f64::INFINITY)
+    }
+
+    /// [`Polyline::project`] onto the segments that overlap `s ∈ [lo, hi]` only (all if none
+    /// does): a moving point's projection stays near where it was, even where the path passes
+    /// close to itself.
+    pub fn project_within(&self, q: Xy, lo: f64, hi: f64) -> RoadPoint {
         let n = self.points.len() - 1;
+        let overlaps = |i: usize| self.cumulative[i + 1] >= lo && self.cumulative[i] <= hi;
+        if !(0..n).any(overlaps) {
+            return self.project_within(q, f64::NEG_INFINITY, f64::INFINITY);
+        }
         let mut best = (f64::INFINITY, RoadPoint { s: 0.0, d: 0.0 });
-        for i in 0..n {
+        for i in (0..n).filter(|&i| overlaps(i)) {
             let a = self.points[i];
             let (ux, uy) = self.direction(i);
             let len = self.cumulative[i + 1] - self.cumulative[i];
@@ -185,6 +219,24 @@ mod tests {
         assert!(close(r.s, 15.0) && close(r.d, -1.0), "{r:?}");
         let q = p.point_at(RoadPoint { s: 15.0, d: -1.0 });
         assert!(close(q.0, 11.0) && close(q.1, 5.0));
+    }
+
+    #[test]
+    fn pieces_keep_their_ranges_and_windows_keep_projections_local() {
+        let (p, r) = Polyline::from_pieces(
+            &[
+                vec![(0.0, 0.0), (10.0, 0.0)],
+                vec![(10.0, 0.0), (10.0, 1.0)],
+                vec![(10.0, 3.0), (0.0, 3.0)],
+            ],
+            "U",
+        )
+        .unwrap();
+        assert!(close(p.length(), 23.0));
+        assert_eq!(r, vec![(0.0, 10.0), (10.0, 11.0), (13.0, 23.0)]);
+        // (2, 1.4) is nearer the first leg than the return leg only by 0.2 m.
+        assert!(close(p.project((2.0, 1.4)).s, 2.0));
+        assert!(close(p.project_within((2.0, 1.4), 15.0, 23.0).s, 21.0));
     }
 
     #[test]

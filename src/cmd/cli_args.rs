@@ -213,6 +213,10 @@ pub struct Sumo {
     /// sizes, channel, free-space reports, cpm/periodic parameters.
     #[arg(long)]
     pub grid_config: Option<PathBuf>,
+    /// The EV ignores traffic signals (the paper's world); by default it stops at the stop
+    /// line of a red or yellow light.
+    #[arg(long)]
+    pub signal_blind: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -241,6 +245,7 @@ impl Sumo {
             latency: self.latency.map(f64::from),
             free_space: self.free_space,
             grid_config: self.grid_config,
+            signal_blind: self.signal_blind,
         })?;
         Ok(SumoReport { row, summary })
     }

@@ -161,6 +161,7 @@ fn sumo_section(out: &Path, scenario: &Path, grid_policy: &Path) -> Result<Strin
                     latency: None,
                     free_space: false,
                     grid_config: None,
+                    signal_blind: false,
                 })?;
                 rows.push((density.to_string(), row));
             }

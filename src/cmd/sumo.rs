@@ -42,6 +42,8 @@ pub struct SumoArgs {
     /// A grid config (TOML) for runs without a policy file: baselines, and cpm/periodic
     /// without `--vehicle` (`--grid-config`).
     pub grid_config: Option<PathBuf>,
+    /// The EV ignores traffic signals, as in the paper's world (`--signal-blind`).
+    pub signal_blind: bool,
 }
 
 /// A file the user named must exist.
@@ -181,6 +183,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         ev: a.ev.clone(),
         sense_radius: 50.0,
         hazard_half_width: None,
+        signal_blind: a.signal_blind,
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
@@ -258,5 +261,8 @@ pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
         sumo_version: run.sumo_version.clone(),
+        sumo_vehicle_collisions: run.sumo_vehicle_collisions,
+        signal_violations: run.signal_violations,
+        waiting_seconds: run.waiting_seconds,
     })
 }

@@ -122,6 +122,15 @@ pub struct SummaryRow {
     /// SUMO: its version.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sumo_version: Option<String>,
+    /// SUMO: distinct EV–vehicle collisions SUMO reported.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sumo_vehicle_collisions: Option<u32>,
+    /// SUMO: traffic signals the EV passed at red or yellow.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub signal_violations: Option<u32>,
+    /// SUMO: seconds the EV stood (commanded speed 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub waiting_seconds: Option<f64>,
     /// Bytes the city sent (messages encoded as in `crate::message`).
     pub tx_bytes: u64,
     /// Bytes full transmission would have sent.
@@ -149,6 +158,12 @@ pub struct SumoColumns {
     pub sumo_collisions_in_range: u32,
     /// SUMO's version.
     pub sumo_version: String,
+    /// Distinct EV–vehicle collisions SUMO reported.
+    pub sumo_vehicle_collisions: u32,
+    /// Signals the EV passed at red or yellow.
+    pub signal_violations: u32,
+    /// Seconds the EV stood.
+    pub waiting_seconds: f64,
 }
 
 impl SummaryRow {
@@ -198,6 +213,9 @@ impl SummaryRow {
         self.sumo_collisions = Some(s.sumo_collisions);
         self.sumo_collisions_in_range = Some(s.sumo_collisions_in_range);
         self.sumo_version = Some(s.sumo_version);
+        self.sumo_vehicle_collisions = Some(s.sumo_vehicle_collisions);
+        self.signal_violations = Some(s.signal_violations);
+        self.waiting_seconds = Some(s.waiting_seconds);
         self
     }
 

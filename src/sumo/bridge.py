@@ -25,8 +25,12 @@ class Session:
         self.C = self.S.constants
         self.traci = module == "traci"
         C = self.C
-        self.person_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE, C.VAR_ROAD_ID]
-        self.ev_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE]
+        self.person_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE, C.VAR_LANE_ID]
+        # (a person's VAR_WIDTH in a context subscription comes back keyed by its vType id in
+        # libsumo 1.28, so widths are asked once per person instead)
+        self.widths = {}
+        self.ev_vars = [C.VAR_POSITION, C.VAR_SPEED, C.VAR_ANGLE, C.VAR_LANE_ID]
+        self.crossings = set()  # crossing lanes in conflict with the EV's path
         self.cameras = []  # POI ids with a context subscription, in camera order
         self.ev = None
 
@@ -111,27 +115,65 @@ class Session:
         self.ev = ev
 
     def take_ev(self, radius):
-        """Takes control of the EV, subscribes to its position, speed and angle and to the
-        persons within radius of it, and describes its path (Route): the shape of the lane it
-        can use on every edge of its route (internal junction lanes are bridged by straight
-        segments), the width of its first lane and its vehicle class."""
+        """Takes control of the EV, subscribes to its position, speed, angle and lane and to
+        the persons within radius of it, and describes its path (Route): the lanes it will
+        drive, from the lane it departed on along SUMO's own connections (each junction's
+        internal lanes included), their shapes, the crossings that conflict with them
+        (SUMO's internal foes that only pedestrians use), its body and its vehicle class."""
         S, ev = self.S, self.ev
-        S.vehicle.setSpeedMode(ev, 32)  # all checks off: the controller owns the speed
+        S.vehicle.setSpeedMode(ev, 32)  # the controller owns the speed (signals: see cosim.rs)
         S.vehicle.setLaneChangeMode(ev, 0)
         vclass = S.vehicle.getVehicleClass(ev)
         first = S.vehicle.getLaneID(ev)
-        points = []
-        for edge in S.vehicle.getRoute(ev):
-            points.extend(S.lane.getShape(self._lane(edge, first, vclass)))
+        lanes, internal, crossings = self._path(first, S.vehicle.getRoute(ev)[S.vehicle.getRouteIndex(ev):], vclass)
         S.vehicle.subscribe(ev, self.ev_vars)
         S.vehicle.subscribeContext(ev, self.C.CMD_GET_PERSON_VARIABLE, radius, self.person_vars)
-        return {"points": points, "lane_width": S.lane.getWidth(first), "vehicle_class": vclass}
+        self.crossings = set(crossings)
+        crossings = [{"id": c, "shape": S.lane.getShape(c), "width": S.lane.getWidth(c)} for c in crossings]
+        return {
+            "lanes": [(lane, S.lane.getShape(lane)) for lane in lanes],
+            "internal": internal,
+            "crossings": crossings,
+            "lane_width": S.lane.getWidth(first),
+            "vehicle_class": vclass,
+            "length": S.vehicle.getLength(ev),
+            "width": S.vehicle.getWidth(ev),
+        }
 
-    def _lane(self, edge, first, vclass):
-        """The EV's lane on edge: its first lane there, else the first lane allowing vclass."""
+    def _path(self, lane, edges, vclass):
+        """The lanes from `lane` along `edges` (lane's edge first): on each edge the lane
+        SUMO connects the previous one to, with the internal lanes of the connection; if a
+        lane has no connection to the next edge, the first lane there allowing vclass. Also
+        which of them are internal, and the crossing lanes in conflict with any of them."""
         S = self.S
-        if first.rsplit("_", 1)[0] == edge:
-            return first
+        lanes, internal, crossings = [lane], [False], []
+        for edge in edges[1:]:
+            nxt = None
+            for link in S.lane.getLinks(lane):
+                if S.lane.getEdgeID(link[0]) == edge:
+                    nxt, via = link[0], link[4]
+                    break
+            if nxt is None:
+                lane = self._lane(edge, vclass)
+                lanes.append(lane)
+                internal.append(False)
+                continue
+            while via:
+                lanes.append(via)
+                internal.append(True)
+                for foe in S.lane.getInternalFoes(via):
+                    if S.lane.getAllowed(foe) == ("pedestrian",) and foe not in crossings:
+                        crossings.append(foe)
+                links = [l for l in S.lane.getLinks(via) if l[0] == nxt]
+                via = links[0][4] if links else ""
+            lanes.append(nxt)
+            internal.append(False)
+            lane = nxt
+        return lanes, internal, crossings
+
+    def _lane(self, edge, vclass):
+        """The first lane of edge allowing vclass."""
+        S = self.S
         for i in range(S.edge.getLaneNumber(edge)):
             lid = "%s_%d" % (edge, i)
             allowed = S.lane.getAllowed(lid)
@@ -142,12 +184,22 @@ class Session:
         return "%s_0" % edge
 
     def _persons(self, results):
-        C = self.C
+        """Persons (Person) of a context subscription's results. `entering` is the state of
+        SUMO's link from a person's walking area into the crossing it walks onto next, when
+        that crossing conflicts with the EV's path ("" otherwise): G/g green, M major
+        (pedestrians have priority), m minor (vehicles have priority), r red, ..."""
+        C, person, lane_links = self.C, self.S.person, self.S.lane.getLinks
         out = []
         for pid, v in results.items():
             x, y = v[C.VAR_POSITION]
             speed = v[C.VAR_SPEED]
             a = math.radians(v[C.VAR_ANGLE])
+            lane = v[C.VAR_LANE_ID]
+            entering = ""
+            if self.crossings and lane not in self.crossings:
+                nxt = person.getNextEdge(pid) + "_0"
+                if nxt in self.crossings:
+                    entering = next((l[5] for l in lane_links(lane) if l[0] == nxt), "?")
             out.append(
                 {
                     "id": pid,
@@ -155,10 +207,18 @@ class Session:
                     "y": y,
                     "vx": speed * math.sin(a),
                     "vy": speed * math.cos(a),
-                    "road": v[C.VAR_ROAD_ID],
+                    "lane": lane,
+                    "width": self._width(pid),
+                    "entering": entering,
                 }
             )
         return out
+
+    def _width(self, pid):
+        w = self.widths.get(pid)
+        if w is None:
+            w = self.widths[pid] = self.S.person.getWidth(pid)
+        return w
 
     def observe(self):
         """What the controller needs before it decides (Observation): the time, the EV (from
@@ -173,7 +233,14 @@ class Session:
         poi = S.poi
         return {
             "time": t,
-            "ev": {"x": x, "y": y, "speed": v[C.VAR_SPEED], "angle": v[C.VAR_ANGLE]},
+            "ev": {
+                "x": x,
+                "y": y,
+                "speed": v[C.VAR_SPEED],
+                "angle": v[C.VAR_ANGLE],
+                "lane": v[C.VAR_LANE_ID],
+                "signals": [("%s#%d" % (tls, i), d, state) for tls, i, d, state in S.vehicle.getNextTLS(ev)],
+            },
             "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
             "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
         }

@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 
 pub use super::runtime::{Backend, Collision, Stepped};
 
-/// A person as SUMO reports it: id, world position and velocity (m, m/s), and its road id.
+/// A person as SUMO reports it: id, world position and velocity (m, m/s), its lane and width,
+/// and SUMO's link state into the crossing in conflict with the EV's path it walks onto next.
 #[derive(Clone, Debug, PartialEq, FromPyObject)]
 #[pyo3(from_item_all)]
 pub struct Person {
@@ -24,12 +25,17 @@ pub struct Person {
     pub vx: f64,
     /// World velocity y (m/s).
     pub vy: f64,
-    /// Edge id (`:<node>_c<k>` on a crossing, `:<node>_w<k>` on a walking area).
-    pub road: String,
+    /// Lane id.
+    pub lane: String,
+    /// Width (m): the diameter of its disc.
+    pub width: f64,
+    /// The state of SUMO's link from its walking area into its next edge, when that edge is a
+    /// crossing in conflict with the EV's path (`G`, `g`, `M`, `m`, `r`, …); empty otherwise.
+    pub entering: String,
 }
 
 /// The EV as its variable subscription reports it.
-#[derive(Clone, Copy, Debug, PartialEq, FromPyObject)]
+#[derive(Clone, Debug, PartialEq, FromPyObject)]
 #[pyo3(from_item_all)]
 pub struct EvState {
     /// World x of its front (m).
@@ -40,6 +46,11 @@ pub struct EvState {
     pub speed: f64,
     /// Heading (degrees, SUMO's: clockwise from north).
     pub angle: f64,
+    /// Lane id.
+    pub lane: String,
+    /// The signals ahead on its route (`vehicle.getNextTLS`): `<tls>#<link index>`, distance
+    /// from the front to the stop line (m), state (`G`, `g`, `y`, `r`, …).
+    pub signals: Vec<(String, f64, String)>,
 }
 
 /// What SUMO shows the controller before a decision.
@@ -70,16 +81,36 @@ pub struct CameraPoi {
     pub range: String,
 }
 
+/// A crossing lane in conflict with one of the EV's lanes (SUMO's internal foes).
+#[derive(Clone, Debug, PartialEq, FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct CrossingLane {
+    /// Lane id.
+    pub id: String,
+    /// Its shape (centre line).
+    pub shape: Vec<(f64, f64)>,
+    /// Its width (m).
+    pub width: f64,
+}
+
 /// The EV's path as the bridge reports it.
 #[derive(Clone, Debug, PartialEq, FromPyObject)]
 #[pyo3(from_item_all)]
 pub struct Route {
-    /// Lane-shape points along the route.
-    pub points: Vec<(f64, f64)>,
+    /// The lanes it will drive, from its departure lane on, with their shapes.
+    pub lanes: Vec<(String, Vec<(f64, f64)>)>,
+    /// Which of them are junction-internal.
+    pub internal: Vec<bool>,
+    /// The crossings in conflict with them.
+    pub crossings: Vec<CrossingLane>,
     /// Width of the EV's first lane (m).
     pub lane_width: f64,
     /// The EV's vehicle class, e.g. `passenger`.
     pub vehicle_class: String,
+    /// The EV's length (m, its vType's).
+    pub length: f64,
+    /// The EV's width (m).
+    pub width: f64,
 }
 
 /// The session methods the co-simulation calls, looked up once at start.

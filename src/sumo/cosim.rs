@@ -4,12 +4,16 @@
 //! Every step while the EV drives:
 //! 1. observe: the persons within each camera POI's range (context subscriptions on the POIs)
 //!    and within `sense_radius` of the EV (a context subscription on the EV); positions and
-//!    velocities are projected into road coordinates along the EV's route ([`Polyline`] of its
-//!    lanes' shapes), so any network geometry works;
-//! 2. only *hazards* enter frames: persons on a pedestrian crossing (`:<node>_c<k>`), or with
-//!    `|d|` ≤ `hazard_half_width` (default: half the EV's lane width) now or one grid step
-//!    ahead, i.e. on the carriageway or stepping onto it;
-//!    the onboard sensor sees hazards with `0 < s − s_EV ≤ onboard_range`, the city those its
+//!    velocities are projected into road coordinates along the EV's path: the lanes it will
+//!    drive, from its departure lane along SUMO's own connections, junction-internal lanes
+//!    included ([`Polyline`] of their shapes); `s` is measured from the EV's front at
+//!    departure;
+//! 2. only *hazards* enter frames, by the rule of [`super::safety`]: a person whose eq. (4)
+//!    region reaches the corridor the EV's body sweeps, or who stands at the kerb of a crossing
+//!    SUMO puts in conflict with the EV's lanes and may step out (not red for it). Each enters
+//!    the frames at its *body image*, so every distance is between the EV's body (SUMO's
+//!    position, angle, length and width) and the person's disc;
+//!    the onboard sensor sees hazards with `0 < gap ≤ onboard_range`, the city those its
 //!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
 //! 3. the city and the vehicle decide exactly as on the grid (the one [`run_episode`]), on frames whose
 //!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
@@ -17,16 +21,22 @@
 //!    is per SUMO step), and the vehicle acts on what it delivers; a standard city
 //!    (`cpm`, `periodic`: any [`CityPolicy`]) decides instead on SUMO's clock over
 //!    every hazard its cameras see (ahead of the EV or not), its message taking the same path;
-//! 4. the step is judged as on the grid; SUMO's own collision reports are counted beside it;
-//! 5. the EV's speed is set with speed mode 32 (all of SUMO's checks off: the controller, not
-//!    car-following safety, owns the speed) and SUMO advances one step.
+//! 4. the EV's speed is the policy's, limited by traffic signals (it stops at the stop line of
+//!    a red or yellow light, unless signal-blind) and by the junction rule (it does not stand
+//!    with its body on a junction's internal lanes or on a crossing of its path: it clears
+//!    them slowly unless a person is in the way); speed mode 32 (SUMO's own checks off: the
+//!    controller owns the speed) and SUMO advances one step;
+//! 5. the step is judged as on the grid, with the swept-body gap to the hazards' predicted
+//!    discs as the true distance; SUMO's own collision reports (persons and vehicles) are
+//!    counted beside it.
 //!
-//! The EV is "in the city's range" while its front is inside any camera's disc. Trace times
-//! are SUMO's own time labels (the state after the step from t to t + Δt is labelled t), so
-//! they line up with `--fcd-output`.
+//! The EV is "in the city's range" while its front is inside a camera's disc (the union of
+//! the discs: disjoint cameras leave gaps). Trace times are SUMO's own time labels (the state
+//! after the step from t to t + Δt is labelled t), so they line up with `--fcd-output`.
 
-use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Stepped};
+use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Route, Stepped};
 use super::runtime::Runtime;
+use super::safety::{self, Body, Corridor, Kerb};
 use crate::agent::learning::TablePolicy;
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
@@ -36,8 +46,8 @@ use crate::frames::Frames;
 use crate::geometry::{Polyline, RoadPoint};
 use crate::grid::config::GridConfig;
 use crate::pipeline::{
-    run_episode, Advance, CityChoice, CityPolicy, Ending, Rules, Sight, StepRecord, Totals,
-    Transmission, World,
+    run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
+    Totals, Transmission, World,
 };
 use std::collections::{HashMap, HashSet};
 
@@ -52,12 +62,13 @@ pub struct Setup {
     pub ev: String,
     /// Radius (m) of the EV's context subscription: the ground truth the metrics see.
     pub sense_radius: f64,
-    /// Half-width (m) of the carriageway band whose persons are hazards (None: half the EV's
-    /// lane width).
+    /// Half-width (m) of the corridor whose persons are hazards (None: half the EV's width).
     pub hazard_half_width: Option<f64>,
     /// Seed of the City → EV channel's random stream (see `crate::channel`; the channel's
     /// parameters are the grid config's `[channel]`).
     pub channel_seed: u64,
+    /// The EV ignores traffic signals (the paper's world; default false).
+    pub signal_blind: bool,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter.
@@ -71,6 +82,13 @@ pub struct Camera {
     pub y: f64,
     /// Coverage radius (m).
     pub range: f64,
+}
+
+impl Camera {
+    /// Does the camera's disc contain the world point?
+    pub fn covers(&self, (x, y): (f64, f64)) -> bool {
+        (x - self.x).hypot(y - self.y) <= self.range
+    }
 }
 
 /// Parses the cameras among the POIs (`(id, x, y, raw range)`).
@@ -94,26 +112,24 @@ pub fn parse_cameras(pois: Vec<(String, f64, f64, String)>) -> Result<Vec<Camera
         .collect()
 }
 
-/// The arc-length interval of `path` (sampled every 0.25 m) inside any camera's disc.
-pub fn coverage(path: &Polyline, cameras: &[Camera]) -> Option<(f64, f64)> {
+/// The arc-length intervals of `path` (sampled every 0.25 m) inside the union of the cameras'
+/// discs, in order.
+pub fn coverage(path: &Polyline, cameras: &[Camera]) -> Vec<(f64, f64)> {
     let n = (path.length() / 0.25).ceil() as usize;
-    let mut span: Option<(f64, f64)> = None;
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    let mut inside = false;
     for i in 0..=n {
         let s = (i as f64 * 0.25).min(path.length());
-        let (x, y) = path.point_at(RoadPoint { s, d: 0.0 });
-        if cameras.iter().any(|c| (x - c.x).hypot(y - c.y) <= c.range) {
-            span = Some(span.map_or((s, s), |(a, _)| (a, s)));
+        let q = path.point_at(RoadPoint { s, d: 0.0 });
+        let now = cameras.iter().any(|c| c.covers(q));
+        match (now, inside, spans.last_mut()) {
+            (true, true, Some(last)) => last.1 = s,
+            (true, _, _) => spans.push((s, s)),
+            _ => {}
         }
+        inside = now;
     }
-    span
-}
-
-/// Is the SUMO edge id a pedestrian crossing (`:<node>_c<k>`)?
-pub fn is_crossing(road: &str) -> bool {
-    road.starts_with(':')
-        && road
-            .rsplit_once("_c")
-            .is_some_and(|(_, k)| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+    spans
 }
 
 /// Stable u64 ids for SUMO's person ids, in order of first sight.
@@ -127,48 +143,154 @@ impl Ids {
     }
 }
 
-/// Converts SUMO persons to hazard detections in road coordinates.
-struct Projector {
+/// A hazard in road coordinates: where it is, its velocity (m per grid step) and its disc.
+#[derive(Clone, Copy, Debug)]
+struct Hazard {
+    id: u64,
+    at: RoadPoint,
+    v: (f64, f64),
+    radius: f64,
+}
+
+impl Hazard {
+    /// Where it will be one grid step ahead.
+    fn next(&self) -> RoadPoint {
+        RoadPoint {
+            s: self.at.s + self.v.0,
+            d: self.at.d + self.v.1,
+        }
+    }
+}
+
+/// The EV's path and body, and the conversion of SUMO persons to hazards on it.
+struct Scene {
     path: Polyline,
-    hazard_half_width: f64,
+    /// `s` of the EV's front at departure (positions are measured from it).
+    origin: f64,
+    body: Body,
+    /// Ranges of `s` (path coordinates) where the body must not stand: internal lanes and the
+    /// crossings in conflict with the path.
+    keep_clear: Vec<(f64, f64)>,
     /// Seconds per grid step: velocities are metres per grid step.
     horizon: f64,
     ids: Ids,
+    /// The EV's front now (path coordinates).
+    front: RoadPoint,
 }
 
-impl Projector {
-    fn detection(&mut self, p: &Person, sensor: Sensor) -> Option<Detection> {
-        let r = self.path.project((p.x, p.y));
-        let (v_s, v_d) = self.path.velocity_at(r.s, (p.vx, p.vy));
-        let on_road = |d: f64| d.abs() <= self.hazard_half_width;
-        // On a crossing, on the carriageway, or stepping onto it within one grid step (the
-        // influence region of eq. 4): a person waiting at the kerb is not a hazard.
-        if !(is_crossing(&p.road) || on_road(r.d) || on_road(r.d + v_d * self.horizon)) {
-            return None;
+impl Scene {
+    fn new(route: Route, ev: &str, hazard_half_width: Option<f64>, horizon: f64) -> Result<Scene> {
+        let what = format!("route of vehicle {ev:?}");
+        let shapes: Vec<Vec<(f64, f64)>> = route.lanes.iter().map(|(_, s)| s.clone()).collect();
+        let (path, ranges) = Polyline::from_pieces(&shapes, &what)?;
+        let mut keep_clear: Vec<(f64, f64)> = ranges
+            .iter()
+            .zip(&route.internal)
+            .filter(|(_, &internal)| internal)
+            .map(|(&r, _)| r)
+            .collect();
+        for c in &route.crossings {
+            let pts: Vec<RoadPoint> = c.shape.iter().map(|&q| path.project(q)).collect();
+            // Where the crossing's centre line meets the path, widened by half its width.
+            for w in pts.windows(2) {
+                if w[0].d.signum() != w[1].d.signum() {
+                    let t = w[0].d / (w[0].d - w[1].d);
+                    let s = w[0].s + (w[1].s - w[0].s) * t;
+                    keep_clear.push((s - c.width / 2.0, s + c.width / 2.0));
+                }
+            }
         }
-        Some(Detection {
-            id: self.ids.get(&p.id),
-            class: ObjectClass::Pedestrian,
-            s: r.s,
-            d: r.d,
-            v_s: v_s * self.horizon,
-            v_d: v_d * self.horizon,
-            sensor,
+        Ok(Scene {
+            path,
+            origin: 0.0,
+            body: Body {
+                length: route.length,
+                half_width: hazard_half_width.unwrap_or(route.width / 2.0),
+            },
+            keep_clear,
+            horizon,
+            ids: Ids::default(),
+            front: RoadPoint { s: 0.0, d: 0.0 },
         })
     }
 
-    fn ego(&self, x: f64, y: f64, speed: f64, angle: f64) -> EgoState {
-        let r = self.path.project((x, y));
-        let a = angle.to_radians();
+    /// Does the body (front at `s`) overlap a keep-clear range?
+    fn on_keep_clear(&self, s: f64) -> bool {
+        let rear = s - self.body.length;
+        self.keep_clear.iter().any(|&(a, b)| rear < b && s > a)
+    }
+
+    fn corridor(&self) -> Corridor {
+        Corridor {
+            rear: self.front.s - self.body.length,
+            d: self.front.d,
+            half_width: self.body.half_width,
+            end: self.path.length(),
+        }
+    }
+
+    /// The person as a hazard, or None if it is not one.
+    fn hazard(&mut self, p: &Person) -> Option<Hazard> {
+        let at = self.path.project((p.x, p.y));
+        let (v_s, v_d) = self.path.velocity_at(at.s, (p.vx, p.vy));
+        let v = (v_s * self.horizon, v_d * self.horizon);
+        let h = Hazard {
+            id: 0,
+            at,
+            v,
+            radius: p.width / 2.0,
+        };
+        let kerb = Kerb::from_link_state(&p.entering);
+        safety::is_hazard(&self.corridor(), at, h.next(), h.radius, kerb).then(|| Hazard {
+            id: self.ids.get(&p.id),
+            ..h
+        })
+    }
+
+    /// The hazard's detection at its body image (see [`safety::body_image`]).
+    fn detection(&self, h: &Hazard, sensor: Sensor) -> Detection {
+        let img = safety::body_image(self.body, self.front, h.at, h.radius);
+        Detection {
+            id: h.id,
+            class: ObjectClass::Pedestrian,
+            s: img.s,
+            d: img.d,
+            v_s: h.v.0,
+            v_d: h.v.1,
+            sensor,
+        }
+    }
+
+    /// Moves the EV's front to SUMO's position (a projection near the last one).
+    fn ego(&mut self, ev: &EvState) -> EgoState {
+        let last = self.front.s + self.origin;
+        let r = self
+            .path
+            .project_within((ev.x, ev.y), last - 20.0, last + 20.0);
+        let a = ev.angle.to_radians();
         let (v_s, v_d) = self
             .path
-            .velocity_at(r.s, (speed * a.sin(), speed * a.cos()));
+            .velocity_at(r.s, (ev.speed * a.sin(), ev.speed * a.cos()));
+        self.front = RoadPoint {
+            s: r.s - self.origin,
+            d: r.d,
+        };
         EgoState {
-            s: r.s,
+            s: self.front.s,
             d: r.d,
             v_s: v_s * self.horizon,
             v_d: v_d * self.horizon,
         }
+    }
+
+    /// The true judgement of a move of `moved` metres per grid step: the smallest gap between
+    /// the swept body and a hazard's predicted disc (hazards behind the rear left out).
+    fn true_gap(&self, truth: &[Hazard], moved: f64) -> Option<f64> {
+        truth
+            .iter()
+            .filter(|h| !safety::behind(self.body, self.front, h.next(), h.radius))
+            .map(|h| safety::swept_gap(self.body, self.front, moved, h.next(), h.radius))
+            .reduce(f64::min)
     }
 }
 
@@ -188,31 +310,60 @@ pub struct CosimRun {
     pub sumo_collisions: u32,
     /// Those while the EV was in the cameras' range.
     pub sumo_collisions_in_range: u32,
+    /// Distinct EV–vehicle collisions SUMO reported.
+    pub sumo_vehicle_collisions: u32,
+    /// Signals the EV passed at red or yellow.
+    pub signal_violations: u32,
+    /// Seconds the EV stood (commanded speed 0).
+    pub waiting_seconds: f64,
     /// SUMO's version string.
     pub sumo_version: String,
     /// Number of cameras found.
     pub cameras: usize,
 }
 
+/// What SUMO reported about the EV over a run.
+#[derive(Default)]
+struct Reports {
+    persons_hit: HashSet<(String, String)>,
+    persons_hit_in_range: u32,
+    vehicles_hit: HashSet<(String, String)>,
+    signal_violations: u32,
+    waiting_seconds: f64,
+    /// The signals ahead at the last observation: (id, state).
+    signals: Vec<(String, String)>,
+}
+
+/// Is a signal state one the EV must stop for (red, red-yellow, yellow)?
+fn must_stop(state: &str) -> bool {
+    state.chars().next().is_some_and(|c| "rRyYu".contains(c))
+}
+
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
 struct SumoWorld<'a> {
     bridge: &'a mut Bridge,
-    proj: Projector,
-    span: Option<(f64, f64)>,
+    scene: Scene,
+    cameras: Vec<Camera>,
+    /// The path's covered intervals (s from the departure point).
+    spans: Vec<(f64, f64)>,
     frames: Frames,
+    /// The ground truth's hazards (true positions).
+    truth: Vec<Hazard>,
     channel: Channel,
     onboard_range: f64,
     step_seconds: f64,
     step_length: f64,
     end: f64,
+    signal_blind: bool,
+    /// The stop line of the first red/yellow signal ahead (m from the front).
+    stop_line: Option<f64>,
     /// SUMO's time after the last observed step, and its label.
     time: f64,
     label: f64,
     zone: Zone,
     step: u32,
     depart_time: Option<f64>,
-    collided: HashSet<(String, String)>,
-    collided_in_range: u32,
+    reports: Reports,
 }
 
 impl SumoWorld<'_> {
@@ -224,8 +375,11 @@ impl SumoWorld<'_> {
             frame.ev = ego;
             frame.objects.clear();
         }
+        self.truth.clear();
         for p in near_ev {
-            if let Some(d) = self.proj.detection(p, Sensor::Truth) {
+            if let Some(h) = self.scene.hazard(p) {
+                let d = self.scene.detection(&h, Sensor::Truth);
+                self.truth.push(h);
                 f.truth.objects.push(d);
                 let ahead = d.s - ego.s;
                 if ahead > 0.0 && ahead <= self.onboard_range {
@@ -240,12 +394,83 @@ impl SumoWorld<'_> {
         for (k, persons) in cams.iter().enumerate() {
             for p in persons {
                 if in_view.insert(p.id.clone()) {
-                    if let Some(d) = self.proj.detection(p, Sensor::Camera(k as u32)) {
+                    if let Some(h) = self.scene.hazard(p) {
+                        let d = self.scene.detection(&h, Sensor::Camera(k as u32));
                         f.city.objects.push(d);
                     }
                 }
             }
         }
+    }
+
+    /// The zone of the EV's front: in range where a camera covers it.
+    fn zone_of(&self, q: (f64, f64), s: f64) -> Zone {
+        if self.cameras.iter().any(|c| c.covers(q)) {
+            Zone::In
+        } else if self.spans.last().is_some_and(|&(_, b)| s > b) {
+            Zone::After
+        } else {
+            Zone::Before
+        }
+    }
+
+    /// Counts the signals passed since the last observation at red or yellow, and notes the
+    /// first stop line ahead the EV must respect.
+    fn signals(&mut self, ev: &EvState) {
+        let now: Vec<(String, String)> = ev
+            .signals
+            .iter()
+            .map(|(id, _, state)| (id.clone(), state.clone()))
+            .collect();
+        for (id, state) in &self.reports.signals {
+            if must_stop(state) && !now.iter().any(|(i, _)| i == id) {
+                self.reports.signal_violations += 1;
+            }
+        }
+        self.reports.signals = now;
+        self.stop_line = ev
+            .signals
+            .iter()
+            .find(|(_, d, state)| *d >= 0.0 && must_stop(state))
+            .map(|(_, d, _)| *d);
+    }
+
+    /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
+    /// stop line, and not standing on a keep-clear range unless a person is in the way.
+    fn command(&self, action: VehicleAction, rules: &Rules) -> f64 {
+        let mut v = rules.speeds[action.index()] / self.step_seconds;
+        if v == 0.0 && self.scene.on_keep_clear(self.scene.front.s) {
+            let slow = rules.speeds[VehicleAction::Slow.index()];
+            let blocked = self
+                .scene
+                .true_gap(&self.truth, slow)
+                .is_some_and(|g| g <= 0.0);
+            if !blocked {
+                v = slow / self.step_seconds;
+            }
+        }
+        if let (Some(line), false) = (self.stop_line, self.signal_blind) {
+            v = v.min((line - 0.05).max(0.0) / self.step_length);
+        }
+        v
+    }
+
+    /// Judges a move of `moved` m per grid step: observed as on the grid (body images),
+    /// true by the swept-body gap to every hazard (a standing EV only for contact).
+    fn judge(&self, moved: f64, rules: &Rules) -> Judgement {
+        let f = &self.frames;
+        let mut j = rules.judge(
+            &f.onboard.ev,
+            &[&f.onboard.objects, &f.received],
+            &[],
+            moved,
+        );
+        let min_true = self.scene.true_gap(&self.truth, moved);
+        let judged =
+            !(rules.standing_is_safe && moved == 0.0) || min_true.is_some_and(|g| g <= 0.0);
+        j.min_true = min_true;
+        j.true_violation = judged && min_true.is_some_and(|g| g < rules.d_min);
+        j
     }
 }
 
@@ -257,19 +482,26 @@ impl World for SumoWorld<'_> {
             cameras,
             near_ev,
         } = self.bridge.observe()?;
-        let Some(EvState { x, y, speed, angle }) = ev else {
+        let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
         };
         self.time = time;
         self.label = time - self.step_length;
-        self.depart_time.get_or_insert(self.label);
-        let ego = self.proj.ego(x, y, speed, angle);
-        self.zone = match self.span {
-            Some((a, _)) if ego.s < a => Zone::Before,
-            Some((_, b)) if ego.s <= b => Zone::In,
-            Some(_) => Zone::After,
-            None => Zone::Before,
-        };
+        if self.depart_time.is_none() {
+            self.depart_time = Some(self.label);
+            let origin = self.scene.path.project((ev.x, ev.y)).s;
+            self.scene.origin = origin;
+            self.scene.front.s = 0.0;
+            for span in &mut self.spans {
+                *span = (span.0 - origin, span.1 - origin);
+            }
+            for range in &mut self.scene.keep_clear {
+                *range = (range.0 - origin, range.1 - origin);
+            }
+        }
+        let ego = self.scene.ego(&ev);
+        self.zone = self.zone_of((ev.x, ev.y), ego.s);
+        self.signals(&ev);
         self.fill(ego, &near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
@@ -284,7 +516,12 @@ impl World for SumoWorld<'_> {
     }
 
     fn transmit(&mut self, choice: &CityChoice, rules: &Rules) -> Result<Transmission> {
-        let clear_until = self.span.map(|(_, end)| end);
+        let s = self.scene.front.s;
+        let clear_until = self
+            .spans
+            .iter()
+            .find(|&&(a, b)| a <= s && s <= b)
+            .map(|&(_, b)| b);
         Ok(self.frames.transmit(
             choice,
             rules,
@@ -299,22 +536,28 @@ impl World for SumoWorld<'_> {
     }
 
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
-        let judgement = self.frames.judge(action, rules);
-        let command = rules.speeds[action.index()] / self.step_seconds; // m/s
+        let command = self.command(action, rules); // m/s
+        let judgement = self.judge(command * self.step_seconds, rules);
         let Stepped {
             ev_arrived: done,
             collisions,
             ..
         } = self.bridge.act(command)?;
         let in_range = self.zone == Zone::In;
+        let r = &mut self.reports;
+        if command == 0.0 {
+            r.waiting_seconds += self.step_length;
+        }
         for Collision {
             collider,
             victim,
             with_person,
         } in collisions
         {
-            if with_person && self.collided.insert((collider, victim)) && in_range {
-                self.collided_in_range += 1;
+            if !with_person {
+                r.vehicles_hit.insert((collider, victim));
+            } else if r.persons_hit.insert((collider, victim)) && in_range {
+                r.persons_hit_in_range += 1;
             }
         }
         let depart = self.depart_time.unwrap_or(self.label);
@@ -396,41 +639,40 @@ pub fn run(
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
-    let path = Polyline::new(route.points, &format!("route of vehicle {:?}", setup.ev))?;
-    let span = coverage(&path, &cameras);
+    let scene = Scene::new(
+        route,
+        &setup.ev,
+        setup.hazard_half_width,
+        cfg.road.step_seconds,
+    )?;
+    let spans = coverage(&scene.path, &cameras);
     let mut world = SumoWorld {
         bridge: &mut bridge,
-        proj: Projector {
-            path,
-            hazard_half_width: setup.hazard_half_width.unwrap_or(route.lane_width / 2.0),
-            horizon: cfg.road.step_seconds,
-            ids: Ids::default(),
-        },
-        span,
+        scene,
+        cameras,
+        spans,
         frames: Frames::default(),
+        truth: Vec::new(),
         channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
         onboard_range: cfg.road.onboard_range,
         step_seconds: cfg.road.step_seconds,
         step_length,
         end,
+        signal_blind: setup.signal_blind,
+        stop_line: None,
         time: 0.0,
         label: 0.0,
         zone: Zone::Before,
         step: 0,
         depart_time: None,
-        collided: HashSet::new(),
-        collided_in_range: 0,
+        reports: Reports::default(),
     };
     let mut trace = Vec::new();
     let mut vehicle = vehicle.clone();
     let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, _| {
         trace.push(*r)
     })?;
-    let (depart_time, collided, collided_in_range) = (
-        world.depart_time,
-        world.collided.len(),
-        world.collided_in_range,
-    );
+    let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
     bridge.close()?;
     Ok(CosimRun {
         trace,
@@ -438,25 +680,19 @@ pub fn run(
         totals,
         depart_time: depart_time.unwrap_or(f64::NAN),
         step_length,
-        sumo_collisions: collided as u32,
-        sumo_collisions_in_range: collided_in_range,
+        sumo_collisions: r.persons_hit.len() as u32,
+        sumo_collisions_in_range: r.persons_hit_in_range,
+        sumo_vehicle_collisions: r.vehicles_hit.len() as u32,
+        signal_violations: r.signal_violations,
+        waiting_seconds: r.waiting_seconds,
         sumo_version,
-        cameras: cameras.len(),
+        cameras,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn crossings_are_recognised() {
-        assert!(is_crossing(":n090_c0"));
-        assert!(is_crossing(":J3_c12"));
-        assert!(!is_crossing(":n090_w0"));
-        assert!(!is_crossing("r070"));
-        assert!(!is_crossing(":n090_c"));
-    }
 
     #[test]
     fn camera_ranges_must_be_numbers() {
@@ -479,11 +715,21 @@ mod tests {
             ("b".into(), 150.0, -5.0, "31".into()),
         ])
         .unwrap();
-        let (a, b) = coverage(&path, &cams).unwrap();
+        let spans = coverage(&path, &cams);
+        assert_eq!(spans.len(), 1, "{spans:?}");
+        let (a, b) = spans[0];
         assert!(
             (a - 59.5).abs() < 0.26 && (b - 180.5).abs() < 0.26,
             "{a} {b}"
         );
-        assert_eq!(coverage(&path, &[]), None);
+        assert!(coverage(&path, &[]).is_empty());
+        // Disjoint discs leave a gap: two intervals, and nothing between them.
+        let apart = parse_cameras(vec![
+            ("a".into(), 50.0, 0.0, "10".into()),
+            ("b".into(), 150.0, 0.0, "20".into()),
+        ])
+        .unwrap();
+        let spans = coverage(&path, &apart);
+        assert_eq!(spans, vec![(40.0, 60.0), (130.0, 170.0)]);
     }
 }

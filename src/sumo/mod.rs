@@ -17,6 +17,7 @@ pub mod bridge;
 mod conv;
 pub mod cosim;
 pub mod runtime;
+pub mod safety;
 pub mod venv;
 
 pub use runtime::{Backend, Runtime, Simulation, Stepped};

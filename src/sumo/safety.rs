@@ -1,0 +1,247 @@
+//! The co-simulation's perception and safety model, in road coordinates of the EV's path
+//! (pure functions, no SUMO call): which persons are hazards, and the distances between the
+//! EV's body and a person's disc.
+//!
+//! **Hazards.** A person is a hazard for the EV if, over the next grid step, its influence
+//! region (eq. 4: the segment from where it is to where it will be, widened by its own radius)
+//! reaches the EV's *swept corridor*: the band of the EV's body width along the lanes the EV
+//! will drive, from its rear bumper on ([`Corridor::reaches`]). A person standing or walking
+//! on a walking area or sidewalk whose next edge is a crossing that SUMO puts in conflict with
+//! one of the EV's lanes is a hazard too, unless that crossing is red for it ([`Kerb`]): it may
+//! step out within the step. A person on a crossing of lanes the EV will not use is a hazard
+//! only if its predicted position enters the corridor.
+//!
+//! **Distances.** The EV's body is the rectangle of its length and width behind its front
+//! bumper (SUMO's position); a person is a disc of its own width. A move of `m` metres is
+//! judged by the gap between the rectangle the body sweeps, `s ∈ [s_front − L, s_front + m]`,
+//! and the person's predicted disc ([`swept_gap`]). For the policies' states (Table 1) a
+//! person is presented at its *body image* ([`body_image`]): the point whose distance from the
+//! EV's front equals the gap between the body and the person's disc, so the frame functions'
+//! point distances become body distances, and persons beside the body count as ahead.
+
+use crate::geometry::RoadPoint;
+
+/// The EV's body: length and half-width (m), behind its front bumper.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// Length (m).
+    pub length: f64,
+    /// Half of the width (m).
+    pub half_width: f64,
+}
+
+/// Gap between the rectangle `s ∈ [s0, s1]`, `d ∈ [d − w, d + w]` and the point `p`, as a
+/// vector from the rectangle to the point (zero inside).
+fn rect_gap(s0: f64, s1: f64, d: f64, w: f64, p: RoadPoint) -> (f64, f64) {
+    let gs = if p.s > s1 {
+        p.s - s1
+    } else if p.s < s0 {
+        p.s - s0
+    } else {
+        0.0
+    };
+    let off = p.d - d;
+    let gd = off.signum() * (off.abs() - w).max(0.0);
+    (gs, gd)
+}
+
+/// The gap (m, ≥ 0) between the region the body sweeps while its front moves from `front.s`
+/// to `front.s + moved` (at lateral offset `front.d`) and a disc of `radius` around `p`.
+pub fn swept_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius: f64) -> f64 {
+    let s0 = front.s - body.length;
+    let s1 = front.s + moved.max(0.0);
+    let (gs, gd) = rect_gap(s0, s1, front.d, body.half_width, p);
+    (gs.hypot(gd) - radius).max(0.0)
+}
+
+/// Is `p` (with `radius`) behind the body's rear, where a forward move cannot reach it?
+pub fn behind(body: Body, front: RoadPoint, p: RoadPoint, radius: f64) -> bool {
+    p.s + radius < front.s - body.length
+}
+
+/// The point whose distance from the EV's front `front` is the gap between the body (at
+/// rest) and the disc of `radius` around `p`, in the direction of that gap. A person beside
+/// the body (its gap points sideways) is put just ahead of the front, so it counts as ahead;
+/// one behind the rear stays behind.
+pub fn body_image(body: Body, front: RoadPoint, p: RoadPoint, radius: f64) -> RoadPoint {
+    let (gs, gd) = rect_gap(front.s - body.length, front.s, front.d, body.half_width, p);
+    let n = gs.hypot(gd);
+    let k = if n > 0.0 {
+        (n - radius).max(0.0) / n
+    } else {
+        0.0
+    };
+    let s = if gs < 0.0 {
+        front.s + gs * k
+    } else {
+        // Ahead or beside: strictly ahead of the front.
+        front.s + (gs * k).max(1e-6)
+    };
+    RoadPoint {
+        s,
+        d: front.d + gd * k,
+    }
+}
+
+/// The band the EV's body sweeps along its path: `|d − d_ev| ≤ half_width`, from the rear
+/// bumper (`s ≥ rear`) to the end of the path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Corridor {
+    /// Rear bumper's `s` (m).
+    pub rear: f64,
+    /// The EV's lateral offset (m).
+    pub d: f64,
+    /// Half of the body's width (m).
+    pub half_width: f64,
+    /// End of the path (m).
+    pub end: f64,
+}
+
+impl Corridor {
+    /// Does the disc of `radius` moving from `p` to `q` (one grid step) touch the corridor?
+    pub fn reaches(&self, p: RoadPoint, q: RoadPoint, radius: f64) -> bool {
+        let (a, b) = (p.d - self.d, q.d - self.d);
+        // The point of the segment nearest to the corridor's centre line.
+        let t = if a.signum() != b.signum() && a != b {
+            a / (a - b)
+        } else if a.abs() <= b.abs() {
+            0.0
+        } else {
+            1.0
+        };
+        let lateral = (a + (b - a) * t).abs();
+        let s = p.s + (q.s - p.s) * t;
+        let s_max = p.s.max(q.s);
+        lateral <= self.half_width + radius && s_max + radius >= self.rear && s - radius <= self.end
+    }
+}
+
+/// What a person at the kerb of a crossing in conflict with the EV's path is doing, from
+/// SUMO's link from its walking area into that crossing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kerb {
+    /// Not about to enter such a crossing.
+    None,
+    /// The crossing is red for it (link state `r`/`R`): it waits.
+    Red,
+    /// Any other state (green, priority, minor, unknown): it may step out.
+    MayEnter,
+}
+
+impl Kerb {
+    /// From the link state the bridge reports ("" when the person is not at such a kerb).
+    pub fn from_link_state(state: &str) -> Kerb {
+        match state {
+            "" => Kerb::None,
+            "r" | "R" => Kerb::Red,
+            _ => Kerb::MayEnter,
+        }
+    }
+}
+
+/// The hazard rule (module docs): `now` and `next` are the person's position now and one grid
+/// step ahead, `radius` its disc, `kerb` what SUMO says of its next crossing.
+pub fn is_hazard(
+    corridor: &Corridor,
+    now: RoadPoint,
+    next: RoadPoint,
+    radius: f64,
+    kerb: Kerb,
+) -> bool {
+    kerb == Kerb::MayEnter || corridor.reaches(now, next, radius)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BODY: Body = Body {
+        length: 4.5,
+        half_width: 0.9,
+    };
+
+    fn rp(s: f64, d: f64) -> RoadPoint {
+        RoadPoint { s, d }
+    }
+
+    fn corridor(front: f64) -> Corridor {
+        Corridor {
+            rear: front - BODY.length,
+            d: 0.0,
+            half_width: BODY.half_width,
+            end: 300.0,
+        }
+    }
+
+    #[test]
+    fn gaps_are_between_the_body_and_the_disc() {
+        let front = rp(100.0, 0.0);
+        // Ahead on the centre line: front to disc.
+        assert!((swept_gap(BODY, front, 0.0, rp(103.0, 0.0), 0.25) - 2.75).abs() < 1e-12);
+        // Beside the body, 0.06 m from its side (the issue's case): counted, not ignored.
+        let beside = rp(98.0, 0.9 + 0.25 + 0.06);
+        assert!((swept_gap(BODY, front, 0.0, beside, 0.25) - 0.06).abs() < 1e-12);
+        // The kerb case of the issue: 2.2 m ahead, 1.9 m to the side.
+        let kerb = rp(102.2, 1.9);
+        let g = swept_gap(BODY, front, 0.0, kerb, 0.25);
+        assert!((g - (2.2f64.hypot(1.0) - 0.25)).abs() < 1e-12, "{g}");
+        // A move sweeps the body forward: driving 5 m past the kerb person leaves its lateral gap.
+        assert!((swept_gap(BODY, front, 5.0, kerb, 0.25) - 0.75).abs() < 1e-12);
+        assert!(behind(BODY, front, rp(95.0, 0.0), 0.25));
+        assert!(!behind(BODY, front, rp(96.0, 0.0), 0.25));
+    }
+
+    #[test]
+    fn body_images_keep_the_gap_and_put_the_side_ahead() {
+        let front = rp(100.0, 0.5);
+        for p in [
+            rp(104.0, 0.5),
+            rp(103.0, 3.0),
+            rp(98.0, -2.0),
+            rp(90.0, 0.0),
+        ] {
+            let img = body_image(BODY, front, p, 0.25);
+            let point = (img.s - front.s).hypot(img.d - front.d);
+            let gap = swept_gap(BODY, front, 0.0, p, 0.25);
+            assert!((point - gap).abs() < 1e-5, "{p:?}: {point} vs {gap}");
+        }
+        assert!(body_image(BODY, front, rp(98.0, -2.0), 0.25).s > front.s);
+        assert!(body_image(BODY, front, rp(90.0, 0.0), 0.25).s < front.s);
+    }
+
+    #[test]
+    fn a_person_waiting_at_the_kerb_of_our_crossing_is_a_hazard_before_it_steps_out() {
+        let c = corridor(100.0);
+        let kerb = rp(102.2, 1.9);
+        // Standing (no velocity): its influence region does not reach the corridor ...
+        assert!(!c.reaches(kerb, kerb, 0.25));
+        // ... but SUMO says its next edge is a crossing of the EV's lanes, not red for it.
+        assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("m")));
+        assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("G")));
+        // Waiting at a red crossing, it is not.
+        assert!(!is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("r")));
+        // Once it steps out, its eq. (4) region reaches the corridor on its own.
+        assert!(c.reaches(rp(102.2, 1.2), rp(102.2, 0.0), 0.25));
+    }
+
+    #[test]
+    fn crossings_of_other_roads_are_not_hazards_unless_they_enter_the_corridor() {
+        let c = corridor(100.0);
+        // On a crossing of the opposite carriageway, 13 m to the side, walking along d.
+        assert!(!is_hazard(
+            &c,
+            rp(102.0, 13.0),
+            rp(102.0, 11.8),
+            0.25,
+            Kerb::None
+        ));
+        // Walking straight at the corridor from 1.6 m out: it reaches it within the step.
+        assert!(c.reaches(rp(102.0, 1.6), rp(102.0, 0.4), 0.25));
+        // Behind the rear bumper: out of the corridor.
+        assert!(!c.reaches(rp(90.0, 0.0), rp(90.5, 0.0), 0.25));
+        // Beside the body, on it: in.
+        assert!(c.reaches(rp(97.0, 1.0), rp(97.0, 1.0), 0.25));
+        // Crossing the centre line between the two positions.
+        assert!(c.reaches(rp(110.0, 3.0), rp(110.0, -3.0), 0.25));
+    }
+}
