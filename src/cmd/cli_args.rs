@@ -184,9 +184,10 @@ pub struct Sumo {
     /// The ego vehicle's id.
     #[arg(long, default_value = "ev")]
     pub ev: String,
-    /// Route file(s) replacing the config's (shorthand for -- --route-files FILE).
-    #[arg(long)]
-    pub demand: Option<PathBuf>,
+    /// Route file(s) replacing the config's: a comma list or the flag repeated (shorthand for
+    /// -- --route-files A,B). Without the EV in them, the EV of the config's route files drives.
+    #[arg(long, value_delimiter = ',')]
+    pub demand: Vec<PathBuf>,
     /// SUMO's --seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -236,7 +237,14 @@ impl Sumo {
             policy: self.policy,
             vehicle: self.vehicle,
             ev: self.ev,
-            demand: self.demand,
+            demand: (!self.demand.is_empty()).then(|| {
+                let list: Vec<String> = self
+                    .demand
+                    .iter()
+                    .map(|d| d.to_string_lossy().into_owned())
+                    .collect();
+                PathBuf::from(list.join(","))
+            }),
             seed: self.seed,
             backend,
             out: self.out,

@@ -23,7 +23,7 @@ pub struct SumoArgs {
     pub vehicle: Option<PathBuf>,
     /// The EV's id.
     pub ev: String,
-    /// Route files replacing the config's.
+    /// Route files replacing the config's (a comma list, as SUMO's `--route-files`).
     pub demand: Option<PathBuf>,
     /// SUMO's `--seed`.
     pub seed: u64,
@@ -73,9 +73,28 @@ fn option_value<'a>(options: &'a [String], names: &[&str]) -> Option<&'a str> {
     None
 }
 
+/// The files of `--demand` (a comma list).
+pub fn demand_files(a: &SumoArgs) -> Vec<PathBuf> {
+    a.demand
+        .iter()
+        .flat_map(|d| {
+            d.to_string_lossy()
+                .split(',')
+                .filter(|f| !f.is_empty())
+                .map(PathBuf::from)
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 /// The SUMO command line: the config, the seed, collision checks on junctions (so SUMO reports
 /// person–vehicle collisions), `--demand`, then the user's options unchanged.
 pub fn sumo_command(a: &SumoArgs) -> Vec<String> {
+    sumo_command_with(a, &demand_files(a))
+}
+
+/// [`sumo_command`] with `routes` as the route files (none: the config's).
+fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
     let mut args = vec!["-c".to_string(), a.config.to_string_lossy().into_owned()];
     let user = &a.sumo_options;
     if option_value(user, &["--seed"]).is_none() {
@@ -84,8 +103,12 @@ pub fn sumo_command(a: &SumoArgs) -> Vec<String> {
     if option_value(user, &["--collision.check-junctions"]).is_none() {
         args.extend(["--collision.check-junctions".into(), "true".into()]);
     }
-    if let Some(d) = &a.demand {
-        args.extend(["--route-files".into(), d.to_string_lossy().into_owned()]);
+    if !routes.is_empty() {
+        let list: Vec<String> = routes
+            .iter()
+            .map(|r| r.to_string_lossy().into_owned())
+            .collect();
+        args.extend(["--route-files".into(), list.join(",")]);
     }
     args.extend(user.iter().cloned());
     args
@@ -115,7 +138,8 @@ fn demand_name(a: &SumoArgs) -> String {
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
 pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     must_exist("-c", &a.config)?;
-    if let Some(d) = &a.demand {
+    let demand = demand_files(a);
+    for d in &demand {
         must_exist("--demand", d)?;
     }
     if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
@@ -176,9 +200,23 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
     let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
+    // The EV's definition is checked (and, for a demand without it, taken from the config's
+    // route files) before SUMO starts; `-- --route-files` is the user's own business.
+    let scratch =
+        tempfile::tempdir().map_err(|e| Error::input("temporary folder", e.to_string()))?;
+    let routes = if option_value(&a.sumo_options, &["--route-files", "-r"]).is_some() {
+        demand
+    } else {
+        let own = crate::sumo::demand::route_files(&a.config, &demand, &a.ev, scratch.path())?;
+        if demand.is_empty() {
+            Vec::new()
+        } else {
+            own
+        }
+    };
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
-        sumo_args: sumo_command(a),
+        sumo_args: sumo_command_with(a, &routes),
         backend: a.backend,
         ev: a.ev.clone(),
         sense_radius: 50.0,
@@ -187,6 +225,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
+    drop(scratch);
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
     let names = rules.city_states.names();

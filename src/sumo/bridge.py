@@ -186,8 +186,9 @@ class Session:
     def _persons(self, results):
         """Persons (Person) of a context subscription's results. `entering` is the state of
         SUMO's link from a person's walking area into the crossing it walks onto next, when
-        that crossing conflicts with the EV's path ("" otherwise): G/g green, M major
-        (pedestrians have priority), m minor (vehicles have priority), r red, ..."""
+        that crossing conflicts with the EV's path: G/g green, M major (pedestrians have
+        priority), m minor (vehicles have priority), r red, ...; "on" when the person is on
+        such a crossing; "" otherwise."""
         C, person, lane_links = self.C, self.S.person, self.S.lane.getLinks
         out = []
         for pid, v in results.items():
@@ -195,8 +196,8 @@ class Session:
             speed = v[C.VAR_SPEED]
             a = math.radians(v[C.VAR_ANGLE])
             lane = v[C.VAR_LANE_ID]
-            entering = ""
-            if self.crossings and lane not in self.crossings:
+            entering = "on" if lane in self.crossings else ""
+            if self.crossings and not entering:
                 nxt = person.getNextEdge(pid) + "_0"
                 if nxt in self.crossings:
                     entering = next((l[5] for l in lane_links(lane) if l[0] == nxt), "?")
@@ -213,6 +214,12 @@ class Session:
                 }
             )
         return out
+
+    def _leader_gap(self):
+        """Gap (m) from the EV's front + minGap to the back of the vehicle ahead on its lanes
+        within 50 m (`vehicle.getLeader`), None without one."""
+        leader = self.S.vehicle.getLeader(self.ev, 50.0)
+        return leader[1] if leader and leader[0] else None
 
     def _width(self, pid):
         w = self.widths.get(pid)
@@ -239,6 +246,7 @@ class Session:
                 "speed": v[C.VAR_SPEED],
                 "angle": v[C.VAR_ANGLE],
                 "lane": v[C.VAR_LANE_ID],
+                "leader_gap": self._leader_gap(),
                 "signals": [("%s#%d" % (tls, i), d, state) for tls, i, d, state in S.vehicle.getNextTLS(ev)],
             },
             "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],

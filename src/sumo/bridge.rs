@@ -30,7 +30,8 @@ pub struct Person {
     /// Width (m): the diameter of its disc.
     pub width: f64,
     /// The state of SUMO's link from its walking area into its next edge, when that edge is a
-    /// crossing in conflict with the EV's path (`G`, `g`, `M`, `m`, `r`, …); empty otherwise.
+    /// crossing in conflict with the EV's path (`G`, `g`, `M`, `m`, `r`, …); `on` while it is on
+    /// such a crossing; empty otherwise.
     pub entering: String,
 }
 
@@ -48,6 +49,8 @@ pub struct EvState {
     pub angle: f64,
     /// Lane id.
     pub lane: String,
+    /// Gap (m) from its front + minGap to the vehicle ahead within 50 m, if any.
+    pub leader_gap: Option<f64>,
     /// The signals ahead on its route (`vehicle.getNextTLS`): `<tls>#<link index>`, distance
     /// from the front to the stop line (m), state (`G`, `g`, `y`, `r`, …).
     pub signals: Vec<(String, f64, String)>,

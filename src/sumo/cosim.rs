@@ -357,6 +357,8 @@ struct SumoWorld<'a> {
     signal_blind: bool,
     /// The stop line of the first red/yellow signal ahead (m from the front).
     stop_line: Option<f64>,
+    /// The gap to the vehicle ahead (m, SUMO's minGap kept).
+    leader_gap: Option<f64>,
     /// SUMO's time after the last observed step, and its label.
     time: f64,
     label: f64,
@@ -436,7 +438,8 @@ impl SumoWorld<'_> {
     }
 
     /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
-    /// stop line, and not standing on a keep-clear range unless a person is in the way.
+    /// stop line and behind the vehicle ahead (its gap less SUMO's minGap is never closed),
+    /// and not standing on a keep-clear range unless a person or a vehicle is in the way.
     fn command(&self, action: VehicleAction, rules: &Rules) -> f64 {
         let mut v = rules.speeds[action.index()] / self.step_seconds;
         if v == 0.0 && self.scene.on_keep_clear(self.scene.front.s) {
@@ -451,6 +454,9 @@ impl SumoWorld<'_> {
         }
         if let (Some(line), false) = (self.stop_line, self.signal_blind) {
             v = v.min((line - 0.05).max(0.0) / self.step_length);
+        }
+        if let Some(gap) = self.leader_gap {
+            v = v.min(gap.max(0.0) / self.step_length);
         }
         v
     }
@@ -502,6 +508,7 @@ impl World for SumoWorld<'_> {
         let ego = self.scene.ego(&ev);
         self.zone = self.zone_of((ev.x, ev.y), ego.s);
         self.signals(&ev);
+        self.leader_gap = ev.leader_gap;
         self.fill(ego, &near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
@@ -660,6 +667,7 @@ pub fn run(
         end,
         signal_blind: setup.signal_blind,
         stop_line: None,
+        leader_gap: None,
         time: 0.0,
         label: 0.0,
         zone: Zone::Before,

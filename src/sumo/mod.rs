@@ -11,11 +11,14 @@
 //! - `bridge` (+ `bridge.py`, its Python side): `Bridge`, a `Simulation` plus the EV and the
 //!   cameras, with typed results (`Observation`, `Person`, `EvState`, `Route`, `CameraPoi`;
 //!   `Stepped` and `Collision` from `runtime`).
+//! - `safety`: the hazard rule and the body distances (pure functions).
+//! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
 //! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
 
 pub mod bridge;
 mod conv;
 pub mod cosim;
+pub mod demand;
 pub mod runtime;
 pub mod safety;
 pub mod venv;

@@ -8,8 +8,8 @@
 //! will drive, from its rear bumper on ([`Corridor::reaches`]). A person standing or walking
 //! on a walking area or sidewalk whose next edge is a crossing that SUMO puts in conflict with
 //! one of the EV's lanes is a hazard too, unless that crossing is red for it ([`Kerb`]): it may
-//! step out within the step. A person on a crossing of lanes the EV will not use is a hazard
-//! only if its predicted position enters the corridor.
+//! step out within the step; so is every person on such a crossing. A person on a crossing of
+//! lanes the EV will not use is a hazard only if its predicted position enters the corridor.
 //!
 //! **Distances.** The EV's body is the rectangle of its length and width behind its front
 //! bumper (SUMO's position); a person is a disc of its own width. A move of `m` metres is
@@ -120,8 +120,10 @@ impl Corridor {
 /// SUMO's link from its walking area into that crossing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kerb {
-    /// Not about to enter such a crossing.
+    /// Not about to enter such a crossing, nor on one.
     None,
+    /// On such a crossing.
+    OnCrossing,
     /// The crossing is red for it (link state `r`/`R`): it waits.
     Red,
     /// Any other state (green, priority, minor, unknown): it may step out.
@@ -133,6 +135,7 @@ impl Kerb {
     pub fn from_link_state(state: &str) -> Kerb {
         match state {
             "" => Kerb::None,
+            "on" => Kerb::OnCrossing,
             "r" | "R" => Kerb::Red,
             _ => Kerb::MayEnter,
         }
@@ -148,7 +151,7 @@ pub fn is_hazard(
     radius: f64,
     kerb: Kerb,
 ) -> bool {
-    kerb == Kerb::MayEnter || corridor.reaches(now, next, radius)
+    matches!(kerb, Kerb::MayEnter | Kerb::OnCrossing) || corridor.reaches(now, next, radius)
 }
 
 #[cfg(test)]
@@ -220,6 +223,8 @@ mod tests {
         assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("G")));
         // Waiting at a red crossing, it is not.
         assert!(!is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("r")));
+        // On the crossing it is one, wherever it stands on it.
+        assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("on")));
         // Once it steps out, its eq. (4) region reaches the corridor on its own.
         assert!(c.reaches(rp(102.2, 1.2), rp(102.2, 0.0), 0.25));
     }
