@@ -149,6 +149,46 @@ fn bad_input_and_faults_get_one_clear_line() {
     assert!(!d.join("o").exists());
 }
 
+/// A pedestrian-only demand (as `randomTrips.py --pedestrians` writes) keeps the config's EV;
+/// `--demand` takes a comma list and the flag repeated.
+#[test]
+fn a_demand_without_the_ev_keeps_the_configs_ev() {
+    let s = scenario();
+    let d = s.path();
+    let text = std::fs::read_to_string(d.join("demand_normal.rou.xml")).unwrap();
+    let cut = text.find("    <!-- the ego vehicle").unwrap();
+    let peds = format!("{}</routes>\n", &text[..cut]);
+    std::fs::write(d.join("peds.rou.xml"), peds.replace("evType", "carType")).unwrap();
+    std::fs::write(d.join("more.rou.xml"), "<routes>\n</routes>\n").unwrap();
+    for args in [
+        &["--demand", "peds.rou.xml,more.rou.xml"][..],
+        &["--demand", "peds.rou.xml", "--demand", "more.rou.xml"][..],
+    ] {
+        let mut a = vec!["sumo", "-c", "normal.sumocfg", "--out", "o"];
+        a.extend(args);
+        ok(d, &a);
+        let r = &rows(&d.join("o/summary.csv"))[0];
+        assert_eq!(r["arrived"], "true");
+        assert_eq!(r["demand"], "peds.rou.xml,more.rou.xml");
+        std::fs::remove_dir_all(d.join("o")).unwrap();
+    }
+    fails(
+        d,
+        &[
+            "sumo",
+            "-c",
+            "normal.sumocfg",
+            "--demand",
+            "peds.rou.xml",
+            "--ev",
+            "nobody",
+            "--out",
+            "o",
+        ],
+        "--ev nobody",
+    );
+}
+
 #[test]
 fn no_camera_means_a_blind_city_said_once() {
     let s = scenario();
@@ -168,45 +208,18 @@ fn no_camera_means_a_blind_city_said_once() {
     assert_eq!(r["full_objects"], "0");
 }
 
-/// (time → EV x, speed) and (time → persons (x, y, vx, vy, edge)) from SUMO's FCD output.
-#[allow(clippy::type_complexity)]
-fn parse_fcd(
-    path: &Path,
-) -> (
-    HashMap<String, f64>,
-    HashMap<String, Vec<(f64, f64, f64, f64, String)>>,
-) {
+/// The time steps at which the EV is in SUMO's FCD output.
+fn fcd_ev_steps(path: &Path) -> usize {
     let text = std::fs::read_to_string(path).unwrap();
-    let attr = |line: &str, name: &str| -> Option<String> {
-        let key = format!(" {name}=\"");
-        let i = line.find(&key)? + key.len();
-        Some(line[i..i + line[i..].find('"')?].to_string())
-    };
-    let (mut ev, mut persons) = (HashMap::new(), HashMap::<String, Vec<_>>::new());
-    let mut time = String::new();
-    for line in text.lines() {
-        let l = line.trim();
-        if l.starts_with("<timestep") {
-            time = attr(l, "time").unwrap();
-        } else if l.starts_with("<vehicle") && attr(l, "id").as_deref() == Some("ev") {
-            ev.insert(time.clone(), attr(l, "x").unwrap().parse().unwrap());
-        } else if l.starts_with("<person") {
-            let f = |n: &str| attr(l, n).unwrap().parse::<f64>().unwrap();
-            let (speed, a) = (f("speed"), f("angle").to_radians());
-            persons.entry(time.clone()).or_default().push((
-                f("x"),
-                f("y"),
-                speed * a.sin(),
-                speed * a.cos(),
-                attr(l, "edge").unwrap(),
-            ));
-        }
-    }
-    (ev, persons)
+    text.lines()
+        .filter(|l| l.trim().starts_with("<vehicle") && l.contains(" id=\"ev\""))
+        .count()
 }
 
+/// Travel time against SUMO's FCD output; the distances are checked against FCD positions on
+/// every run of `tests/sumo_truth.rs`.
 #[test]
-fn travel_time_and_min_true_distance_agree_with_fcd_output() {
+fn travel_time_agrees_with_fcd_output() {
     let s = scenario();
     let d = s.path();
     ok(
@@ -227,43 +240,10 @@ fn travel_time_and_min_true_distance_agree_with_fcd_output() {
         ],
     );
     let summary = &rows(&d.join("o/summary.csv"))[0];
-    let trace = rows(&d.join("o/trace_silent_3.csv"));
-    let (ev, persons) = parse_fcd(&d.join("fcd.xml"));
-    // Travel time: the EV is in the FCD output for exactly the controlled steps.
+    // The EV is in the FCD output for exactly the controlled steps.
     let travel: f64 = summary["travel_time"].parse().unwrap();
-    assert_eq!(
-        ev.len() as f64,
-        travel,
-        "FCD has the EV in {} steps",
-        ev.len()
-    );
-    // Min true distance, recomputed from FCD positions (2 decimals) with the trace's speeds:
-    // eq. (4) ahead of the EV, the lateral gap for a pedestrian the EV drives past.
-    let mut min_true = f64::INFINITY;
-    for row in &trace {
-        let t = format!("{:.2}", row["time"].parse::<f64>().unwrap());
-        let x = ev[&t];
-        let speed: f64 = row["speed"].parse().unwrap();
-        for (px, py, vx, vy, edge) in persons.get(&t).into_iter().flatten() {
-            let crossing = edge.starts_with(':') && edge.contains("_c");
-            let hazard = crossing || py.abs() <= 1.6 || (py + vy).abs() <= 1.6;
-            if !hazard || *px <= x || (x - px).hypot(*py) > 50.0 {
-                continue;
-            }
-            let (ps, pd) = (px + vx, py + vy);
-            let judged = if ps >= x + speed {
-                (ps - x - speed).hypot(pd)
-            } else {
-                pd.abs()
-            };
-            min_true = min_true.min(judged);
-        }
-    }
-    let reported: f64 = summary["min_true_distance"].parse().unwrap();
-    assert!(
-        (reported - min_true).abs() < 0.05,
-        "trace {reported} vs FCD {min_true}"
-    );
+    let steps = fcd_ev_steps(&d.join("fcd.xml"));
+    assert_eq!(steps as f64, travel, "FCD has the EV in {steps} steps");
 }
 
 #[test]

@@ -251,3 +251,75 @@ fn sumo_agrees_with_us_on_the_straight_road_and_the_city() {
     );
     assert_eq!(rows.len(), 2 * 6 * 20);
 }
+
+/// An offset copy of the real network (netconvert `--offset.x 500 --offset.y -300`, cameras
+/// moved with it) gives the same run; `tests/sumo_cosim.rs` checks the rotated straight road.
+#[test]
+fn an_offset_copy_of_the_city_gives_the_same_run() {
+    let d = tempfile::tempdir().unwrap();
+    let city = project().join("sumo/city");
+    for f in ["normal.sumocfg", "demand_normal.rou.xml"] {
+        std::fs::copy(city.join(f), d.path().join(f)).unwrap();
+    }
+    let netconvert = project().join(".venv/bin/netconvert");
+    let status = std::process::Command::new(netconvert)
+        .args(["-s", city.join("city.net.xml").to_str().unwrap()])
+        .args([
+            "--offset.x",
+            "500",
+            "--offset.y",
+            "-300",
+            "--offset.disable-normalization",
+        ])
+        .args([
+            "--no-warnings",
+            "-o",
+            d.path().join("city.net.xml").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(status.status.success(), "{status:?}");
+    let cams = std::fs::read_to_string(city.join("cameras.add.xml")).unwrap();
+    let mut moved = cams.clone();
+    for l in cams.lines().filter(|l| l.trim().starts_with("<poi")) {
+        let (x, y) = (attr(l, "x").unwrap(), attr(l, "y").unwrap());
+        let (fx, fy): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+        moved = moved.replace(
+            &format!("x=\"{x}\" y=\"{y}\""),
+            &format!("x=\"{}\" y=\"{}\"", fx + 500.0, fy - 300.0),
+        );
+    }
+    assert_ne!(moved, cams);
+    std::fs::write(d.path().join("cameras.add.xml"), moved).unwrap();
+    let mut runs = Vec::new();
+    for (name, dir) in [("a", city.as_path()), ("b", d.path())] {
+        let cfg = dir.join("normal.sumocfg");
+        let args = [
+            "sumo",
+            "-c",
+            cfg.to_str().unwrap(),
+            "--seed",
+            "2",
+            "--out",
+            name,
+        ];
+        ok(d.path(), &args);
+        runs.push(rows(&d.path().join(name).join("summary.csv")).remove(0));
+    }
+    for col in [
+        "steps",
+        "arrived",
+        "tx_objects",
+        "full_objects",
+        "observed_violations",
+        "true_violations",
+        "waiting_seconds",
+    ] {
+        assert_eq!(runs[0][col], runs[1][col], "{col}");
+    }
+    let m: Vec<f64> = runs
+        .iter()
+        .map(|r| r["min_true_distance"].parse().unwrap())
+        .collect();
+    assert!((m[0] - m[1]).abs() < 0.01, "{m:?}");
+}
