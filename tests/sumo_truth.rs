@@ -28,11 +28,22 @@ fn num(line: &str, name: &str) -> f64 {
     attr(line, name).unwrap().parse().unwrap()
 }
 
-/// One FCD time step: the EV's (x, y, angle) and the persons' (id, x, y, vx, vy).
+/// A person in one FCD time step.
+struct Person {
+    id: String,
+    x: f64,
+    y: f64,
+    vx: f64,
+    vy: f64,
+    speed: f64,
+    edge: String,
+}
+
+/// One FCD time step: the EV's (x, y, angle) and the persons.
 #[derive(Default)]
 struct Step {
     ev: Option<(f64, f64, f64)>,
-    persons: Vec<(String, f64, f64, f64, f64)>,
+    persons: Vec<Person>,
 }
 
 fn parse_fcd(path: &Path) -> HashMap<String, Step> {
@@ -47,13 +58,15 @@ fn parse_fcd(path: &Path) -> HashMap<String, Step> {
                 Some((num(l, "x"), num(l, "y"), num(l, "angle")));
         } else if l.starts_with("<person") {
             let (v, a) = (num(l, "speed"), num(l, "angle").to_radians());
-            steps.entry(time.clone()).or_default().persons.push((
-                attr(l, "id").unwrap(),
-                num(l, "x"),
-                num(l, "y"),
-                v * a.sin(),
-                v * a.cos(),
-            ));
+            steps.entry(time.clone()).or_default().persons.push(Person {
+                id: attr(l, "id").unwrap(),
+                x: num(l, "x"),
+                y: num(l, "y"),
+                vx: v * a.sin(),
+                vy: v * a.cos(),
+                speed: v,
+                edge: attr(l, "edge").unwrap(),
+            });
         }
     }
     steps
@@ -94,6 +107,103 @@ fn cameras(dir: &Path) -> Vec<(f64, f64, f64)> {
     out
 }
 
+/// From the network file of a config (SUMO's `function` attributes, not id patterns): the
+/// walking areas, and each crossing's crossed edges.
+fn topology(cfg: &Path) -> (HashSet<String>, HashMap<String, Vec<String>>) {
+    let dir = cfg.parent().unwrap();
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let i = text.find("<net-file").unwrap();
+    let net = std::fs::read_to_string(dir.join(attr(&text[i..], "value").unwrap())).unwrap();
+    let (mut walking, mut crossings) = (HashSet::new(), HashMap::new());
+    for l in net
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("<edge "))
+    {
+        let id = attr(l, "id").unwrap();
+        match attr(l, "function").as_deref() {
+            Some("walkingarea") => {
+                walking.insert(id);
+            }
+            Some("crossing") => {
+                let crossed = attr(l, "crossingEdges").unwrap_or_default();
+                crossings.insert(id, crossed.split(' ').map(String::from).collect());
+            }
+            _ => {}
+        }
+    }
+    (walking, crossings)
+}
+
+/// The EV's route edges in the config's route files.
+fn ev_route(cfg: &Path) -> HashSet<String> {
+    let dir = cfg.parent().unwrap();
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let i = text.find("<route-files").unwrap();
+    let routes = std::fs::read_to_string(dir.join(attr(&text[i..], "value").unwrap())).unwrap();
+    let ev = routes.find("<vehicle id=\"ev\"").unwrap();
+    let r = routes[ev..].find("<route ").unwrap() + ev;
+    attr(&routes[r..], "edges")
+        .unwrap()
+        .split(' ')
+        .map(String::from)
+        .collect()
+}
+
+/// Persons who wait at the kerb (standing on a walking area) and one step later are on a
+/// crossing of the EV's route, within 15 m of the EV and not behind its rear bumper: each must already count in that step's
+/// true distance (a hazard before it steps out). Returns how many were seen.
+fn kerb_persons_are_hazards(
+    cfg: &Path,
+    what: &str,
+    trace: &[HashMap<String, String>],
+    fcd: &HashMap<String, Step>,
+) -> usize {
+    let (walking, crossings) = topology(cfg);
+    let route = ev_route(cfg);
+    let ours = |edge: &str| {
+        crossings
+            .get(edge)
+            .is_some_and(|c| c.iter().any(|e| route.contains(e)))
+    };
+    let mut seen = 0;
+    for r in trace {
+        let t: f64 = r["time"].parse().unwrap();
+        let (now, next) = (
+            &fcd[&format!("{t:.2}")],
+            fcd.get(&format!("{:.2}", t + 1.0)),
+        );
+        let (Some(ev), Some(next)) = (now.ev, next) else {
+            continue;
+        };
+        let moved: f64 = r["speed"].parse().unwrap();
+        for p in now
+            .persons
+            .iter()
+            .filter(|p| p.speed < 0.1 && walking.contains(&p.edge))
+        {
+            let steps_out = next.persons.iter().any(|q| q.id == p.id && ours(&q.edge));
+            // In front of the EV's rear bumper (a forward move can reach it), within 15 m.
+            let a = ev.2.to_radians();
+            let along = (p.x - ev.0) * a.sin() + (p.y - ev.1) * a.cos();
+            let near = (p.x - ev.0).hypot(p.y - ev.1) <= 15.0;
+            if !steps_out || !near || along < -EV_LENGTH {
+                continue;
+            }
+            seen += 1;
+            let gap = swept_gap(ev, moved, (p.x, p.y));
+            let counted: Option<f64> = r["min_true_distance"].parse().ok();
+            assert!(
+                counted.is_some_and(|m| m <= gap + 0.15),
+                "{what} at {t}: {} waits at the kerb {gap:.2} m from the EV and steps onto its crossing, \
+                 but the step's true distance is {counted:?}",
+                p.id
+            );
+        }
+    }
+    seen
+}
+
 /// SUMO's collision output: (time, collider, victim, victim is a person).
 fn collisions(path: &Path, persons: &HashSet<String>) -> Vec<(f64, String, String, bool)> {
     let text = std::fs::read_to_string(path).unwrap();
@@ -108,8 +218,9 @@ fn collisions(path: &Path, persons: &HashSet<String>) -> Vec<(f64, String, Strin
         .collect()
 }
 
-/// Checks one run's outputs against SUMO's; returns the run's summary row.
-fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> HashMap<String, String> {
+/// Checks one run's outputs against SUMO's; returns the run's summary row and the number of
+/// kerb persons who stepped out near the EV.
+fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> (HashMap<String, String>, usize) {
     let summary = rows(&out.join("summary.csv")).remove(0);
     let seed = &summary["seed"];
     let what = format!("{} {policy_label} seed {seed}", cfg.display());
@@ -117,7 +228,7 @@ fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> HashMap<String, Stri
     let fcd = parse_fcd(&out.join("fcd.xml"));
     let persons: HashSet<String> = fcd
         .values()
-        .flat_map(|s| s.persons.iter().map(|p| p.0.clone()))
+        .flat_map(|s| s.persons.iter().map(|p| p.id.clone()))
         .collect();
     let hits = collisions(&out.join("collisions.xml"), &persons);
     assert_eq!(summary["arrived"], "true", "{what}: the EV did not arrive");
@@ -157,6 +268,19 @@ fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> HashMap<String, Stri
         "{what}"
     );
     let cams = cameras(cfg.parent().unwrap());
+    // The path is the EV's real path: each step's position moves by the step's move.
+    for w in trace.windows(2) {
+        let (a, b): (f64, f64) = (
+            w[0]["position"].parse().unwrap(),
+            w[1]["position"].parse().unwrap(),
+        );
+        let moved: f64 = w[0]["speed"].parse().unwrap();
+        assert!(
+            (b - a - moved).abs() < 0.05,
+            "{what} at {}: moved {moved}, position {a} → {b}",
+            w[0]["time"]
+        );
+    }
     for r in &trace {
         let t = format!("{:.2}", r["time"].parse::<f64>().unwrap());
         let step = &fcd[&t];
@@ -181,12 +305,13 @@ fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> HashMap<String, Stri
             let best = step
                 .persons
                 .iter()
-                .map(|p| (swept_gap(ev, moved, (p.1 + p.3, p.2 + p.4)) - m).abs())
+                .map(|p| (swept_gap(ev, moved, (p.x + p.vx, p.y + p.vy)) - m).abs())
                 .fold(f64::INFINITY, f64::min);
             assert!(best < 0.15, "{what} at {t}: {m} matches no person ({best})");
         }
     }
-    summary
+    let kerb = kerb_persons_are_hazards(cfg, &what, &trace, &fcd);
+    (summary, kerb)
 }
 
 /// Every policy of the test: the baselines and the grid-trained pair.
@@ -205,7 +330,7 @@ fn policies(grid: &Path) -> Vec<(String, Vec<String>)> {
 fn run_all(
     scenarios: &[&str],
     seeds: std::ops::RangeInclusive<u64>,
-) -> Vec<HashMap<String, String>> {
+) -> Vec<(HashMap<String, String>, usize)> {
     let d = tempfile::tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
     ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
     let mut jobs: Vec<(PathBuf, String, Vec<String>, u64)> = Vec::new();
@@ -322,4 +447,49 @@ fn an_offset_copy_of_the_city_gives_the_same_run() {
         .map(|r| r["min_true_distance"].parse().unwrap())
         .collect();
     assert!((m[0] - m[1]).abs() < 0.01, "{m:?}");
+}
+
+/// The EV departing on the city's left lane (`departLane="2"`): the path follows that lane
+/// (SUMO's connections from it), so positions move with the EV and the true distances match
+/// SUMO's FCD positions, as on every run.
+#[test]
+fn another_depart_lane_gives_its_own_path() {
+    let d = tempfile::tempdir().unwrap();
+    let city = project().join("sumo/city");
+    for f in ["city.net.xml", "cameras.add.xml", "normal.sumocfg"] {
+        std::fs::copy(city.join(f), d.path().join(f)).unwrap();
+    }
+    let demand = std::fs::read_to_string(city.join("demand_normal.rou.xml")).unwrap();
+    assert!(demand.contains("departLane=\"1\""));
+    let left = demand.replace("departLane=\"1\"", "departLane=\"2\"");
+    std::fs::write(d.path().join("demand_normal.rou.xml"), left).unwrap();
+    let cfg = d.path().join("normal.sumocfg");
+    for seed in ["1", "2"] {
+        let out = d.path().join(format!("o{seed}"));
+        std::fs::create_dir_all(&out).unwrap();
+        let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
+        ok(
+            d.path(),
+            &[
+                "sumo",
+                "-c",
+                cfg.to_str().unwrap(),
+                "--seed",
+                seed,
+                "--out",
+                out.to_str().unwrap(),
+                "--",
+                "--fcd-output",
+                fcd.to_str().unwrap(),
+                "--collision-output",
+                col.to_str().unwrap(),
+            ],
+        );
+        let lanes = std::fs::read_to_string(&fcd).unwrap();
+        assert!(
+            lanes.contains("lane=\"143308546#9_2\""),
+            "the EV left lane 2"
+        );
+        check_run(&cfg, &out, "optimal");
+    }
 }

@@ -129,6 +129,13 @@ class Session:
         S.vehicle.subscribe(ev, self.ev_vars)
         S.vehicle.subscribeContext(ev, self.C.CMD_GET_PERSON_VARIABLE, radius, self.person_vars)
         self.crossings = set(crossings)
+        self.ped_signals = {}  # (walking area lane, crossing lane) -> the signal controlling it
+        for tls in S.trafficlight.getIDList():
+            for links in S.trafficlight.getControlledLinks(tls):
+                for frm, to, _ in links:
+                    if to in self.crossings:
+                        self.ped_signals[(frm, to)] = tls
+        self.dt = S.simulation.getDeltaT()
         crossings = [{"id": c, "shape": S.lane.getShape(c), "width": S.lane.getWidth(c)} for c in crossings]
         return {
             "lanes": [(lane, S.lane.getShape(lane)) for lane in lanes],
@@ -188,7 +195,8 @@ class Session:
         SUMO's link from a person's walking area into the crossing it walks onto next, when
         that crossing conflicts with the EV's path: G/g green, M major (pedestrians have
         priority), m minor (vehicles have priority), r red, ...; "on" when the person is on
-        such a crossing; "" otherwise."""
+        such a crossing; "" otherwise. A red whose signal switches within the next step reads
+        "r+": the person may step out when it turns green at the start of that step."""
         C, person, lane_links = self.C, self.S.person, self.S.lane.getLinks
         out = []
         for pid, v in results.items():
@@ -201,6 +209,8 @@ class Session:
                 nxt = person.getNextEdge(pid) + "_0"
                 if nxt in self.crossings:
                     entering = next((l[5] for l in lane_links(lane) if l[0] == nxt), "?")
+                    if entering in ("r", "R") and self._switching(lane, nxt):
+                        entering = "r+"
             out.append(
                 {
                     "id": pid,
@@ -214,6 +224,14 @@ class Session:
                 }
             )
         return out
+
+    def _switching(self, lane, crossing):
+        """Does the signal of the link lane -> crossing switch within the next step?"""
+        tls = self.ped_signals.get((lane, crossing))
+        if tls is None:
+            return False
+        S = self.S
+        return S.trafficlight.getNextSwitch(tls) - S.simulation.getTime() <= self.dt + 1e-9
 
     def _leader_gap(self):
         """Gap (m) from the EV's front + minGap to the back of the vehicle ahead on its lanes

@@ -334,6 +334,9 @@ struct Reports {
     signals: Vec<(String, String)>,
 }
 
+/// The gap (m) a clearing move keeps to every hazard's predicted disc, else the EV stands.
+const CLEAR_GAP: f64 = 0.5;
+
 /// Is a signal state one the EV must stop for (red, red-yellow, yellow)?
 fn must_stop(state: &str) -> bool {
     state.chars().next().is_some_and(|c| "rRyYu".contains(c))
@@ -439,7 +442,8 @@ impl SumoWorld<'_> {
 
     /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
     /// stop line and behind the vehicle ahead (its gap less SUMO's minGap is never closed),
-    /// and not standing on a keep-clear range unless a person or a vehicle is in the way.
+    /// and not standing on a keep-clear range unless a person (within [`CLEAR_GAP`] of the
+    /// slow move) or a vehicle is in the way.
     fn command(&self, action: VehicleAction, rules: &Rules) -> f64 {
         let mut v = rules.speeds[action.index()] / self.step_seconds;
         if v == 0.0 && self.scene.on_keep_clear(self.scene.front.s) {
@@ -447,7 +451,7 @@ impl SumoWorld<'_> {
             let blocked = self
                 .scene
                 .true_gap(&self.truth, slow)
-                .is_some_and(|g| g <= 0.0);
+                .is_some_and(|g| g < CLEAR_GAP);
             if !blocked {
                 v = slow / self.step_seconds;
             }

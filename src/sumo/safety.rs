@@ -7,8 +7,8 @@
 //! reaches the EV's *swept corridor*: the band of the EV's body width along the lanes the EV
 //! will drive, from its rear bumper on ([`Corridor::reaches`]). A person standing or walking
 //! on a walking area or sidewalk whose next edge is a crossing that SUMO puts in conflict with
-//! one of the EV's lanes is a hazard too, unless that crossing is red for it ([`Kerb`]): it may
-//! step out within the step; so is every person on such a crossing. A person on a crossing of
+//! one of the EV's lanes is a hazard too, unless that crossing is red for it and its signal
+//! does not switch within the step ([`Kerb`]): it may step out within the step; so is every person on such a crossing. A person on a crossing of
 //! lanes the EV will not use is a hazard only if its predicted position enters the corridor.
 //!
 //! **Distances.** The EV's body is the rectangle of its length and width behind its front
@@ -124,9 +124,11 @@ pub enum Kerb {
     None,
     /// On such a crossing.
     OnCrossing,
-    /// The crossing is red for it (link state `r`/`R`): it waits.
+    /// The crossing is red for it (link state `r`/`R`) and its signal does not switch within
+    /// the step: it waits.
     Red,
-    /// Any other state (green, priority, minor, unknown): it may step out.
+    /// Any other state (green, priority, minor, a red about to switch `r+`, unknown): it may
+    /// step out.
     MayEnter,
 }
 
@@ -221,8 +223,9 @@ mod tests {
         // ... but SUMO says its next edge is a crossing of the EV's lanes, not red for it.
         assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("m")));
         assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("G")));
-        // Waiting at a red crossing, it is not.
+        // Waiting at a red crossing, it is not; unless the signal switches within the step.
         assert!(!is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("r")));
+        assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("r+")));
         // On the crossing it is one, wherever it stands on it.
         assert!(is_hazard(&c, kerb, kerb, 0.25, Kerb::from_link_state("on")));
         // Once it steps out, its eq. (4) region reaches the corridor on its own.
