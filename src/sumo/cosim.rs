@@ -334,8 +334,10 @@ struct Reports {
     signals: Vec<(String, String)>,
 }
 
-/// The gap (m) a clearing move keeps to every hazard's predicted disc, else the EV stands.
-const CLEAR_GAP: f64 = 0.5;
+/// A clearing move goes ahead unless it would touch a hazard's predicted disc (gap ≤ this,
+/// m). A wider margin lets persons and the EV wait for each other (measured: with 0.5 m, 5 of
+/// 10 runs on `sumo/default/dense` never arrive).
+const CLEAR_GAP: f64 = 0.0;
 
 /// Is a signal state one the EV must stop for (red, red-yellow, yellow)?
 fn must_stop(state: &str) -> bool {
@@ -442,8 +444,8 @@ impl SumoWorld<'_> {
 
     /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
     /// stop line and behind the vehicle ahead (its gap less SUMO's minGap is never closed),
-    /// and not standing on a keep-clear range unless a person (within [`CLEAR_GAP`] of the
-    /// slow move) or a vehicle is in the way.
+    /// and not standing on a keep-clear range unless the slow move would touch a person
+    /// ([`CLEAR_GAP`]) or a vehicle is in the way.
     fn command(&self, action: VehicleAction, rules: &Rules) -> f64 {
         let mut v = rules.speeds[action.index()] / self.step_seconds;
         if v == 0.0 && self.scene.on_keep_clear(self.scene.front.s) {
@@ -451,7 +453,7 @@ impl SumoWorld<'_> {
             let blocked = self
                 .scene
                 .true_gap(&self.truth, slow)
-                .is_some_and(|g| g < CLEAR_GAP);
+                .is_some_and(|g| g <= CLEAR_GAP);
             if !blocked {
                 v = slow / self.step_seconds;
             }
