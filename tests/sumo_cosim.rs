@@ -467,7 +467,7 @@ fn learned_grid_policy_in_sumo() {
 
 /// Issue 4 asks for the learned pair's mean travel time to be within 5% of the optimal
 /// policy's. Measured (grid policy of seed 1, seeds 1–5): the learned EV is far *faster* —
-/// normal 51.6 s vs 206.6 s, dense 75.6 s vs 194.6 s — because the grid vehicle learns
+/// normal 58.2 s vs 203.4 s, dense 117.0 s vs 243.8 s (body distances and signals, issue 11) — because the grid vehicle learns
 /// S0 → fast (see docs/results.md, "What does not reproduce"). Run with `--ignored` to check
 /// again.
 #[test]

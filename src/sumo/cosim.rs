@@ -171,6 +171,8 @@ struct Scene {
     /// Ranges of `s` (path coordinates) where the body must not stand: internal lanes and the
     /// crossings in conflict with the path.
     keep_clear: Vec<(f64, f64)>,
+    /// Ranges of `s` of the crossings in conflict with the path (also in `keep_clear`).
+    crossings: Vec<(f64, f64)>,
     /// Seconds per grid step: velocities are metres per grid step.
     horizon: f64,
     ids: Ids,
@@ -189,6 +191,7 @@ impl Scene {
             .filter(|(_, &internal)| internal)
             .map(|(&r, _)| r)
             .collect();
+        let mut crossings = Vec::new();
         for c in &route.crossings {
             let pts: Vec<RoadPoint> = c.shape.iter().map(|&q| path.project(q)).collect();
             // Where the crossing's centre line meets the path, widened by half its width.
@@ -196,11 +199,13 @@ impl Scene {
                 if w[0].d.signum() != w[1].d.signum() {
                     let t = w[0].d / (w[0].d - w[1].d);
                     let s = w[0].s + (w[1].s - w[0].s) * t;
-                    keep_clear.push((s - c.width / 2.0, s + c.width / 2.0));
+                    crossings.push((s - c.width / 2.0, s + c.width / 2.0));
                 }
             }
         }
+        keep_clear.extend(&crossings);
         Ok(Scene {
+            crossings,
             path,
             origin: 0.0,
             body: Body {
@@ -339,6 +344,9 @@ struct Reports {
 /// 10 runs on `sumo/default/dense` never arrive).
 const CLEAR_GAP: f64 = 0.0;
 
+/// How far before a crossing of its path (m) the EV stops to yield.
+const YIELD_GAP: f64 = 0.2;
+
 /// Is a signal state one the EV must stop for (red, red-yellow, yellow)?
 fn must_stop(state: &str) -> bool {
     state.chars().next().is_some_and(|c| "rRyYu".contains(c))
@@ -444,7 +452,8 @@ impl SumoWorld<'_> {
 
     /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
     /// stop line and behind the vehicle ahead (its gap less SUMO's minGap is never closed),
-    /// and not standing on a keep-clear range unless the slow move would touch a person
+    /// before a crossing of its path while a hazard is within D_min of the move, and not
+    /// standing on a keep-clear range unless the slow move would touch a person
     /// ([`CLEAR_GAP`]) or a vehicle is in the way.
     fn command(&self, action: VehicleAction, rules: &Rules) -> f64 {
         let mut v = rules.speeds[action.index()] / self.step_seconds;
@@ -456,6 +465,24 @@ impl SumoWorld<'_> {
                 .is_some_and(|g| g <= CLEAR_GAP);
             if !blocked {
                 v = slow / self.step_seconds;
+            }
+        }
+        // Yield before a crossing of the path while a hazard is within D_min of the move.
+        let front = self.scene.front.s;
+        let reach = front + v * self.step_length;
+        let near = |m: f64| {
+            self.scene
+                .true_gap(&self.truth, m)
+                .is_some_and(|g| g < rules.d_min)
+        };
+        if let Some(&(a, _)) = self
+            .scene
+            .crossings
+            .iter()
+            .find(|&&(a, _)| front <= a - YIELD_GAP && reach > a - YIELD_GAP)
+        {
+            if near(v * self.step_seconds) {
+                v = v.min((a - YIELD_GAP - front).max(0.0) / self.step_length);
             }
         }
         if let (Some(line), false) = (self.stop_line, self.signal_blind) {
@@ -507,7 +534,12 @@ impl World for SumoWorld<'_> {
             for span in &mut self.spans {
                 *span = (span.0 - origin, span.1 - origin);
             }
-            for range in &mut self.scene.keep_clear {
+            let scene = &mut self.scene;
+            for range in scene
+                .keep_clear
+                .iter_mut()
+                .chain(scene.crossings.iter_mut())
+            {
                 *range = (range.0 - origin, range.1 - origin);
             }
         }
