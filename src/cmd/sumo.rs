@@ -135,6 +135,21 @@ fn demand_name(a: &SumoArgs) -> String {
         .unwrap_or_default()
 }
 
+/// The route files to give SUMO (none: the config's). The EV's definition is checked (and, for
+/// a demand without it, taken from the config's route files into `scratch`) before SUMO
+/// starts; `-- --route-files` is the user's own business.
+fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
+    if option_value(&a.sumo_options, &["--route-files", "-r"]).is_some() {
+        return Ok(demand);
+    }
+    let routes = crate::sumo::demand::route_files(&a.config, &demand, &a.ev, scratch)?;
+    Ok(if demand.is_empty() {
+        Vec::new()
+    } else {
+        routes
+    })
+}
+
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
 pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     must_exist("-c", &a.config)?;
@@ -200,20 +215,9 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
     let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
-    // The EV's definition is checked (and, for a demand without it, taken from the config's
-    // route files) before SUMO starts; `-- --route-files` is the user's own business.
     let scratch =
         tempfile::tempdir().map_err(|e| Error::input("temporary folder", e.to_string()))?;
-    let routes = if option_value(&a.sumo_options, &["--route-files", "-r"]).is_some() {
-        demand
-    } else {
-        let own = crate::sumo::demand::route_files(&a.config, &demand, &a.ev, scratch.path())?;
-        if demand.is_empty() {
-            Vec::new()
-        } else {
-            own
-        }
-    };
+    let routes = route_files(a, demand, scratch.path())?;
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
         sumo_args: sumo_command_with(a, &routes),
