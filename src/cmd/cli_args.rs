@@ -184,9 +184,10 @@ pub struct Sumo {
     /// The ego vehicle's id.
     #[arg(long, default_value = "ev")]
     pub ev: String,
-    /// Route file(s) replacing the config's (shorthand for -- --route-files FILE).
-    #[arg(long)]
-    pub demand: Option<PathBuf>,
+    /// Route file(s) replacing the config's: a comma list or the flag repeated (shorthand for
+    /// -- --route-files A,B). Without the EV in them, the EV of the config's route files drives.
+    #[arg(long, value_delimiter = ',')]
+    pub demand: Vec<PathBuf>,
     /// SUMO's --seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -213,6 +214,10 @@ pub struct Sumo {
     /// sizes, channel, free-space reports, cpm/periodic parameters.
     #[arg(long)]
     pub grid_config: Option<PathBuf>,
+    /// The EV ignores traffic signals (the paper's world); by default it stops at the stop
+    /// line of a red or yellow light.
+    #[arg(long)]
+    pub signal_blind: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -232,7 +237,14 @@ impl Sumo {
             policy: self.policy,
             vehicle: self.vehicle,
             ev: self.ev,
-            demand: self.demand,
+            demand: (!self.demand.is_empty()).then(|| {
+                let list: Vec<String> = self
+                    .demand
+                    .iter()
+                    .map(|d| d.to_string_lossy().into_owned())
+                    .collect();
+                PathBuf::from(list.join(","))
+            }),
             seed: self.seed,
             backend,
             out: self.out,
@@ -241,6 +253,7 @@ impl Sumo {
             latency: self.latency.map(f64::from),
             free_space: self.free_space,
             grid_config: self.grid_config,
+            signal_blind: self.signal_blind,
         })?;
         Ok(SumoReport { row, summary })
     }

@@ -172,6 +172,7 @@ fn sumo_rows(
                     latency: None,
                     free_space: false,
                     grid_config: config.map(Path::to_path_buf),
+                    signal_blind: false,
                 })?;
                 rows.push((density.to_string(), row));
             }

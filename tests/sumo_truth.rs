@@ -1,0 +1,495 @@
+//! SUMO is the ground truth: on the straight road (`sumo/default`) and on the real OSM network
+//! (`sumo/city`), seeds 1–20, every policy (optimal, full, silent, cpm, periodic and a
+//! grid-trained policy), each run's outputs are checked against SUMO's own collision and FCD
+//! outputs of the same run. Real libsumo, one child process per run (libsumo holds one
+//! simulation per process), two at a time.
+
+mod common;
+
+use common::{ok, project, rows};
+use std::collections::{HashMap, HashSet};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// SUMO's default person width (m): every person type of the shipped scenarios uses it.
+const PERSON_WIDTH: f64 = 0.478;
+/// The EV type's body (sumo/*/demand_*.rou.xml: length 4.5, width 1.8).
+const EV_LENGTH: f64 = 4.5;
+const EV_HALF_WIDTH: f64 = 0.9;
+
+fn attr(line: &str, name: &str) -> Option<String> {
+    let key = format!(" {name}=\"");
+    let i = line.find(&key)? + key.len();
+    Some(line[i..i + line[i..].find('"')?].to_string())
+}
+
+fn num(line: &str, name: &str) -> f64 {
+    attr(line, name).unwrap().parse().unwrap()
+}
+
+/// A person in one FCD time step.
+struct Person {
+    id: String,
+    x: f64,
+    y: f64,
+    vx: f64,
+    vy: f64,
+    speed: f64,
+    edge: String,
+}
+
+/// One FCD time step: the EV's (x, y, angle) and the persons.
+#[derive(Default)]
+struct Step {
+    ev: Option<(f64, f64, f64)>,
+    persons: Vec<Person>,
+}
+
+fn parse_fcd(path: &Path) -> HashMap<String, Step> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut steps: HashMap<String, Step> = HashMap::new();
+    let mut time = String::new();
+    for l in text.lines().map(str::trim) {
+        if l.starts_with("<timestep") {
+            time = format!("{:.2}", num(l, "time"));
+        } else if l.starts_with("<vehicle") && attr(l, "id").as_deref() == Some("ev") {
+            steps.entry(time.clone()).or_default().ev =
+                Some((num(l, "x"), num(l, "y"), num(l, "angle")));
+        } else if l.starts_with("<person") {
+            let (v, a) = (num(l, "speed"), num(l, "angle").to_radians());
+            steps.entry(time.clone()).or_default().persons.push(Person {
+                id: attr(l, "id").unwrap(),
+                x: num(l, "x"),
+                y: num(l, "y"),
+                vx: v * a.sin(),
+                vy: v * a.cos(),
+                speed: v,
+                edge: attr(l, "edge").unwrap(),
+            });
+        }
+    }
+    steps
+}
+
+/// The gap between the body swept by a move of `moved` m along the EV's heading and the
+/// disc of a person at (px, py), in world coordinates.
+fn swept_gap((x, y, angle): (f64, f64, f64), moved: f64, (px, py): (f64, f64)) -> f64 {
+    let a = angle.to_radians();
+    let (ux, uy) = (a.sin(), a.cos()); // SUMO: clockwise from north
+    let (rx, ry) = (px - x, py - y);
+    let along = rx * ux + ry * uy;
+    let side = ux * ry - uy * rx;
+    let gs = if along > moved {
+        along - moved
+    } else if along < -EV_LENGTH {
+        along + EV_LENGTH
+    } else {
+        0.0
+    };
+    let gd = (side.abs() - EV_HALF_WIDTH).max(0.0);
+    (gs.hypot(gd) - PERSON_WIDTH / 2.0).max(0.0)
+}
+
+/// The cameras of a scenario's cameras.add.xml: (x, y, range).
+fn cameras(dir: &Path) -> Vec<(f64, f64, f64)> {
+    let text = std::fs::read_to_string(dir.join("cameras.add.xml")).unwrap();
+    let mut out = Vec::new();
+    let mut pos = None;
+    for l in text.lines().map(str::trim) {
+        if l.starts_with("<poi") {
+            pos = Some((num(l, "x"), num(l, "y")));
+        } else if l.starts_with("<param key=\"range\"") {
+            let (x, y) = pos.take().unwrap();
+            out.push((x, y, num(l, "value")));
+        }
+    }
+    out
+}
+
+/// From the network file of a config (SUMO's `function` attributes, not id patterns): the
+/// walking areas, and each crossing's crossed edges.
+fn topology(cfg: &Path) -> (HashSet<String>, HashMap<String, Vec<String>>) {
+    let dir = cfg.parent().unwrap();
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let i = text.find("<net-file").unwrap();
+    let net = std::fs::read_to_string(dir.join(attr(&text[i..], "value").unwrap())).unwrap();
+    let (mut walking, mut crossings) = (HashSet::new(), HashMap::new());
+    for l in net
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("<edge "))
+    {
+        let id = attr(l, "id").unwrap();
+        match attr(l, "function").as_deref() {
+            Some("walkingarea") => {
+                walking.insert(id);
+            }
+            Some("crossing") => {
+                let crossed = attr(l, "crossingEdges").unwrap_or_default();
+                crossings.insert(id, crossed.split(' ').map(String::from).collect());
+            }
+            _ => {}
+        }
+    }
+    (walking, crossings)
+}
+
+/// The EV's route edges in the config's route files.
+fn ev_route(cfg: &Path) -> HashSet<String> {
+    let dir = cfg.parent().unwrap();
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let i = text.find("<route-files").unwrap();
+    let routes = std::fs::read_to_string(dir.join(attr(&text[i..], "value").unwrap())).unwrap();
+    let ev = routes.find("<vehicle id=\"ev\"").unwrap();
+    let r = routes[ev..].find("<route ").unwrap() + ev;
+    attr(&routes[r..], "edges")
+        .unwrap()
+        .split(' ')
+        .map(String::from)
+        .collect()
+}
+
+/// Persons who wait at the kerb (standing on a walking area) and one step later are on a
+/// crossing of the EV's route, within 15 m of the EV and not behind its rear bumper: each must already count in that step's
+/// true distance (a hazard before it steps out). Returns how many were seen.
+fn kerb_persons_are_hazards(
+    cfg: &Path,
+    what: &str,
+    trace: &[HashMap<String, String>],
+    fcd: &HashMap<String, Step>,
+) -> usize {
+    let (walking, crossings) = topology(cfg);
+    let route = ev_route(cfg);
+    let ours = |edge: &str| {
+        crossings
+            .get(edge)
+            .is_some_and(|c| c.iter().any(|e| route.contains(e)))
+    };
+    let mut seen = 0;
+    for r in trace {
+        let t: f64 = r["time"].parse().unwrap();
+        let (now, next) = (
+            &fcd[&format!("{t:.2}")],
+            fcd.get(&format!("{:.2}", t + 1.0)),
+        );
+        let (Some(ev), Some(next)) = (now.ev, next) else {
+            continue;
+        };
+        let moved: f64 = r["speed"].parse().unwrap();
+        for p in now
+            .persons
+            .iter()
+            .filter(|p| p.speed < 0.1 && walking.contains(&p.edge))
+        {
+            let steps_out = next.persons.iter().any(|q| q.id == p.id && ours(&q.edge));
+            // In front of the EV's rear bumper (a forward move can reach it), within 15 m.
+            let a = ev.2.to_radians();
+            let along = (p.x - ev.0) * a.sin() + (p.y - ev.1) * a.cos();
+            let near = (p.x - ev.0).hypot(p.y - ev.1) <= 15.0;
+            if !steps_out || !near || along < -EV_LENGTH {
+                continue;
+            }
+            seen += 1;
+            let gap = swept_gap(ev, moved, (p.x, p.y));
+            let counted: Option<f64> = r["min_true_distance"].parse().ok();
+            assert!(
+                counted.is_some_and(|m| m <= gap + 0.15),
+                "{what} at {t}: {} waits at the kerb {gap:.2} m from the EV and steps onto its crossing, \
+                 but the step's true distance is {counted:?}",
+                p.id
+            );
+        }
+    }
+    seen
+}
+
+/// SUMO's collision output: (time, collider, victim, victim is a person).
+fn collisions(path: &Path, persons: &HashSet<String>) -> Vec<(f64, String, String, bool)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("<collision "))
+        .map(|l| {
+            let (c, v) = (attr(l, "collider").unwrap(), attr(l, "victim").unwrap());
+            let person = persons.contains(&c) || persons.contains(&v);
+            (num(l, "time"), c, v, person)
+        })
+        .collect()
+}
+
+/// Checks one run's outputs against SUMO's; returns the run's summary row and the number of
+/// kerb persons who stepped out near the EV.
+fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> (HashMap<String, String>, usize) {
+    let summary = rows(&out.join("summary.csv")).remove(0);
+    let seed = &summary["seed"];
+    let what = format!("{} {policy_label} seed {seed}", cfg.display());
+    let trace = rows(&out.join(format!("trace_{}_{seed}.csv", summary["policy"])));
+    let fcd = parse_fcd(&out.join("fcd.xml"));
+    let persons: HashSet<String> = fcd
+        .values()
+        .flat_map(|s| s.persons.iter().map(|p| p.id.clone()))
+        .collect();
+    let hits = collisions(&out.join("collisions.xml"), &persons);
+    assert_eq!(summary["arrived"], "true", "{what}: the EV did not arrive");
+    assert_eq!(
+        summary["signal_violations"], "0",
+        "{what}: signal violations"
+    );
+    assert!(
+        hits.iter().all(|h| h.3 || (h.1 != "ev" && h.2 != "ev")),
+        "{what}: an EV–vehicle collision: {hits:?}"
+    );
+    assert_eq!(summary["sumo_vehicle_collisions"], "0", "{what}");
+    let by_time: HashMap<String, &HashMap<String, String>> = trace
+        .iter()
+        .map(|r| (format!("{:.2}", r["time"].parse::<f64>().unwrap()), r))
+        .collect();
+    // Every EV–person collision SUMO reports is a true violation of the step that caused it
+    // (SUMO stamps a collision with the time the step starts from: the row labelled one step
+    // earlier, see src/sumo/cosim.rs).
+    let mut pairs = HashSet::new();
+    for (t, c, v, person) in &hits {
+        if !person || (c != "ev" && v != "ev") {
+            continue;
+        }
+        pairs.insert((c.clone(), v.clone()));
+        let row = by_time
+            .get(&format!("{:.2}", t - 1.0))
+            .unwrap_or_else(|| panic!("{what}: no trace row before the collision at {t}"));
+        assert_eq!(
+            row["true_violation"], "true",
+            "{what}: SUMO's collision at {t} ({c} / {v}) is not a true violation"
+        );
+    }
+    assert_eq!(
+        summary["sumo_collisions"],
+        pairs.len().to_string(),
+        "{what}"
+    );
+    let cams = cameras(cfg.parent().unwrap());
+    // The path is the EV's real path: each step's position moves by the step's move.
+    for w in trace.windows(2) {
+        let (a, b): (f64, f64) = (
+            w[0]["position"].parse().unwrap(),
+            w[1]["position"].parse().unwrap(),
+        );
+        let moved: f64 = w[0]["speed"].parse().unwrap();
+        assert!(
+            (b - a - moved).abs() < 0.05,
+            "{what} at {}: moved {moved}, position {a} → {b}",
+            w[0]["time"]
+        );
+    }
+    for r in &trace {
+        let t = format!("{:.2}", r["time"].parse::<f64>().unwrap());
+        let step = &fcd[&t];
+        let ev = step
+            .ev
+            .unwrap_or_else(|| panic!("{what}: no EV in FCD at {t}"));
+        // in_city_range is a disc test of the EV's front against every camera.
+        let covered = cams
+            .iter()
+            .any(|&(x, y, r)| (ev.0 - x).hypot(ev.1 - y) <= r);
+        assert_eq!(r["in_city_range"], covered.to_string(), "{what} at {t}");
+        // The step's true distance is the swept-body gap to one person's predicted disc,
+        // recomputed in world coordinates from SUMO's FCD.
+        // (Within 6 m: beyond, the straight swept body of the test departs from the path's
+        // curve.)
+        if let Some(m) = r["min_true_distance"]
+            .parse::<f64>()
+            .ok()
+            .filter(|&m| m <= 6.0)
+        {
+            let moved: f64 = r["speed"].parse().unwrap();
+            let best = step
+                .persons
+                .iter()
+                .map(|p| (swept_gap(ev, moved, (p.x + p.vx, p.y + p.vy)) - m).abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(best < 0.15, "{what} at {t}: {m} matches no person ({best})");
+        }
+    }
+    let kerb = kerb_persons_are_hazards(cfg, &what, &trace, &fcd);
+    (summary, kerb)
+}
+
+/// Every policy of the test: the baselines and the grid-trained pair.
+fn policies(grid: &Path) -> Vec<(String, Vec<String>)> {
+    let mut p: Vec<(String, Vec<String>)> = ["optimal", "full", "silent", "cpm", "periodic"]
+        .iter()
+        .map(|p| (p.to_string(), vec!["--policy".into(), p.to_string()]))
+        .collect();
+    p.push((
+        "learned".into(),
+        vec!["--policy".into(), grid.to_string_lossy().into_owned()],
+    ));
+    p
+}
+
+fn run_all(
+    scenarios: &[&str],
+    seeds: std::ops::RangeInclusive<u64>,
+) -> Vec<(HashMap<String, String>, usize)> {
+    let d = tempfile::tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
+    ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
+    let mut jobs: Vec<(PathBuf, String, Vec<String>, u64)> = Vec::new();
+    for s in scenarios {
+        for (label, args) in policies(&d.path().join("g/policy.json")) {
+            for seed in seeds.clone() {
+                jobs.push((project().join(s), label.clone(), args.clone(), seed));
+            }
+        }
+    }
+    let next = AtomicUsize::new(0);
+    let results = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..2 {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                let Some((cfg, label, args, seed)) = jobs.get(i) else {
+                    break;
+                };
+                let out = d.path().join(format!("run{i}"));
+                std::fs::create_dir_all(&out).unwrap();
+                let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
+                let seed = seed.to_string();
+                let mut argv: Vec<&str> = vec!["sumo", "-c", cfg.to_str().unwrap()];
+                argv.extend(args.iter().map(String::as_str));
+                argv.extend(["--seed", &seed, "--out", out.to_str().unwrap(), "--"]);
+                argv.extend(["--fcd-output", fcd.to_str().unwrap()]);
+                argv.extend(["--collision-output", col.to_str().unwrap()]);
+                ok(d.path(), &argv);
+                let row = check_run(cfg, &out, label);
+                results.lock().unwrap().push(row);
+            });
+        }
+    });
+    results.into_inner().unwrap()
+}
+
+#[test]
+fn sumo_agrees_with_us_on_the_straight_road_and_the_city() {
+    let rows = run_all(
+        &["sumo/default/dense.sumocfg", "sumo/city/normal.sumocfg"],
+        1..=20,
+    );
+    assert_eq!(rows.len(), 2 * 6 * 20);
+}
+
+/// An offset copy of the real network (netconvert `--offset.x 500 --offset.y -300`, cameras
+/// moved with it) gives the same run; `tests/sumo_cosim.rs` checks the rotated straight road.
+#[test]
+fn an_offset_copy_of_the_city_gives_the_same_run() {
+    let d = tempfile::tempdir().unwrap();
+    let city = project().join("sumo/city");
+    for f in ["normal.sumocfg", "demand_normal.rou.xml"] {
+        std::fs::copy(city.join(f), d.path().join(f)).unwrap();
+    }
+    let netconvert = project().join(".venv/bin/netconvert");
+    let status = std::process::Command::new(netconvert)
+        .args(["-s", city.join("city.net.xml").to_str().unwrap()])
+        .args([
+            "--offset.x",
+            "500",
+            "--offset.y",
+            "-300",
+            "--offset.disable-normalization",
+        ])
+        .args([
+            "--no-warnings",
+            "-o",
+            d.path().join("city.net.xml").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(status.status.success(), "{status:?}");
+    let cams = std::fs::read_to_string(city.join("cameras.add.xml")).unwrap();
+    let mut moved = cams.clone();
+    for l in cams.lines().filter(|l| l.trim().starts_with("<poi")) {
+        let (x, y) = (attr(l, "x").unwrap(), attr(l, "y").unwrap());
+        let (fx, fy): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+        moved = moved.replace(
+            &format!("x=\"{x}\" y=\"{y}\""),
+            &format!("x=\"{}\" y=\"{}\"", fx + 500.0, fy - 300.0),
+        );
+    }
+    assert_ne!(moved, cams);
+    std::fs::write(d.path().join("cameras.add.xml"), moved).unwrap();
+    let mut runs = Vec::new();
+    for (name, dir) in [("a", city.as_path()), ("b", d.path())] {
+        let cfg = dir.join("normal.sumocfg");
+        let args = [
+            "sumo",
+            "-c",
+            cfg.to_str().unwrap(),
+            "--seed",
+            "2",
+            "--out",
+            name,
+        ];
+        ok(d.path(), &args);
+        runs.push(rows(&d.path().join(name).join("summary.csv")).remove(0));
+    }
+    for col in [
+        "steps",
+        "arrived",
+        "tx_objects",
+        "full_objects",
+        "observed_violations",
+        "true_violations",
+        "waiting_seconds",
+    ] {
+        assert_eq!(runs[0][col], runs[1][col], "{col}");
+    }
+    let m: Vec<f64> = runs
+        .iter()
+        .map(|r| r["min_true_distance"].parse().unwrap())
+        .collect();
+    assert!((m[0] - m[1]).abs() < 0.01, "{m:?}");
+}
+
+/// The EV departing on the city's left lane (`departLane="2"`): the path follows that lane
+/// (SUMO's connections from it), so positions move with the EV and the true distances match
+/// SUMO's FCD positions, as on every run.
+#[test]
+fn another_depart_lane_gives_its_own_path() {
+    let d = tempfile::tempdir().unwrap();
+    let city = project().join("sumo/city");
+    for f in ["city.net.xml", "cameras.add.xml", "normal.sumocfg"] {
+        std::fs::copy(city.join(f), d.path().join(f)).unwrap();
+    }
+    let demand = std::fs::read_to_string(city.join("demand_normal.rou.xml")).unwrap();
+    assert!(demand.contains("departLane=\"1\""));
+    let left = demand.replace("departLane=\"1\"", "departLane=\"2\"");
+    std::fs::write(d.path().join("demand_normal.rou.xml"), left).unwrap();
+    let cfg = d.path().join("normal.sumocfg");
+    for seed in ["1", "2"] {
+        let out = d.path().join(format!("o{seed}"));
+        std::fs::create_dir_all(&out).unwrap();
+        let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
+        ok(
+            d.path(),
+            &[
+                "sumo",
+                "-c",
+                cfg.to_str().unwrap(),
+                "--seed",
+                seed,
+                "--out",
+                out.to_str().unwrap(),
+                "--",
+                "--fcd-output",
+                fcd.to_str().unwrap(),
+                "--collision-output",
+                col.to_str().unwrap(),
+            ],
+        );
+        let lanes = std::fs::read_to_string(&fcd).unwrap();
+        assert!(
+            lanes.contains("lane=\"143308546#9_2\""),
+            "the EV left lane 2"
+        );
+        check_run(&cfg, &out, "optimal");
+    }
+}
