@@ -358,7 +358,7 @@ pub trait CityPolicy {
 }
 
 impl<P: Policy> CityPolicy for P {
-    #[inline]
+    #[inline(always)]
     fn decide(&mut self, input: &CityInput) -> CityChoice {
         CityChoice::Table(if input.acts {
             // Tables and learners only hold valid actions.
@@ -368,7 +368,7 @@ impl<P: Policy> CityPolicy for P {
         })
     }
 
-    #[inline]
+    #[inline(always)]
     fn learn(&mut self, state: usize, action: CityAction, r: f64, next: Option<usize>) {
         Policy::learn(self, state, action.index(), r, next);
     }
@@ -507,7 +507,7 @@ pub struct Extended {
 
 impl Totals {
     /// Adds one step.
-    #[inline]
+    #[inline(always)]
     pub fn add(&mut self, r: &StepRecord) {
         let j = &r.judgement;
         self.steps += 1;
@@ -559,6 +559,7 @@ struct CityStep {
 }
 
 /// Step order item 2: the city learns its previous transition, decides and sends.
+#[inline(always)]
 fn city_step<W, C>(
     world: &mut W,
     rules: &Rules,

@@ -140,6 +140,7 @@ impl QLearner {
     }
 
     /// The greedy action of `state` (lowest index on ties).
+    #[inline]
     pub fn greedy(&self, state: usize) -> usize {
         argmax(&self.q[state * self.actions..(state + 1) * self.actions])
     }
@@ -153,12 +154,14 @@ impl QLearner {
         )
     }
 
+    #[inline]
     fn decay(&mut self) {
         self.epsilon = (self.epsilon * self.cfg.epsilon_decay).max(self.cfg.epsilon_min);
     }
 }
 
 /// Index of the largest value (first on ties).
+#[inline]
 pub fn argmax(row: &[f64]) -> usize {
     let mut best = 0;
     for (i, &v) in row.iter().enumerate().skip(1) {
@@ -170,7 +173,7 @@ pub fn argmax(row: &[f64]) -> usize {
 }
 
 impl Policy for QLearner {
-    #[inline]
+    #[inline(always)]
     fn act(&mut self, state: usize) -> usize {
         let a = if self.rng.random::<f64>() < self.epsilon {
             self.rng.random_range(0..self.actions)
@@ -184,7 +187,7 @@ impl Policy for QLearner {
         a
     }
 
-    #[inline]
+    #[inline(always)]
     fn learn(&mut self, state: usize, action: usize, r: f64, next: Option<usize>) {
         let future = match next {
             Some(n) => {

@@ -78,8 +78,10 @@ impl CellField for LazyCells {
 }
 
 impl LazyCells {
-    /// Draws cell `c`'s state at `t` and how long it holds (the sampler's slow path).
-    #[inline(never)]
+    /// Draws cell `c`'s state at `t` and how long it holds (the sampler's slow path). Inline
+    /// always: in the cell road's scans the out-of-line call cost more than the code it saves
+    /// (callgrind, 100 training runs: 2.09 G instructions inline, 2.14 G out of line).
+    #[inline(always)]
     fn draw(&mut self, c: u32, t: u32, rng: &mut Pcg64Mcg) -> bool {
         let chain = self.chain.as_ref().expect("reset before use");
         let cell = &mut self.cells[c as usize];

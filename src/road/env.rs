@@ -104,9 +104,15 @@ impl<F: CellField> LineEnv<F> {
     /// Distance to the first occupied cell in `from ..= to`, from the EV.
     #[inline(always)]
     fn first_occupied(&mut self, from: u32, to: u32) -> Option<u32> {
-        (from..=to)
-            .find(|&c| self.occupied(c))
-            .map(|c| c - self.pos)
+        // A plain loop: the range adapters' fold is not inlined here.
+        let mut c = from;
+        while c <= to {
+            if self.occupied(c) {
+                return Some(c - self.pos);
+            }
+            c += 1;
+        }
+        None
     }
 
     /// Distance to the nearest pedestrian the onboard sensor sees.
@@ -131,15 +137,23 @@ impl<F: CellField> LineEnv<F> {
     }
 
     /// Number of pedestrians the city sees ahead of the EV.
+    #[inline(always)]
     pub fn city_count(&mut self) -> u32 {
         match self.city_span() {
-            Some((from, to)) => (from..=to).filter(|&c| self.occupied(c)).count() as u32,
+            Some((from, to)) => {
+                let mut n = 0;
+                for c in from..=to {
+                    n += self.occupied(c) as u32;
+                }
+                n
+            }
             None => 0,
         }
     }
 
     /// Moves the EV `speed` cells (step order items 4–6); `known_nearest` is the distance to
     /// the nearest pedestrian the EV knew of. With `measure`, also finds the true nearest.
+    #[inline(always)]
     pub fn step(&mut self, speed: u32, known_nearest: Option<u32>, measure: bool) -> MoveOutcome {
         let last = self.cfg.cells - 1;
         let new_pos = (self.pos + speed).min(last);

@@ -76,7 +76,7 @@ impl<F: CellField> LineWorld<F> {
 }
 
 impl<F: CellField> World for LineWorld<F> {
-    #[inline]
+    #[inline(always)]
     fn observe(&mut self) -> Result<Option<Sight>> {
         self.zone = self.env.zone();
         self.onboard = self.env.onboard_nearest();
@@ -92,7 +92,7 @@ impl<F: CellField> World for LineWorld<F> {
         &[]
     }
 
-    #[inline]
+    #[inline(always)]
     fn transmit(&mut self, choice: &CityChoice, _rules: &Rules) -> Result<Transmission> {
         let action = match choice {
             CityChoice::Table(action) => Some(*action),
@@ -131,12 +131,12 @@ impl<F: CellField> World for LineWorld<F> {
         })
     }
 
-    #[inline]
+    #[inline(always)]
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
         VehicleState::of(self.known.map(|d| d as f64), rules.near, rules.far)
     }
 
-    #[inline]
+    #[inline(always)]
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let (step, position) = (self.env.t, self.env.pos);
         let out = self.env.step(
