@@ -314,6 +314,20 @@ fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> (HashMap<String, Str
     (summary, kerb)
 }
 
+/// Runs `goalcom sumo -c cfg args --seed seed --out out` with SUMO's FCD and collision output
+/// into `out` (fcd.xml, collisions.xml).
+fn sumo_run(cwd: &Path, cfg: &Path, args: &[String], seed: u64, out: &Path) {
+    std::fs::create_dir_all(out).unwrap();
+    let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
+    let seed = seed.to_string();
+    let mut argv: Vec<&str> = vec!["sumo", "-c", cfg.to_str().unwrap()];
+    argv.extend(args.iter().map(String::as_str));
+    argv.extend(["--seed", &seed, "--out", out.to_str().unwrap(), "--"]);
+    argv.extend(["--fcd-output", fcd.to_str().unwrap()]);
+    argv.extend(["--collision-output", col.to_str().unwrap()]);
+    ok(cwd, &argv);
+}
+
 /// Every policy of the test: the baselines and the grid-trained pair.
 fn policies(grid: &Path) -> Vec<(String, Vec<String>)> {
     let mut p: Vec<(String, Vec<String>)> = ["optimal", "full", "silent", "cpm", "periodic"]
@@ -351,15 +365,7 @@ fn run_all(
                     break;
                 };
                 let out = d.path().join(format!("run{i}"));
-                std::fs::create_dir_all(&out).unwrap();
-                let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
-                let seed = seed.to_string();
-                let mut argv: Vec<&str> = vec!["sumo", "-c", cfg.to_str().unwrap()];
-                argv.extend(args.iter().map(String::as_str));
-                argv.extend(["--seed", &seed, "--out", out.to_str().unwrap(), "--"]);
-                argv.extend(["--fcd-output", fcd.to_str().unwrap()]);
-                argv.extend(["--collision-output", col.to_str().unwrap()]);
-                ok(d.path(), &argv);
+                sumo_run(d.path(), cfg, args, *seed, &out);
                 let row = check_run(cfg, &out, label);
                 results.lock().unwrap().push(row);
             });
@@ -419,15 +425,8 @@ fn an_offset_copy_of_the_city_gives_the_same_run() {
     let mut runs = Vec::new();
     for (name, dir) in [("a", city.as_path()), ("b", d.path())] {
         let cfg = dir.join("normal.sumocfg");
-        let args = [
-            "sumo",
-            "-c",
-            cfg.to_str().unwrap(),
-            "--seed",
-            "2",
-            "--out",
-            name,
-        ];
+        let c = cfg.to_str().unwrap();
+        let args = ["sumo", "-c", c, "--seed", "2", "--out", name];
         ok(d.path(), &args);
         runs.push(rows(&d.path().join(name).join("summary.csv")).remove(0));
     }
@@ -464,27 +463,10 @@ fn another_depart_lane_gives_its_own_path() {
     let left = demand.replace("departLane=\"1\"", "departLane=\"2\"");
     std::fs::write(d.path().join("demand_normal.rou.xml"), left).unwrap();
     let cfg = d.path().join("normal.sumocfg");
-    for seed in ["1", "2"] {
+    for seed in [1, 2] {
         let out = d.path().join(format!("o{seed}"));
-        std::fs::create_dir_all(&out).unwrap();
-        let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
-        ok(
-            d.path(),
-            &[
-                "sumo",
-                "-c",
-                cfg.to_str().unwrap(),
-                "--seed",
-                seed,
-                "--out",
-                out.to_str().unwrap(),
-                "--",
-                "--fcd-output",
-                fcd.to_str().unwrap(),
-                "--collision-output",
-                col.to_str().unwrap(),
-            ],
-        );
+        sumo_run(d.path(), &cfg, &[], seed, &out);
+        let fcd = out.join("fcd.xml");
         let lanes = std::fs::read_to_string(&fcd).unwrap();
         assert!(
             lanes.contains("lane=\"143308546#9_2\""),
