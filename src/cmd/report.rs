@@ -106,7 +106,7 @@ impl fmt::Display for SumoReport {
         let r = &self.row;
         writeln!(
             f,
-            "{}: {} in {} steps, travel time {}, sent {} of {} objects ({} received), min true distance {}, SUMO collisions {} ({} in camera range); wrote {}",
+            "{}: {} in {} steps, travel time {}, sent {} of {} objects ({} received), min true distance {}, SUMO collisions {} ({} in camera range), with vehicles {}, signals passed at red or yellow {}, stood {}; wrote {}",
             r.policy,
             if r.arrived { "arrived" } else { "did not arrive" },
             r.steps,
@@ -117,6 +117,9 @@ impl fmt::Display for SumoReport {
             or_dash(r.min_true_distance.map(|d| format!("{d:.2} m"))),
             r.sumo_collisions.unwrap_or(0),
             r.sumo_collisions_in_range.unwrap_or(0),
+            r.sumo_vehicle_collisions.unwrap_or(0),
+            r.signal_violations.unwrap_or(0),
+            or_dash(r.waiting_seconds.map(|t| format!("{t} s"))),
             self.summary.display()
         )
     }
