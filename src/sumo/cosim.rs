@@ -222,7 +222,9 @@ impl Scene {
     /// Does the body (front at `s`) overlap a keep-clear range?
     fn on_keep_clear(&self, s: f64) -> bool {
         let rear = s - self.body.length;
-        self.keep_clear.iter().any(|&(a, b)| rear < b && s > a)
+        self.keep_clear
+            .iter()
+            .any(|&(a, b)| rear < b - TOUCH && s > a + TOUCH)
     }
 
     fn corridor(&self) -> Corridor {
@@ -343,6 +345,11 @@ struct Reports {
 /// m). A wider margin lets persons and the EV wait for each other (measured: with 0.5 m, 5 of
 /// 10 runs on `sumo/default/dense` never arrive).
 const CLEAR_GAP: f64 = 0.0;
+
+/// Overlaps of the body with a range shorter than this (m) do not count: the EV's front lands
+/// exactly on range ends (whole metres on the straight road), and a rotated copy of the
+/// network must decide as the original does, not by the last bit of a float.
+const TOUCH: f64 = 0.01;
 
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
@@ -479,7 +486,7 @@ impl SumoWorld<'_> {
             .scene
             .crossings
             .iter()
-            .find(|&&(a, _)| front <= a - YIELD_GAP && reach > a - YIELD_GAP)
+            .find(|&&(a, _)| front <= a - YIELD_GAP + TOUCH && reach > a - YIELD_GAP + TOUCH)
         {
             if near(v * self.step_seconds) {
                 v = v.min((a - YIELD_GAP - front).max(0.0) / self.step_length);
