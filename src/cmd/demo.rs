@@ -181,20 +181,44 @@ fn sumo_rows(
     Ok(rows)
 }
 
+/// How the report names the straight road.
+const DEFAULT_SCENARIO: &str = "Default scenario (`sumo/default`)";
+
 /// The SUMO section of one pair (its table and figures) and its rows.
 fn sumo_section(
     out: &Path,
-    (dir, heading): (&str, &str),
+    (dir, heading, scenario): (&str, &str, &str),
     rows: Vec<(String, SummaryRow)>,
 ) -> Result<(String, Vec<(String, SummaryRow)>)> {
     let figs = super::plot::run(&out.join(dir))?;
     let text = format!(
         "## {heading}\n\n\
-         Default scenario (`sumo/default`), SUMO seeds 1–5 (files in `{dir}/`):\n\n{}\n{}\n",
+         {scenario}, SUMO seeds 1–5 (files in `{dir}/`):\n\n{}\n{}\n",
         sumo_markdown_table(&rows),
         figures(out, &figs),
     );
     Ok((text, rows))
+}
+
+/// The variant's pair and the baselines on the real network `sumo/city`: its section.
+fn city_section(out: &Path, root: &Path, policy: &Path, variant: &Path) -> Result<String> {
+    let rows = sumo_rows(
+        &out.join("sumo-city"),
+        &root.join("sumo").join("city"),
+        (policy, Some(variant)),
+        &["optimal", "full", "silent"],
+    )?;
+    let (text, _) = sumo_section(
+        out,
+        (
+            "sumo-city",
+            "SUMO co-simulation on a real network: the reproducing variant",
+            "A real OSM network (`sumo/city`: 330 m of Rudower Chaussee, Berlin-Adlershof, from \
+             SUMO's own DRT example; a signalised junction, mid-block crossings, car traffic)",
+        ),
+        rows,
+    )?;
+    Ok(text)
 }
 
 /// Runs the demo into `out`, writes `out/REPORT.md` and returns its text.
@@ -237,6 +261,7 @@ pub fn run(out: &Path) -> Result<String> {
         (
             "sumo",
             "SUMO co-simulation: the paper's values (the grid-trained pair, unchanged)",
+            DEFAULT_SCENARIO,
         ),
         paper_rows,
     )?;
@@ -245,12 +270,14 @@ pub fn run(out: &Path) -> Result<String> {
         (
             "sumo-reproduce",
             "SUMO co-simulation: the reproducing variant",
+            DEFAULT_SCENARIO,
         ),
         variant_rows,
     )?;
+    let city = city_section(out, &root, &policy("grid-reproduce"), &variant)?;
     let side = text::side_by_side((&grid.rows, &reproduce.rows), (&paper_rows, &variant_rows));
     let report = format!(
-        "# goalcom demo report\n\n{}{side}{}{}{}{}{}{}{}Whole demo: {:.1} s.\n",
+        "# goalcom demo report\n\n{}{side}{}{}{}{}{}{}{}{}Whole demo: {:.1} s.\n",
         text::INTRO,
         text::GLOSSARY,
         line.text,
@@ -258,6 +285,7 @@ pub fn run(out: &Path) -> Result<String> {
         reproduce.text,
         sumo,
         sumo_variant,
+        city,
         text::not_reproduced(&grid.rows, &paper_rows),
         started.elapsed().as_secs_f64()
     );

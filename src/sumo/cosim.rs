@@ -241,8 +241,13 @@ impl Scene {
 
     /// The person as a hazard, or None if it is not one.
     fn hazard(&mut self, p: &Person) -> Option<Hazard> {
-        let at = self.path.project((p.x, p.y));
-        let (v_s, v_d) = self.path.velocity_at(at.s, (p.vx, p.vy));
+        let on_path = self.path.project((p.x, p.y));
+        let (v_s, v_d) = self.path.velocity_at(on_path.s, (p.vx, p.vy));
+        // Measured from the EV's departure point, as the EV's front is.
+        let at = RoadPoint {
+            s: on_path.s - self.origin,
+            d: on_path.d,
+        };
         let v = (v_s * self.horizon, v_d * self.horizon);
         let h = Hazard {
             id: 0,
@@ -290,9 +295,9 @@ impl Scene {
             d: r.d,
             v_s: v_s * self.horizon,
             v_d: v_d * self.horizon,
-            // SUMO's own body: close passes, TTC and conflicts are measured against it.
-            length: self.body.length,
-            width: self.width,
+            // A point: the detections the policies see are body images (see `detection`);
+            // the severity measures use the real body (`SumoWorld::severity`).
+            ..EgoState::default()
         }
     }
 
@@ -375,6 +380,8 @@ struct SumoWorld<'a> {
     frames: Frames,
     /// The ground truth's hazards (true positions).
     truth: Vec<Hazard>,
+    /// Persons in a conflict (TTC below `road.conflict_ttc`) the last step and this one.
+    conflicting: [Vec<u64>; 2],
     channel: Channel,
     onboard_range: f64,
     step_seconds: f64,
@@ -509,7 +516,7 @@ impl SumoWorld<'_> {
 
     /// Judges a move of `moved` m per grid step: observed as on the grid (body images),
     /// true by the swept-body gap to every hazard (a standing EV only for contact).
-    fn judge(&self, moved: f64, rules: &Rules) -> Judgement {
+    fn judge(&mut self, moved: f64, rules: &Rules) -> Judgement {
         let f = &self.frames;
         let mut j = rules.judge(
             &f.onboard.ev,
@@ -522,7 +529,44 @@ impl SumoWorld<'_> {
             !(rules.standing_is_safe && moved == 0.0) || min_true.is_some_and(|g| g <= 0.0);
         j.min_true = min_true;
         j.true_violation = judged && min_true.is_some_and(|g| g < rules.d_min);
-        j
+        self.severity(j, moved, rules)
+    }
+
+    /// The severity measures of the shared judge ([`Rules::severity`]) on SUMO's own geometry:
+    /// the EV's body (its vType's length and width) and the hazards' true positions and
+    /// velocities in path coordinates, not the body images the policies see.
+    fn severity(&mut self, j: Judgement, moved: f64, rules: &Rules) -> Judgement {
+        let front = self.scene.front;
+        let ego = EgoState {
+            s: front.s,
+            d: front.d,
+            length: self.scene.body.length,
+            width: self.scene.width,
+            ..EgoState::default()
+        };
+        let truth: Vec<Detection> = self
+            .truth
+            .iter()
+            .map(|h| Detection {
+                id: h.id,
+                class: ObjectClass::Pedestrian,
+                s: h.at.s,
+                d: h.at.d,
+                v_s: h.v.0,
+                v_d: h.v.1,
+                sensor: Sensor::Truth,
+            })
+            .collect();
+        let [before, now] = &mut self.conflicting;
+        std::mem::swap(before, now);
+        let sev = rules.severity(&ego, &truth, moved, now);
+        Judgement {
+            min_body_distance: sev.min_body_distance,
+            close_pass: sev.close_pass,
+            min_ttc: sev.min_ttc,
+            conflicts: now.iter().filter(|id| !before.contains(id)).count() as u32,
+            ..j
+        }
     }
 }
 
@@ -711,6 +755,7 @@ pub fn run(
         spans,
         frames: Frames::default(),
         truth: Vec::new(),
+        conflicting: [Vec::new(), Vec::new()],
         channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
         onboard_range: cfg.road.onboard_range,
         step_seconds: cfg.road.step_seconds,
