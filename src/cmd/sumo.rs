@@ -123,16 +123,7 @@ fn demand_name(a: &SumoArgs) -> String {
         return d.to_string_lossy().into_owned();
     }
     // The config's own route files.
-    std::fs::read_to_string(&a.config)
-        .ok()
-        .and_then(|text| {
-            let i = text.find("<route-files")?;
-            let rest = &text[i..];
-            let v = rest.find("value=\"")? + 7;
-            let end = rest[v..].find('"')?;
-            Some(rest[v..v + end].to_string())
-        })
-        .unwrap_or_default()
+    crate::sumo::demand::config_route_value(&a.config).unwrap_or_default()
 }
 
 /// The route files to give SUMO (none: the config's). The EV's definition is checked (and, for

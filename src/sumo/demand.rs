@@ -9,83 +9,110 @@
 use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
 
-/// The value of attribute `name` in the element text `el` (`name="…"`).
-fn attr<'a>(el: &'a str, name: &str) -> Option<&'a str> {
-    let key = format!(" {name}=\"");
-    let i = el.find(&key)? + key.len();
-    Some(&el[i..i + el[i..].find('"')?])
+/// A route file's text, parsed (roxmltree); an error names the file.
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::input(path.display().to_string(), e.to_string()))
 }
 
-/// The whole element `<tag …>…</tag>` or `<tag …/>` whose `id` is `id`, if `text` has one.
-fn element<'a>(text: &'a str, tags: &[&str], id: &str) -> Option<&'a str> {
-    let mut from = 0;
-    while let Some(i) = text[from..].find('<').map(|i| i + from) {
-        from = i + 1;
-        let head_end = i + text[i..].find('>')?;
-        let head = &text[i..=head_end];
-        let Some(tag) = tags.iter().find(|t| {
-            head[1..].starts_with(*t)
-                && head[1 + t.len()..].starts_with(|c: char| c.is_whitespace() || c == '/')
-        }) else {
-            continue;
-        };
-        if attr(head, "id") != Some(id) {
-            continue;
-        }
-        if head.ends_with("/>") {
-            return Some(head);
-        }
-        let close = format!("</{tag}>");
-        let end = head_end + text[head_end..].find(&close)? + close.len();
-        return Some(&text[i..end]);
-    }
-    None
+fn parse<'a>(text: &'a str, path: &Path) -> Result<roxmltree::Document<'a>> {
+    roxmltree::Document::parse(text).map_err(|e| {
+        Error::input(
+            format!("route file {}", path.display()),
+            format!("is not well-formed XML ({e})"),
+        )
+    })
+}
+
+/// The element `<tag …>` among `tags` whose `id` is `id`, as it stands in `text`.
+fn element<'a>(
+    doc: &roxmltree::Document<'a>,
+    text: &'a str,
+    tags: &[&str],
+    id: &str,
+) -> Option<&'a str> {
+    doc.descendants()
+        .find(|n| {
+            n.is_element() && tags.contains(&n.tag_name().name()) && n.attribute("id") == Some(id)
+        })
+        .map(|n| &text[n.range()])
+}
+
+/// The `value` of a `.sumocfg`'s `<route-files>` (None: it has none, or SUMO will refuse the
+/// file itself).
+pub fn config_route_value(config: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(config).ok()?;
+    let doc = roxmltree::Document::parse(&text).ok()?;
+    doc.descendants()
+        .find(|n| n.has_tag_name("route-files"))
+        .and_then(|n| n.attribute("value"))
+        .map(String::from)
 }
 
 /// The route files of a `.sumocfg` (`<route-files value="a,b"/>`), relative to its folder.
 pub fn config_route_files(config: &Path) -> Vec<PathBuf> {
-    let Ok(text) = std::fs::read_to_string(config) else {
-        return Vec::new();
-    };
     let dir = config.parent().unwrap_or(Path::new("."));
-    text.find("<route-files")
-        .and_then(|i| attr(&text[i..], "value"))
+    config_route_value(config)
         .map(|v| v.split(',').map(|f| dir.join(f.trim())).collect())
         .unwrap_or_default()
 }
 
-/// The EV's definition in `files`: (file, its `<vehicle>`/`<trip>` element).
-fn find_ev(files: &[PathBuf], ev: &str) -> Result<Option<(PathBuf, String)>> {
+/// Where the EV is defined: its file, its element's text, and its `type` and `route`.
+struct EvDefinition {
+    file: PathBuf,
+    element: String,
+    vtype: Option<String>,
+    route: Option<String>,
+}
+
+/// The EV's definition in `files` (its `<vehicle>` or `<trip>`).
+fn find_ev(files: &[PathBuf], ev: &str) -> Result<Option<EvDefinition>> {
     for f in files {
-        let text = std::fs::read_to_string(f)
-            .map_err(|e| Error::input(f.display().to_string(), e.to_string()))?;
-        if let Some(el) = element(&text, &["vehicle", "trip"], ev) {
-            return Ok(Some((f.clone(), el.to_string())));
+        let text = read(f)?;
+        let doc = parse(&text, f)?;
+        let found = doc.descendants().find(|n| {
+            n.is_element()
+                && ["vehicle", "trip"].contains(&n.tag_name().name())
+                && n.attribute("id") == Some(ev)
+        });
+        if let Some(n) = found {
+            return Ok(Some(EvDefinition {
+                file: f.clone(),
+                element: text[n.range()].to_string(),
+                vtype: n.attribute("type").map(String::from),
+                route: n.attribute("route").map(String::from),
+            }));
         }
     }
     Ok(None)
 }
 
-/// A route file holding the EV of `source` (its element, vType unless `demand` defines it,
-/// and its named route).
-fn ev_file(source: &Path, vehicle: &str, demand: &[PathBuf]) -> Result<String> {
-    let text = std::fs::read_to_string(source)
-        .map_err(|e| Error::input(source.display().to_string(), e.to_string()))?;
+/// A route file holding the EV (its element, its vType unless `demand` defines it, and its
+/// named route), from the file that defines it.
+fn ev_file(ev: &EvDefinition, demand: &[PathBuf]) -> Result<String> {
+    let text = read(&ev.file)?;
+    let doc = parse(&text, &ev.file)?;
     let mut out = String::from("<routes>\n");
-    if let Some(t) = attr(vehicle, "type") {
-        let defined = demand.iter().any(|d| {
-            std::fs::read_to_string(d).is_ok_and(|x| element(&x, &["vType"], t).is_some())
-        });
-        if let (false, Some(el)) = (defined, element(&text, &["vType"], t)) {
+    if let Some(t) = &ev.vtype {
+        let mut defined = false;
+        for d in demand {
+            let x = read(d)?;
+            defined |= element(&parse(&x, d)?, &x, &["vType"], t).is_some();
+        }
+        if let (false, Some(el)) = (defined, element(&doc, &text, &["vType"], t)) {
             out.push_str(el);
             out.push('\n');
         }
     }
-    if let Some(el) = attr(vehicle, "route").and_then(|r| element(&text, &["route"], r)) {
+    if let Some(el) = ev
+        .route
+        .as_deref()
+        .and_then(|r| element(&doc, &text, &["route"], r))
+    {
         out.push_str(el);
         out.push('\n');
     }
-    out.push_str(vehicle);
+    out.push_str(&ev.element);
     out.push_str("\n</routes>\n");
     Ok(out)
 }
@@ -108,12 +135,12 @@ pub fn route_files(
     if find_ev(demand, ev)?.is_some() {
         return Ok(demand.to_vec());
     }
-    let Some((source, vehicle)) = find_ev(&own, ev)? else {
+    let Some(definition) = find_ev(&own, ev)? else {
         let all: Vec<PathBuf> = demand.iter().chain(&own).cloned().collect();
         return Err(not_defined(ev, &all));
     };
     let file = scratch.join("goalcom_ev.rou.xml");
-    std::fs::write(&file, ev_file(&source, &vehicle, demand)?)
+    std::fs::write(&file, ev_file(&definition, demand)?)
         .map_err(|e| Error::input(file.display().to_string(), e.to_string()))?;
     Ok(demand.iter().cloned().chain([file]).collect())
 }
@@ -145,15 +172,27 @@ mod tests {
 
     #[test]
     fn elements_are_found_by_id_whole() {
-        let ev = element(ROUTES, &["vehicle", "trip"], "ev").unwrap();
+        let doc = roxmltree::Document::parse(ROUTES).unwrap();
+        let ev = element(&doc, ROUTES, &["vehicle", "trip"], "ev").unwrap();
         assert!(
             ev.starts_with("<vehicle id=\"ev\"") && ev.ends_with("</vehicle>"),
             "{ev}"
         );
-        let ev2 = element(ROUTES, &["vehicle"], "ev2").unwrap();
+        let ev2 = element(&doc, ROUTES, &["vehicle"], "ev2").unwrap();
         assert!(ev2.ends_with("/>"));
-        assert_eq!(element(ROUTES, &["vehicle"], "e"), None);
-        assert_eq!(attr(ev2, "route"), Some("main"));
+        assert_eq!(element(&doc, ROUTES, &["vehicle"], "e"), None);
+    }
+
+    #[test]
+    fn a_malformed_route_file_is_named() {
+        let d = tempfile::tempdir().unwrap();
+        let bad = d.path().join("bad.rou.xml");
+        std::fs::write(&bad, "<routes><vehicle id=\"ev\"></routes>").unwrap();
+        let e = find_ev(&[bad], "ev").err().unwrap().to_string();
+        assert!(
+            e.contains("bad.rou.xml") && e.contains("not well-formed XML"),
+            "{e}"
+        );
     }
 
     #[test]
