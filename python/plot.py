@@ -342,6 +342,22 @@ def spans(times, flags):
     return out
 
 
+def coverage_spans(trace):
+    """(first, last) positions of consecutive steps the trace marks in the city's range."""
+    out, start, last = [], None, None
+    for pos, inside in zip(trace.position, trace.in_range):
+        if inside and start is None:
+            start = pos
+        if inside:
+            last = pos
+        if not inside and start is not None:
+            out.append((round(start, 1), round(last, 1)))
+            start = None
+    if start is not None:
+        out.append((round(start, 1), round(last, 1)))
+    return out
+
+
 def shade_range(ax, trace, label=True):
     for i, (a, b) in enumerate(spans(trace.time, trace.in_range)):
         ax.axvspan(a, b, color="0.88", zorder=0, label="EV in city range" if label and i == 0 else None)
@@ -406,10 +422,16 @@ def fig_position(world, data, runs, city_range, out_dir):
     name, unit, _, _ = WORLDS[world]
     fig, axes = panels(len(runs))
     for ax, (key, seed, traces) in zip(axes, runs):
-        lo, hi = city_range
-        ax.axhspan(lo, hi, color="0.93", zorder=0)
-        ax.axhline(lo, color="0.35", linestyle=":", linewidth=1.2, label=f"city range {lo:g}–{hi:g} {unit}")
-        ax.axhline(hi, color="0.35", linestyle=":", linewidth=1.2)
+        # SUMO: where the cameras covered the EV, from the trace itself (disjoint cameras
+        # leave gaps; any network). Line and grid: their configured range, which is exact.
+        covered = coverage_spans(next(iter(traces.values()))) if traces and world == "sumo" else []
+        if not covered:
+            covered = [tuple(city_range)]
+        for i, (lo, hi) in enumerate(covered):
+            label = f"city range {', '.join(f'{a:g}–{b:g}' for a, b in covered)} {unit}"
+            ax.axhspan(lo, hi, color="0.93", zorder=0)
+            ax.axhline(lo, color="0.35", linestyle=":", linewidth=1.2, label=label if i == 0 else None)
+            ax.axhline(hi, color="0.35", linestyle=":", linewidth=1.2)
         if "optimal" in traces:
             t = traces["optimal"]
             ax.plot(t.time, t.position, color=COLOURS["optimal"], linewidth=4, alpha=0.45,
