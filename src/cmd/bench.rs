@@ -394,14 +394,8 @@ pub fn bare_sumo(venv: &Venv) -> Command {
 
 /// The `<begin value=…>` of a `.sumocfg` (0 if none).
 pub fn config_begin(config: &Path) -> f64 {
-    let text = std::fs::read_to_string(config).unwrap_or_default();
-    text.find("<begin")
-        .and_then(|i| {
-            let rest = &text[i..];
-            let v = rest.find("value=\"")? + 7;
-            let end = rest[v..].find('"')?;
-            rest[v..v + end].parse().ok()
-        })
+    crate::sumo::demand::config_option(config, "begin")
+        .and_then(|v| v.trim().parse().ok())
         .unwrap_or(0.0)
 }
 

@@ -38,15 +38,20 @@ fn element<'a>(
         .map(|n| &text[n.range()])
 }
 
-/// The `value` of a `.sumocfg`'s `<route-files>` (None: it has none, or SUMO will refuse the
-/// file itself).
-pub fn config_route_value(config: &Path) -> Option<String> {
+/// The `value` of option `<name value="…"/>` in a `.sumocfg` (None: the file does not set it,
+/// or SUMO will refuse the file itself).
+pub fn config_option(config: &Path, name: &str) -> Option<String> {
     let text = std::fs::read_to_string(config).ok()?;
     let doc = roxmltree::Document::parse(&text).ok()?;
     doc.descendants()
-        .find(|n| n.has_tag_name("route-files"))
+        .find(|n| n.has_tag_name(name))
         .and_then(|n| n.attribute("value"))
         .map(String::from)
+}
+
+/// The `value` of a `.sumocfg`'s `<route-files>`.
+pub fn config_route_value(config: &Path) -> Option<String> {
+    config_option(config, "route-files")
 }
 
 /// The route files of a `.sumocfg` (`<route-files value="a,b"/>`), relative to its folder.
