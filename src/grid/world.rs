@@ -13,7 +13,6 @@ use crate::frames::Frames;
 use crate::metrics::severity::Body;
 use crate::pipeline::{Advance, CityChoice, Ending, Rules, Sight, Transmission, World};
 use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
-use crate::road::config::CityObjective;
 use crate::seed::derive;
 use crate::world::WorldKind;
 use rand_pcg::Pcg64Mcg;
@@ -37,10 +36,10 @@ impl From<&GridConfig> for Rules {
             city_collision: c.collision,
             no_transmission: c.no_transmission,
             per_object: c.per_object,
-            progress_weight: match cfg.city.objective {
-                CityObjective::Team => c.vehicle_progress_weight,
-                CityObjective::Table3 => 0.0,
-            },
+            progress_weight: cfg
+                .city
+                .objective
+                .progress_weight(c.vehicle_progress_weight),
             may_send_outside_range: cfg.city.may_send_outside_range,
             free_space: cfg.city.free_space_reports,
             message: cfg.message.clone(),

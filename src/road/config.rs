@@ -129,6 +129,17 @@ pub enum CityObjective {
     Table3,
 }
 
+impl CityObjective {
+    /// The weight of the vehicle's progress in the city's reward: `weight` for the team
+    /// objective, 0 for Table 3 alone.
+    pub fn progress_weight(self, weight: f64) -> f64 {
+        match self {
+            CityObjective::Team => weight,
+            CityObjective::Table3 => 0.0,
+        }
+    }
+}
+
 /// The smart city.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

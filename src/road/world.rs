@@ -3,7 +3,7 @@
 //! only the nearest known pedestrian and a count, so no frame is built.
 
 use super::cells::{CellField, LazyCells};
-use super::config::{CityObjective, LineConfig};
+use super::config::LineConfig;
 use super::env::LineEnv;
 use crate::agent::city::CityStates;
 use crate::agent::standard::StandardCityConfig;
@@ -32,10 +32,10 @@ impl From<&LineConfig> for Rules {
             city_collision: c.collision,
             no_transmission: c.no_transmission,
             per_object: c.per_object,
-            progress_weight: match cfg.city.objective {
-                CityObjective::Team => c.vehicle_progress_weight,
-                CityObjective::Table3 => 0.0,
-            },
+            progress_weight: cfg
+                .city
+                .objective
+                .progress_weight(c.vehicle_progress_weight),
             may_send_outside_range: cfg.city.may_send_outside_range,
             free_space: false,
             message: cfg.message.clone(),
