@@ -135,16 +135,16 @@ impl Eval {
             "evaluate in SUMO with `goalcom sumo` or `goalcom batch --world sumo`",
         )?;
         let p_enter = match (&self.p_enter, self.world) {
-            (Some(p), _) => joined(p),
-            (None, WorldKind::Line) => "0.01,0.05".into(),
-            (None, _) => "0.35,0.45".into(),
+            (Some(p), _) => numbers(p),
+            (None, WorldKind::Line) => vec![0.01, 0.05],
+            (None, _) => vec![0.35, 0.45],
         };
         let a = super::eval::EvalArgs {
             policy: &self.policy,
             config: self.config.as_deref(),
             p_enter: &p_enter,
-            p_exit: &joined(&self.p_exit),
-            seeds: &self.seeds.to_string(),
+            p_exit: &numbers(&self.p_exit),
+            seeds: self.seeds.list(),
             out: &self.out,
         };
         let rows = match self.world {

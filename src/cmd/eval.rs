@@ -1,7 +1,6 @@
 //! `goalcom eval line|grid`: runs the learned pair and the baselines, writes `summary.csv` and one
 //! trace per run. One generic [`run`] for every learning world.
 
-use super::args;
 use crate::agent::learning::TablePolicy;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
@@ -18,12 +17,12 @@ pub struct EvalArgs<'a> {
     pub policy: &'a str,
     /// A config file (baselines only; a policy file carries its own).
     pub config: Option<&'a Path>,
-    /// Comma list of P_enter.
-    pub p_enter: &'a str,
-    /// Comma list of P_exit (the cell road only; ignored on the grid).
-    pub p_exit: &'a str,
+    /// P_enter values.
+    pub p_enter: &'a [f64],
+    /// P_exit values (the cell road only; ignored on the grid).
+    pub p_exit: &'a [f64],
     /// Seeds.
-    pub seeds: &'a str,
+    pub seeds: &'a [u64],
     /// Output directory.
     pub out: &'a Path,
 }
@@ -44,21 +43,16 @@ pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TableP
 }
 
 /// The densities of the flags: P_enter × P_exit on the cell road, P_enter on the grid.
-fn densities(world: WorldKind, a: &EvalArgs) -> Result<Vec<Density>> {
-    let p_enters = args::probabilities("--p-enter", a.p_enter)?;
-    if world != WorldKind::Line {
-        return Ok(Density::list(&p_enters, None));
-    }
-    let p_exits = args::probabilities("--p-exit", a.p_exit)?;
-    Ok(Density::list(&p_enters, Some(&p_exits)))
+fn densities(world: WorldKind, a: &EvalArgs) -> Vec<Density> {
+    let p_exits = (world == WorldKind::Line).then_some(a.p_exit);
+    Density::list(a.p_enter, p_exits)
 }
 
 /// Runs `eval` in world `C` and returns the summary rows (also written to `out/summary.csv`).
 /// A baseline name runs that baseline alone; `cpm` and `periodic` run wherever the world has
 /// detections for them (the grid), with the Table 1 vehicle.
 pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
-    let densities = densities(C::KIND, a)?;
-    let seeds = args::seeds("--seeds", a.seeds)?;
+    let densities = densities(C::KIND, a);
     let alone = PolicyKind::baseline(a.policy).or(PolicyKind::standard(a.policy));
     let (cfg, learned, policies) = match alone {
         Some(kind) => {
@@ -85,7 +79,14 @@ pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
         }
     };
     crate::io::ensure_dir(a.out)?;
-    let rows = evaluate(&cfg, learned.as_ref(), &policies, &densities, &seeds, a.out)?;
+    let rows = evaluate(
+        &cfg,
+        learned.as_ref(),
+        &policies,
+        &densities,
+        a.seeds,
+        a.out,
+    )?;
     crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
     Ok(rows)
 }
