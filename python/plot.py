@@ -12,7 +12,8 @@ immediate subdirectories that does is read instead (e.g. one SUMO run per densit
 The world of each directory is told from its files:
   * cell road: `trace_<policy>_<p_enter>_<p_exit>_<seed>.csv`, positions in cells;
   * grid:      `trace_<policy>_<p_enter>_<seed>.csv` (summary p_exit empty), metres;
-  * SUMO:      `summary.csv` with a `scenario` column, `trace_<policy>_<seed>.csv`, metres.
+  * SUMO:      `summary.csv` with a `scenario` column, each row's trace named in its `trace`
+               column (older outputs: `trace_<policy>_<seed>.csv`), metres.
 
 Figures (one PNG per kind and world, one panel per density, lowest seed with a learned trace):
   fig_position_<world>.png       EV position vs time, learned/optimal/silent, city range lines
@@ -218,9 +219,14 @@ def read_dir(d, worlds):
         except (KeyError, ValueError) as e:
             raise Fail(f"{os.path.join(d, s)}: bad row {r.get('policy')} {r.get('seed')} ({e})")
         worlds.setdefault(w, Data()).rows.append((key, r))
+    # A SUMO row names its own trace (`trace` column): pair them, whatever else is in `d`.
+    claimed = {r["trace"] for r in rows if r.get("trace") and r["trace"] in names}
+    for r in rows:
+        if r.get("trace") in claimed:
+            add_trace(worlds["sumo"], (sumo_key(r), r["policy"], int(r["seed"])), d, r["trace"])
     for n in names:
         parsed = parse_trace_name(n)
-        if not parsed:
+        if not parsed or n in claimed:
             continue
         policy, density, seed = parsed
         if len(density) == 2:
@@ -233,15 +239,18 @@ def read_dir(d, worlds):
             key = tuple(" / ".join(x) for x in zip(*sumo_keys)) if sumo_keys else (d, "")
         else:
             continue
-        data = worlds.setdefault(w, Data())
-        k = (key, policy, seed)
-        if k in data.traces:
-            print(
-                f"{PROG}: {os.path.join(d, n)}: same run as {data.traces[k]}; using the first",
-                file=sys.stderr,
-            )
-            continue
-        data.traces[k] = os.path.join(d, n)
+        add_trace(worlds.setdefault(w, Data()), (key, policy, seed), d, n)
+
+
+def add_trace(data, k, d, n):
+    """Records trace `d/n` as run `k` = (density key, policy, seed), unless `k` has one."""
+    if k in data.traces:
+        print(
+            f"{PROG}: {os.path.join(d, n)}: same run as {data.traces[k]}; using the first",
+            file=sys.stderr,
+        )
+        return
+    data.traces[k] = os.path.join(d, n)
 
 
 def load(dir_):
@@ -312,8 +321,9 @@ def density_label(world, key):
         return f"P_enter = {key[0]:g}, P_exit = {key[1]:g}"
     if world == "grid":
         return f"P_enter = {key[0]:g}"
-    # File names only: full paths make unreadable axis labels.
-    scenario, demand = (os.path.basename(x) for x in key)
+    # The file and its folder (sumo/city/normal.sumocfg is not sumo/default/normal.sumocfg):
+    # full paths make unreadable axis labels.
+    scenario, demand = (os.path.join(*x.replace(os.sep, "/").split("/")[-2:]) if x else x for x in key)
     return f"{scenario}, demand {demand}" if demand else f"{scenario}"
 
 

@@ -444,11 +444,16 @@ fn one_or_two_jobs_give_the_same_results() {
     // And each run's trace is the same bytes (a run's directory is named by its key's hash).
     for r in &a {
         let hash = format!("{:016x}", goalcom::batch::fnv1a64(r["key"].as_bytes()));
-        let trace = format!("runs/{hash}/trace_{}_{}.csv", r["policy"], r["seed"]);
+        let trace = |j: &str| {
+            let run = dir.join(j).join("runs").join(&hash);
+            common::sumo_trace(&run, &rows(&run.join("summary.csv"))[0])
+        };
+        assert_eq!(trace("j1").file_name(), trace("j2").file_name());
         assert_eq!(
-            std::fs::read(dir.join("j1").join(&trace)).unwrap(),
-            std::fs::read(dir.join("j2").join(&trace)).unwrap(),
-            "{trace}"
+            std::fs::read(trace("j1")).unwrap(),
+            std::fs::read(trace("j2")).unwrap(),
+            "{}",
+            trace("j1").display()
         );
     }
 }
@@ -461,7 +466,7 @@ fn a_killed_batch_resumes_without_partial_rows() {
     let dir = d.path();
     let seeds = 4;
     let plan = &normal_plan(dir, seeds, "policies = [\"optimal\"]");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_goalcom"))
+    let mut child = common::goalcom_command()
         .current_dir(dir)
         .args(["batch", "--plan", plan, "--out", "out", "--jobs", "1"])
         .stdout(std::process::Stdio::null())

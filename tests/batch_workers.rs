@@ -36,7 +36,8 @@ fn run_files(dir: &Path) -> HashMap<String, Vec<u8>> {
         for f in std::fs::read_dir(&run).unwrap() {
             let f = f.unwrap().path();
             let name = f.file_name().unwrap().to_string_lossy().into_owned();
-            if name != "stdout.txt" {
+            // SUMO's collision output (tests/common/truth.rs) carries its date and path.
+            if name != "stdout.txt" && !name.ends_with(".collisions.xml") {
                 let key = format!("{}/{name}", run.file_name().unwrap().to_string_lossy());
                 files.insert(key, std::fs::read(&f).unwrap());
             }
@@ -118,10 +119,10 @@ fn persistent_workers_give_the_rows_of_one_process_per_run() {
         ],
     );
     let hash = format!("{:016x}", goalcom::batch::fnv1a64(last["key"].as_bytes()));
-    let trace = format!("trace_{}_{}.csv", last["policy"], last["seed"]);
+    let trace = |run: &Path| common::sumo_trace(run, &rows(&run.join("summary.csv"))[0]);
     assert_eq!(
-        std::fs::read(dir.join("alone").join(&trace)).unwrap(),
-        std::fs::read(dir.join("one/runs").join(hash).join(&trace)).unwrap()
+        std::fs::read(trace(&dir.join("alone"))).unwrap(),
+        std::fs::read(trace(&dir.join("one/runs").join(hash))).unwrap()
     );
 }
 

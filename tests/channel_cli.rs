@@ -176,7 +176,7 @@ fn a_lossy_sumo_run_receives_less_than_it_sends() {
         r["lost_objects"].parse().unwrap(),
     );
     assert!(tx > 0 && rx < tx && lost > 0 && rx + lost <= tx, "{r:?}");
-    let trace = rows(&d.path().join("o/trace_full_1.csv"));
+    let trace = rows(&common::sumo_trace(&d.path().join("o"), r));
     assert!(trace.iter().any(|s| s["rx_objects"] != s["tx_objects"]));
     common::fails_one_line(d.path(), &sumo("--loss NaN --out o2"), &["--loss"]);
 }

@@ -52,6 +52,7 @@ fn every_quickstart_command_runs_as_written() {
             .arg(&script)
             .current_dir(dir)
             .env("PATH", &path)
+            .env(common::truth::ENV, "1")
             .output()
             .unwrap();
         assert!(
@@ -61,6 +62,11 @@ fn every_quickstart_command_runs_as_written() {
             String::from_utf8_lossy(&out.stderr)
         );
     }
+    // SUMO is the ground truth on every run the quickstart made.
+    assert!(
+        common::truth::check_runs(dir) > 0,
+        "the quickstart ran no SUMO run"
+    );
     // What the quickstart says it writes.
     for file in [
         "out/grid/policy.json",

@@ -28,7 +28,7 @@ fn sumo(
     args.extend(extra);
     ok(dir, &args);
     let summary = rows(&out.join("summary.csv")).remove(0);
-    let trace = rows(&out.join(format!("trace_{policy}_1.csv")));
+    let trace = rows(&common::sumo_trace(&out, &summary));
     (summary, trace)
 }
 

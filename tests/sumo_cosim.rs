@@ -310,9 +310,10 @@ fn same_seed_same_bytes() {
             ],
         );
     }
-    for f in ["summary.csv", "trace_full_4.csv"] {
-        let a = std::fs::read(d.path().join("a").join(f)).unwrap();
-        let b = std::fs::read(d.path().join("b").join(f)).unwrap();
+    let trace = |o: &str| rows(&d.path().join(o).join("summary.csv")).remove(0)["trace"].clone();
+    for f in ["summary.csv".to_string(), trace("a")] {
+        let a = std::fs::read(d.path().join("a").join(&f)).unwrap();
+        let b = std::fs::read(d.path().join("b").join(&f)).unwrap();
         assert!(a == b, "{f} differs");
     }
     ok(
@@ -330,8 +331,8 @@ fn same_seed_same_bytes() {
         ],
     );
     assert_ne!(
-        std::fs::read(d.path().join("a/trace_full_4.csv")).unwrap(),
-        std::fs::read(d.path().join("c/trace_full_5.csv")).unwrap()
+        std::fs::read(d.path().join("a").join(trace("a"))).unwrap(),
+        std::fs::read(d.path().join("c").join(trace("c"))).unwrap()
     );
 }
 
@@ -378,7 +379,7 @@ fn default_scenario_runs(dir: &Path, policy_file: &Path) -> Vec<Run> {
                     ],
                 );
                 let summary = rows(&out.join("summary.csv")).remove(0);
-                let trace = rows(&out.join(format!("trace_{}_{seed}.csv", summary["policy"])));
+                let trace = rows(&common::sumo_trace(&out, &summary));
                 results
                     .lock()
                     .unwrap()
@@ -466,4 +467,78 @@ fn learned_grid_policy_in_sumo() {
         }
         assert!(sum(&full, "tx_objects") > sum(&learned, "tx_objects"));
     }
+}
+
+/// Two scenarios and two demands into one `--out`: every run keeps its summary row and its own
+/// trace (named in the row's `trace` column), and `plot` pairs each row with its own trace,
+/// labelled with that row's scenario and demand.
+#[test]
+fn runs_into_one_folder_keep_their_own_traces_and_plot_pairs_them() {
+    let d = tempfile::tempdir().unwrap();
+    let sumo = project().join("sumo");
+    let city = sumo.join("city/normal.sumocfg");
+    let road = sumo.join("default/normal.sumocfg");
+    let dense = sumo.join("default/demand_dense.rou.xml");
+    let (city, road, dense) = (
+        city.to_str().unwrap(),
+        road.to_str().unwrap(),
+        dense.to_str().unwrap(),
+    );
+    let runs: [&[&str]; 4] = [
+        &["-c", city],
+        &["-c", road],
+        &["-c", road, "--demand", dense],
+        &["-c", road, "--demand", dense, "--loss", "0.5"],
+    ];
+    for r in runs {
+        let mut a = vec!["sumo", "--policy", "optimal", "--seed", "2", "--out", "o"];
+        a.extend(r);
+        ok(d.path(), &a);
+    }
+    let out = d.path().join("o");
+    let summary = rows(&out.join("summary.csv"));
+    assert_eq!(summary.len(), 4, "{summary:?}");
+    let names: std::collections::HashSet<&String> = summary.iter().map(|r| &r["trace"]).collect();
+    assert_eq!(names.len(), 4, "{names:?}");
+    for r in &summary {
+        let trace = rows(&common::sumo_trace(&out, r));
+        let steps: usize = r["steps"].parse().unwrap();
+        assert_eq!(trace.len(), steps, "{}", r["trace"]);
+    }
+    // plot.py's own reading: each (scenario, demand) key gets the trace its row names.
+    let script = "import sys, plot\n\
+        w = plot.load(sys.argv[1])['sumo']\n\
+        for (key, policy, seed), path in sorted(w.traces.items()):\n\
+        \x20   print(plot.density_label('sumo', key), '|', path.rsplit('/', 1)[-1])\n";
+    let o = Command::new(project().join(".venv/bin/python"))
+        .env("PYTHONPATH", project().join("python"))
+        .args(["-c", script, out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let paired = String::from_utf8(o.stdout).unwrap();
+    let base = |p: &str| {
+        Path::new(p)
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .into_owned()
+    };
+    for r in &summary[..3] {
+        let scenario = r["scenario"].rsplit('/').take(2).collect::<Vec<_>>();
+        let label = format!("{}/{}", scenario[1], scenario[0]);
+        let line = paired
+            .lines()
+            .find(|l| l.ends_with(&format!("| {}", r["trace"])))
+            .unwrap_or_else(|| panic!("{} not paired: {paired}", r["trace"]));
+        assert!(line.starts_with(&label), "{line} is not {label}");
+        assert!(
+            line.contains(&base(&r["demand"])),
+            "{line}: {}",
+            r["demand"]
+        );
+    }
+    // The fourth run has the third's key in the figures (same scenario, demand, policy and
+    // seed): plot keeps the first and says so; its trace is still on disk.
+    assert_eq!(paired.lines().count(), 3, "{paired}");
 }

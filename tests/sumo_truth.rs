@@ -204,69 +204,22 @@ fn kerb_persons_are_hazards(
     seen
 }
 
-/// SUMO's collision output: (time, collider, victim, victim is a person).
-fn collisions(path: &Path, persons: &HashSet<String>) -> Vec<(f64, String, String, bool)> {
-    let text = std::fs::read_to_string(path).unwrap();
-    text.lines()
-        .map(str::trim)
-        .filter(|l| l.starts_with("<collision "))
-        .map(|l| {
-            let (c, v) = (attr(l, "collider").unwrap(), attr(l, "victim").unwrap());
-            let person = persons.contains(&c) || persons.contains(&v);
-            (num(l, "time"), c, v, person)
-        })
-        .collect()
-}
-
 /// Checks one run's outputs against SUMO's; returns the run's summary row and the number of
 /// kerb persons who stepped out near the EV.
 fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> (HashMap<String, String>, usize) {
     let summary = rows(&out.join("summary.csv")).remove(0);
     let seed = &summary["seed"];
     let what = format!("{} {policy_label} seed {seed}", cfg.display());
-    let trace = rows(&out.join(format!("trace_{}_{seed}.csv", summary["policy"])));
+    let trace = rows(&common::sumo_trace(out, &summary));
     let fcd = parse_fcd(&out.join("fcd.xml"));
-    let persons: HashSet<String> = fcd
-        .values()
-        .flat_map(|s| s.persons.iter().map(|p| p.id.clone()))
-        .collect();
-    let hits = collisions(&out.join("collisions.xml"), &persons);
     assert_eq!(summary["arrived"], "true", "{what}: the EV did not arrive");
     assert_eq!(
         summary["signal_violations"], "0",
         "{what}: signal violations"
     );
-    assert!(
-        hits.iter().all(|h| h.3 || (h.1 != "ev" && h.2 != "ev")),
-        "{what}: an EV–vehicle collision: {hits:?}"
-    );
-    assert_eq!(summary["sumo_vehicle_collisions"], "0", "{what}");
-    let by_time: HashMap<String, &HashMap<String, String>> = trace
-        .iter()
-        .map(|r| (format!("{:.2}", r["time"].parse::<f64>().unwrap()), r))
-        .collect();
-    // Every EV–person collision SUMO reports is a true violation of the step that caused it
-    // (SUMO stamps a collision with the time the step starts from: the row labelled one step
-    // earlier, see src/sumo/cosim.rs).
-    let mut pairs = HashSet::new();
-    for (t, c, v, person) in &hits {
-        if !person || (c != "ev" && v != "ev") {
-            continue;
-        }
-        pairs.insert((c.clone(), v.clone()));
-        let row = by_time
-            .get(&format!("{:.2}", t - 1.0))
-            .unwrap_or_else(|| panic!("{what}: no trace row before the collision at {t}"));
-        assert_eq!(
-            row["true_violation"], "true",
-            "{what}: SUMO's collision at {t} ({c} / {v}) is not a true violation"
-        );
-    }
-    assert_eq!(
-        summary["sumo_collisions"],
-        pairs.len().to_string(),
-        "{what}"
-    );
+    // Every EV–person collision SUMO reports is a true violation of the step that caused it,
+    // and no EV–vehicle collision (the check every SUMO run of the suite gets: common::truth).
+    common::truth::check_run(out, &summary);
     let cams = cameras(cfg.parent().unwrap());
     // The path is the EV's real path: each step's position moves by the step's move.
     for w in trace.windows(2) {
@@ -314,17 +267,16 @@ fn check_run(cfg: &Path, out: &Path, policy_label: &str) -> (HashMap<String, Str
     (summary, kerb)
 }
 
-/// Runs `goalcom sumo -c cfg args --seed seed --out out` with SUMO's FCD and collision output
-/// into `out` (fcd.xml, collisions.xml).
+/// Runs `goalcom sumo -c cfg args --seed seed --out out` with SUMO's FCD output into
+/// `out/fcd.xml` (and its collision output beside the trace: common::truth).
 fn sumo_run(cwd: &Path, cfg: &Path, args: &[String], seed: u64, out: &Path) {
     std::fs::create_dir_all(out).unwrap();
-    let (fcd, col) = (out.join("fcd.xml"), out.join("collisions.xml"));
+    let fcd = out.join("fcd.xml");
     let seed = seed.to_string();
     let mut argv: Vec<&str> = vec!["sumo", "-c", cfg.to_str().unwrap()];
     argv.extend(args.iter().map(String::as_str));
     argv.extend(["--seed", &seed, "--out", out.to_str().unwrap(), "--"]);
     argv.extend(["--fcd-output", fcd.to_str().unwrap()]);
-    argv.extend(["--collision-output", col.to_str().unwrap()]);
     ok(cwd, &argv);
 }
 

@@ -24,8 +24,9 @@
 //!
 //! The summary columns are those of [`SummaryRow::sumo_default`] (a superset of [`SummaryRow`]'s) less
 //! the ones already among the key columns (`policy`, `seed`, `p_enter`, `p_exit`), `scenario`
-//! and `demand` (the plan's `config` and `demand` say the same, as written) and `sumo_version`
-//! (at the end). Columns that do not apply, and every summary column of a failed run, are
+//! and `demand` (the plan's `config` and `demand` say the same, as written), `sumo_version`
+//! (at the end) and `trace` (each run's trace is the one in its `runs/<hash>/` folder, named in
+//! that folder's `summary.csv`). Columns that do not apply, and every summary column of a failed run, are
 //! empty.
 
 use super::spec::{options_text, Run};
@@ -50,7 +51,7 @@ pub const TAIL_COLUMNS: [&str; 5] = [
     "sumo_version",
 ];
 /// Summary columns left out (see the module doc).
-const DROPPED: [&str; 7] = [
+const DROPPED: [&str; 8] = [
     "policy",
     "seed",
     "p_enter",
@@ -58,6 +59,7 @@ const DROPPED: [&str; 7] = [
     "scenario",
     "demand",
     "sumo_version",
+    "trace",
 ];
 
 /// The header of a CSV of one serialized row.
@@ -433,7 +435,7 @@ mod tests {
         let cols = columns();
         for c in summary_columns().iter().chain(&sumo_summary_columns()) {
             assert!(
-                cols.contains(c) || c == "scenario" || c == "demand",
+                cols.contains(c) || ["scenario", "demand", "trace"].contains(&c.as_str()),
                 "results.csv lacks {c}"
             );
         }

@@ -306,6 +306,24 @@ pub fn run_quiet(what: &str, cmd: &mut Command, allowed: Option<&str>) -> Result
     ))
 }
 
+/// The trace of the (last) run in co-simulation output folder `dir`: the `trace` column of its
+/// `summary.csv`.
+pub fn summary_trace(dir: &Path) -> Result<PathBuf> {
+    let path = dir.join("summary.csv");
+    let bad = |why: String| Error::input(path.display().to_string(), why);
+    let mut r = csv::Reader::from_path(&path).map_err(|e| bad(e.to_string()))?;
+    let col = r
+        .headers()
+        .map_err(|e| bad(e.to_string()))?
+        .iter()
+        .position(|c| c == "trace")
+        .ok_or_else(|| bad("no trace column".into()))?;
+    let last = r.records().flatten().last();
+    let name = last.as_ref().and_then(|rec| rec.get(col));
+    name.map(|n| dir.join(n))
+        .ok_or_else(|| bad("no rows".into()))
+}
+
 /// The simulated time a co-simulation trace ends at (the last step's time + one step) and the
 /// step length.
 pub fn trace_end(trace: &Path) -> Result<(f64, f64)> {
@@ -359,7 +377,7 @@ pub fn sumo(config: &Path, reps: u32) -> Result<SumoTiming> {
         c
     };
     run_quiet("goalcom sumo", &mut cosim(None), None)?;
-    let (end, dt) = trace_end(&out.join("trace_optimal_1.csv"))?;
+    let (end, dt) = trace_end(&summary_trace(&out)?)?;
     let begin = config_begin(config);
     let steps = ((end - begin) / dt).round().max(1.0) as u64;
     let never = Some("never appeared");

@@ -3,7 +3,7 @@
 //! the same simulations (each run's config, demand, options and seed, `--end` = the time its
 //! co-simulation stopped at) on J threads, `reps` times each, alternating; medians.
 
-use super::bench::{bare_sumo, config_begin, median, run_quiet, timed, trace_end};
+use super::bench::{bare_sumo, config_begin, median, run_quiet, summary_trace, timed, trace_end};
 use crate::batch::{Plan, RunSpec};
 use crate::error::{Error, Result};
 use crate::sumo::venv::{self, Search, Venv};
@@ -88,12 +88,7 @@ fn bare_commands(plan: &Plan, probe: &Path) -> Result<(Vec<Vec<OsString>>, f64)>
                 "the plan must be a sumo plan (bare sumo runs its simulations)",
             ));
         };
-        let trace = probe.join("runs").join(run.hash()).join(format!(
-            "trace_{}_{}.csv",
-            run.kind().name(),
-            run.seed
-        ));
-        let (end, _) = trace_end(&trace)?;
+        let (end, _) = trace_end(&summary_trace(&probe.join("runs").join(run.hash()))?)?;
         simulated += end - config_begin(&run.base.join(&s.config));
         let mut a: Vec<OsString> = vec!["-c".into(), run.base.join(&s.config).into()];
         a.extend(["--seed".into(), run.seed.to_string().into()]);

@@ -1,5 +1,5 @@
 //! `goalcom sumo`: runs a grid-trained policy (or a baseline) on an ego vehicle in Eclipse
-//! SUMO and writes `summary.csv` and `trace_<policy>_<seed>.csv`. With `--policy cpm` or
+//! SUMO and writes `summary.csv` and `trace_<policy>_<seed>_<label>_h<hash>.csv` ([`trace_name`]). With `--policy cpm` or
 //! `periodic` the city is a standard baseline (`crate::agent::standard`, default parameters)
 //! and the vehicle is the grid policy file of `--vehicle` (default: the Table 1 rule).
 
@@ -141,6 +141,40 @@ fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec
     })
 }
 
+/// The environment variable that makes every `goalcom sumo` run (also inside `demo` and `batch`)
+/// keep SUMO's own collision output beside its trace, as `<trace stem>.collisions.xml` (the
+/// test suite checks every run against it; docs/sumo.md). Ignored where the user's SUMO options
+/// name a `--collision-output` of their own.
+pub const COLLISION_OUTPUT_ENV: &str = "GOALCOM_SUMO_COLLISION_OUTPUT";
+
+/// `args` with SUMO's collision output into `scratch` when [`COLLISION_OUTPUT_ENV`] is set (it
+/// is moved beside the trace once the run has succeeded: [`keep_collision_output`]).
+fn with_collision_output(a: &SumoArgs, mut args: Vec<String>, scratch: &Path) -> Vec<String> {
+    let asked = std::env::var_os(COLLISION_OUTPUT_ENV).is_some_and(|v| !v.is_empty());
+    if asked && option_value(&a.sumo_options, &["--collision-output"]).is_none() {
+        let file = scratch.join("collisions.xml");
+        args.extend([
+            "--collision-output".into(),
+            file.to_string_lossy().into_owned(),
+        ]);
+    }
+    args
+}
+
+/// Copies SUMO's collision output of [`with_collision_output`] (if any) beside the trace.
+fn keep_collision_output(a: &SumoArgs, kind: PolicyKind, scratch: &Path) -> Result<()> {
+    let file = scratch.join("collisions.xml");
+    if !file.is_file() {
+        return Ok(());
+    }
+    let to = a
+        .out
+        .join(trace_name(a, kind))
+        .with_extension("collisions.xml");
+    std::fs::copy(&file, &to).map_err(|e| Error::io(&to, e))?;
+    Ok(())
+}
+
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
 pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     must_exist("-c", &a.config)?;
@@ -211,7 +245,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     let routes = route_files(a, demand, scratch.path())?;
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
-        sumo_args: sumo_command_with(a, &routes),
+        sumo_args: with_collision_output(a, sumo_command_with(a, &routes), scratch.path()),
         backend: a.backend,
         ev: a.ev.clone(),
         sense_radius: 50.0,
@@ -220,21 +254,87 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
-    drop(scratch);
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
+    keep_collision_output(a, kind, scratch.path())?;
+    drop(scratch);
     let names = rules.city_states.names();
     let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(&names, s)).collect();
-    crate::io::write_csv(
-        &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
-        &rows,
-    )?;
+    crate::io::write_csv(&a.out.join(trace_name(a, kind)), &rows)?;
     write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
 }
 
-/// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per (policy, seed,
-/// scenario, demand); a rerun replaces its row. A file with other columns is replaced.
+/// What tells runs apart beyond the policy kind and the seed: the scenario, the demand and every
+/// option given that changes a run (`--backend`/`--traci`/`--gui` do not: both backends give the
+/// same run), one `name=value` a line, in a fixed order.
+fn run_key_text(a: &SumoArgs) -> String {
+    let path = |p: &Path| p.to_string_lossy().into_owned();
+    let mut parts = vec![
+        format!("scenario={}", path(&a.config)),
+        format!("demand={}", demand_name(a)),
+        format!("policy={}", a.policy),
+    ];
+    let optional = [
+        (a.ev != "ev").then(|| format!("ev={}", a.ev)),
+        a.vehicle.as_deref().map(|v| format!("vehicle={}", path(v))),
+        a.grid_config
+            .as_deref()
+            .map(|c| format!("grid-config={}", path(c))),
+        a.loss.map(|l| format!("loss={l}")),
+        a.latency.map(|l| format!("latency={l}")),
+        a.free_space.then(|| "free-space".to_string()),
+        a.signal_blind.then(|| "signal-blind".to_string()),
+        (!a.sumo_options.is_empty()).then(|| format!("sumo={}", a.sumo_options.join("\u{1f}"))),
+    ];
+    parts.extend(optional.into_iter().flatten());
+    parts.join("\n")
+}
+
+/// A file name part of `text`: ASCII letters, digits and `.`, everything else `-`.
+fn name_part(text: &str) -> String {
+    text.chars()
+        .map(|c| match c {
+            'a'..='z' | 'A'..='Z' | '0'..='9' | '.' => c,
+            _ => '-',
+        })
+        .collect()
+}
+
+/// The trace file name of a run: `trace_<policy>_<seed>_<label>_h<hash>.csv`. `label` is for
+/// people (the scenario's folder and file stem, then the `--demand` files' stems, at most 40
+/// characters); `hash` is the first 8 hex digits of FNV-1a 64 over everything that tells runs
+/// apart ([`run_key_text`]: scenario, demand, the policy as given and every non-default
+/// option), so two runs into one `--out` never share a trace unless they are the same run.
+pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().trim_end_matches(".rou").to_string())
+            .unwrap_or_default()
+    };
+    let folder = a.config.parent().and_then(Path::file_name);
+    let mut label: Vec<String> = folder
+        .map(|f| name_part(&f.to_string_lossy()))
+        .into_iter()
+        .collect();
+    label.push(name_part(&stem(&a.config)));
+    let mut label = label.join("-");
+    for d in demand_files(a) {
+        label.push('+');
+        label.push_str(&name_part(&stem(&d)));
+    }
+    let label: String = label.chars().take(40).collect();
+    let hash = crate::batch::fnv1a64(run_key_text(a).as_bytes());
+    format!(
+        "trace_{}_{}_{label}_h{:08x}.csv",
+        kind.name(),
+        a.seed,
+        hash >> 32
+    )
+}
+
+/// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per trace (policy,
+/// seed, scenario, demand and options: [`trace_name`]); a rerun replaces its row. A file with other columns is replaced.
 fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
     let mut header = Vec::new();
     {
@@ -256,12 +356,11 @@ fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
         if same_columns {
             let h = r.headers().expect("read above").clone();
             let col = |n: &str| h.iter().position(|x| x == n);
-            let key = [col("policy"), col("seed"), col("scenario"), col("demand")];
+            let key = [col("policy"), col("seed"), col("trace")];
             let mine = [
                 row.policy.clone(),
                 row.seed.to_string(),
-                row.scenario.clone().unwrap_or_default(),
-                row.demand.clone().unwrap_or_default(),
+                row.trace.clone().unwrap_or_default(),
             ];
             for rec in r.records().flatten() {
                 let same = key
@@ -298,5 +397,81 @@ pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
         sumo_vehicle_collisions: run.sumo_vehicle_collisions,
         signal_violations: run.signal_violations,
         waiting_seconds: run.waiting_seconds,
+        trace: trace_name(a, kind),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(config: &str) -> SumoArgs {
+        SumoArgs {
+            config: config.into(),
+            policy: "optimal".into(),
+            vehicle: None,
+            ev: "ev".into(),
+            demand: None,
+            seed: 3,
+            backend: Backend::Libsumo,
+            out: "o".into(),
+            sumo_options: Vec::new(),
+            loss: None,
+            latency: None,
+            free_space: false,
+            grid_config: None,
+            signal_blind: false,
+        }
+    }
+
+    #[test]
+    fn trace_names_tell_every_run_apart_and_are_stable() {
+        let base = args("sumo/city/normal.sumocfg");
+        let name = trace_name(&base, PolicyKind::Optimal);
+        // The hash is FNV-1a over the key text, the same on every machine and every build.
+        let demand = crate::sumo::demand::config_route_value(&base.config).unwrap();
+        let key = format!("scenario=sumo/city/normal.sumocfg\ndemand={demand}\npolicy=optimal");
+        assert_eq!(run_key_text(&base), key);
+        let want = crate::batch::fnv1a64(key.as_bytes()) >> 32;
+        assert_eq!(name, format!("trace_optimal_3_city-normal_h{want:08x}.csv"));
+        let variants = [
+            args("sumo/default/normal.sumocfg"),
+            SumoArgs {
+                demand: Some("a_b.rou.xml,c.rou.xml".into()),
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                loss: Some(0.2),
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                signal_blind: true,
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                sumo_options: vec!["--step-length".into(), "0.5".into()],
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                seed: 4,
+                ..args("sumo/city/normal.sumocfg")
+            },
+        ];
+        let mut names: Vec<String> = variants
+            .iter()
+            .map(|a| trace_name(a, PolicyKind::Optimal))
+            .collect();
+        assert!(names[0].starts_with("trace_optimal_3_default-normal_h"));
+        assert!(names[1].contains("_city-normal+a-b+c_h"), "{}", names[1]);
+        names.push(name.clone());
+        names.push(trace_name(&base, PolicyKind::Full));
+        let unique: std::collections::HashSet<&String> = names.iter().collect();
+        assert_eq!(unique.len(), names.len(), "{names:?}");
+        // Both backends give the same run, so the same name.
+        let traci = SumoArgs {
+            backend: Backend::Traci { gui: false },
+            ..args("sumo/city/normal.sumocfg")
+        };
+        assert_eq!(trace_name(&traci, PolicyKind::Optimal), name);
+    }
 }

@@ -157,6 +157,9 @@ pub struct SummaryRow {
     pub conflicts: Option<u32>,
     /// Extension (grid, SUMO): the smallest distance between the EV's body and any person (m).
     pub min_body_distance: Option<f64>,
+    /// SUMO: the file name of this run's trace, beside the summary (`crate::cmd::sumo::trace_name`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trace: Option<String>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.
@@ -178,6 +181,8 @@ pub struct SumoColumns {
     pub signal_violations: u32,
     /// Seconds the EV stood.
     pub waiting_seconds: f64,
+    /// The trace's file name.
+    pub trace: String,
 }
 
 impl SummaryRow {
@@ -235,6 +240,7 @@ impl SummaryRow {
         self.sumo_vehicle_collisions = Some(s.sumo_vehicle_collisions);
         self.signal_violations = Some(s.signal_violations);
         self.waiting_seconds = Some(s.waiting_seconds);
+        self.trace = Some(s.trace);
         self
     }
 

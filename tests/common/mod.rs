@@ -6,18 +6,35 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
+pub mod truth;
+
 /// The checkout (where `sumo/` and `python/` are).
 pub fn project() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Runs `goalcom args…` in `dir`.
+/// `goalcom`, with SUMO's collision output beside every co-simulation trace ([`truth::ENV`]).
+pub fn goalcom_command() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_goalcom"));
+    c.env(truth::ENV, "1");
+    c
+}
+
+/// Runs `goalcom args…` in `dir`; then checks every new SUMO run it wrote (a failing batch
+/// keeps its good runs) against SUMO's collision output ([`truth::check_runs`]).
 pub fn goalcom(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_goalcom"))
+    let out = goalcom_command()
         .current_dir(dir)
         .args(args)
         .output()
-        .expect("run goalcom")
+        .expect("run goalcom");
+    truth::check_runs(&truth::out_of(dir, args));
+    out
+}
+
+/// The trace a SUMO summary row names (its `trace` column), in `out`.
+pub fn sumo_trace(out: &Path, row: &HashMap<String, String>) -> PathBuf {
+    out.join(&row["trace"])
 }
 
 /// Runs a command that must succeed; returns its stdout.

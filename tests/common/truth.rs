@@ -1,0 +1,190 @@
+//! SUMO is the ground truth on every SUMO run of the test suite. [`super::goalcom`] sets
+//! [`ENV`], so every `goalcom sumo` run (also those inside `demo`, `batch` and their workers)
+//! keeps SUMO's own collision output beside its trace (`<trace stem>.collisions.xml`); after
+//! every successful command [`check_runs`] reads each new run's summary row, trace and
+//! collision output and asserts that every EV–person collision SUMO reports is a true
+//! violation of the step that caused it, that the summary counts SUMO's collisions as SUMO
+//! does, and that the EV never collides with a vehicle (unless it was told to pass red lights).
+
+use super::rows;
+use std::collections::{BTreeSet, HashMap, HashSet};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::SystemTime;
+
+/// `goalcom`'s switch for SUMO's collision output beside each trace (src/cmd/sumo.rs).
+pub const ENV: &str = "GOALCOM_SUMO_COLLISION_OUTPUT";
+
+/// The EV's id in every scenario the tests run.
+const EV: &str = "ev";
+
+/// SUMO's collision types between a vehicle and a person (the person is always the victim);
+/// the others (`collision`, `frontal`, `side`, `junction`) are between vehicles.
+const PERSON_TYPES: [&str; 4] = [
+    "sharedLane",
+    "crossing",
+    "walkingarea",
+    "junctionPedestrian",
+];
+
+/// Runs checked so far: (trace, its modification time), so a rerun is checked again.
+static CHECKED: Mutex<BTreeSet<(PathBuf, SystemTime)>> = Mutex::new(BTreeSet::new());
+
+fn attr(line: &str, name: &str) -> Option<String> {
+    let key = format!(" {name}=\"");
+    let i = line.find(&key)? + key.len();
+    Some(line[i..i + line[i..].find('"')?].to_string())
+}
+
+/// One collision of SUMO's collision output.
+#[derive(Debug)]
+pub struct Collision {
+    /// SUMO's time stamp: the time the step that caused it started from.
+    pub time: f64,
+    /// SUMO's collision type.
+    pub kind: String,
+    /// Who collided.
+    pub collider: String,
+    /// Who was hit.
+    pub victim: String,
+}
+
+impl Collision {
+    /// Between a vehicle and a person.
+    pub fn with_person(&self) -> bool {
+        PERSON_TYPES.contains(&self.kind.as_str())
+    }
+
+    /// The EV is one of the two.
+    pub fn with_ev(&self) -> bool {
+        self.collider == EV || self.victim == EV
+    }
+}
+
+/// SUMO's collision output file.
+pub fn collisions(path: &Path) -> Vec<Collision> {
+    let text = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("{}: no SUMO collision output ({e})", path.display()));
+    text.lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("<collision "))
+        .map(|l| Collision {
+            time: attr(l, "time").unwrap().parse().unwrap(),
+            kind: attr(l, "type").unwrap(),
+            collider: attr(l, "collider").unwrap(),
+            victim: attr(l, "victim").unwrap(),
+        })
+        .collect()
+}
+
+/// The collision output beside the trace `trace` (what `goalcom` writes under [`ENV`]).
+pub fn collision_file(trace: &Path) -> PathBuf {
+    trace.with_extension("collisions.xml")
+}
+
+/// Checks one co-simulation run: `row` of `dir/summary.csv`, its trace and SUMO's collision
+/// output beside it. Returns SUMO's collisions of the EV.
+pub fn check_run(dir: &Path, row: &HashMap<String, String>) -> Vec<Collision> {
+    let trace_path = dir.join(&row["trace"]);
+    let what = trace_path.display().to_string();
+    let trace = rows(&trace_path);
+    let hits: Vec<Collision> = collisions(&collision_file(&trace_path))
+        .into_iter()
+        .filter(Collision::with_ev)
+        .collect();
+    let time = |r: &HashMap<String, String>| format!("{:.2}", r["time"].parse::<f64>().unwrap());
+    let by_time: HashMap<String, &HashMap<String, String>> =
+        trace.iter().map(|r| (time(r), r)).collect();
+    let dt = match &trace[..] {
+        [a, b, ..] => b["time"].parse::<f64>().unwrap() - a["time"].parse::<f64>().unwrap(),
+        _ => 1.0,
+    };
+    let (mut persons, mut vehicles) = (HashSet::new(), HashSet::new());
+    for h in &hits {
+        let pair = (h.collider.clone(), h.victim.clone());
+        if !h.with_person() {
+            vehicles.insert(pair);
+            continue;
+        }
+        persons.insert(pair);
+        // SUMO stamps a collision with the time its step started from: the row one step earlier.
+        let step = by_time
+            .get(&format!("{:.2}", h.time - dt))
+            .unwrap_or_else(|| panic!("{what}: no trace row for SUMO's collision {h:?}"));
+        assert_eq!(
+            step["true_violation"], "true",
+            "{what}: SUMO's collision {h:?} is not a true violation"
+        );
+    }
+    assert_eq!(
+        row["sumo_collisions"],
+        persons.len().to_string(),
+        "{what}: {hits:?}"
+    );
+    assert_eq!(
+        row["sumo_vehicle_collisions"],
+        vehicles.len().to_string(),
+        "{what}: {hits:?}"
+    );
+    if row["signal_violations"] == "0" {
+        assert!(
+            vehicles.is_empty(),
+            "{what}: an EV–vehicle collision: {hits:?}"
+        );
+    }
+    hits
+}
+
+/// Every `summary.csv` under `root`.
+fn summaries(root: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(root) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            summaries(&p, out);
+        } else if p.file_name().is_some_and(|n| n == "summary.csv") {
+            out.push(p);
+        }
+    }
+}
+
+/// Checks every co-simulation run under `root` not checked before ([`check_run`]); returns how
+/// many it checked.
+pub fn check_runs(root: &Path) -> usize {
+    let mut found = Vec::new();
+    summaries(root, &mut found);
+    let mut checked = 0;
+    for summary in found {
+        let dir = summary.parent().unwrap();
+        for row in rows(&summary) {
+            let Some(name) = row.get("trace").filter(|t| !t.is_empty()) else {
+                continue;
+            };
+            let trace = dir.join(name);
+            let Ok(modified) = std::fs::metadata(&trace).and_then(|m| m.modified()) else {
+                continue; // a batch's staging copy, or a row whose folder moved
+            };
+            if !CHECKED.lock().unwrap().insert((trace, modified)) {
+                continue;
+            }
+            check_run(dir, &row);
+            checked += 1;
+        }
+    }
+    checked
+}
+
+/// The folder a command writes to: its `--out` (against `dir`), else `dir`.
+pub fn out_of(dir: &Path, args: &[&str]) -> PathBuf {
+    let out = args
+        .iter()
+        .position(|a| *a == "--out")
+        .and_then(|i| args.get(i + 1));
+    let eq = args.iter().find_map(|a| a.strip_prefix("--out="));
+    match out.copied().or(eq) {
+        Some(o) => dir.join(o),
+        None => dir.to_path_buf(),
+    }
+}
