@@ -541,4 +541,26 @@ fn runs_into_one_folder_keep_their_own_traces_and_plot_pairs_them() {
     // The fourth run has the third's key in the figures (same scenario, demand, policy and
     // seed): plot keeps the first and says so; its trace is still on disk.
     assert_eq!(paired.lines().count(), 3, "{paired}");
+    // The check every SUMO run gets (common::truth) fails on a collision SUMO reports in a
+    // step without a true violation, and on an EV–vehicle collision.
+    let row = &summary[0];
+    let trace = common::sumo_trace(&out, row);
+    let calm = rows(&trace)
+        .into_iter()
+        .find(|r| r["true_violation"] == "false")
+        .unwrap();
+    let t: f64 = calm["time"].parse::<f64>().unwrap() + 1.0;
+    let file = common::truth::collision_file(&trace);
+    let real = std::fs::read_to_string(&file).unwrap();
+    for (kind, victim) in [("crossing", "p0"), ("junction", "car0")] {
+        let fake = format!("<collision time=\"{t}\" type=\"{kind}\" collider=\"ev\" victim=\"{victim}\"/>\n</collisions>");
+        std::fs::write(&file, real.replace("</collisions>", &fake)).unwrap();
+        let caught = std::panic::catch_unwind(|| common::truth::check_run(&out, row));
+        assert!(
+            caught.is_err(),
+            "{kind}: the check passed a collision SUMO reported"
+        );
+    }
+    std::fs::write(&file, real).unwrap();
+    common::truth::check_run(&out, row);
 }
