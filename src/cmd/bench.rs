@@ -306,35 +306,35 @@ pub fn run_quiet(what: &str, cmd: &mut Command, allowed: Option<&str>) -> Result
     ))
 }
 
-/// The trace of the (last) run in co-simulation output folder `dir`: the `trace` column of its
-/// `summary.csv`.
-pub fn summary_trace(dir: &Path) -> Result<PathBuf> {
-    let path = dir.join("summary.csv");
+/// A CSV file opened for reading, and the index of its column `name`.
+fn csv_column(path: &Path, name: &str) -> Result<(csv::Reader<std::fs::File>, usize)> {
     let bad = |why: String| Error::input(path.display().to_string(), why);
-    let mut r = csv::Reader::from_path(&path).map_err(|e| bad(e.to_string()))?;
+    let mut r = csv::Reader::from_path(path).map_err(|e| bad(e.to_string()))?;
     let col = r
         .headers()
         .map_err(|e| bad(e.to_string()))?
         .iter()
-        .position(|c| c == "trace")
-        .ok_or_else(|| bad("no trace column".into()))?;
+        .position(|c| c == name)
+        .ok_or_else(|| bad(format!("no {name} column")))?;
+    Ok((r, col))
+}
+
+/// The trace of the (last) run in co-simulation output folder `dir`: the `trace` column of its
+/// `summary.csv`.
+pub fn summary_trace(dir: &Path) -> Result<PathBuf> {
+    let path = dir.join("summary.csv");
+    let (mut r, col) = csv_column(&path, "trace")?;
     let last = r.records().flatten().last();
     let name = last.as_ref().and_then(|rec| rec.get(col));
     name.map(|n| dir.join(n))
-        .ok_or_else(|| bad("no rows".into()))
+        .ok_or_else(|| Error::input(path.display().to_string(), "no rows"))
 }
 
 /// The simulated time a co-simulation trace ends at (the last step's time + one step) and the
 /// step length.
 pub fn trace_end(trace: &Path) -> Result<(f64, f64)> {
     let bad = |why: String| Error::input(trace.display().to_string(), why);
-    let mut r = csv::Reader::from_path(trace).map_err(|e| bad(e.to_string()))?;
-    let col = r
-        .headers()
-        .map_err(|e| bad(e.to_string()))?
-        .iter()
-        .position(|c| c == "time")
-        .ok_or_else(|| bad("no time column".into()))?;
+    let (mut r, col) = csv_column(trace, "time")?;
     let mut times = Vec::new();
     for rec in r.records() {
         let rec = rec.map_err(|e| bad(e.to_string()))?;
