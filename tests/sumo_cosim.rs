@@ -564,3 +564,84 @@ fn runs_into_one_folder_keep_their_own_traces_and_plot_pairs_them() {
     std::fs::write(&file, real).unwrap();
     common::truth::check_run(&out, row);
 }
+
+/// A route whose next edge needs another lane: plain SUMO changes the EV's lane, but the EV
+/// keeps its lane (lane-change mode 0, so each step's move is the one it was judged on), so
+/// goalcom refuses that depart lane in one line before the run (it used to leave the EV
+/// standing at the lane's end until SUMO's end time); `departLane="best"` arrives.
+#[test]
+fn a_depart_lane_that_needs_a_lane_change_is_refused_before_the_run() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let files = [
+        (
+            "n.nod.xml",
+            "<nodes><node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"100\" y=\"0\" \
+             type=\"priority\"/><node id=\"c\" x=\"100\" y=\"-100\"/><node id=\"d\" x=\"200\" \
+             y=\"0\"/></nodes>",
+        ),
+        (
+            "n.edg.xml",
+            "<edges><edge id=\"ab\" from=\"a\" to=\"b\" numLanes=\"2\" speed=\"13.9\"/>\
+             <edge id=\"bc\" from=\"b\" to=\"c\" speed=\"13.9\"/>\
+             <edge id=\"bd\" from=\"b\" to=\"d\" speed=\"13.9\"/></edges>",
+        ),
+        (
+            "n.con.xml",
+            "<connections><connection from=\"ab\" to=\"bc\" fromLane=\"0\" toLane=\"0\"/>\
+             <connection from=\"ab\" to=\"bd\" fromLane=\"1\" toLane=\"0\"/></connections>",
+        ),
+        (
+            "cams.add.xml",
+            "<additional><poi id=\"cam\" type=\"camera\" x=\"50\" y=\"0\">\
+             <param key=\"range\" value=\"20\"/></poi></additional>",
+        ),
+        (
+            "t.sumocfg",
+            "<configuration><input><net-file value=\"n.net.xml\"/>\
+             <route-files value=\"one.rou.xml\"/><additional-files value=\"cams.add.xml\"/>\
+             </input><time><begin value=\"0\"/><end value=\"200\"/></time>\
+             <processing><time-to-teleport value=\"-1\"/></processing></configuration>",
+        ),
+    ];
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    let bin = project().join(".venv/bin");
+    let o = Command::new(bin.join("netconvert"))
+        .current_dir(dir)
+        .args(["-n", "n.nod.xml", "-e", "n.edg.xml", "-x", "n.con.xml"])
+        .args(["-o", "n.net.xml", "--no-turnarounds", "--no-warnings"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{o:?}");
+    let route = |lane: &str| {
+        format!(
+            "<routes><vType id=\"evType\" accel=\"5\" decel=\"9\" length=\"4.5\" width=\"1.8\"/>\
+             <vehicle id=\"ev\" type=\"evType\" depart=\"0\" departLane=\"{lane}\" \
+             departSpeed=\"0\"><route edges=\"ab bc\"/></vehicle></routes>"
+        )
+    };
+    std::fs::write(dir.join("one.rou.xml"), route("1")).unwrap();
+    std::fs::write(dir.join("best.rou.xml"), route("best")).unwrap();
+    // SUMO alone changes the EV's lane to reach bc.
+    let o = Command::new(bin.join("sumo"))
+        .current_dir(dir)
+        .args([
+            "-c",
+            "t.sumocfg",
+            "--fcd-output",
+            "fcd.xml",
+            "--no-warnings",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{o:?}");
+    let fcd = std::fs::read_to_string(dir.join("fcd.xml")).unwrap();
+    assert!(fcd.contains("lane=\"ab_1\"") && fcd.contains("lane=\"ab_0\""));
+    let sumo = ["sumo", "-c", "t.sumocfg", "--out", "o"];
+    common::fails_one_line(dir, &sumo, &["ab_1", "edge bc", "departLane"]);
+    assert!(!dir.join("o").exists());
+    ok(dir, &[&sumo[..], &["--demand", "best.rou.xml"]].concat());
+    assert_eq!(rows(&dir.join("o/summary.csv"))[0]["arrived"], "true");
+}

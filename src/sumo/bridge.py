@@ -149,9 +149,11 @@ class Session:
 
     def _path(self, lane, edges, vclass):
         """The lanes from `lane` along `edges` (lane's edge first): on each edge the lane
-        SUMO connects the previous one to, with the internal lanes of the connection; if a
-        lane has no connection to the next edge, the first lane there allowing vclass. Also
-        which of them are internal, and the crossing lanes in conflict with any of them."""
+        SUMO connects the previous one to, with the internal lanes of the connection. Also
+        which of them are internal, and the crossing lanes in conflict with any of them. The
+        EV keeps its lane (lane-change mode 0: a lane change inside SUMO's step would move it
+        off the path the step was judged on), so a lane without a connection to the next edge
+        of the route is refused here, before the run, instead of an EV stuck at its end."""
         S = self.S
         lanes, internal, crossings = [lane], [False], []
         for edge in edges[1:]:
@@ -161,10 +163,12 @@ class Session:
                     nxt, via = link[0], link[4]
                     break
             if nxt is None:
-                lane = self._lane(edge, vclass)
-                lanes.append(lane)
-                internal.append(False)
-                continue
+                raise ValueError(
+                    "the EV's path from its depart lane %s reaches lane %s, which has no "
+                    "connection to edge %s of its route, and the EV does not change lanes: "
+                    "give it a departLane that leads along its route (departLane=\"best\")"
+                    % (lanes[0], lane, edge)
+                )
             while via:
                 lanes.append(via)
                 internal.append(True)
@@ -177,18 +181,6 @@ class Session:
             internal.append(False)
             lane = nxt
         return lanes, internal, crossings
-
-    def _lane(self, edge, vclass):
-        """The first lane of edge allowing vclass."""
-        S = self.S
-        for i in range(S.edge.getLaneNumber(edge)):
-            lid = "%s_%d" % (edge, i)
-            allowed = S.lane.getAllowed(lid)
-            if vclass in S.lane.getDisallowed(lid):
-                continue
-            if not allowed or vclass in allowed:
-                return lid
-        return "%s_0" % edge
 
     def _persons(self, results):
         """Persons (Person) of a context subscription's results. `entering` is the state of
