@@ -68,7 +68,7 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import FuncFormatter
+    from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, NullFormatter
 except ImportError as e:  # pragma: no cover - depends on the venv
     sys.stderr.write(
         f"plot.py: matplotlib is not importable in {sys.prefix} ({e}); install it with "
@@ -84,16 +84,26 @@ WORLDS = {
     "grid": ("semantic grid", "m", (60.0, 180.0), 3.0),
     "sumo": ("SUMO", "m", (60.0, 180.0), 3.0),
 }
+# The cell road counts time in steps (one cell per step is slow); grid and SUMO in seconds.
+TIME_UNIT = {"line": "steps", "grid": "s", "sumo": "s"}
 POLICY_ORDER = ["learned", "optimal", "full", "silent"]
-# Colours for policy variants (a policy under several batch axes).
-PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-           "#bcbd22", "#17becf"]
+# One fixed colour per policy in every figure, from Okabe & Ito's colour-blind-safe palette
+# (https://jfly.uni-koeln.de/color/); a policy under several batch axes keeps its colour and
+# gets a hatch per variant.
 COLOURS = {
-    "learned": "#1f77b4",
-    "optimal": "#ff7f0e",
-    "full": "#d62728",
-    "silent": "#2ca02c",
+    "learned": "#0072B2",  # blue
+    "optimal": "#E69F00",  # orange
+    "full": "#CC79A7",  # reddish purple
+    "silent": "#009E73",  # bluish green
+    "cpm": "#56B4E9",  # sky blue
+    "periodic": "#000000",  # black
 }
+OTHER_COLOUR = "#7f7f7f"  # a policy not named above
+HATCHES = ["", "//", "..", "xx", "\\\\", "oo", "--", "++"]
+D_MIN_COLOUR = "black"
+VIOLATION_COLOUR = "#D55E00"  # vermillion: no policy has it
+# At most about 2000 px wide at DPI: figures wider than this stack their panels.
+MAX_WIDTH_IN = 18.0
 SUMMARY_FILES = ("summary.csv", "results.csv")
 
 
@@ -302,6 +312,12 @@ class Trace:
             if v is not None and any(math.isnan(x) for x in v):
                 setattr(self, name, None)
         self.true_violation = [r.get("true_violation") == "true" for r in rows]
+        self.observed_violation = [r.get("observed_violation") == "true" for r in rows]
+        # Older traces without a speed column: nobody is known to have stood.
+        try:
+            self.speed = col("speed") if "speed" in columns else [math.nan] * len(rows)
+        except ValueError as e:
+            raise Fail(f"{path}: bad number ({e})")
 
 
 # ---------------------------------------------------------------------------- drawing
@@ -363,6 +379,36 @@ def shade_range(ax, trace, label=True):
         ax.axvspan(a, b, color="0.88", zorder=0, label="EV in city range" if label and i == 0 else None)
 
 
+def policy_colour(policy):
+    """The fixed colour of `policy` (its first word: `learned (train) loss=0.3` is learned)."""
+    return COLOURS.get(policy.split(" ")[0], OTHER_COLOUR)
+
+
+def counted(n, unit):
+    """`1 step`, `2 steps`: an honest plural."""
+    return f"{n:g} {unit}" if n == 1 else f"{n:g} {unit}s"
+
+
+def same_scale(axes, x=True, y=True):
+    """Panels that are compared share one scale: each gets the union of their limits."""
+    if len(axes) < 2:
+        return
+    for on, get, put in ((x, "get_xlim", "set_xlim"), (y, "get_ylim", "set_ylim")):
+        if not on:
+            continue
+        lims = [getattr(a, get)() for a in axes]
+        lo, hi = min(l[0] for l in lims), max(l[1] for l in lims)
+        for a in axes:
+            getattr(a, put)(lo, hi)
+
+
+def plain_log_ticks(axis):
+    """Log-axis ticks at 1, 2, 5 × 10^k written as plain numbers (no `6×10¹` minor labels)."""
+    axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(count_formatter))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def save(fig, out_dir, name):
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, name)
@@ -398,8 +444,11 @@ def pick_runs(data):
 
 
 def legend_below(ax, **kw):
-    """A legend under the axes, where it hides no data."""
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=9,
+    """A legend under the axes, where it hides no data: two columns while the labels are short
+    enough to stay within the panel's width, else one."""
+    _, labels = ax.get_legend_handles_labels()
+    ncol = 2 if max((len(l) for l in labels), default=0) <= 34 else 1
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=ncol, fontsize=9,
               frameon=False, **kw)
 
 
@@ -408,14 +457,14 @@ def title(fig, text):
     fig.tight_layout()
 
 
-def arrival(data, key, policy, seed, trace):
-    """`arrives N s` from the summary row of the run, else from the trace (steps x step)."""
+def arrival(data, key, policy, seed, trace, unit):
+    """`arrives N <unit>` from the summary row of the run, else from the trace (steps x step)."""
     for k, r in data.rows:
         if k == key and r["policy"] == policy and r["seed"] == str(seed):
             t = r.get("travel_time", "")
-            return f"arrives {float(t):g} s" if t != "" else "did not arrive"
+            return f"arrives {float(t):g} {unit}" if t != "" else "did not arrive"
     step = trace.time[1] - trace.time[0] if len(trace.time) > 1 else 1.0
-    return f"arrives {len(trace.time) * step:g} s"
+    return f"arrives {len(trace.time) * step:g} {unit}"
 
 
 def fig_position(world, data, runs, city_range, out_dir):
@@ -435,23 +484,24 @@ def fig_position(world, data, runs, city_range, out_dir):
         if "optimal" in traces:
             t = traces["optimal"]
             ax.plot(t.time, t.position, color=COLOURS["optimal"], linewidth=4, alpha=0.45,
-                    label=f"optimal ({arrival(data, key, 'optimal', seed, t)})")
+                    label=f"optimal ({arrival(data, key, 'optimal', seed, t, TIME_UNIT[world])})")
         if "learned" in traces:
             t = traces["learned"]
             same = "optimal" in traces and traces["optimal"].position == t.position
             ax.plot(t.time, t.position, color=COLOURS["learned"], linewidth=1.5,
-                    label=f"learned ({arrival(data, key, 'learned', seed, t)})" + (", same path as optimal" if same else ""))
+                    label=f"learned ({arrival(data, key, 'learned', seed, t, TIME_UNIT[world])})" + (", same path as optimal" if same else ""))
         if "silent" in traces:
             t = traces["silent"]
             ax.plot(t.time, t.position, color=COLOURS["silent"], linewidth=1.5, linestyle="--",
-                    label=f"silent city ({arrival(data, key, 'silent', seed, t)})")
-        ax.set_xlabel("time (s)")
+                    label=f"silent city ({arrival(data, key, 'silent', seed, t, TIME_UNIT[world])})")
+        ax.set_xlabel(f"time ({TIME_UNIT[world]})")
         ax.set_ylabel(f"EV position ({unit})")
         ax.set_title(f"{density_label(world, key)}, seed {seed}")
         ax.set_xlim(left=0)
         ax.set_ylim(bottom=0)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="lower right", fontsize=9)
+    same_scale(axes)
     title(fig, f"{name}: EV position over time")
     return save(fig, out_dir, f"fig_position_{world}.png")
 
@@ -528,13 +578,16 @@ def fig_transmissions(world, runs, out_dir):
         ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
         ax.set_ylim(bottom=0, top=max(2.0, max(fm + [0.0]) * 3))
         ax.set_xlim(left=0, right=max(t.time[-1] for _, t in shown) * 1.01 or 1)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("objects sent per step"
-                      + (f" (mean over {width} steps)" if width > 1 else "") + ", symlog")
+        ax.set_xlabel(f"time ({TIME_UNIT[world]})")
+        ax.set_ylabel("objects sent per step (symlog)")
+        if width > 1:
+            ax.set_xlabel(f"time ({TIME_UNIT[world]}); lines: means over blocks of "
+                          f"{counted(width, 'step')}")
         ax.set_title(f"{density_label(world, key)}, seed {seed}{note}", fontsize=10)
         ax.grid(True, axis="y", alpha=0.3)
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=9,
                   frameon=False)
+    same_scale(axes)
     title(fig, f"{name}: city transmissions per step")
     return save(fig, out_dir, f"fig_transmissions_{world}.png")
 
@@ -552,9 +605,23 @@ def distance_scale(values, d_min):
     return "log" if max(finite) > 20 * d_min else "linear"
 
 
+def stood_below(t, d_min):
+    """Steps whose distance fell below D_min while the EV stood (speed 0) and were not judged
+    violations: the standing-is-safe rule (`road.standing_is_safe`, docs/model.md)."""
+    out = []
+    for x, d, v, speed in zip(t.time, t.observed, t.observed_violation, t.speed):
+        if not math.isnan(d) and d < d_min and not v and speed == 0:
+            out.append((x, d))
+    return out
+
+
 def fig_distance(world, runs, d_min, out_dir):
     name, unit, _, _ = WORLDS[world]
     fig, axes = panels(len(runs))
+    # One scale for every panel, from all of them, so the panels compare.
+    shown = [traces.get("learned") or next(iter(traces.values())) for _, _, traces in runs]
+    scale = distance_scale([v for t in shown for v in t.true + t.observed], d_min)
+    stood_any = 0
     for ax, (key, seed, traces) in zip(axes, runs):
         t = traces.get("learned")
         who = "learned"
@@ -569,34 +636,59 @@ def fig_distance(world, runs, d_min, out_dir):
 
         ax.plot(t.time, t.true, color="0.45", label="to any pedestrian (true)" + none(t.true), **style)
         ax.plot(t.time, t.observed, color=COLOURS["learned"],
-                label="to a pedestrian the EV knew of" + none(t.observed), **style)
+                label="to a pedestrian it knew of" + none(t.observed), **style)
+        stood = stood_below(t, d_min)
+        stood_any += len(stood)
+        if stood:
+            ax.plot([x for x, _ in stood], [d for _, d in stood], linestyle="none", marker="o",
+                    markerfacecolor="none", markeredgecolor="black", markersize=6,
+                    label=f"EV stood: not judged ({counted(len(stood), 'step')})")
         bad = [(x, d) for x, d, v in zip(t.time, t.true, t.true_violation) if v and not math.isnan(d)]
         if bad:
             ax.plot([x for x, _ in bad], [d for _, d in bad], linestyle="none", marker="x",
-                    color="black", markersize=7, label=f"true D_min violation ({len(bad)} steps)")
-        ax.axhline(d_min, color="#d62728", linestyle="--", linewidth=1.5, zorder=5,
+                    color=VIOLATION_COLOUR, markersize=7, markeredgewidth=2,
+                    label=f"true D_min violation ({counted(len(bad), 'step')})")
+        ax.axhline(d_min, color=D_MIN_COLOUR, linestyle="--", linewidth=1.5, zorder=5,
                    label=f"D_min = {d_min:g} {plural(unit, d_min)}")
-        scale = distance_scale(t.true + t.observed, d_min)
         if scale == "symlog":
+            # Distances of 0 (touching): linear up to D_min, log above; plain-number ticks.
             ax.set_yscale("symlog", linthresh=d_min)
+            ax.set_ylim(bottom=0)
+            ax.yaxis.set_major_locator(FixedLocator(
+                [0] + [m * 10 ** k for k in range(0, 5) for m in (1, 2, 5)]))
+            ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+            ax.yaxis.set_minor_formatter(NullFormatter())
         elif scale == "log":
             ax.set_yscale("log")
-            ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
+            plain_log_ticks(ax.yaxis)
         else:
             ax.set_ylim(bottom=0)
         ax.set_xlim(left=0, right=t.time[-1] * 1.01 or 1)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(f"minimum distance after the move ({unit})" + (", log" if scale == "log" else ""))
+        ax.set_xlabel(f"time ({TIME_UNIT[world]})")
+        ax.set_ylabel({"log": f"min. distance after the move ({unit}), log",
+                       "symlog": f"min. distance after move ({unit}), log > D_min"}.get(
+                           scale, f"min. distance after the move ({unit})"))
         ax.set_title(f"{who}, {density_label(world, key)}, seed {seed}")
         ax.grid(True, alpha=0.3)
         legend_below(ax, markerscale=3 if dense else 1)
-    title(fig, f"{name}: minimum EV–pedestrian distance (no point: no pedestrian ahead)")
+    same_scale(axes)
+    heading = f"{name}: minimum EV–pedestrian distance (no point: no pedestrian ahead)"
+    if stood_any:
+        heading += ("\nstanding is safe: a standing EV is not judged, so the circled points "
+                    "below D_min are no violations")
+    title(fig, heading)
     return save(fig, out_dir, f"fig_distance_{world}.png")
 
 
 def ordered_policies(names):
-    known = [p for p in POLICY_ORDER if p in names]
-    return known + sorted(n for n in names if n not in POLICY_ORDER)
+    """The paper's policies first (learned, optimal, full, silent), each followed by its
+    variants (`learned (train) loss=0.3`), then the others by name."""
+    def rank(n):
+        base = n.split(" ")[0]
+        return (POLICY_ORDER.index(base) if base in POLICY_ORDER else len(POLICY_ORDER),
+                n != base, n)
+
+    return sorted(names, key=rank)
 
 
 def log_rates(ax, positive):
@@ -644,7 +736,12 @@ def fig_summary(world, data, out_dir):
     # Bytes: only newer summaries have tx_bytes (and every row of the world must have it).
     with_bytes = all(r.get("tx_bytes", "") != "" for _, r in data.rows)
     n_panels = 3 if with_bytes else 2
-    fig, axes = plt.subplots(1, n_panels, figsize=(n_panels * max(5.5, 1.6 * len(densities) + 2.5), 4.8))
+    panel_w = max(5.5, 1.6 * len(densities) + 2.5)
+    if n_panels * panel_w <= MAX_WIDTH_IN:
+        fig, axes = plt.subplots(1, n_panels, figsize=(n_panels * panel_w, 4.8))
+    else:
+        # Too wide side by side (many densities): one panel per row, at most MAX_WIDTH_IN wide.
+        fig, axes = plt.subplots(n_panels, 1, figsize=(min(panel_w, MAX_WIDTH_IN), 4.2 * n_panels))
     ax_t, ax_o = axes[0], axes[1]
     ax_b = axes[2] if with_bytes else None
     width = 0.8 / len(policies)
@@ -685,9 +782,13 @@ def fig_summary(world, data, out_dir):
                 full_b = sum(float(r.get("full_bytes") or 0) for r in rs)
                 b_share.append(share(sum(float(r["tx_bytes"]) for r in rs), full_b))
                 positive_b += [v for v in b_run + [b_pool] if v > 0]
-        base = p.split(" ")[0]
-        colour = COLOURS.get(p, COLOURS.get(base, "0.5")) if p == base else PALETTE[j % len(PALETTE)]
-        ax_t.bar(xs, t_mean, width * 0.92, color=colour, label=p,
+        # The policy's own colour; its variants (batch axes) told apart by hatches.
+        colour = policy_colour(p)
+        same = [q for q in policies if policy_colour(q) == colour]
+        hatch = HATCHES[same.index(p) % len(HATCHES)]
+        bar_style = dict(color=colour, hatch=hatch, edgecolor="white" if hatch else None,
+                         linewidth=0)
+        ax_t.bar(xs, t_mean, width * 0.92, label=p, **bar_style,
                  yerr=list(zip(*t_err)) if t_err else None, capsize=3, ecolor="0.2")
         for x, top, m, arrived, n in notes:
             text = f"{m:.0f}" if arrived else "none\narrived"
@@ -698,7 +799,7 @@ def fig_summary(world, data, out_dir):
         rate_bars = [(ax_o, o_mean, o_err, o_share)]
         rate_bars += [(ax_b, b_mean, b_err, b_share)] if with_bytes else []
         for ax_r, r_mean, r_err, r_share in rate_bars:
-            ax_r.bar(xs, r_mean, width * 0.92, color=colour, label=p,
+            ax_r.bar(xs, r_mean, width * 0.92, label=p, **bar_style,
                      yerr=list(zip(*r_err)) if r_err else None, capsize=3, ecolor="0.2")
             for x, m, (_, hi), sh in zip(xs, r_mean, r_err, r_share):
                 if m > 0:
@@ -712,7 +813,7 @@ def fig_summary(world, data, out_dir):
         ax.set_xticklabels(labels)
         ax.grid(True, axis="y", alpha=0.3)
         ax.set_axisbelow(True)
-    ax_t.set_ylabel("travel time (s)")
+    ax_t.set_ylabel(f"travel time ({TIME_UNIT[world]})")
     ax_t.set_title("travel time (runs that arrived)")
     ax_t.set_ylim(bottom=0, top=ax_t.get_ylim()[1] * 1.25)
     if not variants:
@@ -731,8 +832,10 @@ def fig_summary(world, data, out_dir):
             ax_b.legend(loc="upper center", ncol=len(policies), fontsize=9)
     seeds = f"{min(seeds_seen)}" if len(seeds_seen) == 1 else f"{min(seeds_seen)}–{max(seeds_seen)}"
     what = "objects and bytes" if with_bytes else "objects"
-    fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean ({what}: all sent / all steps), "
-                 "whiskers = min–max over seeds", fontsize=12)
+    # Stacked panels make a narrow figure: the title then takes two lines.
+    gap = "\n" if fig.get_figwidth() < 12 else " "
+    fig.suptitle(f"{name}: {seeds} seeds per bar; bar = mean ({what}: all sent / all steps),"
+                 f"{gap}whiskers = min–max over seeds", fontsize=12)
     if variants:
         # Long labels (batch axes): one legend below the panels instead of one per panel.
         handles, labels = ax_t.get_legend_handles_labels()
@@ -876,9 +979,9 @@ def fig_frontier(path, out_dir):
 
 CHANNEL_COLUMNS = ["loss", "latency_s", "policy", "travel_time", "true_violations", "arrived",
                    "runs"]
-CHANNEL_STYLES = {"learned": ("-", "o"), "optimal": ("--", "s")}
-LATENCY_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-                   "#7f7f7f", "#bcbd22", "#17becf"]
+# One line style and marker per latency (the colour is the policy's, as in every figure).
+LATENCY_STYLES = [("-", "o"), ("--", "s"), (":", "^"), ("-.", "D"), ((0, (5, 1, 1, 1)), "v"),
+                  ((0, (1, 3)), "P")]
 
 
 def read_channel(path):
@@ -916,9 +1019,9 @@ def fig_channel(path, out_dir):
     fig, (ax_t, ax_v) = plt.subplots(1, 2, figsize=(12.8, 5.4))
     missing_time = False
     for i, lat in enumerate(latencies):
-        colour = LATENCY_COLOURS[i % len(LATENCY_COLOURS)]
+        line, marker = LATENCY_STYLES[i % len(LATENCY_STYLES)]
         for p in policies:
-            line, marker = CHANNEL_STYLES.get(p, (":", "^"))
+            colour = policy_colour(p)
             pts = sorted((r for r in rows if r["latency_s"] == lat and r["policy"] == p),
                          key=lambda r: r["loss"])
             if not pts:
@@ -958,8 +1061,8 @@ def fig_channel(path, out_dir):
     # One column per latency (learned above optimal) while that fits, else four columns.
     ncol = len(latencies) if len(latencies) <= 5 else 4
     fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=9, frameon=False)
-    fig.suptitle(f"City → EV channel: {n} runs per point (P_enter × seeds); learned solid, "
-                 "optimal dashed, one colour per latency (wider: lower latency, so equal lines "
+    fig.suptitle(f"City → EV channel: {n} runs per point (P_enter × seeds); one colour per "
+                 "policy, one line style per latency\n(wider: lower latency, so equal lines "
                  "stay visible)", fontsize=11)
     rows_of_legend = (len(labels) + ncol - 1) // ncol
     fig.tight_layout(rect=(0, 0.06 * rows_of_legend + 0.02, 1, 1))

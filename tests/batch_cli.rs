@@ -177,14 +177,15 @@ fn bad_plans_are_refused_before_any_run() {
         assert_eq!(err.lines().count(), 1, "not one line: {err}");
         assert!(!dir.join("out").exists(), "{plan} created the output");
     }
-    // A misspelt key is named by the TOML reader.
+    // A misspelt key is named, and so is what its absence leaves missing.
     let typo = "seed";
     write(&dir.join("typo.toml"), &toml(&[(typo, "[1]".into())]));
-    fails(
+    let err = fails(
         dir,
         &words("batch --plan typo.toml --out out"),
-        &format!("unknown field `{typo}`"),
+        &format!("plan typo.toml: 2 problems: {typo}: unknown key"),
     );
+    assert!(err.contains("missing field `world`"), "{err}");
     write(&dir.join("good.toml"), &toml(&line(&[])));
     for shard in ["3/2", "0/4", "1/0", "x"] {
         let args = format!("batch --plan good.toml --out out --shard {shard}");
@@ -198,7 +199,7 @@ fn bad_plans_are_refused_before_any_run() {
     fails(
         dir,
         &words("batch --plan absent.toml --out out"),
-        "absent.toml",
+        "--plan absent.toml: no such file",
     );
     assert!(!dir.join("out").exists());
     // A policy file for another environment: a grid policy in a line plan.
@@ -209,6 +210,38 @@ fn bad_plans_are_refused_before_any_run() {
         &toml(&line(&[("policies", strings(&[wrong]))])),
     );
     fails(dir, &words("batch --plan wrong_env.toml --out out"), wrong);
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn a_plan_reports_every_problem_at_once_each_naming_its_key() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    // A typo first must not hide the mistakes after it.
+    let (typo, clever, rate) = ("polices", "clever", 1.5);
+    let keys: Keys = vec![
+        ("world", "\"line\"".into()),
+        ("seeds", "[1, 1]".into()),
+        (typo, strings(&["optimal"])),
+        ("policies", strings(&["optimal", clever])),
+        ("p_enter", format!("[{rate}]")),
+        ("losses", "[0.2]".into()),
+    ];
+    write(&dir.join("many.toml"), &toml(&keys));
+    let needles = [
+        "goalcom: error: plan many.toml: 5 problems: ".to_string(),
+        format!("{typo}: unknown key"),
+        "seeds: lists 1 twice".into(),
+        format!("policies: unknown policy {clever:?}"),
+        format!("p_enter: {rate} is not a probability"),
+        "losses: applies to sumo plans".into(),
+    ];
+    let needles: Vec<&str> = needles.iter().map(String::as_str).collect();
+    let args = words("batch --plan many.toml --out out");
+    let err = common::fails_one_line(dir, &args, &needles);
+    // Each problem once, in the plan's order of checks: the typo first.
+    assert_eq!(err.matches("; ").count(), 4, "{err}");
+    assert!(err.find(typo) < err.find("seeds:"), "{err}");
     assert!(!dir.join("out").exists());
 }
 

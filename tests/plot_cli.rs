@@ -1,6 +1,6 @@
 //! `goalcom::cmd::plot`: real traces from the built binary (cell road and grid) become valid,
-//! non-trivial PNGs, the same input gives the same bytes, and a directory without goalcom
-//! output is one error naming it. Runs the project venv's Python (like `tests/sumo_runtime.rs`).
+//! non-trivial PNGs at most 2000 px wide, the same input gives the same bytes, and a directory
+//! without goalcom output is one error naming it. Runs the project venv's Python (like `tests/sumo_runtime.rs`).
 
 mod common;
 
@@ -20,11 +20,28 @@ fn names(paths: &[PathBuf]) -> Vec<String> {
         .collect()
 }
 
+/// Figures stay at most about this wide at the default DPI (`fig_summary` of four densities
+/// was 2937 px).
+const MAX_WIDTH_PX: u32 = 2000;
+
+/// Width and height of a PNG, from its IHDR chunk (bytes 16..24, big-endian).
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    let be = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().unwrap());
+    assert_eq!(&bytes[12..16], b"IHDR");
+    (be(16), be(20))
+}
+
 fn assert_png(path: &Path) -> Vec<u8> {
     let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     assert!(
         bytes.starts_with(PNG_MAGIC),
         "{} is not a PNG",
+        path.display()
+    );
+    let (width, height) = png_size(&bytes);
+    assert!(
+        width <= MAX_WIDTH_PX && height > 0,
+        "{} is {width} x {height} px, wider than {MAX_WIDTH_PX}",
         path.display()
     );
     assert!(
@@ -114,6 +131,22 @@ fn cell_road_and_grid_traces_become_the_paper_figures() {
             p.display(),
             first.display()
         );
+    }
+}
+
+/// Four densities (2 P_enter × 2 P_exit) on the cell road: every figure, the summary's three
+/// panels of four density groups included, stays within [`MAX_WIDTH_PX`].
+#[test]
+fn four_densities_stay_within_the_width() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let args = "eval line --policy optimal --p-enter 0.02,0.05 --p-exit 0.4,0.5 --seeds 1..2 \
+                --out e";
+    ok(dir, &args.split_whitespace().collect::<Vec<_>>());
+    let written = plot::run(&dir.join("e")).unwrap();
+    assert_eq!(written.len(), 4, "{written:?}");
+    for p in &written {
+        assert_png(p);
     }
 }
 

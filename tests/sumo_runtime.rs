@@ -198,7 +198,7 @@ fn failed_starts(dir: &Path) -> Vec<FailedStart> {
             name: "missing_cfg",
             args: vec!["-c".into(), path("nope.sumocfg")],
             starts: format!(
-                "sumo: TraCIException: Could not access configuration '{}'",
+                "sumo: SUMO error: Could not access configuration '{}'",
                 path("nope.sumocfg")
             ),
             contains: vec![],
@@ -206,7 +206,7 @@ fn failed_starts(dir: &Path) -> Vec<FailedStart> {
         FailedStart {
             name: "broken_net",
             args: vec!["-n".into(), broken.clone()],
-            starts: "sumo: TraCIException: Process Error (".into(),
+            starts: "sumo: SUMO error: Process Error (".into(),
             contains: vec![
                 format!("In file '{broken}'"),
                 "At line/column ".into(),
@@ -216,13 +216,13 @@ fn failed_starts(dir: &Path) -> Vec<FailedStart> {
         FailedStart {
             name: "cfg_names_missing_net",
             args: vec!["-c".into(), path("nonet.sumocfg")],
-            starts: "sumo: TraCIException: Process Error (".into(),
+            starts: "sumo: SUMO error: Process Error (".into(),
             contains: vec![path("missing.net.xml")],
         },
         FailedStart {
             name: "bad_option_value",
             args: [normal(), vec!["--step-length".into(), "fast".into()]].concat(),
-            starts: "sumo: TraCIException: ".into(),
+            starts: "sumo: SUMO error: ".into(),
             contains: vec!["fast".into()],
         },
     ]

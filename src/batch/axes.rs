@@ -30,6 +30,28 @@ const RESERVED: [(&str, &str); 3] = [
     ("--configuration-file", "use configs"),
 ];
 
+/// The problems of plan `what` as one error on one line: the problem itself if there is one,
+/// else `what: N problems: key: …; key: …`.
+pub fn combined(what: &str, mut errors: Vec<Error>) -> Error {
+    if errors.len() == 1 {
+        if let Some(e) = errors.pop() {
+            return e;
+        }
+    }
+    let prefix = format!("{what}: ");
+    let parts: Vec<String> = errors
+        .iter()
+        .map(|e| {
+            let text = e.to_string();
+            text.strip_prefix(&prefix).unwrap_or(&text).to_string()
+        })
+        .collect();
+    Error::input(
+        what,
+        format!("{} problems: {}", parts.len(), parts.join("; ")),
+    )
+}
+
 /// Checks that `s` is a delay: finite and 0 s or more.
 pub fn check_delay(input: &str, s: f64) -> Result<()> {
     if !(s.is_finite() && s >= 0.0) {
@@ -41,13 +63,16 @@ pub fn check_delay(input: &str, s: f64) -> Result<()> {
     Ok(())
 }
 
-/// What the checks share: where paths resolve, how errors name the plan, and the content
-/// hashes of the files checked so far (they enter the plan id).
+/// What the checks share: where paths resolve, how errors name the plan, the content hashes
+/// of the files checked so far (they enter the plan id), and the problems found so far (a plan
+/// reports all of them at once, each naming its key).
 pub struct Checker<'a> {
     base: &'a Path,
     what: &'a str,
     /// File as written → FNV-1a 64 of its content.
     pub files: BTreeMap<String, String>,
+    /// The problems found so far, in the order of the checks.
+    pub errors: Vec<Error>,
 }
 
 impl<'a> Checker<'a> {
@@ -57,6 +82,26 @@ impl<'a> Checker<'a> {
             base,
             what,
             files: BTreeMap::new(),
+            errors: Vec::new(),
+        }
+    }
+
+    /// Runs the check `f`, keeping its error with the others; its value if it passed.
+    pub fn keep<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T>) -> Option<T> {
+        match f(self) {
+            Ok(v) => Some(v),
+            Err(e) => {
+                self.errors.push(e);
+                None
+            }
+        }
+    }
+
+    /// Every problem found, as one error (see [`combined`]); Ok if none.
+    pub fn finish(&mut self) -> Result<()> {
+        match std::mem::take(&mut self.errors) {
+            errors if errors.is_empty() => Ok(()),
+            errors => Err(combined(self.what, errors)),
         }
     }
 
@@ -121,46 +166,51 @@ impl<'a> Checker<'a> {
         Ok(())
     }
 
-    /// Refuses the first of `keys` that is given.
-    fn refuse(&self, keys: &[(&str, bool)], why: &str) -> Result<()> {
-        match keys.iter().find(|(_, given)| *given) {
-            Some((key, _)) => Err(self.error(key, why)),
-            None => Ok(()),
+    /// Refuses each of `keys` that is given.
+    fn refuse(&mut self, keys: &[(&str, bool)], why: &str) {
+        for (key, _) in keys.iter().filter(|(_, given)| *given) {
+            let e = self.error(key, why);
+            self.errors.push(e);
         }
     }
 
-    /// Each policy is a baseline, a standard city (sumo only) or a policy file of `world`.
-    pub fn policies(&mut self, world: WorldKind, policies: &[String]) -> Result<()> {
+    /// Each policy is a baseline, a standard city (sumo only) or a policy file of `world`;
+    /// every one that is not is a problem.
+    pub fn policies(&mut self, world: WorldKind, policies: &[String]) {
         for p in policies {
-            if PolicyKind::baseline(p).is_some() {
-                continue;
-            }
-            if PolicyKind::standard(p).is_some() {
-                if world != WorldKind::Sumo {
-                    let why = format!("{p:?}: {}", PolicyKind::STANDARD_OUTSIDE_SUMO);
-                    return Err(self.error("policies", why));
-                }
-                continue;
-            }
-            let full = self.base.join(p);
-            if !full.is_file() {
-                return Err(self.error(
-                    "policies",
-                    format!(
-                        "unknown policy {p:?}: neither a baseline (optimal, full, silent; in sumo \
-                         also cpm, periodic) nor a policy file (no such file; paths are relative \
-                         to the plan's directory)"
-                    ),
-                ));
-            }
-            match world {
-                WorldKind::Line => load_line_policy(&full).map(|_| ()),
-                WorldKind::Sumo | WorldKind::Grid => load_grid_policy(&full).map(|_| ()),
-            }
-            .map_err(|e| self.error("policies", e.to_string()))?;
-            self.hash_file("policies", p)?;
+            self.keep(|c| c.policy(world, p));
         }
-        Ok(())
+    }
+
+    /// One policy of [`Checker::policies`].
+    fn policy(&mut self, world: WorldKind, p: &str) -> Result<()> {
+        if PolicyKind::baseline(p).is_some() {
+            return Ok(());
+        }
+        if PolicyKind::standard(p).is_some() {
+            if world != WorldKind::Sumo {
+                let why = format!("{p:?}: {}", PolicyKind::STANDARD_OUTSIDE_SUMO);
+                return Err(self.error("policies", why));
+            }
+            return Ok(());
+        }
+        let full = self.base.join(p);
+        if !full.is_file() {
+            return Err(self.error(
+                "policies",
+                format!(
+                    "unknown policy {p:?}: neither a baseline (optimal, full, silent; in sumo \
+                     also cpm, periodic) nor a policy file (no such file; paths are relative \
+                     to the plan's directory)"
+                ),
+            ));
+        }
+        match world {
+            WorldKind::Line => load_line_policy(&full).map(|_| ()),
+            WorldKind::Sumo | WorldKind::Grid => load_grid_policy(&full).map(|_| ()),
+        }
+        .map_err(|e| self.error("policies", e.to_string()))?;
+        self.hash_file("policies", p)
     }
 }
 
@@ -214,8 +264,8 @@ fn zero_default(values: &Option<Vec<f64>>) -> Vec<f64> {
 }
 
 impl Axes {
-    /// Checks the axes of `spec` with its world's validator.
-    pub fn check(spec: &PlanSpec, c: &mut Checker) -> Result<Axes> {
+    /// Checks the axes of `spec` with its world's validator; the problems go to `c`.
+    pub fn check(spec: &PlanSpec, c: &mut Checker) -> Axes {
         match spec.world {
             WorldKind::Sumo => Axes::sumo(spec, c),
             WorldKind::Line => Axes::line(spec, c),
@@ -224,21 +274,25 @@ impl Axes {
     }
 
     /// A SUMO plan: the channel axes, the vehicle, configs, demands and option sets.
-    fn sumo(spec: &PlanSpec, c: &mut Checker) -> Result<Axes> {
+    fn sumo(spec: &PlanSpec, c: &mut Checker) -> Axes {
         let losses = zero_default(&spec.losses);
-        for p in &losses {
-            check_probability(&c.field("losses"), *p)?;
-        }
+        c.keep(|c| {
+            let key = c.field("losses");
+            losses
+                .iter()
+                .try_for_each(|p| check_probability(&key, *p))?;
+            c.unique_numbers("losses", &losses)
+        });
         let latencies = zero_default(&spec.latencies);
-        for s in &latencies {
-            check_delay(&c.field("latencies"), *s)?;
-        }
-        c.unique_numbers("losses", &losses)?;
-        c.unique_numbers("latencies", &latencies)?;
+        c.keep(|c| {
+            let key = c.field("latencies");
+            latencies.iter().try_for_each(|s| check_delay(&key, *s))?;
+            c.unique_numbers("latencies", &latencies)
+        });
         let free_space = spec.free_space.clone().unwrap_or_else(|| vec![false]);
-        c.unique("free_space", &free_space)?;
+        c.keep(|c| c.unique("free_space", &free_space));
         if let Some(v) = &spec.vehicle {
-            sumo_vehicle(spec, c, v)?;
+            c.keep(|c| sumo_vehicle(spec, c, v));
         }
         c.refuse(
             &[
@@ -246,22 +300,22 @@ impl Axes {
                 ("p_exit", spec.p_exit.is_some()),
             ],
             "applies to line and grid plans, not to sumo (the demand files set the density)",
-        )?;
-        c.unique("configs", &spec.configs)?;
-        for config in &spec.configs {
-            c.hash_file("configs", config)?;
-        }
+        );
+        c.keep(|c| {
+            c.unique("configs", &spec.configs)?;
+            (spec.configs.iter()).try_for_each(|config| c.hash_file("configs", config))
+        });
         let demands = if spec.demands.is_empty() {
             vec![String::new()]
         } else {
             spec.demands.clone()
         };
-        c.unique("demands", &demands)?;
-        for d in demands.iter().filter(|d| !d.is_empty()) {
-            c.hash_file("demands", d)?;
-        }
-        let options = sumo_options(spec, c)?;
-        Ok(Axes::Sumo(SumoAxes {
+        c.keep(|c| {
+            c.unique("demands", &demands)?;
+            (demands.iter().filter(|d| !d.is_empty())).try_for_each(|d| c.hash_file("demands", d))
+        });
+        let options = c.keep(|c| sumo_options(spec, c)).unwrap_or_default();
+        Axes::Sumo(SumoAxes {
             configs: spec.configs.clone(),
             demands,
             options,
@@ -269,37 +323,37 @@ impl Axes {
             latencies,
             free_space,
             vehicle: spec.vehicle.clone(),
-        }))
+        })
     }
 
     /// A cell-road plan: P_enter × P_exit.
-    fn line(spec: &PlanSpec, c: &mut Checker) -> Result<Axes> {
-        refuse_sumo_keys(spec, c)?;
+    fn line(spec: &PlanSpec, c: &mut Checker) -> Axes {
+        refuse_sumo_keys(spec, c);
         let p_enter = spec
             .p_enter
             .as_deref()
             .unwrap_or(default_p_enter(WorldKind::Line));
         let p_exit = spec.p_exit.as_deref().unwrap_or(&DEFAULT_P_EXIT);
-        Ok(Axes::Line {
-            p_enter: c.rates("p_enter", p_enter)?,
-            p_exit: c.rates("p_exit", p_exit)?,
-        })
+        Axes::Line {
+            p_enter: c.keep(|c| c.rates("p_enter", p_enter)).unwrap_or_default(),
+            p_exit: c.keep(|c| c.rates("p_exit", p_exit)).unwrap_or_default(),
+        }
     }
 
     /// A grid plan: P_enter.
-    fn grid(spec: &PlanSpec, c: &mut Checker) -> Result<Axes> {
-        refuse_sumo_keys(spec, c)?;
+    fn grid(spec: &PlanSpec, c: &mut Checker) -> Axes {
+        refuse_sumo_keys(spec, c);
         c.refuse(
             &[("p_exit", spec.p_exit.is_some())],
             "applies to line plans (the grid has no P_exit)",
-        )?;
+        );
         let p_enter = spec
             .p_enter
             .as_deref()
             .unwrap_or(default_p_enter(WorldKind::Grid));
-        Ok(Axes::Grid {
-            p_enter: c.rates("p_enter", p_enter)?,
-        })
+        Axes::Grid {
+            p_enter: c.keep(|c| c.rates("p_enter", p_enter)).unwrap_or_default(),
+        }
     }
 
     /// The runs' policies, specs and seeds, in the plan's order: config, demand, options,
@@ -385,7 +439,7 @@ fn sumo_options(spec: &PlanSpec, c: &Checker) -> Result<Vec<Vec<String>>> {
 }
 
 /// Line and grid plans refuse the keys of SUMO plans.
-fn refuse_sumo_keys(spec: &PlanSpec, c: &Checker) -> Result<()> {
+fn refuse_sumo_keys(spec: &PlanSpec, c: &mut Checker) {
     c.refuse(
         &[
             ("losses", spec.losses.is_some()),
@@ -397,5 +451,5 @@ fn refuse_sumo_keys(spec: &PlanSpec, c: &Checker) -> Result<()> {
             ("sumo_options", spec.sumo_options.is_some()),
         ],
         &format!("applies to sumo plans, not to {}", spec.world),
-    )
+    );
 }

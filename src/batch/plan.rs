@@ -35,7 +35,7 @@
 //! vehicle; not the files those include). Paths enter keys and the id as written, so shards run on hosts that mount the
 //! project in different places still agree.
 
-use super::axes::{Axes, Checker};
+use super::axes::{combined, Axes, Checker};
 use super::shard::Shard;
 use super::spec::Run;
 use crate::cmd::args;
@@ -194,30 +194,88 @@ impl<'a> Canonical<'a> {
     }
 }
 
+/// The keys of a plan file: the fields of [`PlanSpec`].
+pub const KEYS: [&str; 12] = [
+    "world",
+    "configs",
+    "demands",
+    "seeds",
+    "policies",
+    "sumo_options",
+    "p_enter",
+    "p_exit",
+    "losses",
+    "latencies",
+    "free_space",
+    "vehicle",
+];
+
+/// The spec of plan file text `text` (errors name `what`), and a problem for each unknown key
+/// (reported with the others, so a typo does not hide a later mistake); Err: every problem.
+fn parse_spec(text: &str, what: &str) -> std::result::Result<(PlanSpec, Vec<Error>), Vec<Error>> {
+    let bad = |e: &dyn std::fmt::Display| Error::input(what, one_line(&e.to_string()));
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| vec![bad(&e)])?;
+    let unknown: Vec<String> = (table.keys())
+        .filter(|k| !KEYS.contains(&k.as_str()))
+        .cloned()
+        .collect();
+    if unknown.is_empty() {
+        // The file's own line and column in the message: parse the text itself.
+        let spec = toml::from_str(text).map_err(|e| vec![bad(&e)])?;
+        return Ok((spec, Vec::new()));
+    }
+    let mut errors = Vec::new();
+    for key in unknown {
+        table.remove(&key);
+        let why = format!("unknown key (a plan's keys: {})", KEYS.join(", "));
+        errors.push(Error::input(format!("{what}: {key}"), why));
+    }
+    match toml::Value::Table(table).try_into::<PlanSpec>() {
+        Ok(spec) => Ok((spec, errors)),
+        Err(e) => {
+            errors.push(bad(&e));
+            Err(errors)
+        }
+    }
+}
+
 impl Plan {
-    /// Reads and checks the plan file `path`.
+    /// Reads and checks the plan file `path` (of `--plan`); every problem is reported at once.
     pub fn load(path: &Path) -> Result<Plan> {
+        if !path.is_file() {
+            let problem = "no such file (a plan is a TOML file; see docs/batch.md and plans/)";
+            return Err(Error::input(format!("--plan {}", path.display()), problem));
+        }
         let what = format!("plan {}", path.display());
         let text = crate::io::read_text(path)?;
-        let spec: PlanSpec =
-            toml::from_str(&text).map_err(|e| Error::input(&what, one_line(&e.to_string())))?;
+        let (spec, errors) = parse_spec(&text, &what).map_err(|e| combined(&what, e))?;
         let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
-        Plan::new(&spec, &base, &what)
+        Plan::checked(&spec, &base, &what, errors)
     }
 
     /// Checks `spec` (paths relative to `base`; errors name `what`) with its world's validator
-    /// and lists its runs.
+    /// and lists its runs. Every problem is reported at once, each naming its key.
     pub fn new(spec: &PlanSpec, base: &Path, what: &str) -> Result<Plan> {
+        Plan::checked(spec, base, what, Vec::new())
+    }
+
+    /// [`Plan::new`], with the problems found before (`earlier`) reported first.
+    fn checked(spec: &PlanSpec, base: &Path, what: &str, earlier: Vec<Error>) -> Result<Plan> {
         let mut check = Checker::new(base, what);
+        check.errors = earlier;
         let seeds = match &spec.seeds {
-            Seeds::Text(t) => args::seeds(&check.field("seeds"), t)?,
-            Seeds::One(s) => vec![*s],
-            Seeds::List(l) => l.clone(),
+            Seeds::Text(t) => check.keep(|c| args::seeds(&c.field("seeds"), t)),
+            Seeds::One(s) => Some(vec![*s]),
+            Seeds::List(l) => Some(l.clone()),
         };
-        check.unique("seeds", &seeds)?;
-        check.unique("policies", &spec.policies)?;
-        let axes = Axes::check(spec, &mut check)?;
-        check.policies(spec.world, &spec.policies)?;
+        if let Some(seeds) = &seeds {
+            check.keep(|c| c.unique("seeds", seeds));
+        }
+        let seeds = seeds.unwrap_or_default();
+        check.keep(|c| c.unique("policies", &spec.policies));
+        let axes = Axes::check(spec, &mut check);
+        check.policies(spec.world, &spec.policies);
+        check.finish()?;
         let canonical = Canonical::new(spec.world, &axes, &seeds, &spec.policies, &check.files);
         let json =
             serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;
@@ -396,6 +454,59 @@ mod tests {
                 .to_string();
             assert!(e.starts_with(&format!("plan: {key}: ")), "{e}");
         }
+    }
+
+    #[test]
+    fn every_problem_is_reported_at_once_each_naming_its_key() {
+        let spec = PlanSpec {
+            p_enter: Some(vec![1.5]),
+            losses: Some(vec![0.2]),
+            seeds: Seeds::List(vec![2, 2]),
+            ..line_spec(&["optimal", "nope", "optimal"])
+        };
+        let e = Plan::new(&spec, Path::new("."), "plan")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("plan: 5 problems: seeds: lists 2 twice; "),
+            "{e}"
+        );
+        for part in [
+            "; policies: lists \"optimal\" twice",
+            "; losses: applies to sumo plans",
+            "; p_enter: 1.5 is not a probability",
+            "; policies: unknown policy \"nope\"",
+        ] {
+            assert!(e.contains(part), "{e} has no {part:?}");
+        }
+        assert_eq!(e.lines().count(), 1);
+    }
+
+    #[test]
+    fn an_unknown_key_does_not_hide_the_rest() {
+        let text = "world = \"line\"\nseeds = \"1..2\"\npolices = [\"optimal\"]\n\
+                    policies = [\"nope\"]\n";
+        let (spec, errors) = parse_spec(text, "plan p").unwrap();
+        assert_eq!(errors.len(), 1);
+        let e = Plan::checked(&spec, Path::new("."), "plan p", errors)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("plan p: 2 problems: polices: unknown key (a plan's keys: world,"),
+            "{e}"
+        );
+        assert!(e.contains("; policies: unknown policy \"nope\""), "{e}");
+        // Every key parse_spec knows is a key of PlanSpec: a plan of all of them parses.
+        let all = "world = \"sumo\"\nconfigs = []\ndemands = []\nseeds = 1\npolicies = []\n\
+                   sumo_options = []\np_enter = []\np_exit = []\nlosses = []\nlatencies = []\n\
+                   free_space = []\nvehicle = \"v\"\n";
+        assert_eq!(all.lines().count(), KEYS.len());
+        let (_, errors) = parse_spec(all, "plan").unwrap();
+        assert!(errors.is_empty());
+        assert!(toml::from_str::<PlanSpec>(all).is_ok());
+        // Without the typo, the file's own line and column are named.
+        let e = parse_spec("world = \"line\"\nseeds = 1\npolicies = \"x\"\n", "plan").unwrap_err();
+        assert!(e[0].to_string().contains("line 3"), "{}", e[0]);
     }
 
     #[test]

@@ -3,7 +3,9 @@
 //! the paper's values and once with the reproducing variant (`configs/grid-reproduce.toml`);
 //! runs both grid-trained pairs and the baselines in SUMO on the default scenario at normal
 //! and dense demand; draws the figures; writes `REPORT.md` (both side by side, a glossary and
-//! what does not reproduce; see `demo_text`) and returns it.
+//! what does not reproduce; see `demo_text`). Each stage says on stderr that it is done and how
+//! long it took (with a bar over the SUMO runs on a terminal); stdout gets where `REPORT.md` and
+//! the figures are and three headline numbers, not the whole report.
 
 use super::args::{Probability, Seeds};
 use super::cli_args::{Eval, Train};
@@ -12,8 +14,11 @@ use crate::error::{Error, Result};
 use crate::metrics::{sumo_markdown_table, SummaryRow};
 use crate::sumo::bridge::Backend;
 use crate::world::WorldKind;
+use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 /// `goalcom demo`.
 #[derive(clap::Args)]
@@ -26,25 +31,97 @@ pub struct DemoArgs {
 impl DemoArgs {
     /// Runs the demo and returns its report.
     pub fn run(self) -> Result<DemoReport> {
-        let text = run(&self.out)?;
-        Ok(DemoReport {
-            text,
-            report: self.out.join("REPORT.md"),
-        })
+        run(&self.out)
     }
 }
 
-/// The demo's report (the text of `REPORT.md`) and where it went.
+/// What the demo prints: its headline numbers, where `REPORT.md` and the figures went.
 pub struct DemoReport {
     /// `REPORT.md`'s text.
     pub text: String,
     /// `REPORT.md`.
     pub report: PathBuf,
+    /// The folders the figures went to.
+    pub figures: Vec<PathBuf>,
+    /// Three lines of headline numbers (this run's).
+    pub headline: String,
+    /// Wall seconds of the whole demo.
+    pub seconds: f64,
 }
 
 impl fmt::Display for DemoReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}\nwrote {}\n", self.text, self.report.display())
+        writeln!(f, "demo done in {:.1} s. Headline numbers:", self.seconds)?;
+        f.write_str(&self.headline)?;
+        writeln!(
+            f,
+            "everything (tables, glossary, what does not reproduce): {}",
+            self.report.display()
+        )?;
+        writeln!(f, "figures:")?;
+        for dir in &self.figures {
+            writeln!(f, "  {}", dir.display())?;
+        }
+        Ok(())
+    }
+}
+
+/// The demo's stages on stderr: one line per stage when it ends, with its elapsed time; on a
+/// terminal a bar (SUMO runs) or spinner (training) shows the stage that is running.
+struct Stage {
+    bar: ProgressBar,
+    label: String,
+    started: Instant,
+}
+
+/// How many stages the demo has (cell road, grid ×2, SUMO ×3).
+const STAGES: usize = 6;
+
+impl Stage {
+    /// Stage `n` of [`STAGES`], named `what`, of `runs` SUMO runs (None: a training stage).
+    fn start(n: usize, what: &str, runs: Option<u64>) -> Stage {
+        let label = format!("demo [{n}/{STAGES}] {what}");
+        let bar = if !std::io::stderr().is_terminal() {
+            ProgressBar::hidden()
+        } else if let Some(len) = runs {
+            let bar = ProgressBar::new(len);
+            let style = ProgressStyle::with_template(
+                "{msg} [{bar:30}] {pos}/{len} SUMO runs, {elapsed}, eta {eta}",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> ");
+            bar.set_style(style);
+            bar
+        } else {
+            let bar = ProgressBar::new_spinner();
+            let style =
+                ProgressStyle::with_template("{spinner} {msg}: training and evaluating, {elapsed}")
+                    .unwrap_or_else(|_| ProgressStyle::default_spinner());
+            bar.set_style(style);
+            bar
+        };
+        bar.set_message(label.clone());
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        Stage {
+            bar,
+            label,
+            started: Instant::now(),
+        }
+    }
+
+    /// One SUMO run done.
+    fn tick(&self) {
+        self.bar.inc(1);
+    }
+
+    /// Ends the stage: its one line, `what` it did and how long it took.
+    fn done(self, what: &str) {
+        self.bar.finish_and_clear();
+        eprintln!(
+            "{}: {what} in {:.1} s",
+            self.label,
+            self.started.elapsed().as_secs_f64()
+        );
     }
 }
 
@@ -90,6 +167,15 @@ fn project_root() -> Result<PathBuf> {
 struct Section {
     text: String,
     rows: Vec<SummaryRow>,
+    figures: PathBuf,
+}
+
+/// The folder `pngs` went to (`dir/figures` if none was drawn).
+fn figure_dir(dir: &Path, pngs: &[PathBuf]) -> PathBuf {
+    pngs.first()
+        .and_then(|p| p.parent())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| dir.join("figures"))
 }
 
 /// Trains the pair of `world` (seed 1) with `config` (None: the paper's values) into
@@ -141,16 +227,19 @@ fn world_section(
     Ok(Section {
         text,
         rows: evaluated.rows,
+        figures: figure_dir(&dir.join("eval"), &figs),
     })
 }
 
 /// The SUMO runs of one pair: the pair, then `baselines` (with the pair's grid config), at
-/// normal and dense demand, seeds 1–5, one after another; (density, row) each.
+/// normal and dense demand, seeds 1–5, one after another; (density, row) each. `stage` ticks
+/// once per run.
 fn sumo_rows(
     out: &Path,
     scenario: &Path,
     (policy, config): (&Path, Option<&Path>),
     baselines: &[&str],
+    stage: &Stage,
 ) -> Result<Vec<(String, SummaryRow)>> {
     let mut rows = Vec::new();
     for density in ["normal", "dense"] {
@@ -175,6 +264,7 @@ fn sumo_rows(
                     signal_blind: false,
                 })?;
                 rows.push((density.to_string(), row));
+                stage.tick();
             }
         }
     }
@@ -184,12 +274,19 @@ fn sumo_rows(
 /// How the report names the straight road.
 const DEFAULT_SCENARIO: &str = "Default scenario (`sumo/default`)";
 
+/// A SUMO section of the report: its text, rows (density, row) and figure folder.
+struct SumoSection {
+    text: String,
+    rows: Vec<(String, SummaryRow)>,
+    figures: PathBuf,
+}
+
 /// The SUMO section of one pair (its table and figures) and its rows.
 fn sumo_section(
     out: &Path,
     (dir, heading, scenario): (&str, &str, &str),
     rows: Vec<(String, SummaryRow)>,
-) -> Result<(String, Vec<(String, SummaryRow)>)> {
+) -> Result<SumoSection> {
     let figs = super::plot::run(&out.join(dir))?;
     let text = format!(
         "## {heading}\n\n\
@@ -197,45 +294,83 @@ fn sumo_section(
         sumo_markdown_table(&rows),
         figures(out, &figs),
     );
-    Ok((text, rows))
-}
-
-/// The variant's pair and the baselines on the real network `sumo/city`: its section.
-fn city_section(out: &Path, root: &Path, policy: &Path, variant: &Path) -> Result<String> {
-    let rows = sumo_rows(
-        &out.join("sumo-city"),
-        &root.join("sumo").join("city"),
-        (policy, Some(variant)),
-        &["optimal", "full", "silent"],
-    )?;
-    let (text, _) = sumo_section(
-        out,
-        (
-            "sumo-city",
-            "SUMO co-simulation on a real network: the reproducing variant",
-            "A real OSM network (`sumo/city`: 330 m of Rudower Chaussee, Berlin-Adlershof, from \
-             SUMO's own DRT example; a signalised junction, mid-block crossings, car traffic)",
-        ),
+    Ok(SumoSection {
+        text,
         rows,
-    )?;
-    Ok(text)
+        figures: figure_dir(&out.join(dir), &figs),
+    })
 }
 
-/// Runs the demo into `out`, writes `out/REPORT.md` and returns its text.
-pub fn run(out: &Path) -> Result<String> {
-    let started = std::time::Instant::now();
+/// The baselines the paper's pair and the city network are run against.
+const BASELINES: [&str; 3] = ["optimal", "full", "silent"];
+
+/// One SUMO stage: the pair `policy` (with grid config `config`) and `baselines` on
+/// `scenario` into `out/dir`, as stage `n`; its section.
+fn sumo_stage(
+    out: &Path,
+    (n, what): (usize, &str),
+    (dir, heading, scenario): (&str, &str, (&Path, &str)),
+    (policy, config): (&Path, Option<&Path>),
+    baselines: &[&str],
+) -> Result<SumoSection> {
+    // Two demands × (the pair and each baseline) × five seeds.
+    let runs = 10 * (1 + baselines.len()) as u64;
+    let stage = Stage::start(n, what, Some(runs));
+    let rows = sumo_rows(
+        &out.join(dir),
+        scenario.0,
+        (policy, config),
+        baselines,
+        &stage,
+    )?;
+    let section = sumo_section(out, (dir, heading, scenario.1), rows)?;
+    stage.done(&format!("{runs} SUMO runs and the figures"));
+    Ok(section)
+}
+
+/// How the report names the real network.
+const CITY_SCENARIO: &str = "A real OSM network (`sumo/city`: 330 m of Rudower Chaussee, \
+Berlin-Adlershof, from SUMO's own DRT example; a signalised junction, mid-block crossings, car \
+traffic)";
+
+/// Trains, evaluates and plots one frame world as stage `n`; its section.
+fn frame_stage(
+    out: &Path,
+    (n, what): (usize, &str),
+    world: WorldKind,
+    (dir, heading): (&str, &str),
+    config: Option<PathBuf>,
+) -> Result<Section> {
+    let stage = Stage::start(n, what, None);
+    let section = world_section(out, world, (dir, heading), config)?;
+    stage.done("trained, evaluated (seeds 1–5) and plotted");
+    Ok(section)
+}
+
+/// Runs the demo into `out`, writes `out/REPORT.md` and returns what to print.
+pub fn run(out: &Path) -> Result<DemoReport> {
+    let started = Instant::now();
     let root = project_root()?;
     let scenario = root.join("sumo").join("default");
+    let city = root.join("sumo").join("city");
     let variant = root.join("configs").join("grid-reproduce.toml");
-    let line = world_section(out, WorldKind::Line, ("line", "Cell road (paper §3)"), None)?;
-    let grid = world_section(
+    let line = frame_stage(
         out,
+        (1, "cell road"),
+        WorldKind::Line,
+        ("line", "Cell road (paper §3)"),
+        None,
+    )?;
+    let grid = frame_stage(
+        out,
+        (2, "semantic grid, the paper's values"),
         WorldKind::Grid,
         ("grid", "Semantic grid (paper §4), the paper's values"),
         None,
     )?;
-    let reproduce = world_section(
+    let reproduce = frame_stage(
         out,
+        (3, "semantic grid, the reproducing variant"),
         WorldKind::Grid,
         (
             "grid-reproduce",
@@ -244,53 +379,76 @@ pub fn run(out: &Path) -> Result<String> {
         Some(variant.clone()),
     )?;
     let policy = |dir: &str| out.join(dir).join("train").join("policy.json");
-    let paper_rows = sumo_rows(
-        &out.join("sumo"),
-        &scenario,
-        (&policy("grid"), None),
-        &["optimal", "full", "silent"],
-    )?;
-    let variant_rows = sumo_rows(
-        &out.join("sumo-reproduce"),
-        &scenario,
-        (&policy("grid-reproduce"), Some(&variant)),
-        &["optimal"],
-    )?;
-    let (sumo, paper_rows) = sumo_section(
+    let sumo = sumo_stage(
         out,
+        (4, "SUMO, the paper's values"),
         (
             "sumo",
             "SUMO co-simulation: the paper's values (the grid-trained pair, unchanged)",
-            DEFAULT_SCENARIO,
+            (&scenario, DEFAULT_SCENARIO),
         ),
-        paper_rows,
+        (&policy("grid"), None),
+        &BASELINES,
     )?;
-    let (sumo_variant, variant_rows) = sumo_section(
+    let sumo_variant = sumo_stage(
         out,
+        (5, "SUMO, the reproducing variant"),
         (
             "sumo-reproduce",
             "SUMO co-simulation: the reproducing variant",
-            DEFAULT_SCENARIO,
+            (&scenario, DEFAULT_SCENARIO),
         ),
-        variant_rows,
+        (&policy("grid-reproduce"), Some(&variant)),
+        &["optimal"],
     )?;
-    let city = city_section(out, &root, &policy("grid-reproduce"), &variant)?;
-    let side = text::side_by_side((&grid.rows, &reproduce.rows), (&paper_rows, &variant_rows));
+    let sumo_city = sumo_stage(
+        out,
+        (
+            6,
+            "SUMO on a real network (sumo/city), the reproducing variant",
+        ),
+        (
+            "sumo-city",
+            "SUMO co-simulation on a real network: the reproducing variant",
+            (&city, CITY_SCENARIO),
+        ),
+        (&policy("grid-reproduce"), Some(&variant)),
+        &BASELINES,
+    )?;
+    let side = text::side_by_side(
+        (&grid.rows, &reproduce.rows),
+        (&sumo.rows, &sumo_variant.rows),
+    );
+    let seconds = started.elapsed().as_secs_f64();
     let report = format!(
-        "# goalcom demo report\n\n{}{side}{}{}{}{}{}{}{}{}Whole demo: {:.1} s.\n",
+        "# goalcom demo report\n\n{}{side}{}{}{}{}{}{}{}{}Whole demo: {seconds:.1} s.\n",
         text::INTRO,
         text::GLOSSARY,
         line.text,
         grid.text,
         reproduce.text,
-        sumo,
-        sumo_variant,
-        city,
-        text::not_reproduced(&grid.rows, &paper_rows),
-        started.elapsed().as_secs_f64()
+        sumo.text,
+        sumo_variant.text,
+        sumo_city.text,
+        text::not_reproduced(&grid.rows, &sumo.rows),
     );
-    crate::io::write_atomic(&out.join("REPORT.md"), |w| w.write_all(report.as_bytes()))?;
-    Ok(report)
+    let path = out.join("REPORT.md");
+    crate::io::write_atomic(&path, |w| w.write_all(report.as_bytes()))?;
+    Ok(DemoReport {
+        text: report,
+        report: path,
+        headline: text::headline(
+            &line.rows,
+            (&grid.rows, &reproduce.rows),
+            (&sumo.rows, &sumo_variant.rows),
+        ),
+        figures: [&line.figures, &grid.figures, &reproduce.figures]
+            .into_iter()
+            .chain([&sumo.figures, &sumo_variant.figures, &sumo_city.figures])
+            .cloned()
+            .collect(),
+        seconds,
+    })
 }
 
 /// The parts of `REPORT.md` that explain it: introduction, glossary, the side-by-side table of
@@ -399,6 +557,60 @@ travel times in seconds.\n\n";
         s
     }
 
+    /// Mean travel time of `policy`'s runs that arrived, its objects sent, what full
+    /// transmission would have sent over the same steps, and SUMO's EV–person collisions.
+    fn pooled<'a>(
+        rows: impl Iterator<Item = &'a SummaryRow>,
+        policy: PolicyKind,
+    ) -> (Option<f64>, u64, u64, u64) {
+        let (mut time, mut arrived, mut tx, mut full, mut hits) = (0.0, 0u32, 0, 0, 0);
+        for r in rows.filter(|r| r.policy == policy.name()) {
+            if let Some(t) = r.travel_time {
+                time += t;
+                arrived += 1;
+            }
+            tx += r.tx_objects;
+            full += r.full_objects;
+            hits += u64::from(r.sumo_collisions.unwrap_or(0));
+        }
+        let mean = (arrived > 0).then(|| time / f64::from(arrived));
+        (mean, tx, full, hits)
+    }
+
+    /// The three headline numbers printed at the end of the demo: what the cell road's
+    /// learned city sends against full transmission, the grid's learned travel time at the
+    /// paper's values and with the variant against optimal, and SUMO's own EV–person
+    /// collisions of both pairs.
+    pub fn headline(
+        line: &[SummaryRow],
+        (grid, variant): (&[SummaryRow], &[SummaryRow]),
+        (sumo, sumo_variant): (&Labelled, &Labelled),
+    ) -> String {
+        let (l_time, tx, full, _) = pooled(line.iter(), PolicyKind::Learned);
+        let (o_time, ..) = pooled(line.iter(), PolicyKind::Optimal);
+        let (p_time, ..) = pooled(grid.iter(), PolicyKind::Learned);
+        let (g_time, ..) = pooled(variant.iter(), PolicyKind::Learned);
+        let (go_time, ..) = pooled(variant.iter(), PolicyKind::Optimal);
+        let hits = |rows: &Labelled, p| pooled(rows.iter().map(|(_, r)| r), p).3;
+        format!(
+            "  1. cell road: the learned city sends {} of full transmission's objects over the \
+             same steps (learned travel time {} steps, optimal {})\n\
+             \x20 2. semantic grid: learned travel time {} s at the paper's values (does not \
+             reproduce, see REPORT.md), {} s with the reproducing variant; optimal {} s\n\
+             \x20 3. SUMO (normal and dense demand): EV–person collisions reported by SUMO, \
+             paper's pair {}, reproducing variant {}, optimal {}\n",
+            percent(tx, full),
+            cell(l_time),
+            cell(o_time),
+            cell(p_time),
+            cell(g_time),
+            cell(go_time),
+            hits(sumo, PolicyKind::Learned),
+            hits(sumo_variant, PolicyKind::Learned),
+            hits(sumo, PolicyKind::Optimal),
+        )
+    }
+
     /// "What does not reproduce", with this run's numbers.
     pub fn not_reproduced(grid: &[SummaryRow], sumo: &[(String, SummaryRow)]) -> String {
         let (g, sp) = (grid_labelled(grid), aggregate_labelled(sumo));
@@ -440,5 +652,82 @@ travel times in seconds.\n\n";
             collisions(PolicyKind::Learned),
             collisions(PolicyKind::Optimal),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(policy: &str, travel_time: f64, (tx, full): (u64, u64), hits: u32) -> SummaryRow {
+        SummaryRow {
+            policy: policy.into(),
+            travel_time: Some(travel_time),
+            tx_objects: tx,
+            full_objects: full,
+            sumo_collisions: Some(hits),
+            ..SummaryRow::default()
+        }
+    }
+
+    #[test]
+    fn the_headline_pools_each_policy_over_its_runs() {
+        let line = [
+            row("learned", 10.0, (1, 100), 0),
+            row("learned", 20.0, (3, 300), 0),
+            row("optimal", 30.0, (5, 300), 0),
+        ];
+        let grid = [
+            row("learned", 4.0, (0, 1), 0),
+            row("optimal", 8.0, (0, 1), 0),
+        ];
+        let variant = [
+            row("learned", 6.0, (0, 1), 0),
+            row("optimal", 8.0, (0, 1), 0),
+        ];
+        let sumo: Vec<(String, SummaryRow)> = [row("learned", 1.0, (0, 1), 2)]
+            .into_iter()
+            .chain([row("optimal", 1.0, (0, 1), 1)])
+            .map(|r| ("dense".to_string(), r))
+            .collect();
+        let sumo_variant = vec![("dense".to_string(), row("learned", 1.0, (0, 1), 0))];
+        let h = text::headline(&line, (&grid, &variant), (&sumo, &sumo_variant));
+        assert_eq!(h.lines().count(), 3, "{h}");
+        // (1 + 3) of (100 + 300) objects; mean of 10 and 20 steps.
+        assert!(h.contains("sends 1.00 % of full"), "{h}");
+        assert!(
+            h.contains("learned travel time 15.0 steps, optimal 30.0"),
+            "{h}"
+        );
+        assert!(h.contains("4.0 s at the paper's values"), "{h}");
+        assert!(
+            h.contains("6.0 s with the reproducing variant; optimal 8.0 s"),
+            "{h}"
+        );
+        assert!(
+            h.contains("paper's pair 2, reproducing variant 0, optimal 1"),
+            "{h}"
+        );
+    }
+
+    #[test]
+    fn stdout_names_the_report_and_figures_not_the_whole_report() {
+        let report = DemoReport {
+            text: "# goalcom demo report\n\nthe whole report\n".into(),
+            report: PathBuf::from("out/demo/REPORT.md"),
+            figures: vec![PathBuf::from("out/demo/line/eval/figures")],
+            headline: "  1. one\n  2. two\n  3. three\n".into(),
+            seconds: 12.3,
+        };
+        let shown = report.to_string();
+        assert!(!shown.contains("the whole report"), "{shown}");
+        assert!(shown.starts_with("demo done in 12.3 s"), "{shown}");
+        for part in [
+            "  3. three\n",
+            "out/demo/REPORT.md",
+            "  out/demo/line/eval/figures\n",
+        ] {
+            assert!(shown.contains(part), "{shown} has no {part:?}");
+        }
     }
 }

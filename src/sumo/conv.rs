@@ -1,6 +1,7 @@
 //! The foreign boundary: every Python exception becomes an `Error::Sumo` here, as
-//! `"<context>: <ExceptionType>: <message>"`, e.g.
-//! `sumo: TraCIException: Could not access configuration 'nope.sumocfg'.`
+//! `"<context>: <ExceptionType>: <message>"`; SUMO's own errors (libsumo's and traci's
+//! exceptions, whatever the backend) as `"<context>: SUMO error: <message>"`, e.g.
+//! `sumo: SUMO error: Could not access configuration 'nope.sumocfg'.`
 
 use super::venv::PYTHON;
 use crate::error::{Error, Result};
@@ -10,7 +11,11 @@ use std::ffi::{CStr, CString};
 use std::mem::MaybeUninit;
 use std::sync::OnceLock;
 
-/// `"<ExceptionType>: <message>"` of a Python exception (type's qualified name, `str(value)`).
+/// The exceptions libsumo and traci raise with SUMO's own message.
+const SUMO_EXCEPTIONS: [&str; 2] = ["TraCIException", "FatalTraCIError"];
+
+/// `"<ExceptionType>: <message>"` of a Python exception (type's qualified name, `str(value)`);
+/// `"SUMO error: <message>"` for SUMO's own ([`SUMO_EXCEPTIONS`]), on either backend.
 pub(crate) fn describe(py: Python<'_>, err: &PyErr) -> String {
     let name = err
         .get_type(py)
@@ -24,6 +29,11 @@ pub(crate) fn describe(py: Python<'_>, err: &PyErr) -> String {
         .unwrap_or_default();
     // One line: SUMO's messages may span several.
     let message = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    let name = if SUMO_EXCEPTIONS.contains(&name.as_str()) {
+        "SUMO error".to_string()
+    } else {
+        name
+    };
     if message.is_empty() {
         name
     } else {

@@ -17,7 +17,8 @@
 //! asked to start, and dropping it closes (a panic included).
 //!
 //! Python exceptions become `Error::Sumo` only in `super::conv`; messages read
-//! `sumo: <ExceptionType>: <message>`. For a failed start libsumo only says
+//! `sumo: <ExceptionType>: <message>`, or `sumo: SUMO error: <message>` for SUMO's own (libsumo's
+//! and traci's exceptions). For a failed start libsumo only says
 //! `TraCIException: Process Error` and prints the reason on the C-level stderr, so a libsumo
 //! start captures file descriptor 2 into an anonymous temporary file ([`StderrCapture`], which
 //! restores fd 2 when dropped, even on panic), replays it to the real stderr after a good start
