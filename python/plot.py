@@ -47,6 +47,15 @@ latency and policy) and the one figure is
                                  circles, optimal dashed with squares
 written into OUTDIR (default: the CSV's directory).
 
+Every figure uses one fixed colour per policy (Okabe & Ito's colour-blind-safe palette:
+learned blue, optimal orange, full reddish purple, silent bluish green, cpm sky blue, periodic
+black; a policy's batch variants keep its colour and differ by hatch), keeps its legends inside
+the figure, is at most about 2000 px wide (a summary too wide for its panels side by side stacks
+them), and gives panels that are compared (one per density) the same scale. Cell-road time is
+in steps, grid and SUMO time in seconds. On the distance figure, points below D_min while the EV
+stood are circled: a standing EV is not judged (`road.standing_is_safe`), so they are no
+violations.
+
 The city range and D_min are not in the CSVs; they default per world (cell road 2000-7500
 cells, D_min 1 cell; grid and SUMO 60-180 m, D_min 3 m) and --range/--dmin override them.
 
@@ -448,8 +457,8 @@ def legend_below(ax, **kw):
     enough to stay within the panel's width, else one."""
     _, labels = ax.get_legend_handles_labels()
     ncol = 2 if max((len(l) for l in labels), default=0) <= 34 else 1
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=ncol, fontsize=9,
-              frameon=False, **kw)
+    return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=ncol, fontsize=9,
+                     frameon=False, **kw)
 
 
 def title(fig, text):
@@ -670,7 +679,11 @@ def fig_distance(world, runs, d_min, out_dir):
                            scale, f"min. distance after the move ({unit})"))
         ax.set_title(f"{who}, {density_label(world, key)}, seed {seed}")
         ax.grid(True, alpha=0.3)
-        legend_below(ax, markerscale=3 if dense else 1)
+        legend_below(ax)
+        # The dots of a dense run are small: readable in the legend, the other markers as drawn.
+        for handle in ax.get_legend().legend_handles:
+            if dense and getattr(handle, "get_marker", lambda: None)() == ".":
+                handle.set_markersize(8)
     same_scale(axes)
     heading = f"{name}: minimum EV–pedestrian distance (no point: no pedestrian ahead)"
     if stood_any:
@@ -889,13 +902,13 @@ def violation_size(n):
     return 45 + 60 * math.sqrt(n)
 
 
-def frontier_table(learned, baselines):
-    """The frontier's numbers as monospace text, one line per point."""
-    lines = [f"{'policy':<8} {'λ':>5} {'time s':>7} {'obj/step':>8} {'true viol.':>10}"]
+def frontier_table(learned, baselines, unit):
+    """The frontier's numbers as monospace text, one line per point (travel time in `unit`)."""
+    lines = [f"{'policy':<8} {'λ':>5} {'time ' + unit:>10} {'obj/step':>8} {'true viol.':>10}"]
     for p in learned + baselines:
         lam = f"{p['lambda']:g}" if p["lambda"] is not None else "–"
         t = f"{p['travel_time']:.1f}" if p["travel_time"] is not None else "–"
-        lines.append(f"{p['policy']:<8} {lam:>5} {t:>7} {p['tx_per_step']:>8.3f} "
+        lines.append(f"{p['policy']:<8} {lam:>5} {t:>10} {p['tx_per_step']:>8.3f} "
                      f"{p['true_violations']:>10}")
     return "\n".join(lines)
 
@@ -959,13 +972,14 @@ def fig_frontier(path, out_dir):
     ax.set_xlim(left=-linthresh * 0.3, right=(max(rates) * 3) if rates else 1.0)
     ax.set_ylim(bottom=0, top=y_none * 1.12)
     ax.set_xlabel(f"objects the city sent per step (symlog, linear below {linthresh:g})")
-    ax.set_ylabel("mean travel time (s, runs that arrived)")
+    ax.set_ylabel(f"mean travel time ({TIME_UNIT[world]}, runs that arrived)")
     ax.grid(True, alpha=0.3)
     ax.set_axisbelow(True)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, fontsize=8, frameon=False,
               scatterpoints=1, markerscale=0.6)
     n = max((p["runs"] for p in points), default=0)
-    fig.text(0.66, 0.86, frontier_table(learned, baselines), family="monospace", fontsize=8.5,
+    fig.text(0.66, 0.86, frontier_table(learned, baselines, TIME_UNIT[world]),
+             family="monospace", fontsize=8.5,
              va="top", ha="left")
     fig.text(0.66, 0.22, f"{n} evaluation runs per point (seeds × densities).\n"
              "Marker area grows with the true D_min violations\n(steps, summed over the runs).",

@@ -239,9 +239,15 @@ fn a_plan_reports_every_problem_at_once_each_naming_its_key() {
     let needles: Vec<&str> = needles.iter().map(String::as_str).collect();
     let args = words("batch --plan many.toml --out out");
     let err = common::fails_one_line(dir, &args, &needles);
-    // Each problem once, in the plan's order of checks: the typo first.
-    assert_eq!(err.matches("; ").count(), 4, "{err}");
-    assert!(err.find(typo) < err.find("seeds:"), "{err}");
+    // In the order of the checks: the typo first, each once.
+    let at: Vec<usize> = needles[1..]
+        .iter()
+        .map(|n| {
+            assert_eq!(err.matches(n).count(), 1, "{err}");
+            err.find(n).unwrap()
+        })
+        .collect();
+    assert!(at[0] < at[1] && at[1] < at[2], "{err}");
     assert!(!dir.join("out").exists());
 }
 
