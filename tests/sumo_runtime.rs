@@ -121,6 +121,18 @@ fn scenario() {
                 result(&format!("recovered_{}", case.name), stepped.time);
             }
         }
+        "failed_traci_start" => {
+            let rt = Runtime::locate_or_install().unwrap();
+            let dir = PathBuf::from(std::env::var(CASES).unwrap());
+            let case = failed_starts(&dir)
+                .into_iter()
+                .find(|c| c.name == "cfg_names_missing_net")
+                .unwrap();
+            let err = Simulation::start(&rt, Backend::Traci { gui: false }, &case.args)
+                .err()
+                .expect("the start must fail");
+            result("error", err);
+        }
         "pip_unreachable" => {
             // cwd is a fresh project whose pip index is unreachable.
             let err = Runtime::locate_or_install().err().expect("must fail");
@@ -363,6 +375,27 @@ fn failed_starts_give_sumos_reason_and_are_closed() {
     }
     // SUMO's reasons are in the one-line errors, not printed a second time.
     assert!(!stderr.contains("Error: "), "{stderr}");
+}
+
+/// On traci, SUMO is a child process whose stderr is not ours: its reason still reaches the
+/// one-line error, labelled as SUMO's, as on libsumo.
+#[test]
+fn a_failed_traci_start_is_labelled_sumos_with_its_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    write_failed_start_files(dir.path());
+    let cases_dir = dir.path().to_string_lossy().into_owned();
+    let out = child(
+        "failed_traci_start",
+        &project(),
+        &[(CASES, &cases_dir)],
+        &[],
+    );
+    let (r, _) = results(out, "failed_traci_start");
+    let err = get(&r, "error");
+    assert!(err.starts_with("sumo: SUMO error: "), "{err}");
+    let missing = dir.path().join("missing.net.xml");
+    assert!(err.contains(&*missing.to_string_lossy()), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
 }
 
 #[test]

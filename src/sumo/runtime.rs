@@ -23,7 +23,8 @@
 //! start captures file descriptor 2 into an anonymous temporary file ([`StderrCapture`], which
 //! restores fd 2 when dropped, even on panic), replays it to the real stderr after a good start
 //! and appends SUMO's `Error:` lines to the message of a failed one. (traci's `sumo` is a child
-//! process that would inherit the redirection, so its stderr is left alone.)
+//! process that would inherit the redirection, so its stderr is left alone; its `Error:` lines
+//! reach a failed start's message through SUMO's own `--error-log` file instead.)
 
 use super::conv;
 use super::venv::{self, Search, Venv, PYTHON_VERSION};
@@ -256,7 +257,7 @@ impl Simulation {
     /// Asks SUMO to start with `argv`.
     fn launch(&self, argv: Vec<String>) -> Result<()> {
         if self.backend != Backend::Libsumo {
-            return self.run("start", (argv,));
+            return self.launch_traci(argv);
         }
         Python::attach(|py| {
             let session = self.session.bind(py);
@@ -284,6 +285,44 @@ impl Simulation {
                 }
             }
         })
+    }
+
+    /// Starts traci's `sumo` (or `sumo-gui`) child, whose stderr is the user's: a failed start
+    /// only says `Connection closed by SUMO`, so SUMO's own `Error:` lines reach the one-line
+    /// error through an `--error-log` file (unless the options name one already).
+    fn launch_traci(&self, mut argv: Vec<String>) -> Result<()> {
+        let own = argv
+            .iter()
+            .any(|a| a == "--error-log" || a.starts_with("--error-log="));
+        let log = if own {
+            None
+        } else {
+            tempfile::Builder::new()
+                .prefix("goalcom-sumo-errors-")
+                .suffix(".log")
+                .tempfile()
+                .ok()
+        };
+        if let Some(f) = &log {
+            argv.extend([
+                "--error-log".into(),
+                f.path().to_string_lossy().into_owned(),
+            ]);
+        }
+        match self.run("start", (argv,)) {
+            Err(Error::Sumo { context, message }) => {
+                let reasons = log.map(|f| logged_errors(f.path())).unwrap_or_default();
+                Err(Error::sumo(
+                    context,
+                    if reasons.is_empty() {
+                        message
+                    } else {
+                        format!("{message} ({reasons})")
+                    },
+                ))
+            }
+            other => other,
+        }
     }
 
     /// The backend this simulation runs on.
@@ -446,6 +485,20 @@ fn with_captured_stderr<T>(
     let result = f();
     flush_python();
     Ok((result, capture.finish()?))
+}
+
+/// SUMO's `Error:` messages in its `--error-log` file `path`, on one line. traci reports the
+/// closed connection as soon as SUMO closes its socket, which can be before SUMO has written
+/// and closed its log, so an empty log is read again for up to a second.
+fn logged_errors(path: &std::path::Path) -> String {
+    for _ in 0..20 {
+        let reasons = sumo_errors(&std::fs::read_to_string(path).unwrap_or_default());
+        if !reasons.is_empty() {
+            return reasons.split_whitespace().collect::<Vec<_>>().join(" ");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    String::new()
 }
 
 /// SUMO's error messages in captured stderr, each on one line: an `Error: ` line and its
