@@ -735,6 +735,23 @@ def policy_label(r):
     return policy + (" " + " ".join(parts) if parts else "")
 
 
+def summary_axes(n_panels, n_densities):
+    """The summary's figure and panels: side by side, or one per row where side by side would
+    be wider than MAX_WIDTH_IN (many densities)."""
+    panel_w = max(5.5, 1.6 * n_densities + 2.5)
+    if n_panels * panel_w <= MAX_WIDTH_IN:
+        return plt.subplots(1, n_panels, figsize=(n_panels * panel_w, 4.8))
+    return plt.subplots(n_panels, 1, figsize=(min(panel_w, MAX_WIDTH_IN), 4.2 * n_panels))
+
+
+def bar_style(policy, policies):
+    """The bars of `policy`: its own colour; its variants (batch axes) told apart by hatches."""
+    colour = policy_colour(policy)
+    same = [q for q in policies if policy_colour(q) == colour]
+    hatch = HATCHES[same.index(policy) % len(HATCHES)]
+    return dict(color=colour, hatch=hatch, edgecolor="white" if hatch else None, linewidth=0)
+
+
 def fig_summary(world, data, out_dir):
     """Travel time and objects per step per policy and density, or None if < 2 seeds."""
     groups = {}
@@ -748,13 +765,7 @@ def fig_summary(world, data, out_dir):
     name, _, _, _ = WORLDS[world]
     # Bytes: only newer summaries have tx_bytes (and every row of the world must have it).
     with_bytes = all(r.get("tx_bytes", "") != "" for _, r in data.rows)
-    n_panels = 3 if with_bytes else 2
-    panel_w = max(5.5, 1.6 * len(densities) + 2.5)
-    if n_panels * panel_w <= MAX_WIDTH_IN:
-        fig, axes = plt.subplots(1, n_panels, figsize=(n_panels * panel_w, 4.8))
-    else:
-        # Too wide side by side (many densities): one panel per row, at most MAX_WIDTH_IN wide.
-        fig, axes = plt.subplots(n_panels, 1, figsize=(min(panel_w, MAX_WIDTH_IN), 4.2 * n_panels))
+    fig, axes = summary_axes(3 if with_bytes else 2, len(densities))
     ax_t, ax_o = axes[0], axes[1]
     ax_b = axes[2] if with_bytes else None
     width = 0.8 / len(policies)
@@ -795,13 +806,8 @@ def fig_summary(world, data, out_dir):
                 full_b = sum(float(r.get("full_bytes") or 0) for r in rs)
                 b_share.append(share(sum(float(r["tx_bytes"]) for r in rs), full_b))
                 positive_b += [v for v in b_run + [b_pool] if v > 0]
-        # The policy's own colour; its variants (batch axes) told apart by hatches.
-        colour = policy_colour(p)
-        same = [q for q in policies if policy_colour(q) == colour]
-        hatch = HATCHES[same.index(p) % len(HATCHES)]
-        bar_style = dict(color=colour, hatch=hatch, edgecolor="white" if hatch else None,
-                         linewidth=0)
-        ax_t.bar(xs, t_mean, width * 0.92, label=p, **bar_style,
+        style = bar_style(p, policies)
+        ax_t.bar(xs, t_mean, width * 0.92, label=p, **style,
                  yerr=list(zip(*t_err)) if t_err else None, capsize=3, ecolor="0.2")
         for x, top, m, arrived, n in notes:
             text = f"{m:.0f}" if arrived else "none\narrived"
@@ -812,7 +818,7 @@ def fig_summary(world, data, out_dir):
         rate_bars = [(ax_o, o_mean, o_err, o_share)]
         rate_bars += [(ax_b, b_mean, b_err, b_share)] if with_bytes else []
         for ax_r, r_mean, r_err, r_share in rate_bars:
-            ax_r.bar(xs, r_mean, width * 0.92, label=p, **bar_style,
+            ax_r.bar(xs, r_mean, width * 0.92, label=p, **style,
                      yerr=list(zip(*r_err)) if r_err else None, capsize=3, ecolor="0.2")
             for x, m, (_, hi), sh in zip(xs, r_mean, r_err, r_share):
                 if m > 0:
