@@ -347,12 +347,55 @@ fn frame_stage(
     Ok(section)
 }
 
+/// The SUMO stages (4–6): the paper's pair and the variant's on the default scenario, and the
+/// variant's on the real network `sumo/city`, each against its baselines.
+fn sumo_stages(out: &Path, root: &Path, variant: &Path) -> Result<[SumoSection; 3]> {
+    let scenario = root.join("sumo").join("default");
+    let city = root.join("sumo").join("city");
+    let policy = |dir: &str| out.join(dir).join("train").join("policy.json");
+    let sumo = sumo_stage(
+        out,
+        (4, "SUMO, the paper's values"),
+        (
+            "sumo",
+            "SUMO co-simulation: the paper's values (the grid-trained pair, unchanged)",
+            (&scenario, DEFAULT_SCENARIO),
+        ),
+        (&policy("grid"), None),
+        &BASELINES,
+    )?;
+    let sumo_variant = sumo_stage(
+        out,
+        (5, "SUMO, the reproducing variant"),
+        (
+            "sumo-reproduce",
+            "SUMO co-simulation: the reproducing variant",
+            (&scenario, DEFAULT_SCENARIO),
+        ),
+        (&policy("grid-reproduce"), Some(variant)),
+        &["optimal"],
+    )?;
+    let sumo_city = sumo_stage(
+        out,
+        (
+            6,
+            "SUMO on a real network (sumo/city), the reproducing variant",
+        ),
+        (
+            "sumo-city",
+            "SUMO co-simulation on a real network: the reproducing variant",
+            (&city, CITY_SCENARIO),
+        ),
+        (&policy("grid-reproduce"), Some(variant)),
+        &BASELINES,
+    )?;
+    Ok([sumo, sumo_variant, sumo_city])
+}
+
 /// Runs the demo into `out`, writes `out/REPORT.md` and returns what to print.
 pub fn run(out: &Path) -> Result<DemoReport> {
     let started = Instant::now();
     let root = project_root()?;
-    let scenario = root.join("sumo").join("default");
-    let city = root.join("sumo").join("city");
     let variant = root.join("configs").join("grid-reproduce.toml");
     let line = frame_stage(
         out,
@@ -378,43 +421,7 @@ pub fn run(out: &Path) -> Result<DemoReport> {
         ),
         Some(variant.clone()),
     )?;
-    let policy = |dir: &str| out.join(dir).join("train").join("policy.json");
-    let sumo = sumo_stage(
-        out,
-        (4, "SUMO, the paper's values"),
-        (
-            "sumo",
-            "SUMO co-simulation: the paper's values (the grid-trained pair, unchanged)",
-            (&scenario, DEFAULT_SCENARIO),
-        ),
-        (&policy("grid"), None),
-        &BASELINES,
-    )?;
-    let sumo_variant = sumo_stage(
-        out,
-        (5, "SUMO, the reproducing variant"),
-        (
-            "sumo-reproduce",
-            "SUMO co-simulation: the reproducing variant",
-            (&scenario, DEFAULT_SCENARIO),
-        ),
-        (&policy("grid-reproduce"), Some(&variant)),
-        &["optimal"],
-    )?;
-    let sumo_city = sumo_stage(
-        out,
-        (
-            6,
-            "SUMO on a real network (sumo/city), the reproducing variant",
-        ),
-        (
-            "sumo-city",
-            "SUMO co-simulation on a real network: the reproducing variant",
-            (&city, CITY_SCENARIO),
-        ),
-        (&policy("grid-reproduce"), Some(&variant)),
-        &BASELINES,
-    )?;
+    let [sumo, sumo_variant, sumo_city] = sumo_stages(out, &root, &variant)?;
     let side = text::side_by_side(
         (&grid.rows, &reproduce.rows),
         (&sumo.rows, &sumo_variant.rows),
