@@ -423,6 +423,7 @@ fn a_failing_sumo_run_is_recorded_and_the_others_go_on() {
         "1 run(s) failed",
     );
     assert!(err.contains("results.csv"), "{err}");
+    assert!(err.contains("runs/<hash>.failed/"), "{err}");
     let r = rows(&dir.join("out/results.csv"));
     assert_eq!(r.len(), 2);
     let good = r.iter().find(|r| r["demand"].is_empty()).unwrap();

@@ -165,9 +165,10 @@ impl Report for BatchReport {
     fn failure(&self) -> Option<String> {
         (!self.dry_run && self.outcome.failed > 0).then(|| {
             format!(
-                "{} run(s) failed (status failed in {}; running the plan again retries them)",
+                "{} run(s) failed (status failed in {}; each one's stdout and stderr are in {}/<hash>.failed/; running the plan again retries them)",
                 self.outcome.failed,
-                self.results.display()
+                self.results.display(),
+                self.results.with_file_name("runs").display()
             )
         })
     }
