@@ -25,6 +25,11 @@ pub enum ObjectClass {
     /// A free-space report: the road is clear of pedestrians from the EV up to this `s`. It
     /// bounds the EV's state like a pedestrian there would, but is no hazard itself.
     FreeSpace,
+    /// A person a city camera sees who is no hazard to the EV (SUMO's hazard rule,
+    /// [`crate::sumo::safety`]). Full transmission and the standard cities (`cpm`, `periodic`)
+    /// send it, as all sensor data; no state, message choice or judge counts it: [`ahead`] is
+    /// false for it.
+    Bystander,
 }
 
 /// Which sensor saw an object.
@@ -102,10 +107,13 @@ pub fn projected_distance(ev: &EgoState, o: &Detection) -> f64 {
     (ds * ds + dd * dd).sqrt()
 }
 
-/// Is `o` ahead of the EV (and so a possible hazard)?
+/// Is `o` ahead of the EV (and so a possible hazard)? Never for a [`ObjectClass::Bystander`]:
+/// the city state, the learned and optimal cities' messages, the vehicle's state and the judge
+/// all go through this test, so bystanders in a frame change only what full transmission and
+/// the standard cities send.
 #[inline]
 pub fn ahead(ev: &EgoState, o: &Detection) -> bool {
-    o.s > ev.s
+    o.s > ev.s && o.class != ObjectClass::Bystander
 }
 
 /// The vehicle's state distance to `o`: eq. (4) with the EV standing still
@@ -382,6 +390,43 @@ mod tests {
         assert_eq!(out.len(), 2);
         city_message(&frame, CityAction::None, &mut out);
         assert!(out.is_empty());
+    }
+
+    #[test]
+    fn bystanders_are_sent_by_full_only_and_counted_by_nobody() {
+        let e = ev(50.0, 0.0);
+        let by = Detection {
+            class: ObjectClass::Bystander,
+            ..ped(52.0, 0.0, 0.0)
+        };
+        let frame = SemanticFrame {
+            time: 0.0,
+            ev: e,
+            objects: vec![by, ped(70.0, 3.0, 0.0)],
+        };
+        assert!(!ahead(&e, &by));
+        assert_eq!(
+            nearest_ahead(&e, &frame.objects),
+            Some((1, 20.0f64.hypot(3.0)))
+        );
+        let mut out = Vec::new();
+        city_message(&frame, CityAction::All, &mut out);
+        assert_eq!(
+            out,
+            vec![frame.objects[1]],
+            "a table city sends hazards only"
+        );
+        assert_eq!(vehicle_state(&e, &[&[by]], 4.0, 8.0), VehicleState::S0);
+        assert_eq!(min_judged(&e, &[&[by]], 5.0), None);
+        let mut msg = Vec::new();
+        let only_bystander = SemanticFrame {
+            objects: vec![by],
+            ..frame
+        };
+        assert!(
+            add_free_space(&only_bystander, CityAction::Nearest, 180.0, &mut msg),
+            "a bystander does not stop a free-space report"
+        );
     }
 
     #[test]

@@ -194,17 +194,11 @@ fn in_sumo_dense_the_variant_has_no_collision_and_the_paper_values_beat_optimal(
         total(&paper_optimal, "travel_time"),
     );
     assert!(pl < 0.8 * po, "paper values: learned {pl} vs optimal {po}");
-    // Issue 10 asks for more than 10× for both. The variant holds it; with the paper's values
-    // the learned city in SUMO dense sent 10.8× less than full over 100 seeds before the
-    // real-network hazard rule (issue 11), and 9.8× less on seeds 1–20 after it (full counts
-    // the hazards the cameras see, and that rule makes fewer persons hazards): asserted as it
-    // is, documented in docs/results.md.
-    for (name, learned, factor) in [
-        ("variant", &variant_learned, 10.0),
-        ("paper", &paper_learned, 9.0),
-    ] {
+    // Issue 10: full transmission (every person the cameras detect, every step) sends more
+    // than 10× the objects of either learned city over the same steps.
+    for (name, learned) in [("variant", &variant_learned), ("paper", &paper_learned)] {
         let (sent, full) = (total(learned, "tx_objects"), total(learned, "full_objects"));
-        assert!(full > factor * sent, "{name}: full {full} vs sent {sent}");
+        assert!(full > 10.0 * sent, "{name}: full {full} vs sent {sent}");
     }
 }
 

@@ -9,9 +9,11 @@
 //!   most one message per check period; nothing to include, no message.
 //! - [`PeriodicCity`]: every object the cameras see, broadcast at `rate_hz` (10 Hz).
 //!
-//! Both send *every* object the cameras see (the hazards of the camera frame), not only those
-//! ahead of the EV, as a broadcast standard does; the `full` baseline, by contrast, sends the
-//! objects ahead of the EV while it is in range.
+//! Both send *every* object the cameras see, not only those ahead of the EV: in SUMO every
+//! person a camera detects, hazard or bystander ([`ObjectClass::Bystander`]), as the `full`
+//! baseline does. ETSI collective perception shares the perceived objects themselves; which of
+//! them matter is the receiver's business (TS 103 324's inclusion rules look at an object's age
+//! and motion, never at its relevance to one vehicle), so a standard city has no hazard rule.
 //!
 //! Both are decided on the simulation's clock, one call per simulation step, so a step longer
 //! than the rule's period makes every step a check (CPM) or a broadcast (periodic): with SUMO's
@@ -138,7 +140,9 @@ impl CpmCity {
                 Some(p) => {
                     let elapsed = now_s - p.time + EPS;
                     match o.class {
-                        ObjectClass::Pedestrian => elapsed >= c.person_interval_s,
+                        ObjectClass::Pedestrian | ObjectClass::Bystander => {
+                            elapsed >= c.person_interval_s
+                        }
                         // Cameras do not perceive free space as an object.
                         ObjectClass::FreeSpace => false,
                         ObjectClass::Vehicle => {

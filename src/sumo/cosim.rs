@@ -13,14 +13,18 @@
 //!    SUMO puts in conflict with the EV's lanes and may step out (not red for it). Each enters
 //!    the frames at its *body image*, so every distance is between the EV's body (SUMO's
 //!    position, angle, length and width) and the person's disc;
-//!    the onboard sensor sees hazards with `0 < gap ≤ onboard_range`, the city those its
-//!    cameras see, the metrics all hazards within `sense_radius` (ground truth);
+//!    the onboard sensor sees hazards with `0 < gap ≤ onboard_range`, the metrics all hazards
+//!    within `sense_radius` (ground truth). The city's frame holds *every* person its cameras
+//!    detect, once per step however many cameras see it: the hazards as pedestrians, the
+//!    others as [`ObjectClass::Bystander`]s. Full transmission and the standard cities send
+//!    them all (all sensor data); the city's state, the learned and optimal cities' messages,
+//!    the vehicle's state and the judge ignore bystanders ([`frame::ahead`]);
 //! 3. the city and the vehicle decide exactly as on the grid (the one [`run_episode`]), on frames whose
 //!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
 //!    message passes through the same [`Channel`] as on the grid, on SUMO's clock (bandwidth
 //!    is per SUMO step), and the vehicle acts on what it delivers; a standard city
 //!    (`cpm`, `periodic`: any [`CityPolicy`]) decides instead on SUMO's clock over
-//!    every hazard its cameras see (ahead of the EV or not), its message taking the same path;
+//!    every person its cameras see (ahead of the EV or not), its message taking the same path;
 //! 4. the EV's speed is the policy's, limited by traffic signals (it stops at the stop line of
 //!    a red or yellow light, unless signal-blind) and by the junction rule (it does not stand
 //!    with its body on a junction's internal lanes or on a crossing of its path: it clears
@@ -241,6 +245,33 @@ impl Scene {
 
     /// The person as a hazard, or None if it is not one.
     fn hazard(&mut self, p: &Person) -> Option<Hazard> {
+        let (h, hazard) = self.classify(p);
+        hazard.then(|| Hazard {
+            id: self.ids.get(&p.id),
+            ..h
+        })
+    }
+
+    /// What a camera reports of the person: a pedestrian if it is a hazard, else a bystander,
+    /// both at the body image (every person a camera detects is sensor data full sends).
+    fn camera_detection(&mut self, p: &Person, camera: u32) -> Detection {
+        let (h, hazard) = self.classify(p);
+        let h = Hazard {
+            id: self.ids.get(&p.id),
+            ..h
+        };
+        Detection {
+            class: if hazard {
+                ObjectClass::Pedestrian
+            } else {
+                ObjectClass::Bystander
+            },
+            ..self.detection(&h, Sensor::Camera(camera))
+        }
+    }
+
+    /// The person in road coordinates (id 0) and whether it is a hazard ([`safety::is_hazard`]).
+    fn classify(&self, p: &Person) -> (Hazard, bool) {
         let on_path = self.path.project((p.x, p.y));
         let (v_s, v_d) = self.path.velocity_at(on_path.s, (p.vx, p.vy));
         // Measured from the EV's departure point, as the EV's front is.
@@ -256,10 +287,8 @@ impl Scene {
             radius: p.width / 2.0,
         };
         let kerb = Kerb::from_link_state(&p.entering);
-        safety::is_hazard(&self.corridor(), at, h.next(), h.radius, kerb).then(|| Hazard {
-            id: self.ids.get(&p.id),
-            ..h
-        })
+        let hazard = safety::is_hazard(&self.corridor(), at, h.next(), h.radius, kerb);
+        (h, hazard)
     }
 
     /// The hazard's detection at its body image (see [`safety::body_image`]).
@@ -402,7 +431,8 @@ struct SumoWorld<'a> {
 }
 
 impl SumoWorld<'_> {
-    /// Fills the frames from one observation (only hazards enter frames).
+    /// Fills the frames from one observation: the hazards into the onboard and truth frames,
+    /// every person the cameras see into the city's (non-hazards as bystanders).
     fn fill(&mut self, ego: EgoState, near_ev: &[Person], cams: &[Vec<Person>]) {
         let f = &mut self.frames;
         for frame in [&mut f.onboard, &mut f.city, &mut f.truth] {
@@ -425,14 +455,14 @@ impl SumoWorld<'_> {
                 }
             }
         }
+        // Every person the cameras detect, once per step (the first camera that lists it),
+        // hazards as pedestrians and the others as bystanders.
         let mut in_view = HashSet::new();
         for (k, persons) in cams.iter().enumerate() {
             for p in persons {
                 if in_view.insert(p.id.clone()) {
-                    if let Some(h) = self.scene.hazard(p) {
-                        let d = self.scene.detection(&h, Sensor::Camera(k as u32));
-                        f.city.objects.push(d);
-                    }
+                    let d = self.scene.camera_detection(p, k as u32);
+                    f.city.objects.push(d);
                 }
             }
         }
@@ -668,7 +698,15 @@ impl World for SumoWorld<'_> {
             position: self.frames.onboard.ev.s,
             moved: command * self.step_length,
             judgement,
-            pedestrians_in_range: Some(self.frames.city.objects.len() as u32),
+            // The hazards among them (full_objects counts every person the cameras see).
+            pedestrians_in_range: Some(
+                self.frames
+                    .city
+                    .objects
+                    .iter()
+                    .filter(|o| o.class != ObjectClass::Bystander)
+                    .count() as u32,
+            ),
             ending: if done {
                 Ending::Arrived
             } else if self.end >= 0.0 && self.time >= self.end {
