@@ -313,9 +313,9 @@ the paper's values, where one claim does not reproduce, and with the reproducing
 - **optimal**: the paper's optimal expected policy: Table 1 vehicle; the city sends the \
 nearest pedestrian ahead of the EV while the EV is in the cameras' range.\n\
 - **full**: full transmission, the paper's baseline: Table 1 vehicle; the city sends every \
-object every camera sees, every step (grid and SUMO; on the cell road, every pedestrian the \
-city sees ahead of the EV while it is in range: counting all 5,500 city cells every step \
-would make an evaluation about ten times slower). Every run's `full objects/step` is what \
+object every camera sees, every step, ahead of the EV or not, in range or not (in SUMO every \
+person a camera detects, hazard or not; on the cell road every pedestrian on the city's \
+cells). Every run's `full objects/step` is what \
 full transmission would have sent over that run's own steps, so `objects vs full` compares \
 equal work.\n\
 - **silent**: Table 1 vehicle; the city sends nothing.\n\

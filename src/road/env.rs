@@ -101,6 +101,12 @@ impl<F: CellField> LineEnv<F> {
         self.cells.occupied(c, self.t, &mut self.rng)
     }
 
+    /// Is cell `c` occupied now (tests of the city count)?
+    #[cfg(test)]
+    pub fn city_cell(&mut self, c: u32) -> bool {
+        self.occupied(c)
+    }
+
     /// Distance to the first occupied cell in `from ..= to`, from the EV.
     #[inline(always)]
     fn first_occupied(&mut self, from: u32, to: u32) -> Option<u32> {
@@ -149,6 +155,24 @@ impl<F: CellField> LineEnv<F> {
             }
             None => 0,
         }
+    }
+
+    /// Starts counting every pedestrian on the city's cells exactly, every step (evaluation:
+    /// [`LineEnv::city_total`]); `seed` seeds the count's own stream. Call right after
+    /// [`LineEnv::reset`].
+    pub fn track_city(&mut self, seed: u64) {
+        self.cells
+            .track(self.cfg.city_first, self.cfg.city_last, seed);
+    }
+
+    /// Number of pedestrians on all the city's cells now, ahead of the EV or not, in range or
+    /// not: what the city's sensors see, the paper's full transmission. Exact and cheap after
+    /// [`LineEnv::track_city`] (see `cells::LazyCells`), a look at every cell otherwise.
+    #[inline]
+    pub fn city_total(&mut self) -> u32 {
+        let (first, last) = (self.cfg.city_first, self.cfg.city_last);
+        self.cells
+            .span_count(first, last, self.pos, self.t, &mut self.rng)
     }
 
     /// Moves the EV `speed` cells (step order items 4–6); `known_nearest` is the distance to

@@ -52,8 +52,8 @@ impl From<&LineConfig> for Rules {
 pub struct LineWorld<F: CellField = LazyCells> {
     /// The road.
     pub env: LineEnv<F>,
-    /// Count what full transmission would send and the true nearest pedestrian (evaluation;
-    /// costly, so training does not).
+    /// Count what full transmission would send (every pedestrian on the city's cells) and the
+    /// true nearest pedestrian (evaluation; training does not).
     pub measure: bool,
     zone: Zone,
     onboard: Option<u32>,
@@ -104,21 +104,22 @@ impl<F: CellField> World for LineWorld<F> {
                 ))
             }
         };
-        // Full transmission on the cell road: every pedestrian the city sees ahead of the EV
-        // while it is in range (counting all 5,500 city cells every step would make an
-        // evaluation about ten times slower; docs/outputs.md).
-        let full_now = self.zone == Zone::In;
-        let (tx, received) = match (action, self.seen) {
-            (None, Some(d)) if full_now => (self.env.city_count(), Some(d)),
-            (None, _) | (_, None) | (Some(CityAction::None), _) => (0, None),
-            (Some(CityAction::Nearest), Some(d)) => (1, Some(d)),
-            (Some(CityAction::All), Some(d)) => (self.env.city_count(), Some(d)),
-        };
-        let full = if self.measure && full_now {
-            self.env.city_count()
+        // Full transmission on the cell road: all sensor data, every step: every pedestrian on
+        // the city's cells, ahead of the EV or not, in range or not (the paper's Figs. 5 and 11;
+        // counted exactly by the tracked sampler, `LineEnv::city_total`). Of what it sends the
+        // vehicle can use only the nearest pedestrian ahead.
+        let all = if self.measure || action.is_none() {
+            self.env.city_total()
         } else {
             0
         };
+        let (tx, received) = match (action, self.seen) {
+            (None, seen) => (all, seen),
+            (_, None) | (Some(CityAction::None), _) => (0, None),
+            (Some(CityAction::Nearest), Some(d)) => (1, Some(d)),
+            (Some(CityAction::All), Some(d)) => (self.env.city_count(), Some(d)),
+        };
+        let full = if self.measure { all } else { 0 };
         self.known = match (self.onboard, received) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, None) => a,
@@ -167,7 +168,12 @@ impl<F: CellField> Resettable for LineWorld<F> {
         let p_exit = density
             .p_exit
             .ok_or_else(|| Error::input("p_exit", "the cell road needs P_exit"))?;
-        self.env.reset(density.p_enter, p_exit, seeds.world)
+        self.env.reset(density.p_enter, p_exit, seeds.world)?;
+        if self.measure {
+            // The count's own stream: the pedestrians the agents look at stay those of `world`.
+            self.env.track_city(derive(seeds.world, &[1]));
+        }
+        Ok(())
     }
 }
 
