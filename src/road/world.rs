@@ -107,14 +107,17 @@ impl<F: CellField> World for LineWorld<F> {
         // Full transmission on the cell road: all sensor data, every step: every pedestrian on
         // the city's cells, ahead of the EV or not, in range or not (the paper's Figs. 5 and 11;
         // counted exactly by the tracked sampler, `LineEnv::city_total`). Of what it sends the
-        // vehicle can use only the nearest pedestrian ahead.
+        // vehicle uses the nearest pedestrian ahead while it is in the city's range, as before
+        // the count was the paper's (outside it, a far pedestrian would read as a clear road
+        // over cells nobody sees).
         let all = if self.measure || action.is_none() {
             self.env.city_total()
         } else {
             0
         };
+        let in_range = self.zone == Zone::In;
         let (tx, received) = match (action, self.seen) {
-            (None, seen) => (all, seen),
+            (None, seen) => (all, seen.filter(|_| in_range)),
             (_, None) | (Some(CityAction::None), _) => (0, None),
             (Some(CityAction::Nearest), Some(d)) => (1, Some(d)),
             (Some(CityAction::All), Some(d)) => (self.env.city_count(), Some(d)),
