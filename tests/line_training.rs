@@ -92,6 +92,23 @@ fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
                 ts > 1.3 * tl,
                 "seed {seed} p_enter {p_enter}: silent {ts} is not far slower than learned {tl}"
             );
+            // Full transmission is every pedestrian on the city's cells every step: about the
+            // stationary π × 5,501 per step (measured 108 and 500), and over the same steps
+            // more than 100× what the learned city sends (measured 606× and 3,760×).
+            let pi = p_enter / (p_enter + 0.5);
+            let cells = (cfg.road.city_last - cfg.road.city_first + 1) as f64;
+            let per_step = learned.full_per_step;
+            assert!(
+                (per_step - pi * cells).abs() < 0.03 * pi * cells,
+                "seed {seed} p_enter {p_enter}: full {per_step} per step, π × cells {}",
+                pi * cells
+            );
+            assert!(
+                learned.full_objects > 100 * learned.tx_objects.max(1),
+                "seed {seed} p_enter {p_enter}: full {} vs sent {}",
+                learned.full_objects,
+                learned.tx_objects
+            );
         }
         // Traces: at most one pedestrian per step, only in range, never "all".
         for entry in std::fs::read_dir(dir.path()).unwrap() {
