@@ -55,7 +55,8 @@ fn standard_city_baselines_send_at_their_rates() {
     let vehicle = learned.join("policy.json");
     let vehicle = vehicle.to_str().unwrap();
     for policy in ["cpm", "periodic"] {
-        // 1 s steps: every step is a check (cpm) and a broadcast (10 Hz): all seen, every step.
+        // 1 s steps: every step is a check (cpm) and a broadcast (10 Hz): all seen, every step
+        // (every person the cameras detect, hazard or bystander: full transmission's count).
         let (summary, trace) = sumo(d.path(), policy, &["--vehicle", vehicle]);
         assert_eq!(summary["policy"], policy);
         assert_eq!(summary["arrived"], "true");
@@ -63,7 +64,7 @@ fn standard_city_baselines_send_at_their_rates() {
         for s in &trace {
             assert_eq!(
                 num(s, "tx_objects"),
-                num(s, "pedestrians_in_range"),
+                num(s, "full_objects"),
                 "{policy} at {}",
                 s["time"]
             );
@@ -71,12 +72,12 @@ fn standard_city_baselines_send_at_their_rates() {
         // 0.1 s steps: never more than seen; cpm re-sends a person only every 0.5 s.
         let (summary, trace) = sumo(d.path(), policy, &["--", "--step-length", "0.1"]);
         assert!(num(&summary, "tx_bytes") > 0, "{policy}: {summary:?}");
-        let seen: u64 = trace.iter().map(|s| num(s, "pedestrians_in_range")).sum();
+        let seen: u64 = trace.iter().map(|s| num(s, "full_objects")).sum();
         let tx: u64 = trace.iter().map(|s| num(s, "tx_objects")).sum();
         assert!(
             trace
                 .iter()
-                .all(|s| num(s, "tx_objects") <= num(s, "pedestrians_in_range")),
+                .all(|s| num(s, "tx_objects") <= num(s, "full_objects")),
             "{policy}"
         );
         assert!(seen > 50, "{policy}: too few persons seen ({seen}) to test");
