@@ -17,6 +17,7 @@ pub mod grid;
 pub mod io;
 pub mod message;
 pub mod metrics;
+pub mod objects;
 pub mod pipeline;
 pub mod policy;
 pub mod protocol;

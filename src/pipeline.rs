@@ -332,6 +332,9 @@ pub trait World {
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState;
     /// Judges the move of `action` and carries it out (items 4–6).
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance>;
+    /// Appends the step's rows of the objects log ([`crate::objects`]); call it after the
+    /// step's move (the frames still hold the step). A world without frames logs nothing.
+    fn log_objects(&self, _record: &StepRecord, _out: &mut Vec<crate::objects::ObjectRow>) {}
 }
 
 /// What a city decides a step on.

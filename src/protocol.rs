@@ -96,6 +96,10 @@ pub trait Learnable: Serialize + serde::de::DeserializeOwned + Sync + Default {
     fn eval_seeds(&self, density: Density, seed: u64) -> RunSeeds;
     /// The standard city baselines' parameters (None: the world has no detections for them).
     fn standard(&self) -> Option<&StandardCityConfig>;
+    /// The static scene of the objects log (None: the world has no frames to log).
+    fn scene(&self) -> Option<crate::objects::Scene> {
+        None
+    }
 }
 
 /// The [`Learnable`] methods every world's config implements alike: its own `from_toml` and
@@ -325,10 +329,27 @@ pub fn run_one<C: Learnable>(
     vehicle: &mut TablePolicy,
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<(Totals, Vec<StepRecord>)> {
+    run_logged(cfg, rules, key, vehicle, city, None)
+}
+
+/// [`run_one`] that also fills `objects` with the run's objects log when given.
+pub fn run_logged<C: Learnable>(
+    cfg: &C,
+    rules: &Rules,
+    key: &RunKey,
+    vehicle: &mut TablePolicy,
+    city: &mut (dyn CityPolicy + Send),
+    mut objects: Option<&mut Vec<crate::objects::ObjectRow>>,
+) -> Result<(Totals, Vec<StepRecord>)> {
     let mut world = cfg.world(true);
     world.reset(key.density, cfg.eval_seeds(key.density, key.seed))?;
     let mut trace = Vec::new();
-    let totals = run_episode(&mut world, rules, city, vehicle, |r, _| trace.push(*r))?;
+    let totals = run_episode(&mut world, rules, city, vehicle, |r, w| {
+        trace.push(*r);
+        if let Some(out) = objects.as_deref_mut() {
+            w.log_objects(r, out);
+        }
+    })?;
     Ok((totals, trace))
 }
 
@@ -353,6 +374,20 @@ pub fn evaluate<C: Learnable>(
     seeds: &[u64],
     out: &Path,
 ) -> Result<Vec<SummaryRow>> {
+    evaluate_logged(cfg, learned, policies, densities, seeds, out, None)
+}
+
+/// [`evaluate`] that also writes each run's objects log with `scene` beside its trace
+/// ([`crate::objects::write_beside`]) when given.
+pub fn evaluate_logged<C: Learnable>(
+    cfg: &C,
+    learned: Option<&(TablePolicy, TablePolicy)>,
+    policies: &[PolicyKind],
+    densities: &[Density],
+    seeds: &[u64],
+    out: &Path,
+    scene: Option<&crate::objects::Scene>,
+) -> Result<Vec<SummaryRow>> {
     let rules = cfg.rules();
     let names = rules.city_states.names();
     let standard = cfg.standard().map(|s| (s, rules.step_seconds));
@@ -360,9 +395,18 @@ pub fn evaluate<C: Learnable>(
         .par_iter()
         .map(|key| {
             let (mut v, mut c) = pair_of(key.policy, &rules, learned, standard)?;
-            let (totals, trace) = run_one(cfg, &rules, key, &mut v, c.as_mut())?;
+            let mut objects = scene.map(|_| Vec::new());
+            let (totals, trace) =
+                run_logged(cfg, &rules, key, &mut v, c.as_mut(), objects.as_mut())?;
             let rows: Vec<TraceRow> = trace.iter().map(|r| trace_row(&names, r)).collect();
             crate::io::write_csv(&out.join(trace_name(key)), &rows)?;
+            if let (Some(rows), Some(scene)) = (objects, scene) {
+                let log = crate::objects::ObjectsLog {
+                    rows,
+                    scene: scene.clone(),
+                };
+                crate::objects::write_beside(&out.join(trace_name(key)), &log)?;
+            }
             Ok(SummaryRow::of_run(
                 key.policy,
                 key.seed,

@@ -124,6 +124,10 @@ pub struct Eval {
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
+    /// Also write each run's objects log, objects_<trace stem>.csv and .json, beside its
+    /// trace (grid only; see docs/outputs.md).
+    #[arg(long)]
+    pub objects: bool,
 }
 
 impl Eval {
@@ -146,6 +150,7 @@ impl Eval {
             p_exit: &numbers(&self.p_exit),
             seeds: self.seeds.list(),
             out: &self.out,
+            objects: self.objects,
         };
         let rows = match self.world {
             WorldKind::Line => super::eval::run_line(&a)?,
@@ -218,6 +223,10 @@ pub struct Sumo {
     /// line of a red or yellow light.
     #[arg(long)]
     pub signal_blind: bool,
+    /// Also write the objects log, objects_<trace stem>.csv and .json, beside the trace
+    /// (what the city saw, sent and the EV received, per step; see docs/outputs.md).
+    #[arg(long)]
+    pub objects: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -254,6 +263,7 @@ impl Sumo {
             free_space: self.free_space,
             grid_config: self.grid_config,
             signal_blind: self.signal_blind,
+            objects: self.objects,
         })?;
         Ok(SumoReport { row, summary })
     }

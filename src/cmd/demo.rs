@@ -118,6 +118,7 @@ fn world_section(
         seeds: "1..5".parse::<Seeds>()?,
         config: None,
         out: dir.join("eval"),
+        objects: false,
     }
     .run()?;
     let figs = super::plot::run(&dir.join("eval"))?;
@@ -156,7 +157,7 @@ fn sumo_rows(
     for density in ["normal", "dense"] {
         let policies = std::iter::once((policy.to_string_lossy().into_owned(), None))
             .chain(baselines.iter().map(|b| (b.to_string(), config)));
-        for (policy, config) in policies {
+        for (k, (policy, config)) in policies.enumerate() {
             for seed in 1..=5 {
                 let row = super::sumo::run(&SumoArgs {
                     config: scenario.join(format!("{density}.sumocfg")),
@@ -173,6 +174,8 @@ fn sumo_rows(
                     free_space: false,
                     grid_config: config.map(Path::to_path_buf),
                     signal_blind: false,
+                    // The objects log of the pair's first dense run: the animation's source.
+                    objects: k == 0 && seed == 1 && density == "dense",
                 })?;
                 rows.push((density.to_string(), row));
             }

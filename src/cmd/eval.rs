@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::policy::PolicyFile;
-use crate::protocol::{evaluate, Density, Learnable};
+use crate::protocol::{evaluate_logged, Density, Learnable};
 use crate::road::config::LineConfig;
 use crate::world::WorldKind;
 use std::path::Path;
@@ -25,6 +25,8 @@ pub struct EvalArgs<'a> {
     pub seeds: &'a [u64],
     /// Output directory.
     pub out: &'a Path,
+    /// Write each run's objects log beside its trace (`--objects`; frame worlds only).
+    pub objects: bool,
 }
 
 /// Loads a policy file of world `C`: its config and greedy tables.
@@ -78,14 +80,22 @@ pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
             (cfg, Some(pair), all)
         }
     };
+    let scene = cfg.scene().filter(|_| a.objects);
+    if a.objects && scene.is_none() {
+        return Err(Error::input(
+            "--objects",
+            "the cell road has no objects to log (use it with eval grid or goalcom sumo)",
+        ));
+    }
     crate::io::ensure_dir(a.out)?;
-    let rows = evaluate(
+    let rows = evaluate_logged(
         &cfg,
         learned.as_ref(),
         &policies,
         &densities,
         a.seeds,
         a.out,
+        scene.as_ref(),
     )?;
     crate::io::write_csv(&a.out.join("summary.csv"), &rows)?;
     Ok(rows)

@@ -44,6 +44,8 @@ pub struct SumoArgs {
     pub grid_config: Option<PathBuf>,
     /// The EV ignores traffic signals, as in the paper's world (`--signal-blind`).
     pub signal_blind: bool,
+    /// Write the objects log beside the trace (`--objects`, [`crate::objects`]).
+    pub objects: bool,
 }
 
 /// A file the user named must exist.
@@ -217,6 +219,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         sense_radius: 50.0,
         hazard_half_width: None,
         signal_blind: a.signal_blind,
+        objects: a.objects,
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
@@ -225,10 +228,11 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     crate::io::ensure_dir(&a.out)?;
     let names = rules.city_states.names();
     let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(&names, s)).collect();
-    crate::io::write_csv(
-        &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
-        &rows,
-    )?;
+    let trace = a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed));
+    crate::io::write_csv(&trace, &rows)?;
+    if let Some(log) = &run.objects {
+        crate::objects::write_beside(&trace, log)?;
+    }
     write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
 }

@@ -125,6 +125,14 @@ impl World for GridWorld {
             ending: Ending::of(out.terminated, out.truncated),
         })
     }
+
+    fn log_objects(
+        &self,
+        record: &crate::pipeline::StepRecord,
+        out: &mut Vec<crate::objects::ObjectRow>,
+    ) {
+        crate::objects::step_rows(record, &self.frames, &crate::objects::RoadOnly, out);
+    }
 }
 
 impl Resettable for GridWorld {
@@ -162,6 +170,10 @@ impl Learnable for GridConfig {
             world: derive(seed, &[p]),
             channel: derive(seed, &[p, CHANNEL_STREAM]),
         }
+    }
+
+    fn scene(&self) -> Option<crate::objects::Scene> {
+        Some(crate::objects::grid_scene(&self.road))
     }
 
     fn standard(&self) -> Option<&StandardCityConfig> {

@@ -43,7 +43,7 @@ use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, Sensor};
 use crate::frames::Frames;
-use crate::geometry::{Polyline, RoadPoint};
+use crate::geometry::{Polyline, RoadPoint, Xy};
 use crate::grid::config::GridConfig;
 use crate::pipeline::{
     run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
@@ -69,6 +69,8 @@ pub struct Setup {
     pub channel_seed: u64,
     /// The EV ignores traffic signals (the paper's world; default false).
     pub signal_blind: bool,
+    /// Keep the objects log of the run (`--objects`, [`crate::objects`]).
+    pub objects: bool,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter.
@@ -132,14 +134,18 @@ pub fn coverage(path: &Polyline, cameras: &[Camera]) -> Vec<(f64, f64)> {
     spans
 }
 
-/// Stable u64 ids for SUMO's person ids, in order of first sight.
+/// Stable u64 ids for SUMO's person ids, in order of first sight (and back).
 #[derive(Default)]
-struct Ids(HashMap<String, u64>);
+struct Ids(HashMap<String, u64>, Vec<String>);
 
 impl Ids {
     fn get(&mut self, id: &str) -> u64 {
         let next = self.0.len() as u64;
-        *self.0.entry(id.to_string()).or_insert(next)
+        let n = *self.0.entry(id.to_string()).or_insert(next);
+        if n == next {
+            self.1.push(id.to_string());
+        }
+        n
     }
 }
 
@@ -338,6 +344,47 @@ pub struct CosimRun {
     pub sumo_version: String,
     /// Number of cameras found.
     pub cameras: usize,
+    /// The objects log (with `Setup::objects`).
+    pub objects: Option<crate::objects::ObjectsLog>,
+}
+
+/// The world shapes of the EV's path and its crossings (for the objects log's scene).
+struct Shapes {
+    path: Vec<[f64; 2]>,
+    crossings: Vec<Vec<[f64; 2]>>,
+}
+
+impl Shapes {
+    fn of(route: &Route) -> Shapes {
+        let pts = |s: &[(f64, f64)]| s.iter().map(|&(x, y)| [x, y]).collect::<Vec<_>>();
+        Shapes {
+            path: route.lanes.iter().flat_map(|(_, s)| pts(s)).collect(),
+            crossings: route.crossings.iter().map(|c| pts(&c.shape)).collect(),
+        }
+    }
+}
+
+/// The objects log's scene of a run: SUMO's path, cameras, coverage and crossings.
+fn scene_of(world: &SumoWorld, shapes: &Shapes) -> crate::objects::Scene {
+    crate::objects::Scene {
+        world: "sumo".into(),
+        path: shapes.path.clone(),
+        cameras: world
+            .cameras
+            .iter()
+            .map(|c| crate::objects::SceneCamera {
+                id: c.id.clone(),
+                x: Some(c.x),
+                y: Some(c.y),
+                range: Some(c.range),
+                span: None,
+            })
+            .collect(),
+        coverage: world.spans.iter().map(|&(a, b)| [a, b]).collect(),
+        crossings: shapes.crossings.clone(),
+        ev_length: world.scene.body.length,
+        ev_width: world.scene.width,
+    }
 }
 
 /// What SUMO reported about the EV over a run.
@@ -399,6 +446,25 @@ struct SumoWorld<'a> {
     step: u32,
     depart_time: Option<f64>,
     reports: Reports,
+    /// The world positions of this step's hazards and of the EV (for the objects log).
+    places: (Vec<(u64, Xy)>, Xy),
+}
+
+impl crate::objects::Places for SumoWorld<'_> {
+    fn name(&self, id: u64) -> String {
+        match self.scene.ids.1.get(id as usize) {
+            Some(name) => name.clone(),
+            None => "free_space".into(),
+        }
+    }
+
+    fn xy(&self, id: u64) -> Option<(f64, f64)> {
+        self.places.0.iter().find(|p| p.0 == id).map(|p| p.1)
+    }
+
+    fn ev_xy(&self) -> Option<(f64, f64)> {
+        Some(self.places.1)
+    }
 }
 
 impl SumoWorld<'_> {
@@ -411,8 +477,10 @@ impl SumoWorld<'_> {
             frame.objects.clear();
         }
         self.truth.clear();
+        self.places.0.clear();
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
+                self.places.0.push((h.id, (p.x, p.y)));
                 let d = self.scene.detection(&h, Sensor::Truth);
                 self.truth.push(h);
                 f.truth.objects.push(d);
@@ -430,6 +498,7 @@ impl SumoWorld<'_> {
             for p in persons {
                 if in_view.insert(p.id.clone()) {
                     if let Some(h) = self.scene.hazard(p) {
+                        self.places.0.push((h.id, (p.x, p.y)));
                         let d = self.scene.detection(&h, Sensor::Camera(k as u32));
                         f.city.objects.push(d);
                     }
@@ -601,6 +670,7 @@ impl World for SumoWorld<'_> {
             }
         }
         let ego = self.scene.ego(&ev);
+        self.places.1 = (ev.x, ev.y);
         self.zone = self.zone_of((ev.x, ev.y), ego.s);
         self.signals(&ev);
         self.leader_gap = ev.leader_gap;
@@ -680,6 +750,10 @@ impl World for SumoWorld<'_> {
         self.step += 1;
         Ok(advance)
     }
+
+    fn log_objects(&self, record: &StepRecord, out: &mut Vec<crate::objects::ObjectRow>) {
+        crate::objects::step_rows(record, &self.frames, self, out);
+    }
 }
 
 /// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
@@ -741,6 +815,7 @@ pub fn run(
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
+    let shapes = Shapes::of(&route);
     let scene = Scene::new(
         route,
         &setup.ev,
@@ -770,15 +845,25 @@ pub fn run(
         step: 0,
         depart_time: None,
         reports: Reports::default(),
+        places: (Vec::new(), (0.0, 0.0)),
     };
     let mut trace = Vec::new();
+    let mut objects = setup.objects.then(Vec::new);
     let mut vehicle = vehicle.clone();
-    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, _| {
-        trace.push(*r)
+    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, w| {
+        trace.push(*r);
+        if let Some(out) = objects.as_mut() {
+            w.log_objects(r, out);
+        }
     })?;
+    let objects = objects.map(|rows| crate::objects::ObjectsLog {
+        rows,
+        scene: scene_of(&world, &shapes),
+    });
     let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
     bridge.close()?;
     Ok(CosimRun {
+        objects,
         trace,
         arrived: totals.arrived,
         totals,

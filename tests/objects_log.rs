@@ -1,0 +1,163 @@
+//! The objects log (`--objects`) against SUMO's own FCD output (real libsumo) and against the
+//! run's trace, on SUMO and the grid; the flag never changes a run.
+
+mod common;
+
+use common::{fails_one_line, ok, project, rows};
+use std::collections::HashMap;
+use std::path::Path;
+
+type Row = HashMap<String, String>;
+
+fn num(r: &Row, k: &str) -> f64 {
+    r[k].parse()
+        .unwrap_or_else(|_| panic!("{k} = {:?} is not a number", r[k]))
+}
+
+/// (time in centiseconds, id) → (x, y) of every vehicle and person in an FCD file.
+fn fcd(path: &Path) -> HashMap<(i64, String), (f64, f64)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let mut out = HashMap::new();
+    for ts in doc.descendants().filter(|n| n.has_tag_name("timestep")) {
+        let t: f64 = ts.attribute("time").unwrap().parse().unwrap();
+        for o in ts.children().filter(|n| n.is_element()) {
+            let xy = |k| o.attribute(k).unwrap().parse::<f64>().unwrap();
+            let key = (
+                (t * 100.0).round() as i64,
+                o.attribute("id").unwrap().into(),
+            );
+            out.insert(key, (xy("x"), xy("y")));
+        }
+    }
+    out
+}
+
+/// Per step of the trace, the log's counts agree with it: pedestrians sent = `tx_objects`,
+/// delivered = `rx_objects` (free-space reports excluded), seen by a camera =
+/// `pedestrians_in_range`; one `ev` row per step, at the trace's time.
+fn agrees_with_trace(log: &[Row], trace: &[Row]) {
+    assert!(!trace.is_empty());
+    let mut sent_total = 0;
+    for t in trace {
+        let step = &t["step"];
+        let here: Vec<&Row> = log.iter().filter(|r| &r["step"] == step).collect();
+        let evs: Vec<&&Row> = here.iter().filter(|r| r["class"] == "ev").collect();
+        assert_eq!(evs.len(), 1, "step {step}: one ev row");
+        assert_eq!(num(evs[0], "time"), num(t, "time"), "step {step}");
+        let peds = here.iter().filter(|r| r["class"] == "pedestrian");
+        let count = |f: &dyn Fn(&Row) -> bool| peds.clone().filter(|r| f(r)).count().to_string();
+        assert_eq!(
+            count(&|r| r["sent"] == "true"),
+            t["tx_objects"],
+            "step {step}"
+        );
+        assert_eq!(
+            count(&|r| r["received"] == "true"),
+            t["rx_objects"],
+            "step {step}"
+        );
+        assert_eq!(
+            count(&|r| r["sensor"].contains("camera")),
+            t["pedestrians_in_range"],
+            "step {step}"
+        );
+        sent_total += t["tx_objects"].parse::<u32>().unwrap();
+    }
+    assert!(sent_total > 0, "a run that sends nothing checks little");
+}
+
+#[test]
+fn sumo_objects_agree_with_fcd_and_the_trace() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = project().join("sumo/default/dense.sumocfg");
+    let cfg = cfg.to_str().unwrap();
+    let run = |out: &str, objects: bool| {
+        let mut args = vec!["sumo", "-c", cfg, "--seed", "2", "--out", out];
+        if objects {
+            args.push("--objects");
+        }
+        args.extend(["--", "--fcd-output", "fcd.xml"]);
+        ok(d.path(), &args);
+    };
+    run("plain", false);
+    run("o", true);
+    let (a, b) = (d.path().join("plain"), d.path().join("o"));
+    let trace = "trace_optimal_2.csv";
+    assert_eq!(
+        std::fs::read(a.join(trace)).unwrap(),
+        std::fs::read(b.join(trace)).unwrap(),
+        "--objects changed the run"
+    );
+    assert!(!a.join("objects_optimal_2.csv").exists());
+    let log = rows(&b.join("objects_optimal_2.csv"));
+    agrees_with_trace(&log, &rows(&b.join(trace)));
+    // Every position is SUMO's own at that time label (FCD rounds to 0.01 m).
+    let truth = fcd(&d.path().join("fcd.xml"));
+    let mut checked = 0;
+    for r in log.iter().filter(|r| !r["x"].is_empty()) {
+        let id = if r["class"] == "ev" { "ev" } else { &r["id"] };
+        let key = ((num(r, "time") * 100.0).round() as i64, id.to_string());
+        let (x, y) = truth[&key];
+        assert!(
+            (num(r, "x") - x).abs() <= 0.006 && (num(r, "y") - y).abs() <= 0.006,
+            "{r:?} vs FCD ({x}, {y})"
+        );
+        checked += 1;
+    }
+    assert!(checked > log.len() / 2, "{checked} of {}", log.len());
+    let scene: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(b.join("objects_optimal_2.json")).unwrap())
+            .unwrap();
+    assert_eq!(scene["world"], "sumo");
+    assert_eq!(scene["cameras"].as_array().unwrap().len(), 2);
+    // The crossings of the EV's path are SUMO's crossing lanes: each spans the path.
+    let crossings = scene["crossings"].as_array().unwrap();
+    assert!(!crossings.is_empty());
+    for c in crossings {
+        let ys: Vec<f64> = c
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p[1].as_f64().unwrap())
+            .collect();
+        assert!(
+            ys.iter().any(|&y| y > 0.0) && ys.iter().any(|&y| y < 0.0),
+            "{c}"
+        );
+    }
+}
+
+#[test]
+fn grid_objects_agree_with_the_trace_and_leave_the_run_alone() {
+    let d = tempfile::tempdir().unwrap();
+    let eval = ["eval", "grid", "--policy", "full", "--seeds", "3", "--out"];
+    ok(d.path(), &[&eval[..], &["plain"]].concat());
+    ok(d.path(), &[&eval[..], &["o", "--objects"]].concat());
+    let (a, b) = (d.path().join("plain"), d.path().join("o"));
+    for p in ["0.35", "0.45"] {
+        let trace = format!("trace_full_{p}_3.csv");
+        assert_eq!(
+            std::fs::read(a.join(&trace)).unwrap(),
+            std::fs::read(b.join(&trace)).unwrap()
+        );
+        assert_eq!(
+            std::fs::read(a.join("summary.csv")).unwrap(),
+            std::fs::read(b.join("summary.csv")).unwrap()
+        );
+        let log = rows(&b.join(format!("objects_full_{p}_3.csv")));
+        agrees_with_trace(&log, &rows(&b.join(&trace)));
+        assert!(b.join(format!("objects_full_{p}_3.json")).is_file());
+    }
+    let line = [
+        "eval",
+        "line",
+        "--policy",
+        "full",
+        "--out",
+        "l",
+        "--objects",
+    ];
+    fails_one_line(d.path(), &line, &["--objects", "cell road"]);
+    assert!(!d.path().join("l").exists());
+}
