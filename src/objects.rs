@@ -186,6 +186,8 @@ pub struct Scene {
     pub coverage: Vec<[f64; 2]>,
     /// Crossings of the path: world polylines (SUMO) or `[s, d]` segments (grid crosswalks).
     pub crossings: Vec<Vec<[f64; 2]>>,
+    /// Width of the road the EV drives (m; SUMO: its first lane's; grid: the carriageway).
+    pub road_width: f64,
     /// Body of the EV (m).
     pub ev_length: f64,
     /// Body of the EV (m).
@@ -221,6 +223,7 @@ pub fn grid_scene(r: &crate::grid::config::GridRoadConfig) -> Scene {
             .iter()
             .map(|&s| vec![[s, -half], [s, half]])
             .collect(),
+        road_width: r.road_width,
         ev_length: r.ev_length,
         ev_width: r.ev_width,
     }

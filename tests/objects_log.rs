@@ -161,3 +161,94 @@ fn grid_objects_agree_with_the_trace_and_leave_the_run_alone() {
     fails_one_line(d.path(), &line, &["--objects", "cell road"]);
     assert!(!d.path().join("l").exists());
 }
+
+/// The first `steps` steps of a run's objects log (and its scene and trace) as run `short`.
+fn prefix(from: &Path, stem: &str, to: &Path, steps: u32) {
+    let cut = |name: String, out: &str| {
+        let text = std::fs::read_to_string(from.join(name)).unwrap();
+        let kept: Vec<&str> = text
+            .lines()
+            .enumerate()
+            .filter(|(i, l)| {
+                *i == 0 || l.split(',').next().unwrap().parse::<u32>().unwrap() < steps
+            })
+            .map(|(_, l)| l)
+            .collect();
+        std::fs::write(to.join(out), kept.join("\n") + "\n").unwrap();
+    };
+    cut(format!("objects_{stem}.csv"), "objects_short.csv");
+    cut(format!("trace_{stem}.csv"), "trace_short.csv");
+    std::fs::copy(
+        from.join(format!("objects_{stem}.json")),
+        to.join("objects_short.json"),
+    )
+    .unwrap();
+}
+
+/// The number of images in a GIF (walks its blocks: GIF89a, extensions, image descriptors).
+fn gif_images(g: &[u8]) -> usize {
+    let skip_sub_blocks = |mut i: usize| {
+        while g[i] != 0 {
+            i += g[i] as usize + 1;
+        }
+        i + 1
+    };
+    let table = |flags: u8| {
+        if flags & 0x80 != 0 {
+            3 << ((flags & 7) + 1)
+        } else {
+            0
+        }
+    };
+    let mut i = 13 + table(g[10]);
+    let mut images = 0;
+    loop {
+        match g[i] {
+            0x21 => i = skip_sub_blocks(i + 2),
+            0x2c => {
+                images += 1;
+                i = skip_sub_blocks(i + 10 + table(g[i + 9]) + 1);
+            }
+            0x3b => return images,
+            b => panic!("not a GIF block: {b:#x} at {i}"),
+        }
+    }
+}
+
+#[test]
+fn plot_animate_draws_a_deterministic_gif_of_a_sumo_run() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = project().join("sumo/default/dense.sumocfg");
+    let args = ["sumo", "-c", cfg.to_str().unwrap(), "--policy", "full"];
+    ok(
+        d.path(),
+        &[&args[..], &["--objects", "--out", "o"]].concat(),
+    );
+    // 12 steps keep the test short; the whole run is the same drawing, longer.
+    prefix(&d.path().join("o"), "full_1", d.path(), 12);
+    // Beside the log by default, or where --out says: the same bytes from the same log.
+    ok(d.path(), &["plot", "--animate", "objects_short.csv"]);
+    ok(
+        d.path(),
+        &["plot", "--animate", "objects_short.csv", "--out", "b.gif"],
+    );
+    let a = std::fs::read(d.path().join("objects_short.gif")).unwrap();
+    let b = std::fs::read(d.path().join("b.gif")).unwrap();
+    assert_eq!(a, b, "same log, same bytes");
+    assert!(a.starts_with(b"GIF89a"), "not a GIF");
+    let width = u16::from_le_bytes([a[6], a[7]]);
+    assert!((400..=2000).contains(&width), "{width} px wide");
+    // An animation: more than one image (Pillow merges identical consecutive frames).
+    let frames = gif_images(&a);
+    assert!(frames > 1, "{frames} frames");
+    fails_one_line(
+        d.path(),
+        &["plot", "--animate", "trace_short.csv"],
+        &["trace_short.csv", "not an objects log"],
+    );
+    fails_one_line(
+        d.path(),
+        &["plot", "--animate", "nope.csv"],
+        &["--animate", "nope.csv"],
+    );
+}

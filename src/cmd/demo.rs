@@ -253,6 +253,8 @@ pub fn run(out: &Path) -> Result<String> {
         (&policy("grid"), None),
         &["optimal", "full", "silent"],
     )?;
+    // The animation of the learned pair's first dense run (docs/outputs.md, objects log).
+    super::plot::animate_dir(&out.join("sumo").join("dense"))?;
     let variant_rows = sumo_rows(
         &out.join("sumo-reproduce"),
         &scenario,

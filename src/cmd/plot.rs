@@ -32,10 +32,17 @@ pub struct PlotOptions {
 #[derive(clap::Args)]
 pub struct PlotArgs {
     /// Output directory of `goalcom eval` (or a parent of several, e.g. one per density).
-    pub dir: PathBuf,
-    /// Where the PNGs go (default: DIR/figures).
+    #[arg(required_unless_present = "animate")]
+    pub dir: Option<PathBuf>,
+    /// Where the PNGs go (default: DIR/figures); with --animate, the GIF (default:
+    /// objects_<stem>.gif beside the log).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Animate one run instead: its objects log objects_<stem>.csv (of `goalcom sumo
+    /// --objects` or `eval grid --objects`; the .json scene and trace_<stem>.csv beside it)
+    /// becomes a GIF of the road from above (python/animate.py).
+    #[arg(long, value_name = "OBJECTS_CSV", conflicts_with_all = ["dir", "range", "dmin"])]
+    pub animate: Option<PathBuf>,
     /// City range A,B in position units (default: line 2000,7500; grid and SUMO 60,180).
     #[arg(long, num_args = 2, value_delimiter = ',')]
     pub range: Option<Vec<f64>>,
@@ -47,6 +54,10 @@ pub struct PlotArgs {
 impl PlotArgs {
     /// Draws the figures and reports the files written.
     pub fn run(self) -> Result<Written> {
+        if let Some(objects) = &self.animate {
+            return animate(objects, self.out.as_deref()).map(|gif| Written(vec![gif]));
+        }
+        let dir = self.dir.unwrap_or_default(); // clap requires it without --animate
         let range = match self.range.as_deref() {
             Some(&[a, b]) => Some((a, b)),
             _ => None,
@@ -56,7 +67,7 @@ impl PlotArgs {
             range,
             d_min: self.dmin,
         };
-        run_with(&self.dir, &options).map(Written)
+        run_with(&dir, &options).map(Written)
     }
 }
 
@@ -119,21 +130,67 @@ pub fn channel(csv: &Path, out: &Path) -> Result<PathBuf> {
     })
 }
 
+/// The animation script, relative to the project root.
+pub const ANIMATE: &str = "python/animate.py";
+
+/// Animates one run from its objects log (`python/animate.py OBJECTS [--out GIF]`) into `out`
+/// (default: `objects_<stem>.gif` beside the log); returns the GIF written.
+pub fn animate(objects: &Path, out: Option<&Path>) -> Result<PathBuf> {
+    if !objects.is_file() {
+        return Err(Error::input(
+            format!("--animate {}", objects.display()),
+            "no such file (an objects_<stem>.csv of `goalcom sumo --objects`)",
+        ));
+    }
+    let mut args: Vec<OsString> = vec![objects.into()];
+    if let Some(out) = out {
+        args.push("--out".into());
+        args.push(out.into());
+    }
+    let written = run_script(ANIMATE, &args, objects)?;
+    written.into_iter().next().ok_or_else(|| {
+        Error::input(
+            CONTEXT,
+            format!("{ANIMATE} {} wrote no animation", objects.display()),
+        )
+    })
+}
+
+/// Animates every objects log (`objects_*.csv`) in `dir`, in name order; returns the GIFs.
+pub fn animate_dir(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut logs: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir, e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("objects_") && n.ends_with(".csv"))
+        })
+        .collect();
+    logs.sort();
+    logs.iter().map(|p| animate(p, None)).collect()
+}
+
 /// Runs `python/plot.py args…` with the venv's Python; `input` names what is plotted in a
 /// crash's error line. Returns the paths of the script's `wrote <path>` lines.
 fn script(args: &[OsString], input: &Path) -> Result<Vec<PathBuf>> {
+    run_script(SCRIPT, args, input)
+}
+
+/// Runs the project script `name` (`python/…`) with `args`, as [`script`] does.
+fn run_script(name: &str, args: &[OsString], input: &Path) -> Result<Vec<PathBuf>> {
     let search = Search::from_env();
     let Some(root) = search.project_root.clone() else {
         return Err(Error::input(
             CONTEXT,
             format!(
-                "cannot find {SCRIPT}: no goalcom checkout at or above the current directory, \
+                "cannot find {name}: no goalcom checkout at or above the current directory, \
                  nor at {}",
                 env!("CARGO_MANIFEST_DIR")
             ),
         ));
     };
-    let script = root.join(SCRIPT);
+    let script = root.join(name);
     if !script.is_file() {
         return Err(Error::input(
             CONTEXT,
@@ -151,14 +208,15 @@ fn script(args: &[OsString], input: &Path) -> Result<Vec<PathBuf>> {
         .map_err(|e| Error::input(CONTEXT, format!("cannot run {} ({e})", python.display())))?;
     let stderr = String::from_utf8_lossy(&out.stderr);
     if !out.status.success() {
-        // plot.py reports an input problem on one line `plot.py: <problem>` (exit code 2); a
+        // The script reports an input problem on one line `plot.py: <problem>` (exit code 2); a
         // crash ends with the traceback's last line. Either way the last line says what broke.
         let last = stderr
             .lines()
             .map(str::trim)
             .rfind(|l| !l.is_empty())
             .unwrap_or("no output");
-        let problem = match (out.status.code(), last.strip_prefix("plot.py: ")) {
+        let prefix = format!("{}: ", name.rsplit('/').next().unwrap_or(name));
+        let problem = match (out.status.code(), last.strip_prefix(prefix.as_str())) {
             (Some(2), Some(p)) => p.strip_prefix("error: ").unwrap_or(p).to_string(),
             _ => format!(
                 "{} {} {} failed ({}): {last}",

@@ -350,6 +350,7 @@ pub struct CosimRun {
 
 /// The world shapes of the EV's path and its crossings (for the objects log's scene).
 struct Shapes {
+    lane_width: f64,
     path: Vec<[f64; 2]>,
     crossings: Vec<Vec<[f64; 2]>>,
 }
@@ -358,6 +359,7 @@ impl Shapes {
     fn of(route: &Route) -> Shapes {
         let pts = |s: &[(f64, f64)]| s.iter().map(|&(x, y)| [x, y]).collect::<Vec<_>>();
         Shapes {
+            lane_width: route.lane_width,
             path: route.lanes.iter().flat_map(|(_, s)| pts(s)).collect(),
             crossings: route.crossings.iter().map(|c| pts(&c.shape)).collect(),
         }
@@ -382,6 +384,7 @@ fn scene_of(world: &SumoWorld, shapes: &Shapes) -> crate::objects::Scene {
             .collect(),
         coverage: world.spans.iter().map(|&(a, b)| [a, b]).collect(),
         crossings: shapes.crossings.clone(),
+        road_width: shapes.lane_width,
         ev_length: world.scene.body.length,
         ev_width: world.scene.width,
     }
