@@ -158,6 +158,66 @@ pub fn step_rows(r: &StepRecord, frames: &Frames, places: &dyn Places, out: &mut
     }
 }
 
+/// What happened to an object this step, the most telling first: delivered to the EV, sent
+/// by the city, seen by a sensor, or in the ground truth only (the colours of the animation
+/// and of sumo-gui).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// Only the ground truth has it.
+    Unseen,
+    /// A camera or the onboard sensor saw it.
+    Seen,
+    /// The city's message carried it.
+    Sent,
+    /// The channel delivered it to the EV.
+    Received,
+}
+
+impl Status {
+    /// Its colour (Okabe-Ito, colour-blind safe; `python/animate.py` uses the same).
+    pub fn rgba(self) -> [u8; 4] {
+        match self {
+            Status::Unseen => [187, 187, 187, 255],
+            Status::Seen => [0, 114, 178, 255],
+            Status::Sent => [230, 159, 0, 255],
+            Status::Received => [0, 158, 115, 255],
+        }
+    }
+}
+
+/// The colour of the EV in a Table 1 state (as in `python/animate.py`).
+pub fn state_rgba(s: crate::domain::VehicleState) -> [u8; 4] {
+    use crate::domain::VehicleState::*;
+    match s {
+        S0 => [86, 180, 233, 255],
+        S1 => [213, 94, 0, 255],
+        S2 => [240, 228, 66, 255],
+        S3 => [204, 121, 167, 255],
+    }
+}
+
+/// The pedestrians of `frames` (truth, seen, sent or delivered) and what happened to each.
+pub fn statuses(frames: &Frames) -> Vec<(u64, Status)> {
+    let mut out: Vec<(u64, Status)> = Vec::new();
+    let ped = |o: &&Detection| o.class == ObjectClass::Pedestrian;
+    let groups: [(&[Detection], Status); 5] = [
+        (&frames.truth.objects, Status::Unseen),
+        (&frames.city.objects, Status::Seen),
+        (&frames.onboard.objects, Status::Seen),
+        (&frames.message, Status::Sent),
+        (&frames.received, Status::Received),
+    ];
+    for (objects, status) in groups {
+        for o in objects.iter().filter(ped) {
+            match out.iter_mut().find(|e| e.0 == o.id) {
+                Some(e) => e.1 = e.1.max(status),
+                None => out.push((o.id, status)),
+            }
+        }
+    }
+    out
+}
+
 /// A camera of the scene: SUMO's camera POI (world coordinates) or a grid camera's span.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SceneCamera {

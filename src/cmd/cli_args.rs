@@ -227,6 +227,13 @@ pub struct Sumo {
     /// (what the city saw, sent and the EV received, per step; see docs/outputs.md).
     #[arg(long)]
     pub objects: bool,
+    /// With --gui: SUMO's own screenshot of the view (gui.screenshot) into this PNG at
+    /// --screenshot-at.
+    #[arg(long, requires_all = ["gui", "screenshot_at"])]
+    pub screenshot: Option<PathBuf>,
+    /// SUMO time (s) of --screenshot: the first step at or after it.
+    #[arg(long, requires = "screenshot", value_name = "SECONDS")]
+    pub screenshot_at: Option<Delay>,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -264,6 +271,7 @@ impl Sumo {
             grid_config: self.grid_config,
             signal_blind: self.signal_blind,
             objects: self.objects,
+            screenshot: self.screenshot.zip(self.screenshot_at.map(f64::from)),
         })?;
         Ok(SumoReport { row, summary })
     }

@@ -176,6 +176,7 @@ fn sumo_rows(
                     signal_blind: false,
                     // The objects log of the pair's first dense run: the animation's source.
                     objects: k == 0 && seed == 1 && density == "dense",
+                    screenshot: None,
                 })?;
                 rows.push((density.to_string(), row));
             }

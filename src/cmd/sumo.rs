@@ -46,6 +46,9 @@ pub struct SumoArgs {
     pub signal_blind: bool,
     /// Write the objects log beside the trace (`--objects`, [`crate::objects`]).
     pub objects: bool,
+    /// sumo-gui: SUMO's own screenshot into this file at this SUMO time (s) (`--screenshot`,
+    /// `--screenshot-at`).
+    pub screenshot: Option<(PathBuf, f64)>,
 }
 
 /// A file the user named must exist.
@@ -220,6 +223,10 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         hazard_half_width: None,
         signal_blind: a.signal_blind,
         objects: a.objects,
+        screenshot: a.screenshot.as_ref().map(|(p, t)| {
+            let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
+            (p.to_string_lossy().into_owned(), *t)
+        }),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;

@@ -270,3 +270,36 @@ class Session:
             "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
             "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
         }
+
+    # sumo-gui drawing (`goalcom sumo --gui` only): what the city knows and sends, in colour.
+
+    def gui_setup(self, cameras, zoom):
+        """cameras: [(id, x, y, range)]: each camera's coverage as a translucent polygon (type
+        goalcom_camera); the view follows the EV at `zoom` (sumo-gui's percent)."""
+        S = self.S
+        for cid, x, y, r in cameras:
+            shape = [(x + r * math.cos(2 * math.pi * k / 48), y + r * math.sin(2 * math.pi * k / 48))
+                     for k in range(48)]
+            S.polygon.add("coverage_" + cid, shape, (0, 114, 178, 70), fill=True,
+                          polygonType="goalcom_camera", layer=-1)
+        S.gui.trackVehicle("View #0", self.ev)
+        S.gui.setZoom("View #0", zoom)
+        self.painted = set()
+
+    def gui_paint(self, persons, ev_rgba):
+        """persons: [(SUMO person id, rgba)] of this step; a person painted at an earlier step and
+        not now turns grey (unseen); the EV gets ev_rgba."""
+        S = self.S
+        now = set()
+        for pid, rgba in persons:
+            S.person.setColor(pid, rgba)
+            now.add(pid)
+        alive = set(S.person.getIDList())
+        for pid in (self.painted - now) & alive:
+            S.person.setColor(pid, (187, 187, 187, 255))
+        self.painted = now
+        S.vehicle.setColor(self.ev, ev_rgba)
+
+    def gui_screenshot(self, path):
+        """SUMO's own screenshot of the main view, taken at the end of the next step."""
+        self.S.gui.screenshot("View #0", path)

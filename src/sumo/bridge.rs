@@ -205,6 +205,26 @@ impl Bridge {
         self.sim.step_with(Some(speed))
     }
 
+    /// sumo-gui only: draws each camera's coverage (`(id, x, y, range)`) as a polygon and
+    /// follows the EV at `zoom` (percent).
+    pub fn gui_setup(&self, cameras: &[(String, f64, f64, f64)], zoom: f64) -> Result<()> {
+        let f = self.sim.handle("gui_setup")?;
+        self.sim.run_handle(&f, (cameras.to_vec(), zoom))
+    }
+
+    /// sumo-gui only: colours this step's persons (`(SUMO id, rgba)`) and the EV.
+    pub fn gui_paint(&self, persons: Vec<(String, [u8; 4])>, ev: [u8; 4]) -> Result<()> {
+        let f = self.sim.handle("gui_paint")?;
+        self.sim.run_handle(&f, (persons, ev))
+    }
+
+    /// sumo-gui only: SUMO's own screenshot of the view into `path`, at the end of the next
+    /// step.
+    pub fn gui_screenshot(&self, path: &str) -> Result<()> {
+        let f = self.sim.handle("gui_screenshot")?;
+        self.sim.run_handle(&f, (path,))
+    }
+
     /// Closes SUMO, reporting a failure.
     pub fn close(self) -> Result<()> {
         self.sim.close()

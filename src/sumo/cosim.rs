@@ -71,6 +71,8 @@ pub struct Setup {
     pub signal_blind: bool,
     /// Keep the objects log of the run (`--objects`, [`crate::objects`]).
     pub objects: bool,
+    /// sumo-gui only: SUMO's own screenshot of the view into this file at this SUMO time (s).
+    pub screenshot: Option<(String, f64)>,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter.
@@ -412,6 +414,9 @@ const CLEAR_GAP: f64 = 0.0;
 /// network must decide as the original does, not by the last bit of a float.
 const TOUCH: f64 = 0.01;
 
+/// sumo-gui's zoom (percent) while it follows the EV.
+const GUI_ZOOM: f64 = 600.0;
+
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
 
@@ -451,6 +456,30 @@ struct SumoWorld<'a> {
     reports: Reports,
     /// The world positions of this step's hazards and of the EV (for the objects log).
     places: (Vec<(u64, Xy)>, Xy),
+    /// sumo-gui: colour persons and the EV every step (and the screenshot still to take).
+    gui: Option<Option<(String, f64)>>,
+    /// The vehicle's state this step (sumo-gui colours the EV by it).
+    state: VehicleState,
+}
+
+impl SumoWorld<'_> {
+    /// sumo-gui: colours this step's persons by what the city knows and sent and the EV by its
+    /// state, before SUMO advances; requests the screenshot once its time has come.
+    fn paint(&mut self) -> Result<()> {
+        use crate::objects::{self, Places};
+        let persons = objects::statuses(&self.frames)
+            .into_iter()
+            .map(|(id, s)| (self.name(id), s.rgba()))
+            .collect();
+        self.bridge
+            .gui_paint(persons, objects::state_rgba(self.state))?;
+        if let Some(shot) = self.gui.as_mut() {
+            if let Some((path, _)) = shot.take_if(|(_, at)| self.label + 1e-9 >= *at) {
+                self.bridge.gui_screenshot(&path)?;
+            }
+        }
+        Ok(())
+    }
 }
 
 impl crate::objects::Places for SumoWorld<'_> {
@@ -707,12 +736,16 @@ impl World for SumoWorld<'_> {
     }
 
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
-        self.frames.vehicle_state(rules)
+        self.state = self.frames.vehicle_state(rules);
+        self.state
     }
 
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let command = self.command(action, rules); // m/s
         let judgement = self.judge(command * self.step_seconds, rules);
+        if self.gui.is_some() {
+            self.paint()?;
+        }
         let Stepped {
             ev_arrived: done,
             collisions,
@@ -826,6 +859,14 @@ pub fn run(
         cfg.road.step_seconds,
     )?;
     let spans = coverage(&scene.path, &cameras);
+    let gui = matches!(setup.backend, Backend::Traci { gui: true });
+    if gui {
+        let discs: Vec<_> = cameras
+            .iter()
+            .map(|c| (c.id.clone(), c.x, c.y, c.range))
+            .collect();
+        bridge.gui_setup(&discs, GUI_ZOOM)?;
+    }
     let mut world = SumoWorld {
         bridge: &mut bridge,
         scene,
@@ -849,6 +890,8 @@ pub fn run(
         depart_time: None,
         reports: Reports::default(),
         places: (Vec::new(), (0.0, 0.0)),
+        gui: gui.then(|| setup.screenshot.clone()),
+        state: VehicleState::S0,
     };
     let mut trace = Vec::new();
     let mut objects = setup.objects.then(Vec::new);
