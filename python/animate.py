@@ -193,103 +193,116 @@ def legend(fig):
                bbox_to_anchor=(0.5, 0.0))
 
 
-def animate(path, out, fps, max_frames):
-    scene, trace, steps = load(path)
-    world = scene["world"]
-    fig = plt.figure(figsize=(9.6, 6.0))
-    over = fig.add_axes([0.04, 0.64, 0.92, 0.22])
-    zoom = fig.add_axes([0.04, 0.14, 0.92, 0.46])
-    x0, x1, y0, y1 = bounds(scene)
-    fit(over, (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2, (y1 - y0) / 2)
-    fit(zoom, 0.0, 0.0, ZOOM, 1.0)
-    for ax in (over, zoom):
-        draw_scene(ax, scene)
-        ax.set_xticks([])
-        ax.set_yticks([])
-    over.set_title("the whole route", fontsize=8, loc="left", pad=2)
-    zoom.set_title(f"{2 * ZOOM:.0f} m around the EV (labels: id, and when the city first sent it)",
-                   fontsize=8, loc="left", pad=2)
-    legend(fig)
-    clock = fig.text(0.04, 0.95, "", fontsize=10, family="monospace", va="center")
-    news = fig.text(0.04, 0.91, "", fontsize=8, family="monospace", va="center")
-    dynamic = []
-    groups = frames_of(steps, max_frames)
-    state = {"angle": None, "prev": None, "bytes": 0, "counted": set(), "first_sent": {}}
-    path0 = scene["path"]
-    state["angle"] = math.atan2(path0[-1][1] - path0[0][1], path0[-1][0] - path0[0][0])
+class Animation:
+    """The figure of one run and the drawing of each of its frames."""
 
-    def draw(group):
-        for a in dynamic:
-            a.remove()
-        dynamic.clear()
+    def __init__(self, scene, trace, steps):
+        self.scene, self.trace, self.steps = scene, trace, steps
+        self.world = scene["world"]
+        fig = self.fig = plt.figure(figsize=(9.6, 6.0))
+        self.over = fig.add_axes([0.04, 0.64, 0.92, 0.22])
+        self.zoom = fig.add_axes([0.04, 0.14, 0.92, 0.46])
+        x0, x1, y0, y1 = bounds(scene)
+        fit(self.over, (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2, (y1 - y0) / 2)
+        fit(self.zoom, 0.0, 0.0, ZOOM, 1.0)
+        for ax in (self.over, self.zoom):
+            draw_scene(ax, scene)
+            ax.set_xticks([])
+            ax.set_yticks([])
+        self.over.set_title("the whole route", fontsize=8, loc="left", pad=2)
+        self.zoom.set_title(f"{2 * ZOOM:.0f} m around the EV (labels: id, and when the city first "
+                            "sent it)", fontsize=8, loc="left", pad=2)
+        legend(fig)
+        self.clock = fig.text(0.04, 0.95, "", fontsize=10, family="monospace", va="center")
+        self.news = fig.text(0.04, 0.91, "", fontsize=8, family="monospace", va="center")
+        self.dynamic = []
+        path = scene["path"]
+        self.angle = math.atan2(path[-1][1] - path[0][1], path[-1][0] - path[0][0])
+        self.prev, self.bytes, self.first_sent = None, 0, {}
+
+    def events(self, group):
+        """Reports of the steps in `group`: id -> "received" or "sent"; counts their bytes."""
         events = {}
         for st in group:
-            if st not in state["counted"]:
-                state["counted"].add(st)
-                state["bytes"] += int(trace.get(st, {}).get("tx_bytes") or 0)
-            for r in steps[st]:
-                if r["class"] == "pedestrian" and r["sent"] == "true":
-                    state["first_sent"].setdefault(r["id"], float(r["time"]))
-                if r["class"] == "pedestrian":
-                    if r["received"] == "true":
-                        events[r["id"]] = "received"
-                    elif r["sent"] == "true" and events.get(r["id"]) != "received":
-                        events[r["id"]] = "sent"
-        st = group[-1]
-        rows = steps[st]
-        ev = next((r for r in rows if r["class"] == "ev"), None)
-        front = place(ev, world) if ev else None
-        state["angle"] = heading(state["prev"], front, state["angle"])
-        state["prev"] = front
-        t = trace.get(st, {})
-        s_state = t.get("state", "S0")
-        if front is not None:
-            for ax in (over, zoom):
-                poly = Polygon(ev_corners(front, state["angle"], scene["ev_length"],
-                                          scene["ev_width"]), closed=True,
-                               facecolor=EV_STATE.get(s_state, "black"), edgecolor="black",
-                               linewidth=0.8, zorder=6)
-                ax.add_patch(poly)
-                dynamic.append(poly)
-            fit(zoom, front[0], front[1], ZOOM, 1.0)
-        sent_ids, recv_ids = [], []
-        labelled = 0
+            self.bytes += int(self.trace.get(st, {}).get("tx_bytes") or 0)
+            for r in self.steps[st]:
+                if r["class"] != "pedestrian":
+                    continue
+                if r["sent"] == "true":
+                    self.first_sent.setdefault(r["id"], float(r["time"]))
+                if r["received"] == "true":
+                    events[r["id"]] = "received"
+                elif r["sent"] == "true" and events.get(r["id"]) != "received":
+                    events[r["id"]] = "sent"
+        return events
+
+    def ev(self, row, state):
+        """Draws the EV (front at the row's position, heading from its last move)."""
+        front = place(row, self.world) if row else None
+        self.angle = heading(self.prev, front, self.angle)
+        self.prev = front
+        if front is None:
+            return None
+        corners = ev_corners(front, self.angle, self.scene["ev_length"], self.scene["ev_width"])
+        for ax in (self.over, self.zoom):
+            poly = Polygon(corners, closed=True, facecolor=EV_STATE.get(state, "black"),
+                           edgecolor="black", linewidth=0.8, zorder=6)
+            ax.add_patch(poly)
+            self.dynamic.append(poly)
+        fit(self.zoom, front[0], front[1], ZOOM, 1.0)
+        return front
+
+    def persons(self, rows, events, front):
+        """Draws the step's pedestrians; returns the ids sent and received."""
+        sent, received, labelled = [], [], 0
         for r in rows:
-            if r["class"] != "pedestrian":
-                continue
-            at = place(r, world)
+            at = place(r, self.world) if r["class"] == "pedestrian" else None
             if at is None:
                 continue
             how = status(r, events)
-            if how == "sent":
-                sent_ids.append(r["id"])
-            elif how == "received":
-                recv_ids.append(r["id"])
-            for ax, size in ((over, 3.5), (zoom, 7)):
+            {"sent": sent, "received": received}.get(how, []).append(r["id"])
+            for ax, size in ((self.over, 3.5), (self.zoom, 7)):
                 (m,) = ax.plot([at[0]], [at[1]], marker="o", linestyle="", markersize=size,
                                color=PERSON[how], markeredgecolor="black",
                                markeredgewidth=0.4, zorder=5)
-                dynamic.append(m)
+                self.dynamic.append(m)
             if front is None or abs(at[0] - front[0]) < ZOOM and abs(at[1] - front[1]) < ZOOM:
-                when = state["first_sent"].get(r["id"])
+                when = self.first_sent.get(r["id"])
                 text = r["id"] if when is None else f"{r['id']} (sent {when:.0f} s)"
                 labelled += 1
-                lab = zoom.annotate(text, at, xytext=(4, 4 if labelled % 2 else -11),
-                                    textcoords="offset points",
-                                    fontsize=6.5, color="0.15", zorder=7, clip_on=True)
-                dynamic.append(lab)
-        time = float(ev["time"]) if ev else float(rows[0]["time"])
-        city = t.get("city_action", "")
-        clock.set_text(f"t = {time:7.1f} s   step {st:4d}   EV {s_state} {t.get('action', ''):5s}"
-                       f"   city: {city:7s}   bytes sent so far: {state['bytes']}")
-        news.set_text(f"sent: {', '.join(sent_ids) or '-'}    received: {', '.join(recv_ids) or '-'}"[:150])
+                self.dynamic.append(self.zoom.annotate(
+                    text, at, xytext=(4, 4 if labelled % 2 else -11), textcoords="offset points",
+                    fontsize=6.5, color="0.15", zorder=7, clip_on=True))
+        return sent, received
 
+    def draw(self, group):
+        """One frame: the last step of `group`, with the reports of all its steps."""
+        for a in self.dynamic:
+            a.remove()
+        self.dynamic.clear()
+        events = self.events(group)
+        st = group[-1]
+        rows, t = self.steps[st], self.trace.get(group[-1], {})
+        ev = next((r for r in rows if r["class"] == "ev"), None)
+        state = t.get("state", "S0")
+        front = self.ev(ev, state)
+        sent, received = self.persons(rows, events, front)
+        time = float((ev or rows[0])["time"])
+        self.clock.set_text(f"t = {time:7.1f} s   step {st:4d}   EV {state} {t.get('action', ''):5s}"
+                            f"   city: {t.get('city_action', ''):7s}   bytes sent so far: {self.bytes}")
+        self.news.set_text(f"sent: {', '.join(sent) or '-'}    "
+                           f"received: {', '.join(received) or '-'}"[:150])
+
+
+def animate(path, out, fps, max_frames):
+    scene, trace, steps = load(path)
+    anim = Animation(scene, trace, steps)
     writer = PillowWriter(fps=fps)
-    with writer.saving(fig, out, DPI):
-        for group in groups:
-            draw(group)
+    with writer.saving(anim.fig, out, DPI):
+        for group in frames_of(steps, max_frames):
+            anim.draw(group)
             writer.grab_frame()
-    plt.close(fig)
+    plt.close(anim.fig)
 
 
 def main(argv):

@@ -374,17 +374,15 @@ pub fn evaluate<C: Learnable>(
     seeds: &[u64],
     out: &Path,
 ) -> Result<Vec<SummaryRow>> {
-    evaluate_logged(cfg, learned, policies, densities, seeds, out, None)
+    evaluate_logged(cfg, learned, (policies, densities, seeds), out, None)
 }
 
-/// [`evaluate`] that also writes each run's objects log with `scene` beside its trace
-/// ([`crate::objects::write_beside`]) when given.
+/// [`evaluate`] (of every policy × density × seed) that also writes each run's objects log
+/// with `scene` beside its trace ([`crate::objects::write_beside`]) when given.
 pub fn evaluate_logged<C: Learnable>(
     cfg: &C,
     learned: Option<&(TablePolicy, TablePolicy)>,
-    policies: &[PolicyKind],
-    densities: &[Density],
-    seeds: &[u64],
+    (policies, densities, seeds): (&[PolicyKind], &[Density], &[u64]),
     out: &Path,
     scene: Option<&crate::objects::Scene>,
 ) -> Result<Vec<SummaryRow>> {

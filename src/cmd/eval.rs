@@ -91,9 +91,7 @@ pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
     let rows = evaluate_logged(
         &cfg,
         learned.as_ref(),
-        &policies,
-        &densities,
-        a.seeds,
+        (&policies, &densities, a.seeds),
         a.out,
         scene.as_ref(),
     )?;
