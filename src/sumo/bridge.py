@@ -291,10 +291,11 @@ class Session:
         not now turns grey (unseen); the EV gets ev_rgba."""
         S = self.S
         now = set()
+        alive = set(S.person.getIDList())  # a delivered report may outlive its person
         for pid, rgba in persons:
-            S.person.setColor(pid, rgba)
-            now.add(pid)
-        alive = set(S.person.getIDList())
+            if pid in alive:
+                S.person.setColor(pid, rgba)
+                now.add(pid)
         for pid in (self.painted - now) & alive:
             S.person.setColor(pid, (187, 187, 187, 255))
         self.painted = now
