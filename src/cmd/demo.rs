@@ -204,6 +204,7 @@ fn world_section(
         seeds: "1..5".parse::<Seeds>()?,
         config: None,
         out: dir.join("eval"),
+        objects: false,
     }
     .run()?;
     let figs = super::plot::run(&dir.join("eval"))?;
@@ -245,7 +246,7 @@ fn sumo_rows(
     for density in ["normal", "dense"] {
         let policies = std::iter::once((policy.to_string_lossy().into_owned(), None))
             .chain(baselines.iter().map(|b| (b.to_string(), config)));
-        for (policy, config) in policies {
+        for (k, (policy, config)) in policies.enumerate() {
             for seed in 1..=5 {
                 let row = super::sumo::run(&SumoArgs {
                     config: scenario.join(format!("{density}.sumocfg")),
@@ -262,6 +263,9 @@ fn sumo_rows(
                     free_space: false,
                     grid_config: config.map(Path::to_path_buf),
                     signal_blind: false,
+                    // The objects log of the pair's first dense run: the animation's source.
+                    objects: k == 0 && seed == 1 && density == "dense",
+                    screenshot: None,
                 })?;
                 rows.push((density.to_string(), row));
                 stage.tick();
@@ -364,6 +368,8 @@ fn sumo_stages(out: &Path, root: &Path, variant: &Path) -> Result<[SumoSection; 
         (&policy("grid"), None),
         &BASELINES,
     )?;
+    // The animation of the learned pair's first dense run (docs/outputs.md, objects log).
+    super::plot::animate_dir(&out.join("sumo").join("dense"))?;
     let sumo_variant = sumo_stage(
         out,
         (5, "SUMO, the reproducing variant"),

@@ -44,6 +44,11 @@ pub struct SumoArgs {
     pub grid_config: Option<PathBuf>,
     /// The EV ignores traffic signals, as in the paper's world (`--signal-blind`).
     pub signal_blind: bool,
+    /// Write the objects log beside the trace (`--objects`, [`crate::objects`]).
+    pub objects: bool,
+    /// sumo-gui: SUMO's own screenshot into this file at this SUMO time (s) (`--screenshot`,
+    /// `--screenshot-at`).
+    pub screenshot: Option<(PathBuf, f64)>,
 }
 
 /// A file the user named must exist.
@@ -251,6 +256,11 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         sense_radius: 50.0,
         hazard_half_width: None,
         signal_blind: a.signal_blind,
+        objects: a.objects,
+        screenshot: a.screenshot.as_ref().map(|(p, t)| {
+            let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
+            (p.to_string_lossy().into_owned(), *t)
+        }),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
@@ -260,7 +270,11 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     drop(scratch);
     let names = rules.city_states.names();
     let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(&names, s)).collect();
-    crate::io::write_csv(&a.out.join(trace_name(a, kind)), &rows)?;
+    let trace = a.out.join(trace_name(a, kind));
+    crate::io::write_csv(&trace, &rows)?;
+    if let Some(log) = &run.objects {
+        crate::objects::write_beside(&trace, log)?;
+    }
     write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
 }
@@ -421,6 +435,8 @@ mod tests {
             free_space: false,
             grid_config: None,
             signal_blind: false,
+            objects: false,
+            screenshot: None,
         }
     }
 

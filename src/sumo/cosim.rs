@@ -47,7 +47,7 @@ use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, Sensor};
 use crate::frames::Frames;
-use crate::geometry::{Polyline, RoadPoint};
+use crate::geometry::{Polyline, RoadPoint, Xy};
 use crate::grid::config::GridConfig;
 use crate::pipeline::{
     run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
@@ -73,6 +73,10 @@ pub struct Setup {
     pub channel_seed: u64,
     /// The EV ignores traffic signals (the paper's world; default false).
     pub signal_blind: bool,
+    /// Keep the objects log of the run (`--objects`, [`crate::objects`]).
+    pub objects: bool,
+    /// sumo-gui only: SUMO's own screenshot of the view into this file at this SUMO time (s).
+    pub screenshot: Option<(String, f64)>,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter.
@@ -136,14 +140,18 @@ pub fn coverage(path: &Polyline, cameras: &[Camera]) -> Vec<(f64, f64)> {
     spans
 }
 
-/// Stable u64 ids for SUMO's person ids, in order of first sight.
+/// Stable u64 ids for SUMO's person ids, in order of first sight (and back).
 #[derive(Default)]
-struct Ids(HashMap<String, u64>);
+struct Ids(HashMap<String, u64>, Vec<String>);
 
 impl Ids {
     fn get(&mut self, id: &str) -> u64 {
         let next = self.0.len() as u64;
-        *self.0.entry(id.to_string()).or_insert(next)
+        let n = *self.0.entry(id.to_string()).or_insert(next);
+        if n == next {
+            self.1.push(id.to_string());
+        }
+        n
     }
 }
 
@@ -367,6 +375,50 @@ pub struct CosimRun {
     pub sumo_version: String,
     /// Number of cameras found.
     pub cameras: usize,
+    /// The objects log (with `Setup::objects`).
+    pub objects: Option<crate::objects::ObjectsLog>,
+}
+
+/// The world shapes of the EV's path and its crossings (for the objects log's scene).
+struct Shapes {
+    lane_width: f64,
+    path: Vec<[f64; 2]>,
+    crossings: Vec<Vec<[f64; 2]>>,
+}
+
+impl Shapes {
+    fn of(route: &Route) -> Shapes {
+        let pts = |s: &[(f64, f64)]| s.iter().map(|&(x, y)| [x, y]).collect::<Vec<_>>();
+        Shapes {
+            lane_width: route.lane_width,
+            path: route.lanes.iter().flat_map(|(_, s)| pts(s)).collect(),
+            crossings: route.crossings.iter().map(|c| pts(&c.shape)).collect(),
+        }
+    }
+}
+
+/// The objects log's scene of a run: SUMO's path, cameras, coverage and crossings.
+fn scene_of(world: &SumoWorld, shapes: &Shapes) -> crate::objects::Scene {
+    crate::objects::Scene {
+        world: "sumo".into(),
+        path: shapes.path.clone(),
+        cameras: world
+            .cameras
+            .iter()
+            .map(|c| crate::objects::SceneCamera {
+                id: c.id.clone(),
+                x: Some(c.x),
+                y: Some(c.y),
+                range: Some(c.range),
+                span: None,
+            })
+            .collect(),
+        coverage: world.spans.iter().map(|&(a, b)| [a, b]).collect(),
+        crossings: shapes.crossings.clone(),
+        road_width: shapes.lane_width,
+        ev_length: world.scene.body.length,
+        ev_width: world.scene.width,
+    }
 }
 
 /// What SUMO reported about the EV over a run.
@@ -390,6 +442,9 @@ const CLEAR_GAP: f64 = 0.0;
 /// exactly on range ends (whole metres on the straight road), and a rotated copy of the
 /// network must decide as the original does, not by the last bit of a float.
 const TOUCH: f64 = 0.01;
+
+/// sumo-gui's zoom (percent) while it follows the EV.
+const GUI_ZOOM: f64 = 600.0;
 
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
@@ -428,6 +483,49 @@ struct SumoWorld<'a> {
     step: u32,
     depart_time: Option<f64>,
     reports: Reports,
+    /// The world positions of this step's hazards and of the EV (for the objects log).
+    places: (Vec<(u64, Xy)>, Xy),
+    /// sumo-gui: colour persons and the EV every step (and the screenshot still to take).
+    gui: Option<Option<(String, f64)>>,
+    /// The vehicle's state this step (sumo-gui colours the EV by it).
+    state: VehicleState,
+}
+
+impl SumoWorld<'_> {
+    /// sumo-gui: colours this step's persons by what the city knows and sent and the EV by its
+    /// state, before SUMO advances; requests the screenshot once its time has come.
+    fn paint(&mut self) -> Result<()> {
+        use crate::objects::{self, Places};
+        let persons = objects::statuses(&self.frames)
+            .into_iter()
+            .map(|(id, s)| (self.name(id), s.rgba()))
+            .collect();
+        self.bridge
+            .gui_paint(persons, objects::state_rgba(self.state))?;
+        if let Some(shot) = self.gui.as_mut() {
+            if let Some((path, _)) = shot.take_if(|(_, at)| self.label + 1e-9 >= *at) {
+                self.bridge.gui_screenshot(&path)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl crate::objects::Places for SumoWorld<'_> {
+    fn name(&self, id: u64) -> String {
+        match self.scene.ids.1.get(id as usize) {
+            Some(name) => name.clone(),
+            None => "free_space".into(),
+        }
+    }
+
+    fn xy(&self, id: u64) -> Option<(f64, f64)> {
+        self.places.0.iter().find(|p| p.0 == id).map(|p| p.1)
+    }
+
+    fn ev_xy(&self) -> Option<(f64, f64)> {
+        Some(self.places.1)
+    }
 }
 
 impl SumoWorld<'_> {
@@ -441,8 +539,10 @@ impl SumoWorld<'_> {
             frame.objects.clear();
         }
         self.truth.clear();
+        self.places.0.clear();
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
+                self.places.0.push((h.id, (p.x, p.y)));
                 let d = self.scene.detection(&h, Sensor::Truth);
                 self.truth.push(h);
                 f.truth.objects.push(d);
@@ -462,6 +562,7 @@ impl SumoWorld<'_> {
             for p in persons {
                 if in_view.insert(p.id.clone()) {
                     let d = self.scene.camera_detection(p, k as u32);
+                    self.places.0.push((d.id, (p.x, p.y)));
                     f.city.objects.push(d);
                 }
             }
@@ -631,6 +732,7 @@ impl World for SumoWorld<'_> {
             }
         }
         let ego = self.scene.ego(&ev);
+        self.places.1 = (ev.x, ev.y);
         self.zone = self.zone_of((ev.x, ev.y), ego.s);
         self.signals(&ev);
         self.leader_gap = ev.leader_gap;
@@ -664,12 +766,16 @@ impl World for SumoWorld<'_> {
     }
 
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
-        self.frames.vehicle_state(rules)
+        self.state = self.frames.vehicle_state(rules);
+        self.state
     }
 
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let command = self.command(action, rules); // m/s
         let judgement = self.judge(command * self.step_seconds, rules);
+        if self.gui.is_some() {
+            self.paint()?;
+        }
         let Stepped {
             ev_arrived: done,
             collisions,
@@ -717,6 +823,10 @@ impl World for SumoWorld<'_> {
         };
         self.step += 1;
         Ok(advance)
+    }
+
+    fn log_objects(&self, record: &StepRecord, out: &mut Vec<crate::objects::ObjectRow>) {
+        crate::objects::step_rows(record, &self.frames, self, out);
     }
 }
 
@@ -779,6 +889,7 @@ pub fn run(
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
+    let shapes = Shapes::of(&route);
     let scene = Scene::new(
         route,
         &setup.ev,
@@ -786,6 +897,14 @@ pub fn run(
         cfg.road.step_seconds,
     )?;
     let spans = coverage(&scene.path, &cameras);
+    let gui = matches!(setup.backend, Backend::Traci { gui: true });
+    if gui {
+        let discs: Vec<_> = cameras
+            .iter()
+            .map(|c| (c.id.clone(), c.x, c.y, c.range))
+            .collect();
+        bridge.gui_setup(&discs, GUI_ZOOM)?;
+    }
     let mut world = SumoWorld {
         bridge: &mut bridge,
         scene,
@@ -808,15 +927,27 @@ pub fn run(
         step: 0,
         depart_time: None,
         reports: Reports::default(),
+        places: (Vec::new(), (0.0, 0.0)),
+        gui: gui.then(|| setup.screenshot.clone()),
+        state: VehicleState::S0,
     };
     let mut trace = Vec::new();
+    let mut objects = setup.objects.then(Vec::new);
     let mut vehicle = vehicle.clone();
-    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, _| {
-        trace.push(*r)
+    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, w| {
+        trace.push(*r);
+        if let Some(out) = objects.as_mut() {
+            w.log_objects(r, out);
+        }
     })?;
+    let objects = objects.map(|rows| crate::objects::ObjectsLog {
+        rows,
+        scene: scene_of(&world, &shapes),
+    });
     let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
     bridge.close()?;
     Ok(CosimRun {
+        objects,
         trace,
         arrived: totals.arrived,
         totals,
