@@ -218,6 +218,14 @@ pub struct Sumo {
     /// line of a red or yellow light.
     #[arg(long)]
     pub signal_blind: bool,
+    /// Vehicles do not hide persons from the cameras and the onboard sensor (occlusion is on
+    /// by default; it changes nothing where the EV is the only vehicle).
+    #[arg(long)]
+    pub no_occlusion: bool,
+    /// Also write misses_<policy>_<seed>.csv: each step's hazards a sensor did not detect,
+    /// which sensor and why (the vehicle that hid it).
+    #[arg(long)]
+    pub misses: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -254,6 +262,10 @@ impl Sumo {
             free_space: self.free_space,
             grid_config: self.grid_config,
             signal_blind: self.signal_blind,
+            perception: crate::sumo::perception::Perception {
+                occlusion: !self.no_occlusion,
+            },
+            misses: self.misses,
         })?;
         Ok(SumoReport { row, summary })
     }

@@ -173,6 +173,8 @@ fn sumo_rows(
                     free_space: false,
                     grid_config: config.map(Path::to_path_buf),
                     signal_blind: false,
+                    perception: Default::default(),
+                    misses: false,
                 })?;
                 rows.push((density.to_string(), row));
             }

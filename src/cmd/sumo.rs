@@ -10,6 +10,7 @@ use crate::pipeline::Rules;
 use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
 use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::perception::Perception;
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
@@ -44,6 +45,11 @@ pub struct SumoArgs {
     pub grid_config: Option<PathBuf>,
     /// The EV ignores traffic signals, as in the paper's world (`--signal-blind`).
     pub signal_blind: bool,
+    /// How the sensors see (`--no-occlusion` turns occlusion off).
+    pub perception: Perception,
+    /// Write `misses_<policy>_<seed>.csv`: the hazards a sensor did not detect, and why
+    /// (`--misses`).
+    pub misses: bool,
 }
 
 /// A file the user named must exist.
@@ -217,6 +223,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         sense_radius: 50.0,
         hazard_half_width: None,
         signal_blind: a.signal_blind,
+        perception: a.perception,
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
@@ -229,6 +236,10 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         &a.out.join(format!("trace_{}_{}.csv", kind.name(), a.seed)),
         &rows,
     )?;
+    if a.misses {
+        let name = format!("misses_{}_{}.csv", kind.name(), a.seed);
+        crate::io::write_csv(&a.out.join(name), &run.misses)?;
+    }
     write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
 }

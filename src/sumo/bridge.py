@@ -33,6 +33,8 @@ class Session:
         self.crossings = set()  # crossing lanes in conflict with the EV's path
         self.cameras = []  # POI ids with a context subscription, in camera order
         self.ev = None
+        self.vehicle_zones = None  # (x, y, r) discs whose vehicles occlude (None: no occlusion)
+        self.vehicle_sizes = {}  # vehicle id -> (length, width), asked once per vehicle
 
     def start(self, argv):
         """Starts SUMO with argv (argv[0] is the program: "sumo" for libsumo, the sumo or
@@ -101,7 +103,35 @@ class Session:
             if S.poi.getType(pid) != "camera":
                 continue
             x, y = S.poi.getPosition(pid)
-            out.append({"id": pid, "x": x, "y": y, "range": S.poi.getParameter(pid, "range")})
+            param = lambda key: S.poi.getParameter(pid, key)
+            out.append(
+                {"id": pid, "x": x, "y": y, "range": param("range"), "fov": param("fov"), "heading": param("heading")}
+            )
+        return out
+
+    def watch_vehicles(self, zones, ev_reach):
+        """zones: [(x, y, r)] (the cameras' discs); from now on `observe` also reports the
+        vehicles other than the EV whose front is within a zone or within ev_reach of the EV."""
+        self.vehicle_zones = zones
+        self.ev_reach = ev_reach
+
+    def _vehicles(self, ex, ey):
+        """The bodies (Footprint) of the vehicles near the cameras and the EV: SUMO's front
+        bumper position, angle, length and width."""
+        if self.vehicle_zones is None:
+            return []
+        S, zones, out = self.S, self.vehicle_zones, []
+        for vid in S.vehicle.getIDList():
+            if vid == self.ev:
+                continue
+            x, y = S.vehicle.getPosition(vid)
+            near = math.hypot(x - ex, y - ey) <= self.ev_reach
+            if not near and not any(math.hypot(x - cx, y - cy) <= r for cx, cy, r in zones):
+                continue
+            size = self.vehicle_sizes.get(vid)
+            if size is None:
+                size = self.vehicle_sizes[vid] = (S.vehicle.getLength(vid), S.vehicle.getWidth(vid))
+            out.append({"id": vid, "x": x, "y": y, "angle": S.vehicle.getAngle(vid), "length": size[0], "width": size[1]})
         return out
 
     def subscribe_cameras(self, cams):
@@ -248,11 +278,11 @@ class Session:
     def observe(self):
         """What the controller needs before it decides (Observation): the time, the EV (from
         its subscription; None once it has left the network), the persons per camera and
-        those near the EV."""
+        those near the EV, and the vehicles that may hide them (see watch_vehicles)."""
         S, C, ev = self.S, self.C, self.ev
         t = S.simulation.getTime()
         if ev not in S.vehicle.getIDList():
-            return {"time": t, "ev": None, "cameras": [], "near_ev": []}
+            return {"time": t, "ev": None, "cameras": [], "near_ev": [], "vehicles": []}
         v = S.vehicle.getSubscriptionResults(ev)
         x, y = v[C.VAR_POSITION]
         poi = S.poi
@@ -269,4 +299,5 @@ class Session:
             },
             "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
             "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
+            "vehicles": self._vehicles(x, y),
         }

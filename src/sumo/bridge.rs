@@ -4,6 +4,7 @@
 //! (`#[derive(FromPyObject)]`, one dict key per field). Works with libsumo in this process or
 //! with traci driving a `sumo`/`sumo-gui` process on a free loopback port.
 
+use super::perception::Footprint;
 use super::runtime::{Runtime, Simulation};
 use crate::error::{Error, Result};
 use pyo3::prelude::*;
@@ -68,6 +69,9 @@ pub struct Observation {
     pub cameras: Vec<Vec<Person>>,
     /// Persons within the EV's sensing radius.
     pub near_ev: Vec<Person>,
+    /// The other vehicles near the cameras and the EV (empty unless
+    /// [`Bridge::watch_vehicles`] was called): what may hide a person.
+    pub vehicles: Vec<Footprint>,
 }
 
 /// A POI of type "camera" as the loaded files give it (its range not yet parsed).
@@ -82,6 +86,10 @@ pub struct CameraPoi {
     pub y: f64,
     /// The raw `range` parameter (empty when missing).
     pub range: String,
+    /// The raw `fov` parameter (degrees; empty when missing: a full disc).
+    pub fov: String,
+    /// The raw `heading` parameter (degrees, SUMO's angle; empty when missing).
+    pub heading: String,
 }
 
 /// A crossing lane in conflict with one of the EV's lanes (SUMO's internal foes).
@@ -123,6 +131,7 @@ struct Handles {
     subscribe_cameras: Py<PyAny>,
     set_ev: Py<PyAny>,
     take_ev: Py<PyAny>,
+    watch_vehicles: Py<PyAny>,
 }
 
 /// A running co-simulation: the simulation and its EV and camera calls. Dropping it closes
@@ -143,6 +152,7 @@ impl Bridge {
             subscribe_cameras: sim.handle("subscribe_cameras")?,
             set_ev: sim.handle("set_ev")?,
             take_ev: sim.handle("take_ev")?,
+            watch_vehicles: sim.handle("watch_vehicles")?,
         };
         Ok(Bridge { sim, handles })
     }
@@ -166,6 +176,13 @@ impl Bridge {
     pub fn subscribe_cameras(&self, cams: &[(String, f64)]) -> Result<()> {
         self.sim
             .run_handle(&self.handles.subscribe_cameras, (cams.to_vec(),))
+    }
+
+    /// From now on [`Bridge::observe`] also reports the vehicles other than the EV whose
+    /// front is inside one of `zones` (`(x, y, radius)`, m) or within `ev_reach` m of the EV.
+    pub fn watch_vehicles(&self, zones: &[(f64, f64, f64)], ev_reach: f64) -> Result<()> {
+        self.sim
+            .run_handle(&self.handles.watch_vehicles, (zones.to_vec(), ev_reach))
     }
 
     /// The configured end time (s; negative when none is set).

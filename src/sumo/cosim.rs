@@ -34,7 +34,10 @@
 //! the discs: disjoint cameras leave gaps). Trace times are SUMO's own time labels (the state
 //! after the step from t to t + Δt is labelled t), so they line up with `--fcd-output`.
 
-use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Route, Stepped};
+use super::bridge::{
+    Backend, Bridge, CameraPoi, Collision, EvState, Observation, Person, Route, Stepped,
+};
+use super::perception::{self, Footprint, Miss, Perception, Sector};
 use super::runtime::Runtime;
 use super::safety::{self, Body, Corridor, Kerb};
 use crate::agent::learning::TablePolicy;
@@ -69,9 +72,13 @@ pub struct Setup {
     pub channel_seed: u64,
     /// The EV ignores traffic signals (the paper's world; default false).
     pub signal_blind: bool,
+    /// How the sensors see: occlusion by other vehicles (see [`super::perception`]).
+    pub perception: Perception,
 }
 
-/// A city camera: a POI of type "camera" with a numeric `range` parameter.
+/// A city camera: a POI of type "camera" with a numeric `range` parameter and optionally
+/// `fov` and `heading` (degrees, SUMO's angle: 0 = north, clockwise); without them it sees
+/// the full disc.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
     /// POI id.
@@ -82,32 +89,66 @@ pub struct Camera {
     pub y: f64,
     /// Coverage radius (m).
     pub range: f64,
+    /// Its field of view (the full disc by default).
+    pub sector: Sector,
 }
 
 impl Camera {
-    /// Does the camera's disc contain the world point?
+    /// Does the camera's sector (of its disc) contain the world point?
     pub fn covers(&self, (x, y): (f64, f64)) -> bool {
-        (x - self.x).hypot(y - self.y) <= self.range
+        let (dx, dy) = (x - self.x, y - self.y);
+        dx.hypot(dy) <= self.range && self.sector.contains((dx, dy))
     }
 }
 
-/// Parses the cameras among the POIs (`(id, x, y, raw range)`).
-pub fn parse_cameras(pois: Vec<(String, f64, f64, String)>) -> Result<Vec<Camera>> {
+/// A camera POI's numeric parameter `key` (`raw` as the file gives it; None when missing).
+fn camera_param(id: &str, key: &str, raw: &str, unit: &str) -> Result<Option<f64>> {
+    if raw.trim().is_empty() && key != "range" {
+        return Ok(None);
+    }
+    let bad = |why: &str| {
+        Error::input(
+            format!("camera POI {id:?}"),
+            format!("{key} {raw:?} {why} (<param key=\"{key}\" value=\"…\"/>)"),
+        )
+    };
+    let v: f64 = raw
+        .trim()
+        .parse()
+        .map_err(|_| bad(&format!("is not a number of {unit}")))?;
+    let ok = match key {
+        "range" => v.is_finite() && v > 0.0,
+        "fov" => v > 0.0 && v <= 360.0,
+        _ => v.is_finite(),
+    };
+    if !ok {
+        return Err(bad(match key {
+            "range" => "must be a positive number of metres",
+            "fov" => "must be an angle in (0, 360] degrees",
+            _ => "must be a finite angle in degrees",
+        }));
+    }
+    Ok(Some(v))
+}
+
+/// Parses the cameras among the POIs.
+pub fn parse_cameras(pois: Vec<CameraPoi>) -> Result<Vec<Camera>> {
     pois.into_iter()
-        .map(|(id, x, y, raw)| {
-            let range: f64 = raw.trim().parse().map_err(|_| {
-                Error::input(
-                    format!("camera POI {id:?}"),
-                    format!("range {raw:?} is not a number of metres (<param key=\"range\" value=\"…\"/>)"),
-                )
-            })?;
-            if !(range.is_finite() && range > 0.0) {
-                return Err(Error::input(
-                    format!("camera POI {id:?}"),
-                    format!("range {raw:?} must be a positive number of metres"),
-                ));
-            }
-            Ok(Camera { id, x, y, range })
+        .map(|p| {
+            let range = camera_param(&p.id, "range", &p.range, "metres")?.unwrap_or_default();
+            let fov = camera_param(&p.id, "fov", &p.fov, "degrees")?;
+            let heading = camera_param(&p.id, "heading", &p.heading, "degrees")?;
+            let sector = Sector {
+                heading: heading.unwrap_or(0.0),
+                fov: fov.unwrap_or(360.0),
+            };
+            Ok(Camera {
+                id: p.id,
+                x: p.x,
+                y: p.y,
+                range,
+                sector,
+            })
         })
         .collect()
 }
@@ -338,6 +379,8 @@ pub struct CosimRun {
     pub sumo_version: String,
     /// Number of cameras found.
     pub cameras: usize,
+    /// The hazards a sensor missed, and why, in order.
+    pub misses: Vec<Miss>,
 }
 
 /// What SUMO reported about the EV over a run.
@@ -361,6 +404,11 @@ const CLEAR_GAP: f64 = 0.0;
 /// exactly on range ends (whole metres on the straight road), and a rotated copy of the
 /// network must decide as the original does, not by the last bit of a float.
 const TOUCH: f64 = 0.01;
+
+/// How far (m) outside a camera's disc or the EV's sensing radius a vehicle's front may be
+/// and still count as a possible occluder (longer than a bus is not needed: a line of sight
+/// inside the disc meets only bodies that reach into it).
+const OCCLUDER_MARGIN: f64 = 15.0;
 
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
@@ -399,11 +447,19 @@ struct SumoWorld<'a> {
     step: u32,
     depart_time: Option<f64>,
     reports: Reports,
+    perception: Perception,
+    /// The other vehicles of this step (what may hide a person).
+    vehicles: Vec<Footprint>,
+    /// The hazards a sensor missed, over the run.
+    misses: Vec<Miss>,
 }
 
 impl SumoWorld<'_> {
-    /// Fills the frames from one observation (only hazards enter frames).
-    fn fill(&mut self, ego: EgoState, near_ev: &[Person], cams: &[Vec<Person>]) {
+    /// Fills the frames from one observation (only hazards enter frames): the onboard sensor
+    /// (at the EV's front `at`) and each camera see the hazards in their range and sector
+    /// whose line of sight no other vehicle hides (with occlusion on; each hidden one is a
+    /// [`Miss`]).
+    fn fill(&mut self, ego: EgoState, at: (f64, f64), near_ev: &[Person], cams: &[Vec<Person>]) {
         let f = &mut self.frames;
         for frame in [&mut f.onboard, &mut f.city, &mut f.truth] {
             frame.time = self.label;
@@ -411,13 +467,31 @@ impl SumoWorld<'_> {
             frame.objects.clear();
         }
         self.truth.clear();
+        let (occlusion, vehicles) = (self.perception.occlusion, &self.vehicles);
+        let (misses, label) = (&mut self.misses, self.label);
+        let mut hidden = |from: (f64, f64), p: &Person, sensor: &dyn Fn() -> String| {
+            let by = perception::occluder(from, (p.x, p.y), vehicles).filter(|_| occlusion);
+            if let Some(v) = by {
+                misses.push(Miss {
+                    time: label,
+                    person: p.id.clone(),
+                    sensor: sensor(),
+                    reason: "occluded",
+                    by: v.id.clone(),
+                });
+            }
+            by.is_some()
+        };
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
                 let d = self.scene.detection(&h, Sensor::Truth);
                 self.truth.push(h);
                 f.truth.objects.push(d);
                 let ahead = d.s - ego.s;
-                if ahead > 0.0 && ahead <= self.onboard_range {
+                if ahead > 0.0
+                    && ahead <= self.onboard_range
+                    && !hidden(at, p, &|| "onboard".into())
+                {
                     f.onboard.objects.push(Detection {
                         sensor: Sensor::Onboard,
                         ..d
@@ -426,13 +500,20 @@ impl SumoWorld<'_> {
             }
         }
         let mut in_view = HashSet::new();
-        for (k, persons) in cams.iter().enumerate() {
+        for (k, (persons, cam)) in cams.iter().zip(&self.cameras).enumerate() {
             for p in persons {
-                if in_view.insert(p.id.clone()) {
-                    if let Some(h) = self.scene.hazard(p) {
-                        let d = self.scene.detection(&h, Sensor::Camera(k as u32));
-                        f.city.objects.push(d);
-                    }
+                // (the subscription gives the disc; the sector narrows it)
+                let sector = cam.sector.contains((p.x - cam.x, p.y - cam.y));
+                if !sector || in_view.contains(&p.id) {
+                    continue;
+                }
+                let Some(h) = self.scene.hazard(p) else {
+                    continue;
+                };
+                if !hidden((cam.x, cam.y), p, &|| format!("camera:{}", cam.id)) {
+                    in_view.insert(p.id.clone());
+                    let d = self.scene.detection(&h, Sensor::Camera(k as u32));
+                    f.city.objects.push(d);
                 }
             }
         }
@@ -577,6 +658,7 @@ impl World for SumoWorld<'_> {
             ev,
             cameras,
             near_ev,
+            vehicles,
         } = self.bridge.observe()?;
         let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
@@ -604,7 +686,8 @@ impl World for SumoWorld<'_> {
         self.zone = self.zone_of((ev.x, ev.y), ego.s);
         self.signals(&ev);
         self.leader_gap = ev.leader_gap;
-        self.fill(ego, &near_ev, &cameras);
+        self.vehicles = vehicles;
+        self.fill(ego, (ev.x, ev.y), &near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
             zone: self.zone,
@@ -722,13 +805,7 @@ pub fn run(
     let rules = Rules::from(cfg);
     let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
-    let cameras = parse_cameras(
-        bridge
-            .cameras()?
-            .into_iter()
-            .map(|p| (p.id, p.x, p.y, p.range))
-            .collect(),
-    )?;
+    let cameras = parse_cameras(bridge.cameras()?)?;
     if cameras.is_empty() {
         eprintln!(
             "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
@@ -736,6 +813,14 @@ pub fn run(
     }
     let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
     bridge.subscribe_cameras(&subs)?;
+    if setup.perception.occlusion {
+        // A vehicle whose front is up to a body length outside a disc may still hide a person.
+        let zones: Vec<(f64, f64, f64)> = cameras
+            .iter()
+            .map(|c| (c.x, c.y, c.range + OCCLUDER_MARGIN))
+            .collect();
+        bridge.watch_vehicles(&zones, setup.sense_radius + OCCLUDER_MARGIN)?;
+    }
     let step_length = bridge.delta_t()?;
     let end = bridge.end_time()?;
     bridge.set_ev(&setup.ev)?;
@@ -770,6 +855,9 @@ pub fn run(
         step: 0,
         depart_time: None,
         reports: Reports::default(),
+        perception: setup.perception,
+        vehicles: Vec::new(),
+        misses: Vec::new(),
     };
     let mut trace = Vec::new();
     let mut vehicle = vehicle.clone();
@@ -777,6 +865,7 @@ pub fn run(
         trace.push(*r)
     })?;
     let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
+    let misses = world.misses;
     bridge.close()?;
     Ok(CosimRun {
         trace,
@@ -791,6 +880,7 @@ pub fn run(
         waiting_seconds: r.waiting_seconds,
         sumo_version,
         cameras,
+        misses,
     })
 }
 
@@ -798,25 +888,68 @@ pub fn run(
 mod tests {
     use super::*;
 
+    fn poi(id: &str, x: f64, y: f64, range: &str) -> CameraPoi {
+        CameraPoi {
+            id: id.into(),
+            x,
+            y,
+            range: range.into(),
+            fov: String::new(),
+            heading: String::new(),
+        }
+    }
+
+    #[test]
+    fn camera_sectors_are_checked() {
+        let with = |fov: &str, heading: &str| {
+            parse_cameras(vec![CameraPoi {
+                fov: fov.into(),
+                heading: heading.into(),
+                ..poi("cam7", 0.0, 0.0, "30")
+            }])
+        };
+        let c = with("90", "90").unwrap().remove(0);
+        assert_eq!(
+            c.sector,
+            Sector {
+                heading: 90.0,
+                fov: 90.0
+            }
+        );
+        assert!(c.covers((20.0, 0.0)) && !c.covers((-20.0, 0.0)) && !c.covers((0.0, 20.0)));
+        assert!(!c.covers((40.0, 0.0)));
+        assert_eq!(with("", "").unwrap()[0].sector, Sector::default());
+        for (fov, heading, key) in [
+            ("0", "", "fov"),
+            ("400", "", "fov"),
+            ("wide", "", "fov"),
+            ("90", "east", "heading"),
+            ("90", "inf", "heading"),
+        ] {
+            let e = with(fov, heading).unwrap_err().to_string();
+            assert!(e.contains("cam7") && e.contains(key), "{e}");
+        }
+    }
+
     #[test]
     fn camera_ranges_must_be_numbers() {
-        let ok = parse_cameras(vec![("a".into(), 1.0, 2.0, "31".into())]).unwrap();
+        let ok = parse_cameras(vec![poi("a", 1.0, 2.0, "31")]).unwrap();
         assert_eq!(ok[0].range, 31.0);
-        let e = parse_cameras(vec![("cam1".into(), 0.0, 0.0, "far".into())]).unwrap_err();
+        let e = parse_cameras(vec![poi("cam1", 0.0, 0.0, "far")]).unwrap_err();
         assert!(
             e.to_string().contains("cam1") && e.to_string().contains("far"),
             "{e}"
         );
-        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "-3".into())]).is_err());
-        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "".into())]).is_err());
+        assert!(parse_cameras(vec![poi("c", 0.0, 0.0, "-3")]).is_err());
+        assert!(parse_cameras(vec![poi("c", 0.0, 0.0, "")]).is_err());
     }
 
     #[test]
     fn coverage_of_the_default_cameras() {
         let path = Polyline::new([(0.0, 0.0), (250.0, 0.0)], "t").unwrap();
         let cams = parse_cameras(vec![
-            ("a".into(), 90.0, -5.0, "31".into()),
-            ("b".into(), 150.0, -5.0, "31".into()),
+            poi("a", 90.0, -5.0, "31"),
+            poi("b", 150.0, -5.0, "31"),
         ])
         .unwrap();
         let spans = coverage(&path, &cams);
@@ -828,11 +961,8 @@ mod tests {
         );
         assert!(coverage(&path, &[]).is_empty());
         // Disjoint discs leave a gap: two intervals, and nothing between them.
-        let apart = parse_cameras(vec![
-            ("a".into(), 50.0, 0.0, "10".into()),
-            ("b".into(), 150.0, 0.0, "20".into()),
-        ])
-        .unwrap();
+        let apart =
+            parse_cameras(vec![poi("a", 50.0, 0.0, "10"), poi("b", 150.0, 0.0, "20")]).unwrap();
         let spans = coverage(&path, &apart);
         assert_eq!(spans, vec![(40.0, 60.0), (130.0, 170.0)]);
     }

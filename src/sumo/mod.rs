@@ -12,6 +12,7 @@
 //!   cameras, with typed results (`Observation`, `Person`, `EvState`, `Route`, `CameraPoi`;
 //!   `Stepped` and `Collision` from `runtime`).
 //! - `safety`: the hazard rule and the body distances (pure functions).
+//! - `perception`: what a sensor can see: camera sectors and vehicles hiding persons (pure).
 //! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
 //! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
 
@@ -19,6 +20,7 @@ pub mod bridge;
 mod conv;
 pub mod cosim;
 pub mod demand;
+pub mod perception;
 pub mod runtime;
 pub mod safety;
 pub mod venv;
