@@ -150,6 +150,10 @@ pub struct PolicyFile {
     pub vehicle: AgentTable,
     /// The city's table.
     pub city: AgentTable,
+    /// Where it was trained when not in `env` itself: `sumo <the .sumocfg>` for `goalcom train
+    /// sumo` (absent otherwise; the tables are the grid's, so `env` is "grid").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trained_in: Option<String>,
 }
 
 impl PolicyFile {
@@ -215,6 +219,7 @@ impl PolicyFile {
                 &VehicleAction::names(),
             ),
             city: AgentTable::from_learner(&t.city, &city_states, &CityAction::names()),
+            trained_in: None,
         })
     }
 

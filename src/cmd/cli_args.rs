@@ -54,7 +54,7 @@ pub fn value_error(e: &clap::Error) -> Option<String> {
 /// `goalcom train`.
 #[derive(clap::Args)]
 pub struct Train {
-    /// line or grid.
+    /// line, grid or sumo.
     #[arg(value_enum)]
     pub world: WorldKind,
     /// Training runs (default: the config's, 1000).
@@ -63,24 +63,79 @@ pub struct Train {
     /// Seed of every random stream.
     #[arg(long, default_value_t = 1, value_parser = args::seed, allow_hyphen_values = true)]
     pub seed: u64,
-    /// TOML config (see `goalcom config show line`).
-    #[arg(long)]
+    /// TOML config (see `goalcom config show line`); with sumo: the .sumocfg to train in.
+    #[arg(short = 'c', long)]
     pub config: Option<PathBuf>,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
+    /// The flags of `train sumo`.
+    #[command(flatten)]
+    pub sumo: TrainSumo,
+}
+
+/// The flags of `goalcom train sumo` only.
+#[derive(clap::Args, Clone, Debug)]
+pub struct TrainSumo {
+    /// sumo only: a grid config (TOML) for the rules and learners (default: the paper's).
+    #[arg(long)]
+    pub grid_config: Option<PathBuf>,
+    /// sumo only: each run's pedestrian demand is SUMO's --scale drawn uniformly from LO,HI
+    /// (0 < LO <= HI <= 1).
+    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [0.4, 1.0])]
+    pub scale: Vec<f64>,
+    /// sumo only: vehicles do not hide persons (see `goalcom sumo --no-occlusion`).
+    #[arg(long)]
+    pub no_occlusion: bool,
+}
+
+impl Default for TrainSumo {
+    fn default() -> Self {
+        TrainSumo {
+            grid_config: None,
+            scale: vec![0.4, 1.0],
+            no_occlusion: false,
+        }
+    }
 }
 
 impl Train {
+    /// Trains in SUMO (`train sumo -c X.sumocfg`).
+    fn sumo(&self) -> Result<super::train::Outcome> {
+        let Some(cfg) = &self.config else {
+            return Err(Error::input(
+                "train sumo",
+                "needs -c X.sumocfg, the scenario to train in (or train grid and run its policy.json with goalcom sumo)",
+            ));
+        };
+        super::train::run_sumo(&super::train::SumoTrainArgs {
+            sumocfg: cfg,
+            grid_config: self.sumo.grid_config.as_deref(),
+            runs: self.runs,
+            seed: self.seed,
+            out: &self.out,
+            scale: [self.sumo.scale[0], self.sumo.scale[1]],
+            perception: crate::sumo::perception::Perception {
+                occlusion: !self.sumo.no_occlusion,
+            },
+        })
+    }
+
     /// Trains and reports what was trained.
     pub fn run(self) -> Result<TrainReport> {
-        not_sumo(
-            "train",
-            self.world,
-            "train on the grid, then run its policy.json with `goalcom sumo`",
-        )?;
+        let sumo_only = self.sumo.grid_config.is_some() || self.sumo.no_occlusion;
+        if self.world != WorldKind::Sumo && sumo_only {
+            return Err(Error::input(
+                format!("train {}", self.world.name()),
+                "--grid-config and --no-occlusion apply to train sumo only",
+            ));
+        }
         let (config, out) = (self.config.as_deref(), &self.out);
         let (file, steps, seconds) = match self.world {
+            WorldKind::Sumo => {
+                let o = self.sumo()?;
+                (o.policy, o.trained.steps, o.seconds)
+            }
             WorldKind::Line => {
                 let o = super::train::run_line(config, self.runs, self.seed, out)?;
                 (o.policy, o.trained.steps, o.seconds)

@@ -108,6 +108,7 @@ fn world_section(
         seed: 1,
         config,
         out: dir.join("train"),
+        sumo: Default::default(),
     }
     .run()?;
     let evaluated = Eval {

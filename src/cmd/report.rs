@@ -54,6 +54,11 @@ impl fmt::Display for TrainReport {
                 "trained {runs} grid runs ({steps} steps) in {:.3} s; vehicle: {vehicle}; wrote {wrote}",
                 self.seconds
             ),
+            WorldKind::Sumo => writeln!(
+                f,
+                "trained {runs} SUMO runs ({steps} steps) in {:.1} s; vehicle: {vehicle}; wrote {wrote}",
+                self.seconds
+            ),
             _ => writeln!(
                 f,
                 "trained {runs} runs ({steps} steps) in {:.2} s; vehicle: {vehicle}; wrote {wrote}",

@@ -91,3 +91,64 @@ pub fn run_grid(
 ) -> Result<Outcome> {
     run::<GridConfig>(config, runs, seed, out)
 }
+
+/// What `goalcom train sumo` is given.
+pub struct SumoTrainArgs<'a> {
+    /// The `.sumocfg` (`-c`).
+    pub sumocfg: &'a Path,
+    /// A grid config (TOML) for the rules and learners (`--grid-config`; default the paper's).
+    pub grid_config: Option<&'a Path>,
+    /// Training runs (default: the grid config's, 1000).
+    pub runs: Option<u32>,
+    /// Seed of every stream.
+    pub seed: u64,
+    /// Output directory.
+    pub out: &'a Path,
+    /// The range of SUMO's `--scale` each run's demand factor is drawn from.
+    pub scale: [f64; 2],
+    /// How the sensors see.
+    pub perception: crate::sumo::perception::Perception,
+}
+
+/// Trains in the SUMO co-simulation of `a.sumocfg` and writes `out/policy.json` (a grid
+/// policy file, `trained_in` naming the scenario) and `out/training.csv` (`p_enter`: the run's
+/// demand scale; `truncated`: the EV had not arrived by SUMO's end).
+pub fn run_sumo(a: &SumoTrainArgs) -> Result<Outcome> {
+    use crate::sumo::train::{check_scale, train, SumoTraining};
+    if !a.sumocfg.is_file() {
+        return Err(Error::input(
+            format!("-c {}", a.sumocfg.display()),
+            "no such file (train sumo needs the .sumocfg to train in)",
+        ));
+    }
+    check_scale(a.scale)?;
+    let mut cfg: GridConfig = config(a.grid_config)?;
+    match a.runs {
+        Some(0) => return Err(Error::input("--runs", "0 runs: need at least 1")),
+        Some(r) => cfg.training.runs = r,
+        None => {}
+    }
+    cfg.validate()?;
+    let runtime = crate::sumo::Runtime::locate_or_install()?;
+    let t = SumoTraining {
+        sumocfg: a.sumocfg.to_path_buf(),
+        cfg,
+        seed: a.seed,
+        scale: a.scale,
+        perception: a.perception,
+        ev: "ev".into(),
+    };
+    let start = std::time::Instant::now();
+    let trained = train(&runtime, &t, |_| {})?;
+    let seconds = start.elapsed().as_secs_f64();
+    crate::io::ensure_dir(a.out)?;
+    let mut policy = PolicyFile::trained(&t.cfg, a.seed, &trained)?;
+    policy.trained_in = Some(format!("sumo {}", a.sumocfg.display()));
+    crate::io::write_csv(&a.out.join("training.csv"), &trained.rows)?;
+    policy.save(&a.out.join("policy.json"))?;
+    Ok(Outcome {
+        trained,
+        policy,
+        seconds,
+    })
+}

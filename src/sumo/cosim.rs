@@ -40,7 +40,7 @@ use super::bridge::{
 use super::perception::{self, Footprint, Miss, Perception, Sector};
 use super::runtime::Runtime;
 use super::safety::{self, Body, Corridor, Kerb};
-use crate::agent::learning::TablePolicy;
+use crate::agent::learning::{Policy, TablePolicy};
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
@@ -802,6 +802,18 @@ pub fn run(
     vehicle: &TablePolicy,
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
+    run_with(runtime, setup, cfg, &mut vehicle.clone(), city)
+}
+
+/// [`run`] with any vehicle policy, which acts and learns as in every world's
+/// [`run_episode`] (training in SUMO passes the Q-learners as vehicle and city).
+pub fn run_with<V: Policy + ?Sized>(
+    runtime: &Runtime,
+    setup: &Setup,
+    cfg: &GridConfig,
+    vehicle: &mut V,
+    city: &mut (dyn CityPolicy + Send),
+) -> Result<CosimRun> {
     let rules = Rules::from(cfg);
     let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
@@ -860,10 +872,7 @@ pub fn run(
         misses: Vec::new(),
     };
     let mut trace = Vec::new();
-    let mut vehicle = vehicle.clone();
-    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, _| {
-        trace.push(*r)
-    })?;
+    let totals = run_episode(&mut world, &rules, city, vehicle, |r, _| trace.push(*r))?;
     let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
     let misses = world.misses;
     bridge.close()?;

@@ -15,6 +15,7 @@
 //! - `perception`: what a sensor can see: camera sectors and vehicles hiding persons (pure).
 //! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
 //! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
+//! - `train`: the grid's learners and protocol trained in the co-simulation (`train sumo`).
 
 pub mod bridge;
 mod conv;
@@ -23,6 +24,7 @@ pub mod demand;
 pub mod perception;
 pub mod runtime;
 pub mod safety;
+pub mod train;
 pub mod venv;
 
 pub use runtime::{Backend, Runtime, Simulation, Stepped};
