@@ -82,7 +82,7 @@ pub struct TrainSumo {
     pub grid_config: Option<PathBuf>,
     /// sumo only: each run's pedestrian demand is SUMO's --scale drawn uniformly from LO,HI
     /// (0 < LO <= HI <= 1).
-    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [0.4, 1.0])]
+    #[arg(long, value_delimiter = ',', default_values_t = [0.4, 1.0])]
     pub scale: Vec<f64>,
     /// sumo only: vehicles do not hide persons (see `goalcom sumo --no-occlusion`).
     #[arg(long)]
@@ -108,13 +108,19 @@ impl Train {
                 "needs -c X.sumocfg, the scenario to train in (or train grid and run its policy.json with goalcom sumo)",
             ));
         };
+        let &[lo, hi] = self.sumo.scale.as_slice() else {
+            return Err(Error::input(
+                "--scale",
+                format!("{} values: give two, LO,HI", self.sumo.scale.len()),
+            ));
+        };
         super::train::run_sumo(&super::train::SumoTrainArgs {
             sumocfg: cfg,
             grid_config: self.sumo.grid_config.as_deref(),
             runs: self.runs,
             seed: self.seed,
             out: &self.out,
-            scale: [self.sumo.scale[0], self.sumo.scale[1]],
+            scale: [lo, hi],
             perception: crate::sumo::perception::Perception {
                 occlusion: !self.sumo.no_occlusion,
             },
