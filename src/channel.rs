@@ -288,6 +288,7 @@ mod tests {
             v_s,
             v_d,
             sensor: Sensor::Camera(0),
+            confidence: 1.0,
         }
     }
 

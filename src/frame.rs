@@ -81,6 +81,9 @@ pub struct Detection {
     pub v_d: f64,
     /// The sensor that saw it.
     pub sensor: Sensor,
+    /// How sure the sensor is (0–1): its detection probability at the object's distance (1
+    /// for perfect sensors and the ground truth; see `crate::sumo::perception`).
+    pub confidence: f64,
 }
 
 /// What one sensor (or the ground truth) reports at one step.
@@ -219,6 +222,7 @@ pub fn add_free_space(
         v_s: 0.0,
         v_d: 0.0,
         sensor: Sensor::Camera(0),
+        confidence: 1.0,
     });
     true
 }
@@ -271,6 +275,7 @@ mod tests {
             v_s: 0.0,
             v_d,
             sensor: Sensor::Onboard,
+            confidence: 1.0,
         }
     }
 

@@ -272,3 +272,30 @@ fn occlusion_changes_nothing_without_other_traffic() {
         assert_eq!(read("on"), read("off"), "{f}");
     }
 }
+
+/// Imperfect detection: seeded (the same seed gives the same bytes), perfect by default (the
+/// explicit perfect model is the default run), and every missed draw is in the misses log.
+#[test]
+fn imperfect_detection_is_seeded_and_logged() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = project().join("sumo/default/dense.sumocfg");
+    let c = cfg.to_str().unwrap();
+    let run = |out: &str, extra: &[&str]| {
+        let args = ["sumo", "-c", c, "--seed", "2", "--misses", "--out", out];
+        ok(d.path(), &[&args[..], extra].concat());
+        let read = |f: &str| std::fs::read(d.path().join(out).join(f)).unwrap();
+        (read("summary.csv"), read("trace_optimal_2.csv"))
+    };
+    let noisy = ["--detect", "0.9,0.4", "--noise", "0.3,0.2"];
+    assert_eq!(run("a", &noisy), run("b", &noisy));
+    assert_eq!(
+        run("p", &[]),
+        run("q", &["--detect", "1,1", "--noise", "0,0"])
+    );
+    assert_ne!(run("a", &noisy).1, run("p", &[]).1);
+    let misses = rows(&d.path().join("a/misses_optimal_2.csv"));
+    assert!(misses.iter().any(|m| m["reason"] == "not_detected"));
+    assert!(misses
+        .iter()
+        .all(|m| m["reason"] == "not_detected" && m["by"].is_empty()));
+}

@@ -222,6 +222,7 @@ mod tests {
             v_s,
             v_d: 0.0,
             sensor: Sensor::Camera(0),
+            confidence: 1.0,
         }
     }
 

@@ -84,9 +84,56 @@ pub struct TrainSumo {
     /// (0 < LO <= HI <= 1).
     #[arg(long, value_delimiter = ',', default_values_t = [0.4, 1.0])]
     pub scale: Vec<f64>,
-    /// sumo only: vehicles do not hide persons (see `goalcom sumo --no-occlusion`).
+    /// sumo only: how the sensors see.
+    #[command(flatten)]
+    pub perception: PerceptionFlags,
+}
+
+/// How the co-simulation's sensors see (`goalcom sumo` and `train sumo`).
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct PerceptionFlags {
+    /// Vehicles do not hide persons from the cameras and the onboard sensor (occlusion is on
+    /// by default; it changes nothing where the EV is the only vehicle).
     #[arg(long)]
     pub no_occlusion: bool,
+    /// Imperfect detection: the probability at 0 m and at the sensor's range, P0,PR
+    /// (linear between; default 1,1: perfect).
+    #[arg(long, value_delimiter = ',')]
+    pub detect: Option<Vec<f64>>,
+    /// Gaussian noise of every detection: position and velocity standard deviations,
+    /// POS_M,VEL_MPS (default 0,0).
+    #[arg(long, value_delimiter = ',')]
+    pub noise: Option<Vec<f64>>,
+}
+
+impl PerceptionFlags {
+    /// Were any of these flags given?
+    fn given(&self) -> bool {
+        self.no_occlusion || self.detect.is_some() || self.noise.is_some()
+    }
+
+    /// The perception they describe (checked: one line naming the flag).
+    pub fn perception(&self) -> Result<crate::sumo::perception::Perception> {
+        use crate::sumo::perception::{Detector, Perception};
+        let pair = |flag: &str, v: &Option<Vec<f64>>, default: [f64; 2]| match v.as_deref() {
+            None => Ok(default),
+            Some(&[a, b]) => Ok([a, b]),
+            Some(v) => Err(Error::input(flag, format!("{} values: give two", v.len()))),
+        };
+        let [p_near, p_far] = pair("--detect", &self.detect, [1.0, 1.0])?;
+        let [pos_sigma, vel_sigma] = pair("--noise", &self.noise, [0.0, 0.0])?;
+        let detector = Detector {
+            p_near,
+            p_far,
+            pos_sigma,
+            vel_sigma,
+        };
+        detector.check("--detect", "--noise")?;
+        Ok(Perception {
+            occlusion: !self.no_occlusion,
+            detector,
+        })
+    }
 }
 
 impl Default for TrainSumo {
@@ -94,7 +141,7 @@ impl Default for TrainSumo {
         TrainSumo {
             grid_config: None,
             scale: vec![0.4, 1.0],
-            no_occlusion: false,
+            perception: PerceptionFlags::default(),
         }
     }
 }
@@ -121,19 +168,17 @@ impl Train {
             seed: self.seed,
             out: &self.out,
             scale: [lo, hi],
-            perception: crate::sumo::perception::Perception {
-                occlusion: !self.sumo.no_occlusion,
-            },
+            perception: self.sumo.perception.perception()?,
         })
     }
 
     /// Trains and reports what was trained.
     pub fn run(self) -> Result<TrainReport> {
-        let sumo_only = self.sumo.grid_config.is_some() || self.sumo.no_occlusion;
+        let sumo_only = self.sumo.grid_config.is_some() || self.sumo.perception.given();
         if self.world != WorldKind::Sumo && sumo_only {
             return Err(Error::input(
                 format!("train {}", self.world.name()),
-                "--grid-config and --no-occlusion apply to train sumo only",
+                "--grid-config, --no-occlusion, --detect and --noise apply to train sumo only",
             ));
         }
         let (config, out) = (self.config.as_deref(), &self.out);
@@ -279,10 +324,9 @@ pub struct Sumo {
     /// line of a red or yellow light.
     #[arg(long)]
     pub signal_blind: bool,
-    /// Vehicles do not hide persons from the cameras and the onboard sensor (occlusion is on
-    /// by default; it changes nothing where the EV is the only vehicle).
-    #[arg(long)]
-    pub no_occlusion: bool,
+    /// How the sensors see.
+    #[command(flatten)]
+    pub perception: PerceptionFlags,
     /// Also write misses_<policy>_<seed>.csv: each step's hazards a sensor did not detect,
     /// which sensor and why (the vehicle that hid it).
     #[arg(long)]
@@ -323,9 +367,7 @@ impl Sumo {
             free_space: self.free_space,
             grid_config: self.grid_config,
             signal_blind: self.signal_blind,
-            perception: crate::sumo::perception::Perception {
-                occlusion: !self.no_occlusion,
-            },
+            perception: self.perception.perception()?,
             misses: self.misses,
         })?;
         Ok(SumoReport { row, summary })

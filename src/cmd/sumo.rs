@@ -10,7 +10,7 @@ use crate::pipeline::Rules;
 use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
 use crate::sumo::cosim::{self, CosimRun, Setup};
-use crate::sumo::perception::Perception;
+use crate::sumo::perception::{Perception, PERCEPTION_STREAM};
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
@@ -224,6 +224,7 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         hazard_half_width: None,
         signal_blind: a.signal_blind,
         perception: a.perception,
+        perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;

@@ -161,6 +161,7 @@ impl GridEnv {
             v_s: 0.0,
             v_d: p.v_d,
             sensor,
+            confidence: 1.0,
         }
     }
 

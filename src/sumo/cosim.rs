@@ -52,6 +52,8 @@ use crate::pipeline::{
     run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
     Totals, Transmission, World,
 };
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64Mcg;
 use std::collections::{HashMap, HashSet};
 
 /// What the controller needs besides the policies.
@@ -72,8 +74,11 @@ pub struct Setup {
     pub channel_seed: u64,
     /// The EV ignores traffic signals (the paper's world; default false).
     pub signal_blind: bool,
-    /// How the sensors see: occlusion by other vehicles (see [`super::perception`]).
+    /// How the sensors see: occlusion by other vehicles, the detection model (see
+    /// [`super::perception`]).
     pub perception: Perception,
+    /// Seed of the sensors' random stream (used only by an imperfect detector).
+    pub perception_seed: u64,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter and optionally
@@ -314,6 +319,7 @@ impl Scene {
             v_s: h.v.0,
             v_d: h.v.1,
             sensor,
+            confidence: 1.0,
         }
     }
 
@@ -418,6 +424,84 @@ fn must_stop(state: &str) -> bool {
     state.chars().next().is_some_and(|c| "rRyYu".contains(c))
 }
 
+/// One step's sensing: occlusion and the detection model, with the run's perception stream.
+struct Sensing<'a> {
+    perception: Perception,
+    vehicles: &'a [Footprint],
+    misses: &'a mut Vec<Miss>,
+    rng: &'a mut Pcg64Mcg,
+    label: f64,
+    /// Seconds per grid step (velocities are m per grid step).
+    horizon: f64,
+}
+
+/// How a sensor saw a hazard: its confidence and the noise on its position and velocity.
+#[derive(Clone, Copy, Default)]
+struct Seen {
+    confidence: f64,
+    noise: [f64; 4],
+}
+
+impl Seen {
+    /// The detection as the sensor reports it.
+    fn apply(&self, d: Detection) -> Detection {
+        let [s, dd, v_s, v_d] = self.noise;
+        Detection {
+            s: d.s + s,
+            d: d.d + dd,
+            v_s: d.v_s + v_s,
+            v_d: d.v_d + v_d,
+            confidence: self.confidence,
+            ..d
+        }
+    }
+}
+
+impl Sensing<'_> {
+    /// Does the sensor at `from` (range `range` m) detect person `p`? None when a vehicle
+    /// hides it or the detection draw fails (a [`Miss`] named by `sensor`).
+    fn sense(
+        &mut self,
+        from: (f64, f64),
+        range: f64,
+        p: &Person,
+        sensor: &dyn Fn() -> String,
+    ) -> Option<Seen> {
+        let mut miss = |reason, by: String| {
+            self.misses.push(Miss {
+                time: self.label,
+                person: p.id.clone(),
+                sensor: sensor(),
+                reason,
+                by,
+            })
+        };
+        if self.perception.occlusion {
+            if let Some(v) = perception::occluder(from, (p.x, p.y), self.vehicles) {
+                miss("occluded", v.id.clone());
+                return None;
+            }
+        }
+        let det = self.perception.detector;
+        if det.is_perfect() {
+            return Some(Seen {
+                confidence: 1.0,
+                ..Seen::default()
+            });
+        }
+        let dist = (p.x - from.0).hypot(p.y - from.1);
+        let confidence = det.probability(dist, range);
+        if self.rng.random::<f64>() >= confidence {
+            miss("not_detected", String::new());
+            return None;
+        }
+        let (sp, sv) = (det.pos_sigma, det.vel_sigma * self.horizon);
+        let rng = &mut *self.rng;
+        let noise = [sp, sp, sv, sv].map(|sigma| sigma * perception::gaussian(rng));
+        Some(Seen { confidence, noise })
+    }
+}
+
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
 struct SumoWorld<'a> {
     bridge: &'a mut Bridge,
@@ -452,13 +536,15 @@ struct SumoWorld<'a> {
     vehicles: Vec<Footprint>,
     /// The hazards a sensor missed, over the run.
     misses: Vec<Miss>,
+    /// The sensors' draws (the run's perception stream).
+    rng: Pcg64Mcg,
 }
 
 impl SumoWorld<'_> {
     /// Fills the frames from one observation (only hazards enter frames): the onboard sensor
     /// (at the EV's front `at`) and each camera see the hazards in their range and sector
-    /// whose line of sight no other vehicle hides (with occlusion on; each hidden one is a
-    /// [`Miss`]).
+    /// whose line of sight no other vehicle hides (with occlusion on), each detected with the
+    /// sensors' detection model; each one missed is a [`Miss`].
     fn fill(&mut self, ego: EgoState, at: (f64, f64), near_ev: &[Person], cams: &[Vec<Person>]) {
         let f = &mut self.frames;
         for frame in [&mut f.onboard, &mut f.city, &mut f.truth] {
@@ -467,20 +553,13 @@ impl SumoWorld<'_> {
             frame.objects.clear();
         }
         self.truth.clear();
-        let (occlusion, vehicles) = (self.perception.occlusion, &self.vehicles);
-        let (misses, label) = (&mut self.misses, self.label);
-        let mut hidden = |from: (f64, f64), p: &Person, sensor: &dyn Fn() -> String| {
-            let by = perception::occluder(from, (p.x, p.y), vehicles).filter(|_| occlusion);
-            if let Some(v) = by {
-                misses.push(Miss {
-                    time: label,
-                    person: p.id.clone(),
-                    sensor: sensor(),
-                    reason: "occluded",
-                    by: v.id.clone(),
-                });
-            }
-            by.is_some()
+        let mut sensing = Sensing {
+            perception: self.perception,
+            vehicles: &self.vehicles,
+            misses: &mut self.misses,
+            rng: &mut self.rng,
+            label: self.label,
+            horizon: self.step_seconds,
         };
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
@@ -488,14 +567,14 @@ impl SumoWorld<'_> {
                 self.truth.push(h);
                 f.truth.objects.push(d);
                 let ahead = d.s - ego.s;
-                if ahead > 0.0
-                    && ahead <= self.onboard_range
-                    && !hidden(at, p, &|| "onboard".into())
-                {
-                    f.onboard.objects.push(Detection {
-                        sensor: Sensor::Onboard,
-                        ..d
-                    });
+                if ahead > 0.0 && ahead <= self.onboard_range {
+                    let name = || "onboard".to_string();
+                    if let Some(seen) = sensing.sense(at, self.onboard_range, p, &name) {
+                        f.onboard.objects.push(seen.apply(Detection {
+                            sensor: Sensor::Onboard,
+                            ..d
+                        }));
+                    }
                 }
             }
         }
@@ -510,10 +589,11 @@ impl SumoWorld<'_> {
                 let Some(h) = self.scene.hazard(p) else {
                     continue;
                 };
-                if !hidden((cam.x, cam.y), p, &|| format!("camera:{}", cam.id)) {
+                let name = || format!("camera:{}", cam.id);
+                if let Some(seen) = sensing.sense((cam.x, cam.y), cam.range, p, &name) {
                     in_view.insert(p.id.clone());
                     let d = self.scene.detection(&h, Sensor::Camera(k as u32));
-                    f.city.objects.push(d);
+                    f.city.objects.push(seen.apply(d));
                 }
             }
         }
@@ -636,6 +716,7 @@ impl SumoWorld<'_> {
                 v_s: h.v.0,
                 v_d: h.v.1,
                 sensor: Sensor::Truth,
+                confidence: 1.0,
             })
             .collect();
         let [before, now] = &mut self.conflicting;
@@ -870,6 +951,7 @@ pub fn run_with<V: Policy + ?Sized>(
         perception: setup.perception,
         vehicles: Vec::new(),
         misses: Vec::new(),
+        rng: Pcg64Mcg::seed_from_u64(setup.perception_seed),
     };
     let mut trace = Vec::new();
     let totals = run_episode(&mut world, &rules, city, vehicle, |r, _| trace.push(*r))?;

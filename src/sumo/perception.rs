@@ -14,12 +14,97 @@ pub struct Perception {
     /// Vehicles other than the EV hide the persons behind them from the cameras and from the
     /// EV's onboard sensor (default on; it changes nothing where there is no other traffic).
     pub occlusion: bool,
+    /// Every sensor's detection model (default: perfect).
+    pub detector: Detector,
 }
 
 impl Default for Perception {
     fn default() -> Self {
-        Perception { occlusion: true }
+        Perception {
+            occlusion: true,
+            detector: Detector::default(),
+        }
     }
+}
+
+/// An imperfect sensor: it detects an object in its view with a probability falling linearly
+/// from `p_near` at 0 m to `p_far` at its range, and reports it with Gaussian noise on the
+/// position (`pos_sigma`, m, on `s` and `d`) and the velocity (`vel_sigma`, m/s, on both
+/// components); the detection's confidence is that probability. The draws come from the
+/// run's perception stream ([`PERCEPTION_STREAM`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Detector {
+    /// Detection probability at 0 m.
+    pub p_near: f64,
+    /// Detection probability at the sensor's range.
+    pub p_far: f64,
+    /// Standard deviation of the position noise (m).
+    pub pos_sigma: f64,
+    /// Standard deviation of the velocity noise (m/s).
+    pub vel_sigma: f64,
+}
+
+/// The seed stream of the sensors' draws below a run's seed (`crate::seed::derive`).
+pub const PERCEPTION_STREAM: u64 = 0x5E45;
+
+impl Default for Detector {
+    fn default() -> Self {
+        Detector {
+            p_near: 1.0,
+            p_far: 1.0,
+            pos_sigma: 0.0,
+            vel_sigma: 0.0,
+        }
+    }
+}
+
+impl Detector {
+    /// A perfect sensor draws nothing (the outputs of perfect runs never depend on the stream).
+    pub fn is_perfect(&self) -> bool {
+        *self == Detector::default()
+    }
+
+    /// The detection probability at `dist` m of a sensor with `range` m.
+    pub fn probability(&self, dist: f64, range: f64) -> f64 {
+        let t = if range > 0.0 {
+            (dist / range).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        self.p_near + (self.p_far - self.p_near) * t
+    }
+
+    /// Checks the values (`flag` names them in the error).
+    pub fn check(&self, detect_flag: &str, noise_flag: &str) -> crate::error::Result<()> {
+        let p_ok = |p: f64| (0.0..=1.0).contains(&p);
+        if !(p_ok(self.p_near) && p_ok(self.p_far)) {
+            return Err(crate::error::Error::input(
+                detect_flag,
+                format!(
+                    "{},{} are not two probabilities in [0, 1]",
+                    self.p_near, self.p_far
+                ),
+            ));
+        }
+        let s_ok = |s: f64| s.is_finite() && s >= 0.0;
+        if !(s_ok(self.pos_sigma) && s_ok(self.vel_sigma)) {
+            return Err(crate::error::Error::input(
+                noise_flag,
+                format!(
+                    "{},{} are not two standard deviations >= 0 (m, m/s)",
+                    self.pos_sigma, self.vel_sigma
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A standard normal draw (Box–Muller).
+pub fn gaussian(rng: &mut impl rand::Rng) -> f64 {
+    let u: f64 = 1.0 - rng.random::<f64>(); // (0, 1]
+    let v: f64 = rng.random();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
 /// A hazard a sensor did not detect, and why (`misses_<policy>_<seed>.csv`).
@@ -31,9 +116,9 @@ pub struct Miss {
     pub person: String,
     /// `onboard`, or `camera:<POI id>`.
     pub sensor: String,
-    /// Why: `occluded`.
+    /// Why: `occluded` (a vehicle hid it) or `not_detected` (the detection draw failed).
     pub reason: &'static str,
-    /// The vehicle whose body the line of sight passes through.
+    /// The vehicle whose body the line of sight passes through (empty for `not_detected`).
     pub by: String,
 }
 
@@ -149,6 +234,46 @@ mod tests {
             length: 4.0,
             width: 2.0,
         }
+    }
+
+    #[test]
+    fn detection_falls_linearly_and_noise_is_standard() {
+        let d = Detector {
+            p_near: 0.9,
+            p_far: 0.5,
+            pos_sigma: 0.3,
+            vel_sigma: 0.1,
+        };
+        assert!((d.probability(0.0, 30.0) - 0.9).abs() < 1e-12);
+        assert!((d.probability(15.0, 30.0) - 0.7).abs() < 1e-12);
+        assert!((d.probability(60.0, 30.0) - 0.5).abs() < 1e-12);
+        assert!(d.check("--detect", "--noise").is_ok() && !d.is_perfect());
+        assert!(Detector::default().is_perfect());
+        let bad = Detector { p_far: 1.5, ..d };
+        assert!(bad
+            .check("--detect", "--noise")
+            .unwrap_err()
+            .to_string()
+            .contains("--detect"));
+        let bad = Detector {
+            vel_sigma: -1.0,
+            ..d
+        };
+        assert!(bad
+            .check("--detect", "--noise")
+            .unwrap_err()
+            .to_string()
+            .contains("--noise"));
+        use rand::SeedableRng;
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(7);
+        let xs: Vec<f64> = (0..20_000).map(|_| gaussian(&mut rng)).collect();
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
+        // 20,000 draws: the standard error of the mean is 0.007, of the variance 0.01.
+        assert!(
+            mean.abs() < 0.03 && (var - 1.0).abs() < 0.05,
+            "{mean} {var}"
+        );
     }
 
     #[test]

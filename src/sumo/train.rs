@@ -6,10 +6,10 @@
 //! until it arrives or SUMO's end.
 //!
 //! Streams: 0 the protocol (the scale draws), 1–2 the learners, 3 each run's SUMO seed, 4 each
-//! run's channel, as in the grid's training.
+//! run's channel, as in the grid's training, and [`PERCEPTION_STREAM`] each run's sensors.
 
 use super::cosim::{self, Setup};
-use super::perception::Perception;
+use super::perception::{Perception, PERCEPTION_STREAM};
 use super::runtime::{Backend, Runtime};
 use crate::agent::learning::learner_pair;
 use crate::error::{Error, Result};
@@ -91,6 +91,7 @@ pub fn train(
             channel_seed: derive(t.seed, &[4, run as u64]),
             signal_blind: false,
             perception: t.perception,
+            perception_seed: derive(t.seed, &[PERCEPTION_STREAM, run as u64]),
         };
         let r = cosim::run_with(runtime, &setup, &t.cfg, &mut vehicle, &mut city)?;
         let totals = &r.totals;
