@@ -12,36 +12,29 @@ use std::path::Path;
 /// SUMO's DEFAULT_VEHTYPE body (the city's car flows have no vType): length 5, width 1.8.
 const CAR: (f64, f64) = (5.0, 1.8);
 
-fn attr(line: &str, name: &str) -> Option<String> {
-    let key = format!(" {name}=\"");
-    let i = line.find(&key)? + key.len();
-    Some(line[i..i + line[i..].find('"')?].to_string())
-}
-
-fn num(line: &str, name: &str) -> f64 {
-    attr(line, name).unwrap().parse().unwrap()
-}
-
 /// (x, y, angle) of every vehicle and person per FCD time label ("{:.2}").
 type Fcd = HashMap<String, HashMap<String, (f64, f64, f64)>>;
 
+/// A number attribute of an XML element.
+fn number(n: roxmltree::Node, name: &str) -> f64 {
+    n.attribute(name).unwrap().parse().unwrap()
+}
+
 fn parse_fcd(path: &Path) -> (Fcd, Fcd) {
     let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
     let (mut vehicles, mut persons) = (Fcd::new(), Fcd::new());
-    let mut time = String::new();
-    for l in text.lines().map(str::trim) {
-        if l.starts_with("<timestep") {
-            time = format!("{:.2}", num(l, "time"));
-        } else if l.starts_with("<vehicle") || l.starts_with("<person") {
-            let into = if l.starts_with("<vehicle") {
-                &mut vehicles
-            } else {
-                &mut persons
+    for step in doc.descendants().filter(|n| n.has_tag_name("timestep")) {
+        let time = format!("{:.2}", number(step, "time"));
+        for o in step.children().filter(|n| n.is_element()) {
+            let into = match o.tag_name().name() {
+                "vehicle" => &mut vehicles,
+                "person" => &mut persons,
+                _ => continue,
             };
-            let at = (num(l, "x"), num(l, "y"), num(l, "angle"));
-            into.entry(time.clone())
-                .or_default()
-                .insert(attr(l, "id").unwrap(), at);
+            let at = (number(o, "x"), number(o, "y"), number(o, "angle"));
+            let id = o.attribute("id").unwrap().to_string();
+            into.entry(time.clone()).or_default().insert(id, at);
         }
     }
     (vehicles, persons)
@@ -60,29 +53,24 @@ struct Cam {
 
 fn cameras(path: &Path) -> Vec<Cam> {
     let text = std::fs::read_to_string(path).unwrap();
-    let mut out: Vec<Cam> = Vec::new();
-    for l in text.lines().map(str::trim) {
-        if l.starts_with("<poi") {
-            out.push(Cam {
-                id: attr(l, "id").unwrap(),
-                x: num(l, "x"),
-                y: num(l, "y"),
-                range: 0.0,
-                heading: 0.0,
-                fov: 360.0,
-            });
-        } else if l.starts_with("<param") {
-            let c = out.last_mut().unwrap();
-            let v = num(l, "value");
-            match attr(l, "key").unwrap().as_str() {
-                "range" => c.range = v,
-                "heading" => c.heading = v,
-                "fov" => c.fov = v,
-                _ => {}
-            }
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let pois = doc.descendants().filter(|n| n.has_tag_name("poi"));
+    pois.map(|poi| {
+        let param = |key: &str| {
+            poi.children()
+                .find(|c| c.has_tag_name("param") && c.attribute("key") == Some(key))
+                .map(|c| number(c, "value"))
+        };
+        Cam {
+            id: poi.attribute("id").unwrap().to_string(),
+            x: number(poi, "x"),
+            y: number(poi, "y"),
+            range: param("range").unwrap(),
+            heading: param("heading").unwrap_or(0.0),
+            fov: param("fov").unwrap_or(360.0),
         }
-    }
-    out
+    })
+    .collect()
 }
 
 /// Does the camera cover (x, y), its sector widened by `slack` (m and degrees; negative:
