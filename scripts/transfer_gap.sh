@@ -53,7 +53,7 @@ for scen in ("default", "city"):
             base = os.path.join(out, "runs", scen, cond, pair)
             for seed in sorted(os.listdir(base), key=int):
                 r = next(csv.DictReader(open(os.path.join(base, seed, "summary.csv"))))
-                rows.append(dict(scenario=scen, perception=cond, trained=pair, **r))
+                rows.append(dict(case=scen, sensors=cond, trained_in=pair, **r))
 with open(os.path.join(out, "transfer.csv"), "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader()
@@ -63,25 +63,25 @@ def agg(rs):
     arrived = [r for r in rs if r["arrived"] == "true"]
     tt = sum(float(r["travel_time"]) for r in arrived) / max(len(arrived), 1)
     s = lambda k: sum(float(r[k]) for r in rs)
-    return n, len(arrived), tt, s("tx_bytes") / n, s("true_violations") / n, s("close_passes") / n, int(s("sumo_collisions")), int(s("sumo_collisions_in_range"))
+    return n, len(arrived), tt, s("tx_bytes") / n, s("true_violations") / n, s("close_passes") / n, int(s("sumo_collisions")), int(s("sumo_collisions_in_range")), s("full_objects") / n
 names = {"default": "straight road", "city": "sumo/city"}
-lines = ["| scenario | sensors | trained in | arrived | travel time (s) | bytes/run | true violations/run | close passes/run | SUMO collisions (in coverage) |",
-         "|---|---|---|---|---|---|---|---|---|"]
+lines = ["| scenario | sensors | trained in | arrived | travel time (s) | bytes/run | true violations/run | close passes/run | SUMO collisions (in coverage) | objects the cameras saw/run |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
 table = []
 for scen in ("default", "city"):
     for cond in ("perfect", "occluded", "noisy"):
         for pair in ("grid", "sumo"):
-            rs = [r for r in rows if (r["scenario"], r["perception"], r["trained"]) == (scen, cond, pair)]
-            n, a, tt, b, v, c, col, cin = agg(rs)
+            rs = [r for r in rows if (r["case"], r["sensors"], r["trained_in"]) == (scen, cond, pair)]
+            n, a, tt, b, v, c, col, cin, seen = agg(rs)
             table.append((scen, cond, pair, tt, b, v))
-            lines.append(f"| {names[scen]} | {cond} | {pair} | {a}/{n} | {tt:.1f} | {b:.0f} | {v:.2f} | {c:.2f} | {col} ({cin}) |")
+            lines.append(f"| {names[scen]} | {cond} | {pair} | {a}/{n} | {tt:.1f} | {b:.0f} | {v:.2f} | {c:.2f} | {col} ({cin}) | {seen:.0f} |")
 open(os.path.join(out, "transfer.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
-labels = [f"{names[s]}\n{c}" for s in ("default", "city") for c in ("perfect", "occluded", "noisy")]
+labels = [f"{s.replace('default', 'road')}\n{c}" for s in ("default", "city") for c in ("perfect", "occluded", "noisy")]
 for ax, k, title in zip(axes, (3, 4, 5), ("travel time (s)", "bytes per run", "true D_min violations per run")):
     for j, pair in enumerate(("grid", "sumo")):
         vals = [t[k] for t in table if t[2] == pair]

@@ -875,6 +875,28 @@ fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
     }
 }
 
+/// The cameras of the loaded files, subscribed to the persons in their discs, and (with
+/// occlusion) the vehicles that may hide them watched.
+fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
+    let cameras = parse_cameras(bridge.cameras()?)?;
+    if cameras.is_empty() {
+        eprintln!(
+            "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
+        );
+    }
+    let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
+    bridge.subscribe_cameras(&subs)?;
+    if setup.perception.occlusion {
+        // A vehicle whose front is up to a body length outside a disc may still hide a person.
+        let zones: Vec<(f64, f64, f64)> = cameras
+            .iter()
+            .map(|c| (c.x, c.y, c.range + OCCLUDER_MARGIN))
+            .collect();
+        bridge.watch_vehicles(&zones, setup.sense_radius + OCCLUDER_MARGIN)?;
+    }
+    Ok(cameras)
+}
+
 /// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
 pub fn run(
     runtime: &Runtime,
@@ -898,22 +920,7 @@ pub fn run_with<V: Policy + ?Sized>(
     let rules = Rules::from(cfg);
     let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
-    let cameras = parse_cameras(bridge.cameras()?)?;
-    if cameras.is_empty() {
-        eprintln!(
-            "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
-        );
-    }
-    let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
-    bridge.subscribe_cameras(&subs)?;
-    if setup.perception.occlusion {
-        // A vehicle whose front is up to a body length outside a disc may still hide a person.
-        let zones: Vec<(f64, f64, f64)> = cameras
-            .iter()
-            .map(|c| (c.x, c.y, c.range + OCCLUDER_MARGIN))
-            .collect();
-        bridge.watch_vehicles(&zones, setup.sense_radius + OCCLUDER_MARGIN)?;
-    }
+    let cameras = watch(&bridge, setup)?;
     let step_length = bridge.delta_t()?;
     let end = bridge.end_time()?;
     bridge.set_ev(&setup.ev)?;
