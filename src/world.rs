@@ -13,7 +13,7 @@ pub enum WorldKind {
     Line,
     /// The paper's 2D semantic grid (§4).
     Grid,
-    /// Eclipse SUMO co-simulation (runs grid-trained policies).
+    /// Eclipse SUMO co-simulation (runs grid-trained policies; `train sumo` trains in it).
     Sumo,
 }
 
