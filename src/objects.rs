@@ -302,13 +302,18 @@ pub struct ObjectsLog {
 /// The objects log's path beside the trace at `trace`: `objects_<stem>.csv`, where the trace
 /// is `trace_<stem>.csv` (any other name: `objects_<its file name>`).
 pub fn path_beside(trace: &Path, ext: &str) -> PathBuf {
+    beside(trace, "objects", ext)
+}
+
+/// `<prefix>_<stem>.<ext>` beside the trace `trace_<stem>.csv` (the objects log, the misses).
+pub fn beside(trace: &Path, prefix: &str, ext: &str) -> PathBuf {
     let name = trace
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let stem = name.strip_prefix("trace_").unwrap_or(&name);
     let stem = stem.strip_suffix(".csv").unwrap_or(stem);
-    trace.with_file_name(format!("objects_{stem}.{ext}"))
+    trace.with_file_name(format!("{prefix}_{stem}.{ext}"))
 }
 
 /// Writes `log` beside the trace at `trace` (CSV and scene JSON, each atomically).
@@ -335,6 +340,7 @@ mod tests {
             v_s: 0.0,
             v_d: 0.5,
             sensor,
+            confidence: 1.0,
         }
     }
 

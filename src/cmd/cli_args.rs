@@ -54,7 +54,7 @@ pub fn value_error(e: &clap::Error) -> Option<String> {
 /// `goalcom train`.
 #[derive(clap::Args)]
 pub struct Train {
-    /// line or grid.
+    /// line, grid or sumo.
     #[arg(value_enum)]
     pub world: WorldKind,
     /// Training runs (default: the config's, 1000).
@@ -63,24 +63,130 @@ pub struct Train {
     /// Seed of every random stream.
     #[arg(long, default_value_t = 1, value_parser = args::seed, allow_hyphen_values = true)]
     pub seed: u64,
-    /// TOML config (see `goalcom config show line`).
-    #[arg(long)]
+    /// TOML config (see `goalcom config show line`); with sumo: the .sumocfg to train in.
+    #[arg(short = 'c', long)]
     pub config: Option<PathBuf>,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
+    /// The flags of `train sumo`.
+    #[command(flatten)]
+    pub sumo: TrainSumo,
+}
+
+/// The flags of `goalcom train sumo` only.
+#[derive(clap::Args, Clone, Debug)]
+pub struct TrainSumo {
+    /// sumo only: a grid config (TOML) for the rules and learners (default: the paper's).
+    #[arg(long)]
+    pub grid_config: Option<PathBuf>,
+    /// sumo only: each run's pedestrian demand is SUMO's --scale drawn uniformly from LO,HI
+    /// (0 < LO <= HI <= 1).
+    #[arg(long, value_delimiter = ',', default_values_t = [0.4, 1.0])]
+    pub scale: Vec<f64>,
+    /// sumo only: how the sensors see.
+    #[command(flatten)]
+    pub perception: PerceptionFlags,
+}
+
+/// How the co-simulation's sensors see (`goalcom sumo` and `train sumo`).
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct PerceptionFlags {
+    /// Vehicles do not hide persons from the cameras and the onboard sensor (occlusion is on
+    /// by default; it changes nothing where the EV is the only vehicle).
+    #[arg(long)]
+    pub no_occlusion: bool,
+    /// Imperfect detection: the probability at 0 m and at the sensor's range, P0,PR
+    /// (linear between; default 1,1: perfect).
+    #[arg(long, value_delimiter = ',')]
+    pub detect: Option<Vec<f64>>,
+    /// Gaussian noise of every detection: position and velocity standard deviations,
+    /// POS_M,VEL_MPS (default 0,0).
+    #[arg(long, value_delimiter = ',')]
+    pub noise: Option<Vec<f64>>,
+}
+
+impl PerceptionFlags {
+    /// Were any of these flags given?
+    fn given(&self) -> bool {
+        self.no_occlusion || self.detect.is_some() || self.noise.is_some()
+    }
+
+    /// The perception they describe (checked: one line naming the flag).
+    pub fn perception(&self) -> Result<crate::sumo::perception::Perception> {
+        use crate::sumo::perception::{Detector, Perception};
+        let pair = |flag: &str, v: &Option<Vec<f64>>, default: [f64; 2]| match v.as_deref() {
+            None => Ok(default),
+            Some(&[a, b]) => Ok([a, b]),
+            Some(v) => Err(Error::input(flag, format!("{} values: give two", v.len()))),
+        };
+        let [p_near, p_far] = pair("--detect", &self.detect, [1.0, 1.0])?;
+        let [pos_sigma, vel_sigma] = pair("--noise", &self.noise, [0.0, 0.0])?;
+        let detector = Detector {
+            p_near,
+            p_far,
+            pos_sigma,
+            vel_sigma,
+        };
+        detector.check("--detect", "--noise")?;
+        Ok(Perception {
+            occlusion: !self.no_occlusion,
+            detector,
+        })
+    }
+}
+
+impl Default for TrainSumo {
+    fn default() -> Self {
+        TrainSumo {
+            grid_config: None,
+            scale: vec![0.4, 1.0],
+            perception: PerceptionFlags::default(),
+        }
+    }
 }
 
 impl Train {
+    /// Trains in SUMO (`train sumo -c X.sumocfg`).
+    fn sumo(&self) -> Result<super::train::Outcome> {
+        let Some(cfg) = &self.config else {
+            return Err(Error::input(
+                "train sumo",
+                "needs -c X.sumocfg, the scenario to train in (or train grid and run its policy.json with goalcom sumo)",
+            ));
+        };
+        let &[lo, hi] = self.sumo.scale.as_slice() else {
+            return Err(Error::input(
+                "--scale",
+                format!("{} values: give two, LO,HI", self.sumo.scale.len()),
+            ));
+        };
+        super::train::run_sumo(&super::train::SumoTrainArgs {
+            sumocfg: cfg,
+            grid_config: self.sumo.grid_config.as_deref(),
+            runs: self.runs,
+            seed: self.seed,
+            out: &self.out,
+            scale: [lo, hi],
+            perception: self.sumo.perception.perception()?,
+        })
+    }
+
     /// Trains and reports what was trained.
     pub fn run(self) -> Result<TrainReport> {
-        not_sumo(
-            "train",
-            self.world,
-            "train on the grid, then run its policy.json with `goalcom sumo`",
-        )?;
+        let sumo_only = self.sumo.grid_config.is_some() || self.sumo.perception.given();
+        if self.world != WorldKind::Sumo && sumo_only {
+            return Err(Error::input(
+                format!("train {}", self.world.name()),
+                "--grid-config, --no-occlusion, --detect and --noise apply to train sumo only",
+            ));
+        }
         let (config, out) = (self.config.as_deref(), &self.out);
         let (file, steps, seconds) = match self.world {
+            WorldKind::Sumo => {
+                let o = self.sumo()?;
+                (o.policy, o.trained.steps, o.seconds)
+            }
             WorldKind::Line => {
                 let o = super::train::run_line(config, self.runs, self.seed, out)?;
                 (o.policy, o.trained.steps, o.seconds)
@@ -234,6 +340,13 @@ pub struct Sumo {
     /// SUMO time (s) of --screenshot: the first step at or after it.
     #[arg(long, requires = "screenshot", value_name = "SECONDS")]
     pub screenshot_at: Option<Delay>,
+    /// How the sensors see.
+    #[command(flatten)]
+    pub perception: PerceptionFlags,
+    /// Also write misses_<trace stem>.csv beside the trace: each step's persons a sensor did not detect,
+    /// which sensor and why (the vehicle that hid it).
+    #[arg(long)]
+    pub misses: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -272,6 +385,8 @@ impl Sumo {
             signal_blind: self.signal_blind,
             objects: self.objects,
             screenshot: self.screenshot.zip(self.screenshot_at.map(f64::from)),
+            perception: self.perception.perception()?,
+            misses: self.misses,
         })?;
         Ok(SumoReport { row, summary })
     }

@@ -194,6 +194,7 @@ fn world_section(
         seed: 1,
         config,
         out: dir.join("train"),
+        sumo: Default::default(),
     }
     .run()?;
     let evaluated = Eval {
@@ -266,6 +267,8 @@ fn sumo_rows(
                     // The objects log of the pair's first dense run: the animation's source.
                     objects: k == 0 && seed == 1 && density == "dense",
                     screenshot: None,
+                    perception: Default::default(),
+                    misses: false,
                 })?;
                 rows.push((density.to_string(), row));
                 stage.tick();

@@ -10,6 +10,7 @@ use crate::pipeline::Rules;
 use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
 use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::perception::{Perception, PERCEPTION_STREAM};
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
@@ -49,6 +50,11 @@ pub struct SumoArgs {
     /// sumo-gui: SUMO's own screenshot into this file at this SUMO time (s) (`--screenshot`,
     /// `--screenshot-at`).
     pub screenshot: Option<(PathBuf, f64)>,
+    /// How the sensors see (`--no-occlusion` turns occlusion off).
+    pub perception: Perception,
+    /// Write `misses_<policy>_<seed>.csv`: the hazards a sensor did not detect, and why
+    /// (`--misses`).
+    pub misses: bool,
 }
 
 /// A file the user named must exist.
@@ -261,6 +267,8 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
             let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
             (p.to_string_lossy().into_owned(), *t)
         }),
+        perception: a.perception,
+        perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
@@ -274,6 +282,12 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     crate::io::write_csv(&trace, &rows)?;
     if let Some(log) = &run.objects {
         crate::objects::write_beside(&trace, log)?;
+    }
+    if a.misses {
+        crate::io::write_csv(
+            &crate::objects::beside(&trace, "misses", "csv"),
+            &run.misses,
+        )?;
     }
     write_summary(&a.out.join("summary.csv"), &row)?;
     Ok(row)
@@ -299,6 +313,14 @@ fn run_key_text(a: &SumoArgs) -> String {
         a.latency.map(|l| format!("latency={l}")),
         a.free_space.then(|| "free-space".to_string()),
         a.signal_blind.then(|| "signal-blind".to_string()),
+        (!a.perception.occlusion).then(|| "no-occlusion".to_string()),
+        (!a.perception.detector.is_perfect()).then(|| {
+            let d = a.perception.detector;
+            format!(
+                "detect={},{} noise={},{}",
+                d.p_near, d.p_far, d.pos_sigma, d.vel_sigma
+            )
+        }),
         (!a.sumo_options.is_empty()).then(|| format!("sumo={}", a.sumo_options.join("\u{1f}"))),
     ];
     parts.extend(optional.into_iter().flatten());
@@ -437,6 +459,8 @@ mod tests {
             signal_blind: false,
             objects: false,
             screenshot: None,
+            perception: Perception::default(),
+            misses: false,
         }
     }
 
@@ -470,6 +494,23 @@ mod tests {
             },
             SumoArgs {
                 seed: 4,
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                perception: Perception {
+                    occlusion: false,
+                    ..Perception::default()
+                },
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                perception: Perception {
+                    detector: crate::sumo::perception::Detector {
+                        p_far: 0.5,
+                        ..Default::default()
+                    },
+                    ..Perception::default()
+                },
                 ..args("sumo/city/normal.sumocfg")
             },
         ];

@@ -38,10 +38,13 @@
 //! the discs: disjoint cameras leave gaps). Trace times are SUMO's own time labels (the state
 //! after the step from t to t + Δt is labelled t), so they line up with `--fcd-output`.
 
-use super::bridge::{Backend, Bridge, Collision, EvState, Observation, Person, Route, Stepped};
+use super::bridge::{
+    Backend, Bridge, CameraPoi, Collision, EvState, Observation, Person, Route, Stepped,
+};
+use super::perception::{self, Footprint, Miss, Perception, Sector};
 use super::runtime::Runtime;
 use super::safety::{self, Body, Corridor, Kerb};
-use crate::agent::learning::TablePolicy;
+use crate::agent::learning::{Policy, TablePolicy};
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
@@ -53,6 +56,8 @@ use crate::pipeline::{
     run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
     Totals, Transmission, World,
 };
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64Mcg;
 use std::collections::{HashMap, HashSet};
 
 /// What the controller needs besides the policies.
@@ -77,9 +82,16 @@ pub struct Setup {
     pub objects: bool,
     /// sumo-gui only: SUMO's own screenshot of the view into this file at this SUMO time (s).
     pub screenshot: Option<(String, f64)>,
+    /// How the sensors see: occlusion by other vehicles, the detection model (see
+    /// [`super::perception`]).
+    pub perception: Perception,
+    /// Seed of the sensors' random stream (used only by an imperfect detector).
+    pub perception_seed: u64,
 }
 
-/// A city camera: a POI of type "camera" with a numeric `range` parameter.
+/// A city camera: a POI of type "camera" with a numeric `range` parameter and optionally
+/// `fov` and `heading` (degrees, SUMO's angle: 0 = north, clockwise); without them it sees
+/// the full disc.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
     /// POI id.
@@ -90,32 +102,66 @@ pub struct Camera {
     pub y: f64,
     /// Coverage radius (m).
     pub range: f64,
+    /// Its field of view (the full disc by default).
+    pub sector: Sector,
 }
 
 impl Camera {
-    /// Does the camera's disc contain the world point?
+    /// Does the camera's sector (of its disc) contain the world point?
     pub fn covers(&self, (x, y): (f64, f64)) -> bool {
-        (x - self.x).hypot(y - self.y) <= self.range
+        let (dx, dy) = (x - self.x, y - self.y);
+        dx.hypot(dy) <= self.range && self.sector.contains((dx, dy))
     }
 }
 
-/// Parses the cameras among the POIs (`(id, x, y, raw range)`).
-pub fn parse_cameras(pois: Vec<(String, f64, f64, String)>) -> Result<Vec<Camera>> {
+/// A camera POI's numeric parameter `key` (`raw` as the file gives it; None when missing).
+fn camera_param(id: &str, key: &str, raw: &str, unit: &str) -> Result<Option<f64>> {
+    if raw.trim().is_empty() && key != "range" {
+        return Ok(None);
+    }
+    let bad = |why: &str| {
+        Error::input(
+            format!("camera POI {id:?}"),
+            format!("{key} {raw:?} {why} (<param key=\"{key}\" value=\"…\"/>)"),
+        )
+    };
+    let v: f64 = raw
+        .trim()
+        .parse()
+        .map_err(|_| bad(&format!("is not a number of {unit}")))?;
+    let ok = match key {
+        "range" => v.is_finite() && v > 0.0,
+        "fov" => v > 0.0 && v <= 360.0,
+        _ => v.is_finite(),
+    };
+    if !ok {
+        return Err(bad(match key {
+            "range" => "must be a positive number of metres",
+            "fov" => "must be an angle in (0, 360] degrees",
+            _ => "must be a finite angle in degrees",
+        }));
+    }
+    Ok(Some(v))
+}
+
+/// Parses the cameras among the POIs.
+pub fn parse_cameras(pois: Vec<CameraPoi>) -> Result<Vec<Camera>> {
     pois.into_iter()
-        .map(|(id, x, y, raw)| {
-            let range: f64 = raw.trim().parse().map_err(|_| {
-                Error::input(
-                    format!("camera POI {id:?}"),
-                    format!("range {raw:?} is not a number of metres (<param key=\"range\" value=\"…\"/>)"),
-                )
-            })?;
-            if !(range.is_finite() && range > 0.0) {
-                return Err(Error::input(
-                    format!("camera POI {id:?}"),
-                    format!("range {raw:?} must be a positive number of metres"),
-                ));
-            }
-            Ok(Camera { id, x, y, range })
+        .map(|p| {
+            let range = camera_param(&p.id, "range", &p.range, "metres")?.unwrap_or_default();
+            let fov = camera_param(&p.id, "fov", &p.fov, "degrees")?;
+            let heading = camera_param(&p.id, "heading", &p.heading, "degrees")?;
+            let sector = Sector {
+                heading: heading.unwrap_or(0.0),
+                fov: fov.unwrap_or(360.0),
+            };
+            Ok(Camera {
+                id: p.id,
+                x: p.x,
+                y: p.y,
+                range,
+                sector,
+            })
         })
         .collect()
 }
@@ -310,6 +356,7 @@ impl Scene {
             v_s: h.v.0,
             v_d: h.v.1,
             sensor,
+            confidence: 1.0,
         }
     }
 
@@ -377,6 +424,8 @@ pub struct CosimRun {
     pub cameras: usize,
     /// The objects log (with `Setup::objects`).
     pub objects: Option<crate::objects::ObjectsLog>,
+    /// The hazards a sensor missed, and why, in order.
+    pub misses: Vec<Miss>,
 }
 
 /// The world shapes of the EV's path and its crossings (for the objects log's scene).
@@ -445,6 +494,10 @@ const TOUCH: f64 = 0.01;
 
 /// sumo-gui's zoom (percent) while it follows the EV.
 const GUI_ZOOM: f64 = 600.0;
+/// How far (m) outside a camera's disc or the EV's sensing radius a vehicle's front may be
+/// and still count as a possible occluder (longer than a bus is not needed: a line of sight
+/// inside the disc meets only bodies that reach into it).
+const OCCLUDER_MARGIN: f64 = 15.0;
 
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
@@ -452,6 +505,84 @@ const YIELD_GAP: f64 = 0.2;
 /// Is a signal state one the EV must stop for (red, red-yellow, yellow)?
 fn must_stop(state: &str) -> bool {
     state.chars().next().is_some_and(|c| "rRyYu".contains(c))
+}
+
+/// One step's sensing: occlusion and the detection model, with the run's perception stream.
+struct Sensing<'a> {
+    perception: Perception,
+    vehicles: &'a [Footprint],
+    misses: &'a mut Vec<Miss>,
+    rng: &'a mut Pcg64Mcg,
+    label: f64,
+    /// Seconds per grid step (velocities are m per grid step).
+    horizon: f64,
+}
+
+/// How a sensor saw a hazard: its confidence and the noise on its position and velocity.
+#[derive(Clone, Copy, Default)]
+struct Seen {
+    confidence: f64,
+    noise: [f64; 4],
+}
+
+impl Seen {
+    /// The detection as the sensor reports it.
+    fn apply(&self, d: Detection) -> Detection {
+        let [s, dd, v_s, v_d] = self.noise;
+        Detection {
+            s: d.s + s,
+            d: d.d + dd,
+            v_s: d.v_s + v_s,
+            v_d: d.v_d + v_d,
+            confidence: self.confidence,
+            ..d
+        }
+    }
+}
+
+impl Sensing<'_> {
+    /// Does the sensor at `from` (range `range` m) detect person `p`? None when a vehicle
+    /// hides it or the detection draw fails (a [`Miss`] named by `sensor`).
+    fn sense(
+        &mut self,
+        from: (f64, f64),
+        range: f64,
+        p: &Person,
+        sensor: &dyn Fn() -> String,
+    ) -> Option<Seen> {
+        let mut miss = |reason, by: String| {
+            self.misses.push(Miss {
+                time: self.label,
+                person: p.id.clone(),
+                sensor: sensor(),
+                reason,
+                by,
+            })
+        };
+        if self.perception.occlusion {
+            if let Some(v) = perception::occluder(from, (p.x, p.y), self.vehicles) {
+                miss("occluded", v.id.clone());
+                return None;
+            }
+        }
+        let det = self.perception.detector;
+        if det.is_perfect() {
+            return Some(Seen {
+                confidence: 1.0,
+                ..Seen::default()
+            });
+        }
+        let dist = (p.x - from.0).hypot(p.y - from.1);
+        let confidence = det.probability(dist, range);
+        if self.rng.random::<f64>() >= confidence {
+            miss("not_detected", String::new());
+            return None;
+        }
+        let (sp, sv) = (det.pos_sigma, det.vel_sigma * self.horizon);
+        let rng = &mut *self.rng;
+        let noise = [sp, sp, sv, sv].map(|sigma| sigma * perception::gaussian(rng));
+        Some(Seen { confidence, noise })
+    }
 }
 
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
@@ -489,6 +620,13 @@ struct SumoWorld<'a> {
     gui: Option<Option<(String, f64)>>,
     /// The vehicle's state this step (sumo-gui colours the EV by it).
     state: VehicleState,
+    perception: Perception,
+    /// The other vehicles of this step (what may hide a person).
+    vehicles: Vec<Footprint>,
+    /// The hazards a sensor missed, over the run.
+    misses: Vec<Miss>,
+    /// The sensors' draws (the run's perception stream).
+    rng: Pcg64Mcg,
 }
 
 impl SumoWorld<'_> {
@@ -530,8 +668,11 @@ impl crate::objects::Places for SumoWorld<'_> {
 
 impl SumoWorld<'_> {
     /// Fills the frames from one observation: the hazards into the onboard and truth frames,
-    /// every person the cameras see into the city's (non-hazards as bystanders).
-    fn fill(&mut self, ego: EgoState, near_ev: &[Person], cams: &[Vec<Person>]) {
+    /// every person the cameras see into the city's (non-hazards as bystanders). The onboard
+    /// sensor (at the EV's front `at`) and each camera see the persons in their range and
+    /// sector whose line of sight no other vehicle hides (with occlusion on), each detected
+    /// with the sensors' detection model; each one missed is a [`Miss`].
+    fn fill(&mut self, ego: EgoState, at: (f64, f64), near_ev: &[Person], cams: &[Vec<Person>]) {
         let f = &mut self.frames;
         for frame in [&mut f.onboard, &mut f.city, &mut f.truth] {
             frame.time = self.label;
@@ -540,6 +681,14 @@ impl SumoWorld<'_> {
         }
         self.truth.clear();
         self.places.0.clear();
+        let mut sensing = Sensing {
+            perception: self.perception,
+            vehicles: &self.vehicles,
+            misses: &mut self.misses,
+            rng: &mut self.rng,
+            label: self.label,
+            horizon: self.step_seconds,
+        };
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
                 self.places.0.push((h.id, (p.x, p.y)));
@@ -548,22 +697,32 @@ impl SumoWorld<'_> {
                 f.truth.objects.push(d);
                 let ahead = d.s - ego.s;
                 if ahead > 0.0 && ahead <= self.onboard_range {
-                    f.onboard.objects.push(Detection {
-                        sensor: Sensor::Onboard,
-                        ..d
-                    });
+                    let name = || "onboard".to_string();
+                    if let Some(seen) = sensing.sense(at, self.onboard_range, p, &name) {
+                        f.onboard.objects.push(seen.apply(Detection {
+                            sensor: Sensor::Onboard,
+                            ..d
+                        }));
+                    }
                 }
             }
         }
         // Every person the cameras detect, once per step (the first camera that lists it),
         // hazards as pedestrians and the others as bystanders.
         let mut in_view = HashSet::new();
-        for (k, persons) in cams.iter().enumerate() {
+        for (k, (persons, cam)) in cams.iter().zip(&self.cameras).enumerate() {
             for p in persons {
-                if in_view.insert(p.id.clone()) {
+                // (the subscription gives the disc; the sector narrows it)
+                let sector = cam.sector.contains((p.x - cam.x, p.y - cam.y));
+                if !sector || in_view.contains(&p.id) {
+                    continue;
+                }
+                let name = || format!("camera:{}", cam.id);
+                if let Some(seen) = sensing.sense((cam.x, cam.y), cam.range, p, &name) {
+                    in_view.insert(p.id.clone());
                     let d = self.scene.camera_detection(p, k as u32);
                     self.places.0.push((d.id, (p.x, p.y)));
-                    f.city.objects.push(d);
+                    f.city.objects.push(seen.apply(d));
                 }
             }
         }
@@ -686,6 +845,7 @@ impl SumoWorld<'_> {
                 v_s: h.v.0,
                 v_d: h.v.1,
                 sensor: Sensor::Truth,
+                confidence: 1.0,
             })
             .collect();
         let [before, now] = &mut self.conflicting;
@@ -708,6 +868,7 @@ impl World for SumoWorld<'_> {
             ev,
             cameras,
             near_ev,
+            vehicles,
         } = self.bridge.observe()?;
         let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
@@ -736,7 +897,8 @@ impl World for SumoWorld<'_> {
         self.zone = self.zone_of((ev.x, ev.y), ego.s);
         self.signals(&ev);
         self.leader_gap = ev.leader_gap;
-        self.fill(ego, &near_ev, &cameras);
+        self.vehicles = vehicles;
+        self.fill(ego, (ev.x, ev.y), &near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
             zone: self.zone,
@@ -859,6 +1021,28 @@ fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
     }
 }
 
+/// The cameras of the loaded files, subscribed to the persons in their discs, and (with
+/// occlusion) the vehicles that may hide them watched.
+fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
+    let cameras = parse_cameras(bridge.cameras()?)?;
+    if cameras.is_empty() {
+        eprintln!(
+            "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
+        );
+    }
+    let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
+    bridge.subscribe_cameras(&subs)?;
+    if setup.perception.occlusion {
+        // A vehicle whose front is up to a body length outside a disc may still hide a person.
+        let zones: Vec<(f64, f64, f64)> = cameras
+            .iter()
+            .map(|c| (c.x, c.y, c.range + OCCLUDER_MARGIN))
+            .collect();
+        bridge.watch_vehicles(&zones, setup.sense_radius + OCCLUDER_MARGIN)?;
+    }
+    Ok(cameras)
+}
+
 /// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
 pub fn run(
     runtime: &Runtime,
@@ -867,23 +1051,22 @@ pub fn run(
     vehicle: &TablePolicy,
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
+    run_with(runtime, setup, cfg, &mut vehicle.clone(), city)
+}
+
+/// [`run`] with any vehicle policy, which acts and learns as in every world's
+/// [`run_episode`] (training in SUMO passes the Q-learners as vehicle and city).
+pub fn run_with<V: Policy + ?Sized>(
+    runtime: &Runtime,
+    setup: &Setup,
+    cfg: &GridConfig,
+    vehicle: &mut V,
+    city: &mut (dyn CityPolicy + Send),
+) -> Result<CosimRun> {
     let rules = Rules::from(cfg);
     let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let sumo_version = bridge.version()?;
-    let cameras = parse_cameras(
-        bridge
-            .cameras()?
-            .into_iter()
-            .map(|p| (p.id, p.x, p.y, p.range))
-            .collect(),
-    )?;
-    if cameras.is_empty() {
-        eprintln!(
-            "goalcom: warning: no POI of type \"camera\" in the loaded files: the city is blind"
-        );
-    }
-    let subs: Vec<(String, f64)> = cameras.iter().map(|c| (c.id.clone(), c.range)).collect();
-    bridge.subscribe_cameras(&subs)?;
+    let cameras = watch(&bridge, setup)?;
     let step_length = bridge.delta_t()?;
     let end = bridge.end_time()?;
     bridge.set_ev(&setup.ev)?;
@@ -930,11 +1113,14 @@ pub fn run(
         places: (Vec::new(), (0.0, 0.0)),
         gui: gui.then(|| setup.screenshot.clone()),
         state: VehicleState::S0,
+        perception: setup.perception,
+        vehicles: Vec::new(),
+        misses: Vec::new(),
+        rng: Pcg64Mcg::seed_from_u64(setup.perception_seed),
     };
     let mut trace = Vec::new();
     let mut objects = setup.objects.then(Vec::new);
-    let mut vehicle = vehicle.clone();
-    let totals = run_episode(&mut world, &rules, city, &mut vehicle, |r, w| {
+    let totals = run_episode(&mut world, &rules, city, vehicle, |r, w| {
         trace.push(*r);
         if let Some(out) = objects.as_mut() {
             w.log_objects(r, out);
@@ -945,6 +1131,7 @@ pub fn run(
         scene: scene_of(&world, &shapes),
     });
     let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
+    let misses = world.misses;
     bridge.close()?;
     Ok(CosimRun {
         objects,
@@ -960,6 +1147,7 @@ pub fn run(
         waiting_seconds: r.waiting_seconds,
         sumo_version,
         cameras,
+        misses,
     })
 }
 
@@ -967,25 +1155,68 @@ pub fn run(
 mod tests {
     use super::*;
 
+    fn poi(id: &str, x: f64, y: f64, range: &str) -> CameraPoi {
+        CameraPoi {
+            id: id.into(),
+            x,
+            y,
+            range: range.into(),
+            fov: String::new(),
+            heading: String::new(),
+        }
+    }
+
+    #[test]
+    fn camera_sectors_are_checked() {
+        let with = |fov: &str, heading: &str| {
+            parse_cameras(vec![CameraPoi {
+                fov: fov.into(),
+                heading: heading.into(),
+                ..poi("cam7", 0.0, 0.0, "30")
+            }])
+        };
+        let c = with("90", "90").unwrap().remove(0);
+        assert_eq!(
+            c.sector,
+            Sector {
+                heading: 90.0,
+                fov: 90.0
+            }
+        );
+        assert!(c.covers((20.0, 0.0)) && !c.covers((-20.0, 0.0)) && !c.covers((0.0, 20.0)));
+        assert!(!c.covers((40.0, 0.0)));
+        assert_eq!(with("", "").unwrap()[0].sector, Sector::default());
+        for (fov, heading, key) in [
+            ("0", "", "fov"),
+            ("400", "", "fov"),
+            ("wide", "", "fov"),
+            ("90", "east", "heading"),
+            ("90", "inf", "heading"),
+        ] {
+            let e = with(fov, heading).unwrap_err().to_string();
+            assert!(e.contains("cam7") && e.contains(key), "{e}");
+        }
+    }
+
     #[test]
     fn camera_ranges_must_be_numbers() {
-        let ok = parse_cameras(vec![("a".into(), 1.0, 2.0, "31".into())]).unwrap();
+        let ok = parse_cameras(vec![poi("a", 1.0, 2.0, "31")]).unwrap();
         assert_eq!(ok[0].range, 31.0);
-        let e = parse_cameras(vec![("cam1".into(), 0.0, 0.0, "far".into())]).unwrap_err();
+        let e = parse_cameras(vec![poi("cam1", 0.0, 0.0, "far")]).unwrap_err();
         assert!(
             e.to_string().contains("cam1") && e.to_string().contains("far"),
             "{e}"
         );
-        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "-3".into())]).is_err());
-        assert!(parse_cameras(vec![("c".into(), 0.0, 0.0, "".into())]).is_err());
+        assert!(parse_cameras(vec![poi("c", 0.0, 0.0, "-3")]).is_err());
+        assert!(parse_cameras(vec![poi("c", 0.0, 0.0, "")]).is_err());
     }
 
     #[test]
     fn coverage_of_the_default_cameras() {
         let path = Polyline::new([(0.0, 0.0), (250.0, 0.0)], "t").unwrap();
         let cams = parse_cameras(vec![
-            ("a".into(), 90.0, -5.0, "31".into()),
-            ("b".into(), 150.0, -5.0, "31".into()),
+            poi("a", 90.0, -5.0, "31"),
+            poi("b", 150.0, -5.0, "31"),
         ])
         .unwrap();
         let spans = coverage(&path, &cams);
@@ -997,11 +1228,8 @@ mod tests {
         );
         assert!(coverage(&path, &[]).is_empty());
         // Disjoint discs leave a gap: two intervals, and nothing between them.
-        let apart = parse_cameras(vec![
-            ("a".into(), 50.0, 0.0, "10".into()),
-            ("b".into(), 150.0, 0.0, "20".into()),
-        ])
-        .unwrap();
+        let apart =
+            parse_cameras(vec![poi("a", 50.0, 0.0, "10"), poi("b", 150.0, 0.0, "20")]).unwrap();
         let spans = coverage(&path, &apart);
         assert_eq!(spans, vec![(40.0, 60.0), (130.0, 170.0)]);
     }

@@ -37,6 +37,14 @@ pub fn sumo_trace(out: &Path, row: &HashMap<String, String>) -> PathBuf {
     out.join(&row["trace"])
 }
 
+/// The file `<prefix>_<stem>.csv` beside the trace `trace_<stem>.csv` of the one SUMO run in
+/// `out` (its summary's `trace` column): `trace`, `objects`, `misses`.
+#[allow(dead_code)]
+pub fn run_file(out: &Path, prefix: &str) -> PathBuf {
+    let trace = rows(&out.join("summary.csv"))[0]["trace"].clone();
+    out.join(trace.replacen("trace", prefix, 1))
+}
+
 /// Runs a command that must succeed; returns its stdout.
 pub fn ok(dir: &Path, args: &[&str]) -> String {
     let out = goalcom(dir, args);
