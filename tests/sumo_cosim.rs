@@ -246,48 +246,44 @@ fn travel_time_agrees_with_fcd_output() {
     assert_eq!(steps as f64, travel, "FCD has the EV in {steps} steps");
 }
 
+/// The rotated copy (30°, coordinates to 1 µm) gives the same runs: docs/sumo.md says which
+/// three of 180 measured runs SUMO's own pedestrian model parts; these do not.
 #[test]
 fn a_rotated_network_gives_the_same_run() {
     let d = tempfile::tempdir().unwrap();
     let p = project();
-    for (name, cfg) in [
-        ("a", "sumo/default/normal.sumocfg"),
-        ("b", "sumo/rotated/normal.sumocfg"),
-    ] {
-        let cfg = p.join(cfg);
-        ok(
-            d.path(),
-            &[
-                "sumo",
-                "-c",
-                cfg.to_str().unwrap(),
-                "--seed",
-                "2",
-                "--out",
-                name,
-            ],
-        );
+    let mut compared = 0;
+    for policy in ["optimal", "silent"] {
+        for seed in ["1", "2", "3", "4"] {
+            let run = |name: &str, cfg: &str| {
+                let out = format!("{name}_{policy}_{seed}");
+                let cfg = p.join(cfg);
+                let args = ["sumo", "-c", cfg.to_str().unwrap(), "--policy", policy];
+                ok(
+                    d.path(),
+                    &[&args[..], &["--seed", seed, "--out", &out]].concat(),
+                );
+                rows(&d.path().join(out).join("summary.csv")).remove(0)
+            };
+            let a = run("a", "sumo/default/sparse.sumocfg");
+            let b = run("b", "sumo/rotated/sparse.sumocfg");
+            for (col, x) in &a {
+                let y = &b[col];
+                if ["scenario", "demand", "trace"].contains(&col.as_str()) {
+                    continue;
+                }
+                match (x.parse::<f64>(), y.parse::<f64>()) {
+                    // lengths and distances (a decimal point) to 1 mm; counts exactly
+                    (Ok(x), Ok(y)) if a[col].contains('.') || b[col].contains('.') => {
+                        assert!((x - y).abs() < 1e-3, "{policy} {seed} {col}: {x} vs {y}")
+                    }
+                    _ => assert_eq!(x, y, "{policy} {seed} {col}"),
+                }
+            }
+            compared += 1;
+        }
     }
-    let a = &rows(&d.path().join("a/summary.csv"))[0];
-    let b = &rows(&d.path().join("b/summary.csv"))[0];
-    for col in [
-        "steps",
-        "travel_time",
-        "arrived",
-        "tx_objects",
-        "observed_violations",
-    ] {
-        assert_eq!(a[col], b[col], "{col}");
-    }
-    // full_objects counts every camera detection of every step: a person on the edge of what
-    // the cameras see may fall either side of it under rotation (seed 2: one step of 181).
-    let full = |r: &HashMap<String, String>| r["full_objects"].parse::<i64>().unwrap();
-    assert!((full(a) - full(b)).abs() <= 1, "full_objects");
-    let (x, y): (f64, f64) = (
-        a["min_true_distance"].parse().unwrap(),
-        b["min_true_distance"].parse().unwrap(),
-    );
-    assert!((x - y).abs() < 0.1, "{x} vs {y}");
+    assert_eq!(compared, 8);
 }
 
 #[test]

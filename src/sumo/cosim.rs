@@ -110,7 +110,7 @@ impl Camera {
     /// Does the camera's sector (of its disc) contain the world point?
     pub fn covers(&self, (x, y): (f64, f64)) -> bool {
         let (dx, dy) = (x - self.x, y - self.y);
-        dx.hypot(dy) <= self.range && self.sector.contains((dx, dy))
+        dx.hypot(dy) + safety::TIE <= self.range && self.sector.contains((dx, dy))
     }
 }
 
@@ -499,6 +499,17 @@ const GUI_ZOOM: f64 = 600.0;
 /// inside the disc meets only bodies that reach into it).
 const OCCLUDER_MARGIN: f64 = 15.0;
 
+/// The distance (m) the EV may still move up to a stop point `d` m ahead: none below
+/// [`safety::TIE`], so that a rounding remainder (a rotated copy's front 0.6 µm short of where
+/// the original's is) never becomes a move, which would be judged where standing is not.
+fn creep(d: f64) -> f64 {
+    if d < safety::TIE {
+        0.0
+    } else {
+        d
+    }
+}
+
 /// How far before a crossing of its path (m) the EV stops to yield.
 const YIELD_GAP: f64 = 0.2;
 
@@ -712,9 +723,9 @@ impl SumoWorld<'_> {
         let mut in_view = HashSet::new();
         for (k, (persons, cam)) in cams.iter().zip(&self.cameras).enumerate() {
             for p in persons {
-                // (the subscription gives the disc; the sector narrows it)
-                let sector = cam.sector.contains((p.x - cam.x, p.y - cam.y));
-                if !sector || in_view.contains(&p.id) {
+                // (the subscription gives the disc; the sector narrows it, and a person within
+                // `safety::TIE` of the disc's edge is outside, as a rotated copy would decide)
+                if !cam.covers((p.x, p.y)) || in_view.contains(&p.id) {
                     continue;
                 }
                 let name = || format!("camera:{}", cam.id);
@@ -792,14 +803,14 @@ impl SumoWorld<'_> {
             .find(|&&(a, _)| front <= a - YIELD_GAP + TOUCH && reach > a - YIELD_GAP + TOUCH)
         {
             if near(v * self.step_seconds) {
-                v = v.min((a - YIELD_GAP - front).max(0.0) / self.step_length);
+                v = v.min(creep(a - YIELD_GAP - front) / self.step_length);
             }
         }
         if let (Some(line), false) = (self.stop_line, self.signal_blind) {
-            v = v.min((line - 0.05).max(0.0) / self.step_length);
+            v = v.min(creep(line - 0.05) / self.step_length);
         }
         if let Some(gap) = self.leader_gap {
-            v = v.min(gap.max(0.0) / self.step_length);
+            v = v.min(creep(gap) / self.step_length);
         }
         v
     }

@@ -83,6 +83,12 @@ pub fn body_image(body: Body, front: RoadPoint, p: RoadPoint, radius: f64) -> Ro
     }
 }
 
+/// How far inside a boundary a person must be to count as inside (m). SUMO's coordinates are
+/// stored to 0.01 m (0.000001 m in `sumo/rotated`), so on a network drawn with round numbers a
+/// person can sit exactly on a boundary, where rounding alone would decide; with this margin a
+/// rotated or offset copy of a network decides every such tie the same way.
+pub const TIE: f64 = 1e-4;
+
 /// The band the EV's body sweeps along its path: `|d − d_ev| ≤ half_width`, from the rear
 /// bumper (`s ≥ rear`) to the end of the path.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,7 +118,9 @@ impl Corridor {
         let lateral = (a + (b - a) * t).abs();
         let s = p.s + (q.s - p.s) * t;
         let s_max = p.s.max(q.s);
-        lateral <= self.half_width + radius && s_max + radius >= self.rear && s - radius <= self.end
+        lateral + TIE <= self.half_width + radius
+            && s_max + radius >= self.rear + TIE
+            && s - radius + TIE <= self.end
     }
 }
 

@@ -30,4 +30,5 @@ fi
     --offset.disable-normalization true \
     --no-turnarounds true \
     --output.street-names false \
+    --precision 6 \
     --output-file road.net.xml
