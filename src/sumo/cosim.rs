@@ -1242,6 +1242,10 @@ mod tests {
         let apart =
             parse_cameras(vec![poi("a", 50.0, 0.0, "10"), poi("b", 150.0, 0.0, "20")]).unwrap();
         let spans = coverage(&path, &apart);
-        assert_eq!(spans, vec![(40.0, 60.0), (130.0, 170.0)]);
+        // (each end is the last sample inside: a disc's edge itself counts as outside by TIE)
+        assert_eq!(spans.len(), 2, "{spans:?}");
+        for ((a, b), (x, y)) in spans.into_iter().zip([(40.0, 60.0), (130.0, 170.0)]) {
+            assert!((a - x).abs() < 0.26 && (b - y).abs() < 0.26, "{a} {b}");
+        }
     }
 }
