@@ -51,6 +51,23 @@ pub struct ObjectRow {
     /// The channel delivered it to the EV this step (after loss and latency; possibly sent
     /// at an earlier step).
     pub received: bool,
+    /// SUMO: the sensors that did not detect it this step and why (`camera:<POI id>
+    /// occluded by <vehicle>`, `onboard not_detected`, joined by `; `); empty otherwise.
+    pub missed: String,
+}
+
+/// A person a sensor did not detect this step (SUMO's occlusion and detection model): its
+/// name, its true position, where it is in road coordinates, its class, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Missed {
+    /// SUMO's person id.
+    pub name: String,
+    /// True world position.
+    pub xy: Xy,
+    /// The person in road coordinates (its body image), as a detection would hold it.
+    pub at: Detection,
+    /// `sensor reason [by vehicle]`.
+    pub why: String,
 }
 
 /// What a world adds to its frames for the log: names and world positions.
@@ -70,6 +87,10 @@ pub trait Places {
     /// Where the EV is in world coordinates.
     fn ev_xy(&self) -> Option<Xy> {
         None
+    }
+    /// The persons a sensor missed this step (none where sensors are perfect).
+    fn missed(&self) -> &[Missed] {
+        &[]
     }
 }
 
@@ -124,7 +145,9 @@ pub fn step_rows(r: &StepRecord, frames: &Frames, places: &dyn Places, out: &mut
         sensor: String::new(),
         sent: false,
         received: false,
+        missed: String::new(),
     });
+    let first = out.len();
     let all = frames
         .truth
         .objects
@@ -155,7 +178,43 @@ pub fn step_rows(r: &StepRecord, frames: &Frames, places: &dyn Places, out: &mut
             sensor: sensors(frames, o),
             sent: frames.message.iter().any(same),
             received: frames.received.iter().any(same),
+            missed: String::new(),
         });
+    }
+    add_missed(r, places.missed(), first, out);
+}
+
+/// Notes on this step's rows (from `first`) which sensors missed each object and why; a
+/// person no sensor saw gets its own row (sensor `none`).
+fn add_missed(r: &StepRecord, missed: &[Missed], first: usize, out: &mut Vec<ObjectRow>) {
+    for m in missed {
+        let k = match out[first..].iter().position(|row| row.id == m.name) {
+            Some(k) => first + k,
+            None => {
+                out.push(ObjectRow {
+                    step: r.step,
+                    time: r.time,
+                    id: m.name.clone(),
+                    class: class_name(m.at.class),
+                    s: m.at.s,
+                    d: m.at.d,
+                    v_s: m.at.v_s,
+                    v_d: m.at.v_d,
+                    x: Some(m.xy.0),
+                    y: Some(m.xy.1),
+                    sensor: "none".into(),
+                    sent: false,
+                    received: false,
+                    missed: String::new(),
+                });
+                out.len() - 1
+            }
+        };
+        let row = &mut out[k];
+        if !row.missed.is_empty() {
+            row.missed.push_str("; ");
+        }
+        row.missed.push_str(&m.why);
     }
 }
 

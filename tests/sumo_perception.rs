@@ -192,11 +192,23 @@ fn cars_hide_persons_from_the_cameras_on_the_city_network() {
     let d = tempfile::tempdir().unwrap();
     let cfg = project().join("sumo/city/dense.sumocfg");
     let cams = cameras(&project().join("sumo/city/cameras.add.xml"));
-    run_with_fcd(d.path(), &cfg, "on", &[]);
+    run_with_fcd(d.path(), &cfg, "on", &["--objects"]);
     run_with_fcd(d.path(), &cfg, "off", &["--no-occlusion"]);
     let (vehicles, persons) = parse_fcd(&d.path().join("on/fcd.xml"));
     let misses = rows(&run_file(&d.path().join("on"), "misses"));
     assert!(misses.len() >= 5, "{} misses", misses.len());
+    // The objects log shows each of them, with the sensor and the car that hid it.
+    let log = rows(&run_file(&d.path().join("on"), "objects"));
+    for m in &misses {
+        let why = format!("{} occluded by {}", m["sensor"], m["by"]);
+        let t: f64 = m["time"].parse().unwrap();
+        assert!(
+            log.iter().any(|r| r["id"] == m["person"]
+                && (r["time"].parse::<f64>().unwrap() - t).abs() < 1e-9
+                && r["missed"].split("; ").any(|w| w == why)),
+            "{m:?} not in the objects log"
+        );
+    }
     for m in &misses {
         let t = format!("{:.2}", m["time"].parse::<f64>().unwrap());
         let what = format!("{m:?}");

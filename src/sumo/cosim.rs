@@ -636,6 +636,8 @@ struct SumoWorld<'a> {
     vehicles: Vec<Footprint>,
     /// The hazards a sensor missed, over the run.
     misses: Vec<Miss>,
+    /// This step's misses as the objects log shows them (only with the objects log).
+    missed: Option<Vec<crate::objects::Missed>>,
     /// The sensors' draws (the run's perception stream).
     rng: Pcg64Mcg,
 }
@@ -674,6 +676,10 @@ impl crate::objects::Places for SumoWorld<'_> {
 
     fn ev_xy(&self) -> Option<(f64, f64)> {
         Some(self.places.1)
+    }
+
+    fn missed(&self) -> &[crate::objects::Missed] {
+        self.missed.as_deref().unwrap_or_default()
     }
 }
 
@@ -736,6 +742,46 @@ impl SumoWorld<'_> {
                     f.city.objects.push(seen.apply(d));
                 }
             }
+        }
+    }
+
+    /// With the objects log: this step's misses (the tail of `misses`) as the log shows them,
+    /// each person where it truly is, in road coordinates and classed as `fill` classes it.
+    fn note_misses(&mut self, near_ev: &[Person], cams: &[Vec<Person>]) {
+        let Some(missed) = self.missed.as_mut() else {
+            return;
+        };
+        missed.clear();
+        let now = self.label;
+        let from = self
+            .misses
+            .iter()
+            .rposition(|m| m.time != now)
+            .map_or(0, |k| k + 1);
+        for m in &self.misses[from..] {
+            let mut persons = near_ev.iter().chain(cams.iter().flatten());
+            let Some(p) = persons.find(|p| p.id == m.person) else {
+                continue;
+            };
+            let (h, hazard) = self.scene.classify(p);
+            let class = if hazard {
+                ObjectClass::Pedestrian
+            } else {
+                ObjectClass::Bystander
+            };
+            let why = match m.by.as_str() {
+                "" => format!("{} {}", m.sensor, m.reason),
+                by => format!("{} {} by {by}", m.sensor, m.reason),
+            };
+            missed.push(crate::objects::Missed {
+                name: m.person.clone(),
+                xy: (p.x, p.y),
+                at: Detection {
+                    class,
+                    ..self.scene.detection(&h, Sensor::Truth)
+                },
+                why,
+            });
         }
     }
 
@@ -910,6 +956,7 @@ impl World for SumoWorld<'_> {
         self.leader_gap = ev.leader_gap;
         self.vehicles = vehicles;
         self.fill(ego, (ev.x, ev.y), &near_ev, &cameras);
+        self.note_misses(&near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
             zone: self.zone,
@@ -1127,6 +1174,7 @@ pub fn run_with<V: Policy + ?Sized>(
         perception: setup.perception,
         vehicles: Vec::new(),
         misses: Vec::new(),
+        missed: setup.objects.then(Vec::new),
         rng: Pcg64Mcg::seed_from_u64(setup.perception_seed),
     };
     let mut trace = Vec::new();
