@@ -22,7 +22,7 @@
 //!    dropped.
 //!
 //! The vehicle acts on the reports delivered this step (it keeps no memory of earlier ones, as
-//! without a channel). The default config is a perfect channel: every report is delivered in
+//! without a channel), unless its receiver tracks them ([`crate::receiver`]). The default config is a perfect channel: every report is delivered in
 //! the step it is sent, unchanged, so runs are bit for bit those without a channel.
 //!
 //! Counts per step: `rx_objects` (reports delivered to the EV) and `lost_objects` (reports
@@ -150,6 +150,8 @@ pub struct Channel {
     /// Transmitted reports with their delivery times, in delivery order.
     flight: VecDeque<(f64, Report)>,
     lost: u32,
+    /// The ages (s) of the reports the last [`Channel::deliver`] wrote, in its order.
+    ages: Vec<f64>,
 }
 
 impl Channel {
@@ -163,6 +165,7 @@ impl Channel {
             queue: VecDeque::new(),
             flight: VecDeque::new(),
             lost: 0,
+            ages: Vec::new(),
         }
     }
 
@@ -172,6 +175,7 @@ impl Channel {
         self.queue.clear();
         self.flight.clear();
         self.lost = 0;
+        self.ages.clear();
     }
 
     /// How many reports one transmission may carry.
@@ -238,6 +242,7 @@ impl Channel {
     /// returns the step's counts (losses since the previous call included).
     pub fn deliver(&mut self, now_s: f64, out: &mut Vec<Detection>) -> LinkStep {
         out.clear();
+        self.ages.clear();
         while let Some(&(due, r)) = self.flight.front() {
             if due > now_s + TIME_EPS {
                 break;
@@ -249,6 +254,7 @@ impl Channel {
                 continue;
             }
             out.push(aged(r.det, age, self.step_seconds));
+            self.ages.push(age.max(0.0));
         }
         let step = LinkStep {
             rx_objects: out.len() as u32,
@@ -256,6 +262,12 @@ impl Channel {
         };
         self.lost = 0;
         step
+    }
+
+    /// The ages (seconds since they were measured) of the reports the last
+    /// [`Channel::deliver`] wrote, in its order: the vehicle's age of information.
+    pub fn ages(&self) -> &[f64] {
+        &self.ages
     }
 }
 

@@ -1,11 +1,13 @@
 //! The buffers and the step parts the frame worlds (the semantic grid and SUMO) share: the
-//! city's message over what the cameras see, the channel, the vehicle's state over onboard ∪
-//! delivered, and the judge of a move.
+//! city's message over what the cameras see, the channel, the receiver (tracking and age of
+//! information, [`crate::receiver`]), the vehicle's state over onboard ∪ known, and the judge
+//! of a move.
 
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
-use crate::frame::{self, Detection, SemanticFrame};
+use crate::frame::{self, Detection, ObjectClass, SemanticFrame};
 use crate::pipeline::{CityChoice, Judgement, Rules, Transmission};
+use crate::receiver::{AoiStep, AoiTracker, Receiver, ReceiverConfig};
 
 /// Reusable frame buffers of a frame world (no allocation per step).
 #[derive(Clone, Debug, Default)]
@@ -18,17 +20,40 @@ pub struct Frames {
     pub truth: SemanticFrame,
     /// What the city sent.
     pub message: Vec<Detection>,
-    /// What reached the EV through the channel this step (aged): what the vehicle acts on.
+    /// What reached the EV through the channel this step (aged).
     pub received: Vec<Detection>,
+    /// What the vehicle knows beyond its onboard sensor, predicted to now: `received` with a
+    /// memoryless receiver, its live tracks with a tracking one. What the vehicle acts on.
+    pub known: Vec<Detection>,
+    /// The age (s) of each entry of `known`.
+    known_ages: Vec<f64>,
+    /// The vehicle's receiver.
+    receiver: Receiver,
+    /// Age-of-information encounters of the run.
+    aoi: AoiTracker,
+    /// This step's age-of-information samples.
+    aoi_step: AoiStep,
+    /// Scratch: this step's hazards with their ages.
+    hazards: Vec<(u64, Option<f64>)>,
     /// Persons whose time-to-collision is below the conflict threshold: last step's and this
     /// step's (a conflict is counted when a person enters the first).
     conflicting: [Vec<u64>; 2],
 }
 
 impl Frames {
-    /// Forgets the last run's encounters (call at every reset).
+    /// Frames whose vehicle has the receiver `cfg`, on a world of `step_seconds` per step.
+    pub fn new(cfg: &ReceiverConfig, step_seconds: f64) -> Self {
+        Frames {
+            receiver: Receiver::new(cfg, step_seconds),
+            ..Frames::default()
+        }
+    }
+
+    /// Forgets the last run's encounters and tracks (call at every reset).
     pub fn begin_run(&mut self) {
         self.conflicting.iter_mut().for_each(Vec::clear);
+        self.receiver.reset();
+        self.aoi.reset();
     }
 
     /// Builds the city's message for `choice` (with a free-space report up to `clear_until`
@@ -64,6 +89,13 @@ impl Frames {
         channel.send(now, &self.message, &rules.message);
         let mut link = channel.deliver(now, &mut self.received);
         link.rx_objects -= frame::free_space_count(&self.received); // objects only, like tx
+        self.receiver.update(
+            now,
+            (&self.received, channel.ages()),
+            &mut self.known,
+            &mut self.known_ages,
+        );
+        self.sample_aoi();
         Transmission {
             tx,
             free: Some(free),
@@ -73,10 +105,36 @@ impl Frames {
         }
     }
 
-    /// The vehicle's Table 1 state over onboard ∪ delivered.
+    /// Samples the age of information of every hazard (a pedestrian ahead that the cameras
+    /// or the onboard sensor see): 0 if onboard sees it, else the age of the freshest known
+    /// report of it ([`crate::receiver`]).
+    fn sample_aoi(&mut self) {
+        let hazard = |ev, o: &Detection| o.class == ObjectClass::Pedestrian && frame::ahead(ev, o);
+        let (ev, city) = (&self.onboard.ev, &self.city);
+        self.hazards.clear();
+        let onboard = self.onboard.objects.iter().filter(|o| hazard(ev, o));
+        self.hazards.extend(onboard.map(|o| (o.id, Some(0.0))));
+        let seen = city.objects.iter().filter(|o| hazard(&city.ev, o));
+        self.hazards.extend(seen.map(|o| (o.id, None)));
+        let n = self.hazards.len();
+        for (o, &age) in self.known.iter().zip(&self.known_ages) {
+            if o.class == ObjectClass::Pedestrian && self.hazards[..n].iter().any(|h| h.0 == o.id) {
+                self.hazards.push((o.id, Some(age)));
+            }
+        }
+        self.aoi_step = self.aoi.step(&self.hazards);
+    }
+
+    /// The vehicle's Table 1 state over onboard ∪ known.
     #[inline]
     pub fn vehicle_state(&self, rules: &Rules) -> VehicleState {
-        rules.vehicle_state(&self.onboard, &self.received)
+        rules.vehicle_state(&self.onboard, &self.known)
+    }
+
+    /// This step's age-of-information samples (after [`Frames::transmit`]).
+    #[inline]
+    pub fn aoi(&self) -> AoiStep {
+        self.aoi_step
     }
 
     /// Judges a move of `action`'s speed (metres per grid step) from the frames: D_min against
@@ -88,7 +146,7 @@ impl Frames {
         let ev = &self.onboard.ev;
         let judged = rules.judge(
             ev,
-            &[&self.onboard.objects, &self.received],
+            &[&self.onboard.objects, &self.known],
             &self.truth.objects,
             speed,
         );
@@ -100,6 +158,7 @@ impl Frames {
             close_pass: severity.close_pass,
             min_ttc: severity.min_ttc,
             conflicts: now.iter().filter(|id| !before.contains(id)).count() as u32,
+            aoi: Some(self.aoi_step),
             ..judged
         }
     }

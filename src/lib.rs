@@ -21,6 +21,7 @@ pub mod objects;
 pub mod pipeline;
 pub mod policy;
 pub mod protocol;
+pub mod receiver;
 pub mod road;
 pub mod seed;
 pub mod sumo;

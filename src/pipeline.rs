@@ -222,6 +222,9 @@ pub struct Judgement {
     pub min_ttc: Option<f64>,
     /// Frame worlds: conflicts (encounters with TTC below the threshold) that began this step.
     pub conflicts: u32,
+    /// Frame worlds: the age of information of the hazards when the vehicle acted
+    /// ([`crate::receiver`]).
+    pub aoi: Option<crate::receiver::AoiStep>,
 }
 
 /// What the city sees at the start of a step.
@@ -506,6 +509,10 @@ pub struct Extended {
     pub min_ttc: Option<f64>,
     /// The smallest body-to-person distance of the run (m).
     pub min_body_distance: Option<f64>,
+    /// Age of information ([`crate::receiver`]): the sum of the known hazard samples' ages
+    /// (s), their number, the unknown samples, the sum of the encounters' peaks (s) and the
+    /// encounters.
+    pub aoi: crate::receiver::AoiStep,
 }
 
 impl Totals {
@@ -537,6 +544,9 @@ impl Totals {
             e.conflicts += j.conflicts;
             e.min_ttc = min_option(e.min_ttc, j.min_ttc);
             e.min_body_distance = min_option(e.min_body_distance, j.min_body_distance);
+            if let Some(a) = j.aoi {
+                e.aoi.add(&a);
+            }
         }
     }
 

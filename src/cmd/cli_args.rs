@@ -347,6 +347,11 @@ pub struct Sumo {
     /// which sensor and why (the vehicle that hid it).
     #[arg(long)]
     pub misses: bool,
+    /// The vehicle keeps a track per received object between steps, predicted along its
+    /// velocity and dropped after receiver.max_age_s (overrides the config's
+    /// receiver.tracking; default: the paper's memoryless receiver).
+    #[arg(long)]
+    pub tracking: bool,
     /// Options for SUMO, after `--`.
     #[arg(last = true)]
     pub sumo_options: Vec<String>,
@@ -387,6 +392,7 @@ impl Sumo {
             screenshot: self.screenshot.zip(self.screenshot_at.map(f64::from)),
             perception: self.perception.perception()?,
             misses: self.misses,
+            tracking: self.tracking,
         })?;
         Ok(SumoReport { row, summary })
     }

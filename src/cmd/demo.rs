@@ -269,6 +269,7 @@ fn sumo_rows(
                     screenshot: None,
                     perception: Default::default(),
                     misses: false,
+                    tracking: false,
                 })?;
                 rows.push((density.to_string(), row));
                 stage.tick();

@@ -55,6 +55,9 @@ pub struct SumoArgs {
     /// Write `misses_<policy>_<seed>.csv`: the hazards a sensor did not detect, and why
     /// (`--misses`).
     pub misses: bool,
+    /// The vehicle keeps tracks of the city's reports (`--tracking`: `receiver.tracking`,
+    /// [`crate::receiver`]).
+    pub tracking: bool,
 }
 
 /// A file the user named must exist.
@@ -247,6 +250,9 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     if a.free_space {
         cfg.city.free_space_reports = true;
     }
+    if a.tracking {
+        cfg.receiver.tracking = true;
+    }
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
@@ -312,6 +318,7 @@ fn run_key_text(a: &SumoArgs) -> String {
         a.loss.map(|l| format!("loss={l}")),
         a.latency.map(|l| format!("latency={l}")),
         a.free_space.then(|| "free-space".to_string()),
+        a.tracking.then(|| "tracking".to_string()),
         a.signal_blind.then(|| "signal-blind".to_string()),
         (!a.perception.occlusion).then(|| "no-occlusion".to_string()),
         (!a.perception.detector.is_perfect()).then(|| {
@@ -461,6 +468,7 @@ mod tests {
             screenshot: None,
             perception: Perception::default(),
             misses: false,
+            tracking: false,
         }
     }
 
@@ -486,6 +494,10 @@ mod tests {
             },
             SumoArgs {
                 signal_blind: true,
+                ..args("sumo/city/normal.sumocfg")
+            },
+            SumoArgs {
+                tracking: true,
                 ..args("sumo/city/normal.sumocfg")
             },
             SumoArgs {

@@ -47,6 +47,10 @@ pub struct GridConfig {
     /// The City → EV channel: loss, latency, bandwidth, ageing (default: a perfect channel;
     /// see `crate::channel`).
     pub channel: crate::channel::ChannelConfig,
+    /// The vehicle's receiver: memoryless (default, the paper's) or tracking (see
+    /// `crate::receiver`). Written to policy files only when it is not the default.
+    #[serde(skip_serializing_if = "crate::receiver::ReceiverConfig::is_default")]
+    pub receiver: crate::receiver::ReceiverConfig,
     /// Parameters of the standard city baselines `cpm` and `periodic` (used by `goalcom sumo`).
     pub standard: crate::agent::standard::StandardCityConfig,
 }
@@ -365,6 +369,7 @@ impl GridConfig {
         self.learning.validate()?;
         self.message.validate()?;
         self.channel.validate(&self.message)?;
+        self.receiver.validate()?;
         let t = &self.training;
         checks::training(
             t.runs,
@@ -427,6 +432,7 @@ mod tests {
             ("[channel]\nloss = nan\n", "channel.loss"),
             ("[channel]\nlatency_s = -1.0\n", "channel.latency_s"),
             ("[channel]\nlos = 0.1\n", "los"),
+            ("[receiver]\nmax_age_s = -1.0\n", "receiver.max_age_s"),
             ("[channel]\non_overflow = \"wait\"\n", "on_overflow"),
             (
                 "[channel]\nbandwidth_bytes_per_step = 10\n",

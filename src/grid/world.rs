@@ -158,10 +158,12 @@ impl Learnable for GridConfig {
     }
 
     fn world(&self, _measure: bool) -> GridWorld {
-        GridWorld::new(
+        let mut world = GridWorld::new(
             GridEnv::new(&self.road),
             Channel::new(&self.channel, self.road.step_seconds, 0),
-        )
+        );
+        world.frames = Frames::new(&self.receiver, self.road.step_seconds);
+        world
     }
 
     fn eval_seeds(&self, density: Density, seed: u64) -> RunSeeds {

@@ -160,6 +160,14 @@ pub struct SummaryRow {
     /// SUMO: the file name of this run's trace, beside the summary (`crate::cmd::sumo::trace_name`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub trace: Option<String>,
+    /// Extension (grid, SUMO): mean age of information (s) of what the vehicle knew of each
+    /// hazard when it acted, over the samples it knew ([`crate::receiver`]; empty: none).
+    pub aoi_mean: Option<f64>,
+    /// Extension (grid, SUMO): mean over encounters (a hazard in a run) of the peak age of
+    /// information (s).
+    pub aoi_peak: Option<f64>,
+    /// Extension (grid, SUMO): share of the hazard samples the vehicle knew nothing of.
+    pub aoi_unknown: Option<f64>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.
@@ -226,6 +234,9 @@ impl SummaryRow {
             min_ttc: e.and_then(|e| e.min_ttc),
             conflicts: e.map(|e| e.conflicts),
             min_body_distance: e.and_then(|e| e.min_body_distance),
+            aoi_mean: e.and_then(|e| e.aoi.mean()),
+            aoi_peak: e.and_then(|e| e.aoi.peak()),
+            aoi_unknown: e.and_then(|e| e.aoi.unknown_share()),
             ..SummaryRow::default()
         }
     }

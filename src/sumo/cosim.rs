@@ -808,12 +808,8 @@ impl SumoWorld<'_> {
     /// true by the swept-body gap to every hazard (a standing EV only for contact).
     fn judge(&mut self, moved: f64, rules: &Rules) -> Judgement {
         let f = &self.frames;
-        let mut j = rules.judge(
-            &f.onboard.ev,
-            &[&f.onboard.objects, &f.received],
-            &[],
-            moved,
-        );
+        let mut j = rules.judge(&f.onboard.ev, &[&f.onboard.objects, &f.known], &[], moved);
+        j.aoi = Some(f.aoi());
         let min_true = self.scene.true_gap(&self.truth, moved);
         let judged =
             !(rules.standing_is_safe && moved == 0.0) || min_true.is_some_and(|g| g <= 0.0);
@@ -1093,7 +1089,7 @@ pub fn run_with<V: Policy + ?Sized>(
         scene,
         cameras,
         spans,
-        frames: Frames::default(),
+        frames: Frames::new(&cfg.receiver, cfg.road.step_seconds),
         truth: Vec::new(),
         conflicting: [Vec::new(), Vec::new()],
         channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
