@@ -120,3 +120,14 @@ fn a_tracking_sumo_run_reports_aoi_within_the_max_age() {
         off["aoi_unknown"]
     );
 }
+
+#[test]
+fn config_show_grid_lists_the_receiver_and_it_turns_tracking_on() {
+    let d = tempfile::tempdir().unwrap();
+    let toml = ok(d.path(), &["config", "show", "grid"]);
+    assert!(toml.contains("[receiver]\ntracking = false\n"), "{toml}");
+    let on = toml.replace("tracking = false", "tracking = true");
+    let cfg = GridConfig::from_toml(&on, "on.toml").unwrap();
+    assert!(cfg.receiver.tracking);
+    assert_eq!(cfg.receiver.max_age_s, 1.0);
+}

@@ -44,7 +44,20 @@ pub fn show_line() -> String {
 /// The default config of the semantic grid, as TOML.
 pub fn show_grid() -> String {
     format!(
-        "# goalcom semantic-grid config (paper §4 defaults). Unknown keys are errors.\n{}",
-        crate::grid::config::GridConfig::default().to_toml()
+        "# goalcom semantic-grid config (paper §4 defaults). Unknown keys are errors.\n{}{}",
+        crate::grid::config::GridConfig::default().to_toml(),
+        receiver_section()
+    )
+}
+
+/// The default `[receiver]` section, which [`GridConfig::to_toml`] leaves out (policy files
+/// carry it only when it is not the default).
+///
+/// [`GridConfig::to_toml`]: crate::grid::config::GridConfig::to_toml
+fn receiver_section() -> String {
+    let r = crate::receiver::ReceiverConfig::default();
+    format!(
+        "\n# The vehicle's receiver: tracking = true keeps received objects as tracks (docs/model.md).\n[receiver]\ntracking = {}\nmax_age_s = {:?}\n",
+        r.tracking, r.max_age_s
     )
 }
