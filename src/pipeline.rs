@@ -620,33 +620,48 @@ fn learn_terminal<C, V>(
     }
 }
 
-/// Runs one episode from the world's current (reset) state; `on_step` sees every step.
-pub fn run_episode<W, C, V>(
-    world: &mut W,
-    rules: &Rules,
-    city: &mut C,
-    vehicle: &mut V,
-    mut on_step: impl FnMut(&StepRecord, &W),
-) -> Result<Totals>
-where
-    W: World,
-    C: CityPolicy + ?Sized,
-    V: Policy + ?Sized,
-{
-    let mut totals = Totals::default();
-    let (mut pending_city, mut pending_vehicle): (Pending, Pending) = (None, None);
-    let mut step = 0u32;
-    while let Some(sight) = world.observe()? {
+/// One run's state between its steps: the totals so far, the transitions waiting for their
+/// successor states and the step just taken. [`run_episode`] drives one vehicle through it; a
+/// world with several vehicles in one simulation (SUMO fleets) keeps one per vehicle and
+/// calls [`Episode::step`] and [`Episode::conclude`] for each, so every vehicle's step has the
+/// one order of this module.
+#[derive(Debug, Default)]
+pub struct Episode {
+    totals: Totals,
+    pending_city: Pending,
+    pending_vehicle: Pending,
+    step: u32,
+    /// The last step's transitions, learned by [`Episode::conclude`].
+    last: Option<((usize, usize, f64), Pending)>,
+}
+
+impl Episode {
+    /// Items 2–7 of a step whose observation (item 1) was `sight`: the city decides and sends,
+    /// the vehicle acts, the world judges and moves, rewards are given and the step recorded
+    /// (and added to the totals). Returns the record and how the world says the move ended.
+    pub fn step<W, C, V>(
+        &mut self,
+        world: &mut W,
+        rules: &Rules,
+        city: &mut C,
+        vehicle: &mut V,
+        sight: &Sight,
+    ) -> Result<(StepRecord, Ending)>
+    where
+        W: World,
+        C: CityPolicy + ?Sized,
+        V: Policy + ?Sized,
+    {
         // 2. the city decides and sends
         let CityStep {
             state: city_state,
             acts,
             action: city_action,
             sent,
-        } = city_step(world, rules, city, &sight, &mut pending_city)?;
+        } = city_step(world, rules, city, sight, &mut self.pending_city)?;
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
-        if let Some((s, a, r)) = pending_vehicle.take() {
+        if let Some((s, a, r)) = self.pending_vehicle.take() {
             vehicle.learn(s, a, r, Some(state.index()));
         }
         let action =
@@ -657,7 +672,7 @@ where
         let reports = sent.tx + sent.free.unwrap_or(0); // a free-space report is a report too
         let (r_vehicle, r_city) = rules.rewards(action, moved.judgement.true_violation, reports);
         let record = StepRecord {
-            step,
+            step: self.step,
             time: moved.time,
             position: moved.position,
             speed: moved.moved,
@@ -678,28 +693,75 @@ where
             reward_vehicle: r_vehicle,
             reward_city: r_city,
         };
-        totals.add(&record);
-        on_step(&record, world);
-        step += 1;
-        // 8. learn
+        self.totals.add(&record);
+        self.step += 1;
         let done = (state.index(), action.index(), r_vehicle);
         let city_done = acts.then_some((city_state, city_action.index(), r_city));
-        match moved.ending {
-            Ending::Continue => (pending_vehicle, pending_city) = (Some(done), city_done),
+        self.last = Some((done, city_done));
+        Ok((record, moved.ending))
+    }
+
+    /// Item 8: learns the last step's transitions as `ending` says (terminal on arrival, none
+    /// on truncation or a stop); true when the run ends there.
+    pub fn conclude<C, V>(&mut self, city: &mut C, vehicle: &mut V, ending: Ending) -> bool
+    where
+        C: CityPolicy + ?Sized,
+        V: Policy + ?Sized,
+    {
+        let Some((done, city_done)) = self.last.take() else {
+            return false;
+        };
+        match ending {
+            Ending::Continue => {
+                (self.pending_vehicle, self.pending_city) = (Some(done), city_done);
+                false
+            }
             Ending::Arrived => {
                 learn_terminal(city, vehicle, done, city_done);
-                totals.arrived = true;
-                break;
+                self.totals.arrived = true;
+                true
             }
             // Not an end of the task: the last transition has no successor and is not learned.
             Ending::Truncated => {
-                totals.truncated = true;
-                break;
+                self.totals.truncated = true;
+                true
             }
-            Ending::Stopped => break,
+            Ending::Stopped => true,
         }
     }
-    city.end_run();
-    vehicle.end_run();
-    Ok(totals)
+
+    /// Ends the run (the policies' `end_run`) and returns its totals.
+    pub fn finish<C, V>(self, city: &mut C, vehicle: &mut V) -> Totals
+    where
+        C: CityPolicy + ?Sized,
+        V: Policy + ?Sized,
+    {
+        city.end_run();
+        vehicle.end_run();
+        self.totals
+    }
+}
+
+/// Runs one episode from the world's current (reset) state; `on_step` sees every step.
+pub fn run_episode<W, C, V>(
+    world: &mut W,
+    rules: &Rules,
+    city: &mut C,
+    vehicle: &mut V,
+    mut on_step: impl FnMut(&StepRecord, &W),
+) -> Result<Totals>
+where
+    W: World,
+    C: CityPolicy + ?Sized,
+    V: Policy + ?Sized,
+{
+    let mut episode = Episode::default();
+    while let Some(sight) = world.observe()? {
+        let (record, ending) = episode.step(world, rules, city, vehicle, &sight)?;
+        on_step(&record, world);
+        if episode.conclude(city, vehicle, ending) {
+            break;
+        }
+    }
+    Ok(episode.finish(city, vehicle))
 }

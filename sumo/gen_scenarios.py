@@ -202,6 +202,30 @@ def demand_xml(density):
     return "".join(out)
 
 
+FLEET_SIZE = 20  # connected vehicles of a fleet run: the EV and FLEET_SIZE - 1 of fleetType
+FLEET_PERIOD = 8  # s between the fleet's departures (after the EV's)
+FLEET_END = 1800  # s: a fleet run's end
+
+
+def fleet_xml():
+    """The fleet variant's extra demand (beside demand_<density>.rou.xml): FLEET_SIZE - 1
+    connected vehicles of fleetType (the EV's vType under its own name, for --ev-type fleetType)
+    on the EV's route, and uncontrolled cars (SUMO's own car-following) on the same lane."""
+    route = " ".join(road_id(a) for a in NODE_X[:-1])
+    return (HEADER + root("routes", "routes_file.xsd") +
+            "    <!-- goalcom sumo with ev-type fleetType controls the EV (ev) and the fleet flow;\n"
+            "         the cars stay under SUMO. -->\n"
+            '    <vType id="fleetType" vClass="passenger" accel="5" decel="9" emergencyDecel="9" maxSpeed="5" '
+            'speedFactor="1" speedDev="0" sigma="0" length="4.5" width="1.8" minGap="2.5" color="255,128,0"/>\n'
+            '    <vType id="carType" vClass="passenger" maxSpeed="8" color="160,160,160"/>\n'
+            '    <route id="fleet_route" edges="%s"/>\n'
+            '    <flow id="fleet" type="fleetType" route="fleet_route" begin="%d" number="%d" period="%d" '
+            'departLane="1" departPos="0" departSpeed="0" arrivalPos="max"/>\n'
+            '    <flow id="cars" type="carType" route="fleet_route" begin="0" end="%d" vehsPerHour="60" '
+            'departLane="1" departSpeed="max"/>\n'
+            "</routes>\n") % (route, EV_DEPART + FLEET_PERIOD, FLEET_SIZE - 1, FLEET_PERIOD, SIM_END)
+
+
 def sumocfg_xml(route_file, add_file):
     return (HEADER +
             root("configuration", "sumoConfiguration.xsd") +
@@ -242,6 +266,11 @@ def main():
     for dens in DENSITY_PPH:
         write(os.path.join(d, "demand_%s.rou.xml" % dens), demand_xml(dens))
         write(os.path.join(d, "%s.sumocfg" % dens), sumocfg_xml("demand_%s.rou.xml" % dens, "cameras.add.xml"))
+        # A fleet queues behind persons: its runs end at FLEET_END (no persons depart after SIM_END).
+        write(os.path.join(d, "fleet_%s.sumocfg" % dens),
+              sumocfg_xml("demand_%s.rou.xml,fleet.rou.xml" % dens, "cameras.add.xml")
+              .replace('<end value="%d"/>' % SIM_END, '<end value="%d"/>' % FLEET_END))
+    write(os.path.join(d, "fleet.rou.xml"), fleet_xml())
     r = os.path.join(HERE, "rotated")
     for dens in DENSITY_PPH:
         write(os.path.join(r, "%s.sumocfg" % dens),

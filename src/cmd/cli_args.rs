@@ -292,9 +292,14 @@ pub struct Sumo {
     /// Table 1 rule).
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
-    /// The ego vehicle's id.
+    /// The ego vehicle's id; a comma list controls a fleet of those vehicles (each taken when
+    /// it departs; one summary row and one trace per vehicle, and a fleet row).
     #[arg(long, default_value = "ev")]
     pub ev: String,
+    /// Also control every vehicle of this vType whenever it departs (a fleet run, with the
+    /// vehicles of --ev).
+    #[arg(long, value_name = "TYPE")]
+    pub ev_type: Option<String>,
     /// Route file(s) replacing the config's: a comma list or the flag repeated (shorthand for
     /// -- --route-files A,B). Without the EV in them, the EV of the config's route files drives.
     #[arg(long, value_delimiter = ',')]
@@ -361,11 +366,12 @@ impl Sumo {
             (_, gui) => Backend::Traci { gui },
         };
         let summary = self.out.join("summary.csv");
-        let row = super::sumo::run(&super::sumo::SumoArgs {
+        let (row, fleet) = super::sumo::run_report(&super::sumo::SumoArgs {
             config: self.config,
             policy: self.policy,
             vehicle: self.vehicle,
             ev: self.ev,
+            ev_type: self.ev_type,
             demand: (!self.demand.is_empty()).then(|| {
                 let list: Vec<String> = self
                     .demand
@@ -388,7 +394,11 @@ impl Sumo {
             perception: self.perception.perception()?,
             misses: self.misses,
         })?;
-        Ok(SumoReport { row, summary })
+        Ok(SumoReport {
+            row,
+            summary,
+            fleet,
+        })
     }
 }
 

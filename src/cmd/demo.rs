@@ -254,6 +254,7 @@ fn sumo_rows(
                     policy: policy.clone(),
                     vehicle: None,
                     ev: "ev".into(),
+                    ev_type: None,
                     demand: None,
                     seed,
                     backend: Backend::Libsumo,

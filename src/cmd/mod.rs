@@ -11,6 +11,7 @@ pub mod config;
 pub mod demo;
 pub mod doctor;
 pub mod eval;
+pub mod fleet;
 pub mod merge;
 pub mod plot;
 pub mod report;

@@ -99,6 +99,8 @@ pub struct SumoReport {
     pub row: SummaryRow,
     /// `summary.csv`.
     pub summary: PathBuf,
+    /// A fleet run's report (`goalcom sumo --ev a,b,c`, `--ev-type`): its row is the fleet's.
+    pub fleet: Option<String>,
 }
 
 /// `value` with its unit, or `–` for none.
@@ -126,7 +128,11 @@ impl fmt::Display for SumoReport {
             r.signal_violations.unwrap_or(0),
             or_dash(r.waiting_seconds.map(|t| format!("{t} s"))),
             self.summary.display()
-        )
+        )?;
+        if let Some(fleet) = &self.fleet {
+            writeln!(f, "{fleet}")?;
+        }
+        Ok(())
     }
 }
 

@@ -22,8 +22,10 @@ pub struct SumoArgs {
     pub policy: String,
     /// With `cpm`/`periodic`: the grid policy file whose vehicle drives (None: Table 1).
     pub vehicle: Option<PathBuf>,
-    /// The EV's id.
+    /// The EV's id, or a comma list of the ids of a fleet ([`crate::sumo::fleet`]).
     pub ev: String,
+    /// Also control every vehicle of this vType (`--ev-type`: a fleet run).
+    pub ev_type: Option<String>,
     /// Route files replacing the config's (a comma list, as SUMO's `--route-files`).
     pub demand: Option<PathBuf>,
     /// SUMO's `--seed`.
@@ -174,21 +176,32 @@ fn with_collision_output(a: &SumoArgs, mut args: Vec<String>, scratch: &Path) ->
 
 /// Copies SUMO's collision output of [`with_collision_output`] (if any) beside the trace.
 fn keep_collision_output(a: &SumoArgs, kind: PolicyKind, scratch: &Path) -> Result<()> {
+    keep_collision_output_as(a, &trace_name(a, kind), scratch)
+}
+
+/// [`keep_collision_output`] beside the trace `trace`.
+pub(super) fn keep_collision_output_as(a: &SumoArgs, trace: &str, scratch: &Path) -> Result<()> {
     let file = scratch.join("collisions.xml");
     if !file.is_file() {
         return Ok(());
     }
-    let to = a
-        .out
-        .join(trace_name(a, kind))
-        .with_extension("collisions.xml");
+    let to = a.out.join(trace).with_extension("collisions.xml");
     std::fs::copy(&file, &to).map_err(|e| Error::io(&to, e))?;
     Ok(())
 }
 
-/// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`).
+/// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`; a fleet's
+/// row for a fleet run).
 pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
+    run_report(a).map(|(row, _)| row)
+}
+
+/// [`run`], with the fleet report of a fleet run ([`super::fleet`]).
+pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     must_exist("-c", &a.config)?;
+    if is_fleet(a) {
+        super::fleet::check_flags(a)?;
+    }
     let demand = demand_files(a);
     for d in &demand {
         must_exist("--demand", d)?;
@@ -253,7 +266,11 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
     let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
     let scratch =
         tempfile::tempdir().map_err(|e| Error::input("temporary folder", e.to_string()))?;
-    let routes = route_files(a, demand, scratch.path())?;
+    let routes = if is_fleet(a) {
+        super::fleet::route_files(a, demand, scratch.path())?
+    } else {
+        route_files(a, demand, scratch.path())?
+    };
     let runtime = Runtime::locate_or_install()?;
     let setup = Setup {
         sumo_args: with_collision_output(a, sumo_command_with(a, &routes), scratch.path()),
@@ -271,6 +288,18 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
         perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
     };
+    if is_fleet(a) {
+        let mut make = || pair_of(kind, &rules, learned.as_ref(), standard);
+        let fleet = crate::sumo::fleet::run_fleet(
+            &runtime,
+            &setup,
+            &cfg,
+            &super::fleet::fleet_of(a),
+            &mut make,
+        )?;
+        let names = rules.city_states.names();
+        return super::fleet::write(a, kind, &fleet, &names, scratch.path());
+    }
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
@@ -289,8 +318,13 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
             &run.misses,
         )?;
     }
-    write_summary(&a.out.join("summary.csv"), &row)?;
-    Ok(row)
+    write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
+    Ok((row, None))
+}
+
+/// Is this a fleet run (several `--ev` ids, or `--ev-type`)?
+pub fn is_fleet(a: &SumoArgs) -> bool {
+    a.ev.contains(',') || a.ev_type.is_some()
 }
 
 /// What tells runs apart beyond the policy kind and the seed: the scenario, the demand and every
@@ -305,6 +339,7 @@ fn run_key_text(a: &SumoArgs) -> String {
     ];
     let optional = [
         (a.ev != "ev").then(|| format!("ev={}", a.ev)),
+        a.ev_type.as_ref().map(|t| format!("ev-type={t}")),
         a.vehicle.as_deref().map(|v| format!("vehicle={}", path(v))),
         a.grid_config
             .as_deref()
@@ -371,7 +406,10 @@ pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
 
 /// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per trace (policy,
 /// seed, scenario, demand and options: [`trace_name`]); a rerun replaces its row. A file with other columns is replaced.
-fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
+pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
+    let Some(row) = rows.first() else {
+        return Ok(());
+    };
     let mut header = Vec::new();
     {
         let mut w = csv::Writer::from_writer(&mut header);
@@ -393,16 +431,22 @@ fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
             let h = r.headers().expect("read above").clone();
             let col = |n: &str| h.iter().position(|x| x == n);
             let key = [col("policy"), col("seed"), col("trace")];
-            let mine = [
-                row.policy.clone(),
-                row.seed.to_string(),
-                row.trace.clone().unwrap_or_default(),
-            ];
+            let mine: Vec<[String; 3]> = rows
+                .iter()
+                .map(|row| {
+                    [
+                        row.policy.clone(),
+                        row.seed.to_string(),
+                        row.trace.clone().unwrap_or_default(),
+                    ]
+                })
+                .collect();
             for rec in r.records().flatten() {
-                let same = key
-                    .iter()
-                    .zip(&mine)
-                    .all(|(c, v)| c.and_then(|c| rec.get(c)) == Some(v.as_str()));
+                let same = mine.iter().any(|mine| {
+                    key.iter()
+                        .zip(mine)
+                        .all(|(c, v)| c.and_then(|c| rec.get(c)) == Some(v.as_str()))
+                });
                 if !same {
                     kept.push(rec);
                 }
@@ -415,7 +459,9 @@ fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
         for rec in &kept {
             csv.write_record(rec)?;
         }
-        csv.serialize(row).map_err(std::io::Error::other)?;
+        for row in rows {
+            csv.serialize(row).map_err(std::io::Error::other)?;
+        }
         csv.flush()
     })
 }
@@ -447,6 +493,7 @@ mod tests {
             policy: "optimal".into(),
             vehicle: None,
             ev: "ev".into(),
+            ev_type: None,
             demand: None,
             seed: 3,
             backend: Backend::Libsumo,

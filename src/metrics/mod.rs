@@ -160,6 +160,10 @@ pub struct SummaryRow {
     /// SUMO: the file name of this run's trace, beside the summary (`crate::cmd::sumo::trace_name`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub trace: Option<String>,
+    /// SUMO fleets (`--ev a,b,c`, `--ev-type`): the controlled vehicle of the row, or `fleet`
+    /// for the fleet's row (single-EV runs have no such column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<String>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.

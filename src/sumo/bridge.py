@@ -35,6 +35,8 @@ class Session:
         self.ev = None
         self.vehicle_zones = None  # (x, y, r) discs whose vehicles occlude (None: no occlusion)
         self.vehicle_sizes = {}  # vehicle id -> (length, width), asked once per vehicle
+        self.fleet = {}  # fleets: controlled vehicle id -> (its crossings, its ped_signals)
+        self.fleet_ids, self.fleet_type = set(), ""
 
     def start(self, argv):
         """Starts SUMO with argv (argv[0] is the program: "sumo" for libsumo, the sumo or
@@ -292,6 +294,54 @@ class Session:
             "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
             "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
             "vehicles": self._vehicles(x, y),
+        }
+
+    # Fleets (`goalcom sumo --ev a,b,c` or `--ev-type TYPE`): several controlled vehicles, each
+    # taken when it departs; `self.ev` is switched to the vehicle a call is about.
+
+    def fleet_setup(self, ids, vtype):
+        """ids: the vehicle ids to control; vtype: control every vehicle of this vType too
+        ("" for none)."""
+        self.fleet_ids, self.fleet_type = set(ids), vtype
+
+    def fleet_take(self, ev, radius):
+        """take_ev for one vehicle of the fleet (its crossings are kept for its observations)."""
+        self.ev = ev
+        route = self.take_ev(radius)
+        self.fleet[ev] = (self.crossings, self.ped_signals)
+        return route
+
+    def fleet_observe(self, ev):
+        """observe for one vehicle of the fleet."""
+        self.ev = ev
+        self.crossings, self.ped_signals = self.fleet[ev]
+        return self.observe()
+
+    def fleet_step(self, speeds):
+        """speeds: [(vehicle id, m/s)] of the controlled vehicles; sets them, advances one step
+        and reports it (FleetStepped): the time, vehicles still expected, the vehicles to
+        control that departed and the controlled ones that arrived in this step, and every
+        collision of a controlled vehicle."""
+        S = self.S
+        for ev, v in speeds:
+            S.vehicle.setSpeed(ev, v)
+        S.simulationStep()
+        sim = S.simulation
+        ours = lambda v: v in self.fleet_ids or (self.fleet_type and S.vehicle.getTypeID(v) == self.fleet_type)
+        hits = []
+        collisions = sim.getCollisions()
+        if collisions:
+            persons = set(S.person.getIDList())
+            for c in collisions:
+                if c.collider in self.fleet or c.victim in self.fleet:
+                    with_person = c.victim in persons or c.collider in persons
+                    hits.append({"collider": c.collider, "victim": c.victim, "with_person": with_person})
+        return {
+            "time": sim.getTime(),
+            "expected": sim.getMinExpectedNumber(),
+            "departed": [v for v in sim.getDepartedIDList() if ours(v)],
+            "arrived": [v for v in sim.getArrivedIDList() if v in self.fleet],
+            "collisions": hits,
         }
 
     # sumo-gui drawing (`goalcom sumo --gui` only): what the city knows and sends, in colour.

@@ -74,6 +74,22 @@ pub struct Observation {
     pub vehicles: Vec<Footprint>,
 }
 
+/// What one step of a fleet did (`Session.fleet_step` in `bridge.py`).
+#[derive(Clone, Debug, Default, PartialEq, FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct FleetStepped {
+    /// Simulation time after the step (s).
+    pub time: f64,
+    /// Vehicles still running or waiting to be inserted (SUMO's "min expected number").
+    pub expected: i64,
+    /// The vehicles to control that departed in this step, in SUMO's order.
+    pub departed: Vec<String>,
+    /// The controlled vehicles that arrived in this step.
+    pub arrived: Vec<String>,
+    /// The collisions of this step that involve a controlled vehicle.
+    pub collisions: Vec<Collision>,
+}
+
 /// A POI of type "camera" as the loaded files give it (its range not yet parsed).
 #[derive(Clone, Debug, PartialEq, FromPyObject)]
 #[pyo3(from_item_all)]
@@ -132,6 +148,8 @@ struct Handles {
     set_ev: Py<PyAny>,
     take_ev: Py<PyAny>,
     watch_vehicles: Py<PyAny>,
+    fleet_observe: Py<PyAny>,
+    fleet_step: Py<PyAny>,
 }
 
 /// A running co-simulation: the simulation and its EV and camera calls. Dropping it closes
@@ -153,6 +171,8 @@ impl Bridge {
             set_ev: sim.handle("set_ev")?,
             take_ev: sim.handle("take_ev")?,
             watch_vehicles: sim.handle("watch_vehicles")?,
+            fleet_observe: sim.handle("fleet_observe")?,
+            fleet_step: sim.handle("fleet_step")?,
         };
         Ok(Bridge { sim, handles })
     }
@@ -220,6 +240,28 @@ impl Bridge {
     /// its collisions).
     pub fn act(&mut self, speed: f64) -> Result<Stepped> {
         self.sim.step_with(Some(speed))
+    }
+
+    /// Fleets: the vehicles to control, by id and (unless empty) by vType.
+    pub fn fleet_setup(&self, ids: &[String], vtype: &str) -> Result<()> {
+        let f = self.sim.handle("fleet_setup")?;
+        self.sim.run_handle(&f, (ids.to_vec(), vtype))
+    }
+
+    /// Fleets: [`Bridge::take_ev`] for vehicle `ev`.
+    pub fn fleet_take(&self, ev: &str, radius: f64) -> Result<Route> {
+        let f = self.sim.handle("fleet_take")?;
+        self.sim.call(&f, (ev, radius))
+    }
+
+    /// Fleets: [`Bridge::observe`] for vehicle `ev`.
+    pub fn fleet_observe(&self, ev: &str) -> Result<Observation> {
+        self.sim.call(&self.handles.fleet_observe, (ev,))
+    }
+
+    /// Fleets: sets each controlled vehicle's speed (m/s) and advances one step.
+    pub fn fleet_step(&mut self, speeds: Vec<(String, f64)>) -> Result<FleetStepped> {
+        self.sim.call(&self.handles.fleet_step, (speeds,))
     }
 
     /// sumo-gui only: draws each camera's coverage (`(id, x, y, range)`) as a polygon and

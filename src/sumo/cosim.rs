@@ -429,7 +429,7 @@ pub struct CosimRun {
 }
 
 /// The world shapes of the EV's path and its crossings (for the objects log's scene).
-struct Shapes {
+pub(crate) struct Shapes {
     lane_width: f64,
     path: Vec<[f64; 2]>,
     crossings: Vec<Vec<[f64; 2]>>,
@@ -585,9 +585,23 @@ impl Sensing<'_> {
     }
 }
 
+/// How a [`SumoWorld`] reaches SUMO.
+pub(crate) enum Link<'a> {
+    /// One EV: the world observes and steps SUMO itself.
+    Own(&'a mut Bridge),
+    /// One vehicle of a fleet ([`super::fleet`]): the fleet's loop hands it each observation
+    /// and steps SUMO once for every vehicle with the speeds the worlds leave here.
+    Fleet {
+        /// The observation of the coming step (None: the vehicle has left).
+        seen: Option<Observation>,
+        /// The speed (m/s) the last move commanded.
+        speed: Option<f64>,
+    },
+}
+
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
-struct SumoWorld<'a> {
-    bridge: &'a mut Bridge,
+pub(crate) struct SumoWorld<'a> {
+    pub(crate) link: Link<'a>,
     scene: Scene,
     cameras: Vec<Camera>,
     /// The path's covered intervals (s from the departure point).
@@ -638,11 +652,13 @@ impl SumoWorld<'_> {
             .into_iter()
             .map(|(id, s)| (self.name(id), s.rgba()))
             .collect();
-        self.bridge
-            .gui_paint(persons, objects::state_rgba(self.state))?;
+        let Link::Own(bridge) = &mut self.link else {
+            return Ok(()); // (fleets run without sumo-gui)
+        };
+        bridge.gui_paint(persons, objects::state_rgba(self.state))?;
         if let Some(shot) = self.gui.as_mut() {
             if let Some((path, _)) = shot.take_if(|(_, at)| self.label + 1e-9 >= *at) {
-                self.bridge.gui_screenshot(&path)?;
+                bridge.gui_screenshot(&path)?;
             }
         }
         Ok(())
@@ -869,7 +885,10 @@ impl World for SumoWorld<'_> {
             cameras,
             near_ev,
             vehicles,
-        } = self.bridge.observe()?;
+        } = match &mut self.link {
+            Link::Own(bridge) => bridge.observe()?,
+            Link::Fleet { seen, .. } => seen.take().unwrap_or_default(),
+        };
         let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
         };
@@ -938,28 +957,20 @@ impl World for SumoWorld<'_> {
         if self.gui.is_some() {
             self.paint()?;
         }
-        let Stepped {
-            ev_arrived: done,
-            collisions,
-            ..
-        } = self.bridge.act(command)?;
-        let in_range = self.zone == Zone::In;
-        let r = &mut self.reports;
-        if command == 0.0 {
-            r.waiting_seconds += self.step_length;
-        }
-        for Collision {
-            collider,
-            victim,
-            with_person,
-        } in collisions
-        {
-            if !with_person {
-                r.vehicles_hit.insert((collider, victim));
-            } else if r.persons_hit.insert((collider, victim)) && in_range {
-                r.persons_hit_in_range += 1;
+        let (done, collisions) = match &mut self.link {
+            Link::Own(bridge) => {
+                let stepped = bridge.act(command)?;
+                (stepped.ev_arrived, stepped.collisions)
             }
+            Link::Fleet { speed, .. } => {
+                *speed = Some(command);
+                (false, Vec::new()) // the fleet's step reports them: `count_collisions`
+            }
+        };
+        if command == 0.0 {
+            self.reports.waiting_seconds += self.step_length;
         }
+        self.count_collisions(collisions);
         let depart = self.depart_time.unwrap_or(self.label);
         let advance = Advance {
             time: depart + self.step as f64 * self.step_length,
@@ -990,6 +1001,110 @@ impl World for SumoWorld<'_> {
     fn log_objects(&self, record: &StepRecord, out: &mut Vec<crate::objects::ObjectRow>) {
         crate::objects::step_rows(record, &self.frames, self, out);
     }
+}
+
+impl SumoWorld<'_> {
+    /// Counts the collisions SUMO reported for the step of the last move (distinct pairs).
+    pub(crate) fn count_collisions(&mut self, collisions: Vec<Collision>) {
+        let in_range = self.zone == Zone::In;
+        let r = &mut self.reports;
+        for Collision {
+            collider,
+            victim,
+            with_person,
+        } in collisions
+        {
+            if !with_person {
+                r.vehicles_hit.insert((collider, victim));
+            } else if r.persons_hit.insert((collider, victim)) && in_range {
+                r.persons_hit_in_range += 1;
+            }
+        }
+    }
+
+    /// The run of this world once it ended: its totals and trace and what SUMO reported.
+    pub(crate) fn into_run(
+        self,
+        totals: Totals,
+        trace: Vec<StepRecord>,
+        sumo_version: String,
+    ) -> CosimRun {
+        let r = self.reports;
+        CosimRun {
+            objects: None,
+            trace,
+            arrived: totals.arrived,
+            totals,
+            depart_time: self.depart_time.unwrap_or(f64::NAN),
+            step_length: self.step_length,
+            sumo_collisions: r.persons_hit.len() as u32,
+            sumo_collisions_in_range: r.persons_hit_in_range,
+            sumo_vehicle_collisions: r.vehicles_hit.len() as u32,
+            signal_violations: r.signal_violations,
+            waiting_seconds: r.waiting_seconds,
+            sumo_version,
+            cameras: self.cameras.len(),
+            misses: self.misses,
+        }
+    }
+}
+
+/// What every vehicle's world of one simulation shares: the cameras, SUMO's clock and the
+/// run's settings.
+pub(crate) struct Common<'s> {
+    pub(crate) setup: &'s Setup,
+    pub(crate) cfg: &'s GridConfig,
+    pub(crate) cameras: &'s [Camera],
+    pub(crate) step_length: f64,
+    pub(crate) end: f64,
+}
+
+/// The world of vehicle `ev` (just taken: `route` is its path) with its own channel and
+/// sensor streams (`seeds`: channel, perception).
+pub(crate) fn world_of<'a>(
+    link: Link<'a>,
+    common: &Common,
+    ev: &str,
+    route: Route,
+    seeds: (u64, u64),
+) -> Result<(SumoWorld<'a>, Shapes)> {
+    let (setup, cfg) = (common.setup, common.cfg);
+    let shapes = Shapes::of(&route);
+    let scene = Scene::new(route, ev, setup.hazard_half_width, cfg.road.step_seconds)?;
+    let cameras = common.cameras.to_vec();
+    let spans = coverage(&scene.path, &cameras);
+    let gui = matches!(setup.backend, Backend::Traci { gui: true }) && matches!(link, Link::Own(_));
+    let world = SumoWorld {
+        link,
+        scene,
+        cameras,
+        spans,
+        frames: Frames::default(),
+        truth: Vec::new(),
+        conflicting: [Vec::new(), Vec::new()],
+        channel: Channel::new(&cfg.channel, cfg.road.step_seconds, seeds.0),
+        onboard_range: cfg.road.onboard_range,
+        step_seconds: cfg.road.step_seconds,
+        step_length: common.step_length,
+        end: common.end,
+        signal_blind: setup.signal_blind,
+        stop_line: None,
+        leader_gap: None,
+        time: 0.0,
+        label: 0.0,
+        zone: Zone::Before,
+        step: 0,
+        depart_time: None,
+        reports: Reports::default(),
+        places: (Vec::new(), (0.0, 0.0)),
+        gui: gui.then(|| setup.screenshot.clone()),
+        state: VehicleState::S0,
+        perception: setup.perception,
+        vehicles: Vec::new(),
+        misses: Vec::new(),
+        rng: Pcg64Mcg::seed_from_u64(seeds.1),
+    };
+    Ok((world, shapes))
 }
 
 /// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
@@ -1023,7 +1138,7 @@ fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
 
 /// The cameras of the loaded files, subscribed to the persons in their discs, and (with
 /// occlusion) the vehicles that may hide them watched.
-fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
+pub(crate) fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
     let cameras = parse_cameras(bridge.cameras()?)?;
     if cameras.is_empty() {
         eprintln!(
@@ -1072,14 +1187,6 @@ pub fn run_with<V: Policy + ?Sized>(
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
-    let shapes = Shapes::of(&route);
-    let scene = Scene::new(
-        route,
-        &setup.ev,
-        setup.hazard_half_width,
-        cfg.road.step_seconds,
-    )?;
-    let spans = coverage(&scene.path, &cameras);
     let gui = matches!(setup.backend, Backend::Traci { gui: true });
     if gui {
         let discs: Vec<_> = cameras
@@ -1088,36 +1195,15 @@ pub fn run_with<V: Policy + ?Sized>(
             .collect();
         bridge.gui_setup(&discs, GUI_ZOOM)?;
     }
-    let mut world = SumoWorld {
-        bridge: &mut bridge,
-        scene,
-        cameras,
-        spans,
-        frames: Frames::default(),
-        truth: Vec::new(),
-        conflicting: [Vec::new(), Vec::new()],
-        channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
-        onboard_range: cfg.road.onboard_range,
-        step_seconds: cfg.road.step_seconds,
+    let common = Common {
+        setup,
+        cfg,
+        cameras: &cameras,
         step_length,
         end,
-        signal_blind: setup.signal_blind,
-        stop_line: None,
-        leader_gap: None,
-        time: 0.0,
-        label: 0.0,
-        zone: Zone::Before,
-        step: 0,
-        depart_time: None,
-        reports: Reports::default(),
-        places: (Vec::new(), (0.0, 0.0)),
-        gui: gui.then(|| setup.screenshot.clone()),
-        state: VehicleState::S0,
-        perception: setup.perception,
-        vehicles: Vec::new(),
-        misses: Vec::new(),
-        rng: Pcg64Mcg::seed_from_u64(setup.perception_seed),
     };
+    let seeds = (setup.channel_seed, setup.perception_seed);
+    let (mut world, shapes) = world_of(Link::Own(&mut bridge), &common, &setup.ev, route, seeds)?;
     let mut trace = Vec::new();
     let mut objects = setup.objects.then(Vec::new);
     let totals = run_episode(&mut world, &rules, city, vehicle, |r, w| {
@@ -1130,25 +1216,10 @@ pub fn run_with<V: Policy + ?Sized>(
         rows,
         scene: scene_of(&world, &shapes),
     });
-    let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
-    let misses = world.misses;
+    let mut run = world.into_run(totals, trace, sumo_version);
+    run.objects = objects;
     bridge.close()?;
-    Ok(CosimRun {
-        objects,
-        trace,
-        arrived: totals.arrived,
-        totals,
-        depart_time: depart_time.unwrap_or(f64::NAN),
-        step_length,
-        sumo_collisions: r.persons_hit.len() as u32,
-        sumo_collisions_in_range: r.persons_hit_in_range,
-        sumo_vehicle_collisions: r.vehicles_hit.len() as u32,
-        signal_violations: r.signal_violations,
-        waiting_seconds: r.waiting_seconds,
-        sumo_version,
-        cameras,
-        misses,
-    })
+    Ok(run)
 }
 
 #[cfg(test)]

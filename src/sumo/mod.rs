@@ -21,6 +21,7 @@ pub mod bridge;
 mod conv;
 pub mod cosim;
 pub mod demand;
+pub mod fleet;
 pub mod perception;
 pub mod runtime;
 pub mod safety;

@@ -94,6 +94,26 @@ def demand(density):
             f'        <route edges="{ROUTE}"/>\n    </vehicle>\n</routes>\n')
 
 
+FLEET_SIZE = 20  # connected vehicles of a fleet run: the EV and FLEET_SIZE - 1 of fleetType
+FLEET_PERIOD = 8  # s between the fleet's departures (after the EV's); a fleet run ends at 1800 s
+
+
+def fleet():
+    """The fleet variant's extra demand (beside demand_<density>.rou.xml, whose flows are the
+    uncontrolled cars): FLEET_SIZE - 1 connected vehicles of fleetType (the EV's vType under its
+    own name, for --ev-type fleetType) on the EV's route."""
+    return (HEADER +
+            '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
+            'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">\n'
+            '    <vType id="fleetType" vClass="passenger" accel="5" decel="9" emergencyDecel="9" '
+            'maxSpeed="5" speedFactor="1" speedDev="0" sigma="0" length="4.5" width="1.8" '
+            'minGap="2.5" color="255,128,0"/>\n'
+            f'    <route id="fleet_route" edges="{ROUTE}"/>\n'
+            f'    <flow id="fleet" type="fleetType" route="fleet_route" begin="{60 + FLEET_PERIOD}" '
+            f'number="{FLEET_SIZE - 1}" period="{FLEET_PERIOD}" departLane="1" departPos="0" '
+            'departSpeed="0" arrivalPos="max"/>\n</routes>\n')
+
+
 def cameras():
     pois = "".join(
         f'    <poi id="{i}" type="camera" color="0,0,255" layer="10" x="{x}" y="{y}">\n'
@@ -146,6 +166,10 @@ def main():
     for d in DENSITY:
         write(f"demand_{d}.rou.xml", demand(d))
         write(f"{d}.sumocfg", config(d))
+        write(f"fleet_{d}.sumocfg",
+              config(d).replace(f"demand_{d}.rou.xml", f"demand_{d}.rou.xml,fleet.rou.xml")
+              .replace('<end value="1200"/>', '<end value="1800"/>'))
+    write("fleet.rou.xml", fleet())
 
 
 if __name__ == "__main__":

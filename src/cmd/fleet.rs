@@ -1,0 +1,185 @@
+//! `goalcom sumo --ev a,b,c` / `--ev-type TYPE`: a fleet run's checks, traces, summary rows
+//! (one per vehicle, a `vehicle` column, and a `fleet` row) and its report.
+
+use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary, SumoArgs};
+use crate::error::{Error, Result};
+use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
+use crate::pipeline::Totals;
+use crate::sumo::bridge::Backend;
+use crate::sumo::fleet::{Fleet, FleetRun};
+use std::path::{Path, PathBuf};
+
+/// Which vehicles the flags name.
+pub fn fleet_of(a: &SumoArgs) -> Fleet {
+    Fleet {
+        ids: ids(a),
+        vtype: a.ev_type.clone().unwrap_or_default(),
+    }
+}
+
+/// The `--ev` ids.
+fn ids(a: &SumoArgs) -> Vec<String> {
+    a.ev.split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+/// The flags a fleet run does not take, refused before SUMO starts.
+pub fn check_flags(a: &SumoArgs) -> Result<()> {
+    let refused = [
+        (a.objects, "--objects"),
+        (a.misses, "--misses"),
+        (matches!(a.backend, Backend::Traci { gui: true }), "--gui"),
+    ];
+    if let Some((_, flag)) = refused.iter().find(|(on, _)| *on) {
+        return Err(Error::input(
+            *flag,
+            format!(
+                "applies to a single ego vehicle, not to a fleet (--ev {}{})",
+                a.ev,
+                a.ev_type
+                    .as_ref()
+                    .map(|t| format!(", --ev-type {t}"))
+                    .unwrap_or_default()
+            ),
+        ));
+    }
+    if ids(a).len() != a.ev.split(',').count() {
+        return Err(Error::input(
+            format!("--ev {}", a.ev),
+            "an empty vehicle id in the list",
+        ));
+    }
+    Ok(())
+}
+
+/// The route files of a fleet run (none: the config's): every `--ev` vehicle must be defined
+/// in them (checked before SUMO starts; a fleet's vehicles are not copied from the config).
+pub fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
+    if a.sumo_options
+        .iter()
+        .any(|o| o == "-r" || o.starts_with("--route-files"))
+    {
+        return Ok(demand);
+    }
+    for id in ids(a) {
+        let files = crate::sumo::demand::route_files(&a.config, &demand, &id, scratch)?;
+        if !demand.is_empty() && files.len() != demand.len() {
+            return Err(Error::input(
+                format!("--ev {id}"),
+                "a fleet's vehicles must be defined in the --demand files",
+            ));
+        }
+    }
+    Ok(demand)
+}
+
+/// The trace of vehicle `id` of a fleet run: the run's trace name with `_<id>` before `.csv`.
+pub fn vehicle_trace_name(a: &SumoArgs, kind: PolicyKind, id: &str) -> String {
+    let base = trace_name(a, kind);
+    let stem = base.trim_end_matches(".csv");
+    let part: String = id
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '.' {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    format!("{stem}_{part}.csv")
+}
+
+/// Writes a fleet run's traces (and SUMO's collision output beside each) and its summary rows;
+/// returns the fleet row and the fleet report.
+pub fn write(
+    a: &SumoArgs,
+    kind: PolicyKind,
+    fleet: &FleetRun,
+    names: &[String],
+    scratch: &Path,
+) -> Result<(SummaryRow, Option<String>)> {
+    crate::io::ensure_dir(&a.out)?;
+    let mut rows = Vec::new();
+    for v in &fleet.vehicles {
+        let name = vehicle_trace_name(a, kind, &v.id);
+        let trace: Vec<TraceRow> = v.run.trace.iter().map(|s| trace_row(names, s)).collect();
+        crate::io::write_csv(&a.out.join(&name), &trace)?;
+        keep_collision_output_as(a, &name, scratch)?;
+        let mut row = summary(a, kind, &v.run);
+        row.trace = Some(name);
+        row.vehicle = Some(v.id.clone());
+        rows.push(row);
+    }
+    let fleet_row = fleet_row(a, kind, fleet, &rows);
+    let report = report(fleet, &rows);
+    rows.push(fleet_row.clone());
+    write_summary(&a.out.join("summary.csv"), &rows)?;
+    Ok((fleet_row, Some(report)))
+}
+
+/// The fleet's row: the vehicles' totals over every step of every vehicle, SUMO's counts
+/// summed, `arrived` when every vehicle arrived, `travel_time` the mean of those that arrived,
+/// `trace` the run's trace name (no file: the vehicles' traces carry `_<id>`).
+fn fleet_row(a: &SumoArgs, kind: PolicyKind, fleet: &FleetRun, rows: &[SummaryRow]) -> SummaryRow {
+    let mut totals = Totals::default();
+    for v in &fleet.vehicles {
+        for r in &v.run.trace {
+            totals.add(r);
+        }
+    }
+    let mut row = SummaryRow::of_run(kind, a.seed, None, &totals, fleet.step_length);
+    let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
+    row.arrived = !rows.is_empty() && rows.iter().all(|r| r.arrived);
+    row.travel_time = (!times.is_empty()).then(|| times.iter().sum::<f64>() / times.len() as f64);
+    row.truncated = false;
+    let sum = |f: fn(&SummaryRow) -> Option<u32>| Some(rows.iter().filter_map(f).sum());
+    let first = rows.first();
+    row.scenario = first.and_then(|r| r.scenario.clone());
+    row.demand = first.and_then(|r| r.demand.clone());
+    row.sumo_version = first.and_then(|r| r.sumo_version.clone());
+    row.sumo_collisions = sum(|r| r.sumo_collisions);
+    row.sumo_collisions_in_range = sum(|r| r.sumo_collisions_in_range);
+    row.sumo_vehicle_collisions = sum(|r| r.sumo_vehicle_collisions);
+    row.signal_violations = sum(|r| r.signal_violations);
+    row.waiting_seconds = Some(rows.iter().filter_map(|r| r.waiting_seconds).sum());
+    row.trace = Some(trace_name(a, kind));
+    row.vehicle = Some("fleet".into());
+    row
+}
+
+/// The fleet report: channel load at the city, objects per vehicle per step, travel times,
+/// violations, close passes and SUMO's collisions, per vehicle and per km.
+fn report(fleet: &FleetRun, rows: &[SummaryRow]) -> String {
+    let n = rows.len().max(1) as f64;
+    let total = |f: fn(&SummaryRow) -> f64| rows.iter().map(f).sum::<f64>();
+    let steps = total(|r| r.steps as f64).max(1.0);
+    let km = total(|r| r.distance_m.unwrap_or(0.0)) / 1000.0;
+    let per = |x: f64| {
+        let per_km = if km > 0.0 { x / km } else { f64::NAN };
+        format!("{x} ({:.2}/vehicle, {per_km:.2}/km)", x / n)
+    };
+    let times: Vec<f64> = rows.iter().filter_map(|r| r.travel_time).collect();
+    let max_time = times.iter().copied().fold(f64::NAN, f64::max);
+    let mean_time = times.iter().sum::<f64>() / times.len().max(1) as f64;
+    let load = if fleet.seconds > 0.0 {
+        total(|r| r.tx_bytes as f64) / fleet.seconds
+    } else {
+        0.0
+    };
+    format!(
+        "fleet: {} vehicles, {} arrived, {km:.3} km driven; channel load at the city {load:.1} B/s over {} s; objects sent per vehicle per step {:.3} (received {:.3}); travel time mean {mean_time:.1} s, max {max_time:.1} s; true violations {}; close passes {}; SUMO collisions with persons {}, with vehicles {}",
+        rows.len(),
+        rows.iter().filter(|r| r.arrived).count(),
+        fleet.seconds,
+        total(|r| r.tx_objects as f64) / steps,
+        total(|r| r.rx_objects.unwrap_or(0) as f64) / steps,
+        per(total(|r| r.true_violations as f64)),
+        per(total(|r| r.close_passes.unwrap_or(0) as f64)),
+        per(total(|r| r.sumo_collisions.unwrap_or(0) as f64)),
+        per(total(|r| r.sumo_vehicle_collisions.unwrap_or(0) as f64)),
+    )
+}
