@@ -69,6 +69,7 @@ struct WorkerCli {
 }
 
 #[derive(clap::Subcommand)]
+#[allow(clippy::large_enum_variant)] // parsed once per run
 enum WorkerRun {
     Sumo(cli_args::Sumo),
     Eval(cli_args::Eval),
