@@ -55,9 +55,9 @@ impl Collision {
         PERSON_TYPES.contains(&self.kind.as_str())
     }
 
-    /// The EV is one of the two.
-    pub fn with_ev(&self) -> bool {
-        self.collider == EV || self.victim == EV
+    /// Vehicle `id` is one of the two.
+    pub fn with(&self, id: &str) -> bool {
+        self.collider == id || self.victim == id
     }
 }
 
@@ -83,14 +83,15 @@ pub fn collision_file(trace: &Path) -> PathBuf {
 }
 
 /// Checks one co-simulation run: `row` of `dir/summary.csv`, its trace and SUMO's collision
-/// output beside it. Returns SUMO's collisions of the EV.
+/// output beside it. Returns SUMO's collisions of the EV (of a fleet's row: of its vehicle).
 pub fn check_run(dir: &Path, row: &HashMap<String, String>) -> Vec<Collision> {
     let trace_path = dir.join(&row["trace"]);
     let what = trace_path.display().to_string();
     let trace = rows(&trace_path);
+    let ev = row.get("vehicle").map_or(EV, String::as_str);
     let hits: Vec<Collision> = collisions(&collision_file(&trace_path))
         .into_iter()
-        .filter(Collision::with_ev)
+        .filter(|c| c.with(ev))
         .collect();
     let time = |r: &HashMap<String, String>| format!("{:.2}", r["time"].parse::<f64>().unwrap());
     let by_time: HashMap<String, &HashMap<String, String>> =
