@@ -278,6 +278,15 @@ pub enum BackendArg {
     Traci,
 }
 
+/// `--delivery`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum DeliveryArg {
+    /// One message per vehicle.
+    Unicast,
+    /// One message per step for every vehicle in range.
+    Broadcast,
+}
+
 /// `goalcom sumo`.
 #[derive(clap::Args)]
 pub struct Sumo {
@@ -300,6 +309,10 @@ pub struct Sumo {
     /// vehicles of --ev).
     #[arg(long, value_name = "TYPE")]
     pub ev_type: Option<String>,
+    /// How the city's messages reach a fleet: unicast (one per vehicle) or broadcast (one
+    /// per step, priced once, for every vehicle in range); overrides city.delivery.
+    #[arg(long, value_enum)]
+    pub delivery: Option<DeliveryArg>,
     /// Route file(s) replacing the config's: a comma list or the flag repeated (shorthand for
     /// -- --route-files A,B). Without the EV in them, the EV of the config's route files drives.
     #[arg(long, value_delimiter = ',')]
@@ -372,6 +385,10 @@ impl Sumo {
             vehicle: self.vehicle,
             ev: self.ev,
             ev_type: self.ev_type,
+            delivery: self.delivery.map(|d| match d {
+                DeliveryArg::Unicast => crate::grid::config::Delivery::Unicast,
+                DeliveryArg::Broadcast => crate::grid::config::Delivery::Broadcast,
+            }),
             demand: (!self.demand.is_empty()).then(|| {
                 let list: Vec<String> = self
                     .demand

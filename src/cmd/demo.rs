@@ -255,6 +255,7 @@ fn sumo_rows(
                     vehicle: None,
                     ev: "ev".into(),
                     ev_type: None,
+                    delivery: None,
                     demand: None,
                     seed,
                     backend: Backend::Libsumo,

@@ -3,6 +3,7 @@
 
 use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary, SumoArgs};
 use crate::error::{Error, Result};
+use crate::grid::config::Delivery;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
 use crate::pipeline::Totals;
 use crate::sumo::bridge::Backend;
@@ -14,6 +15,7 @@ pub fn fleet_of(a: &SumoArgs) -> Fleet {
     Fleet {
         ids: ids(a),
         vtype: a.ev_type.clone().unwrap_or_default(),
+        standard: PolicyKind::standard(&a.policy).is_some(),
     }
 }
 
@@ -24,6 +26,17 @@ fn ids(a: &SumoArgs) -> Vec<String> {
         .filter(|s| !s.is_empty())
         .map(String::from)
         .collect()
+}
+
+/// Broadcast delivery carries object reports only.
+pub fn check_config(cfg: &crate::grid::config::GridConfig) -> Result<()> {
+    if cfg.city.delivery == Delivery::Broadcast && cfg.city.free_space_reports {
+        return Err(Error::input(
+            "city.delivery \"broadcast\"",
+            "free-space reports (city.free_space_reports, --free-space) are unicast only",
+        ));
+    }
+    Ok(())
 }
 
 /// The flags a fleet run does not take, refused before SUMO starts.
@@ -115,7 +128,7 @@ pub fn write(
         rows.push(row);
     }
     let fleet_row = fleet_row(a, kind, fleet, &rows);
-    let report = report(fleet, &rows);
+    let report = report(fleet, &rows, &fleet_row);
     rows.push(fleet_row.clone());
     write_summary(&a.out.join("summary.csv"), &rows)?;
     Ok((fleet_row, Some(report)))
@@ -148,12 +161,17 @@ fn fleet_row(a: &SumoArgs, kind: PolicyKind, fleet: &FleetRun, rows: &[SummaryRo
     row.waiting_seconds = Some(rows.iter().filter_map(|r| r.waiting_seconds).sum());
     row.trace = Some(trace_name(a, kind));
     row.vehicle = Some("fleet".into());
+    if let (Some(objects), Some(bytes)) = (fleet.broadcast_objects, fleet.broadcast_bytes) {
+        // One message per step for every vehicle: what the city sent, priced once.
+        row.tx_objects = objects;
+        row.tx_bytes = bytes;
+    }
     row
 }
 
 /// The fleet report: channel load at the city, objects per vehicle per step, travel times,
 /// violations, close passes and SUMO's collisions, per vehicle and per km.
-fn report(fleet: &FleetRun, rows: &[SummaryRow]) -> String {
+fn report(fleet: &FleetRun, rows: &[SummaryRow], all: &SummaryRow) -> String {
     let n = rows.len().max(1) as f64;
     let total = |f: fn(&SummaryRow) -> f64| rows.iter().map(f).sum::<f64>();
     let steps = total(|r| r.steps as f64).max(1.0);
@@ -166,16 +184,21 @@ fn report(fleet: &FleetRun, rows: &[SummaryRow]) -> String {
     let max_time = times.iter().copied().fold(f64::NAN, f64::max);
     let mean_time = times.iter().sum::<f64>() / times.len().max(1) as f64;
     let load = if fleet.seconds > 0.0 {
-        total(|r| r.tx_bytes as f64) / fleet.seconds
+        all.tx_bytes as f64 / fleet.seconds
     } else {
         0.0
     };
     format!(
-        "fleet: {} vehicles, {} arrived, {km:.3} km driven; channel load at the city {load:.1} B/s over {} s; objects sent per vehicle per step {:.3} (received {:.3}); travel time mean {mean_time:.1} s, max {max_time:.1} s; true violations {}; close passes {}; SUMO collisions with persons {}, with vehicles {}",
+        "fleet: {} vehicles, {} arrived, {km:.3} km driven; {} delivery: channel load at the city {load:.1} B/s over {} s; objects sent per vehicle per step {:.3} (received {:.3}); travel time mean {mean_time:.1} s, max {max_time:.1} s; true violations {}; close passes {}; SUMO collisions with persons {}, with vehicles {}",
         rows.len(),
         rows.iter().filter(|r| r.arrived).count(),
+        if fleet.broadcast_bytes.is_some() {
+            "broadcast"
+        } else {
+            "unicast"
+        },
         fleet.seconds,
-        total(|r| r.tx_objects as f64) / steps,
+        all.tx_objects as f64 / steps,
         total(|r| r.rx_objects.unwrap_or(0) as f64) / steps,
         per(total(|r| r.true_violations as f64)),
         per(total(|r| r.close_passes.unwrap_or(0) as f64)),

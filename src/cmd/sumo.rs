@@ -26,6 +26,8 @@ pub struct SumoArgs {
     pub ev: String,
     /// Also control every vehicle of this vType (`--ev-type`: a fleet run).
     pub ev_type: Option<String>,
+    /// Overrides the config's `city.delivery` (`--delivery`; fleets only).
+    pub delivery: Option<crate::grid::config::Delivery>,
     /// Route files replacing the config's (a comma list, as SUMO's `--route-files`).
     pub demand: Option<PathBuf>,
     /// SUMO's `--seed`.
@@ -260,6 +262,12 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     if a.free_space {
         cfg.city.free_space_reports = true;
     }
+    if let Some(d) = a.delivery {
+        cfg.city.delivery = d;
+    }
+    if is_fleet(a) {
+        super::fleet::check_config(&cfg)?;
+    }
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
@@ -340,6 +348,7 @@ fn run_key_text(a: &SumoArgs) -> String {
     let optional = [
         (a.ev != "ev").then(|| format!("ev={}", a.ev)),
         a.ev_type.as_ref().map(|t| format!("ev-type={t}")),
+        a.delivery.map(|d| format!("delivery={d:?}").to_lowercase()),
         a.vehicle.as_deref().map(|v| format!("vehicle={}", path(v))),
         a.grid_config
             .as_deref()
@@ -494,6 +503,7 @@ mod tests {
             vehicle: None,
             ev: "ev".into(),
             ev_type: None,
+            delivery: None,
             demand: None,
             seed: 3,
             backend: Backend::Libsumo,

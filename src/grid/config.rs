@@ -204,6 +204,30 @@ pub struct GridCityConfig {
     /// pedestrian ahead of the EV, it reports "road clear until" the end of its coverage, and
     /// the city also decides in range when it sees nobody (state `in:none`).
     pub free_space_reports: bool,
+    /// SUMO fleets (`goalcom sumo --ev a,b,c`, `--ev-type`): "unicast" (default: the city
+    /// decides for each vehicle and sends to it) or "broadcast" (one message per step with the
+    /// union of what it chose for the vehicles, priced once, received by every vehicle in
+    /// range). Written out only when broadcast.
+    #[serde(skip_serializing_if = "Delivery::is_unicast")]
+    pub delivery: Delivery,
+}
+
+/// How the city's messages reach a fleet (`city.delivery`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Delivery {
+    /// One message per vehicle.
+    #[default]
+    Unicast,
+    /// One message per step for every vehicle in range.
+    Broadcast,
+}
+
+impl Delivery {
+    /// The default.
+    pub fn is_unicast(&self) -> bool {
+        *self == Delivery::Unicast
+    }
 }
 
 impl Default for GridCityConfig {
@@ -214,6 +238,7 @@ impl Default for GridCityConfig {
             buckets: vec![2.0, 4.0, 8.0],
             rewards: GridCityRewards::default(),
             free_space_reports: false,
+            delivery: Delivery::Unicast,
         }
     }
 }

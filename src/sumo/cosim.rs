@@ -1004,6 +1004,17 @@ impl World for SumoWorld<'_> {
 }
 
 impl SumoWorld<'_> {
+    /// What the city's cameras see this step in this vehicle's frame (every person, hazards
+    /// of this vehicle as pedestrians).
+    pub(crate) fn city_frame(&self) -> &crate::frame::SemanticFrame {
+        &self.frames.city
+    }
+
+    /// SUMO's id of a person of this world's frames.
+    pub(crate) fn person_name(&self, id: u64) -> Option<&str> {
+        self.scene.ids.1.get(id as usize).map(String::as_str)
+    }
+
     /// Counts the collisions SUMO reported for the step of the last move (distinct pairs).
     pub(crate) fn count_collisions(&mut self, collisions: Vec<Collision>) {
         let in_range = self.zone == Zone::In;

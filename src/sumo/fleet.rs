@@ -11,16 +11,27 @@
 //! the same step only widens the gap: no controlled vehicle drives into its leader, whether
 //! the leader is controlled or not. Uncontrolled traffic keeps SUMO's car-following.
 //!
-//! The city decides for each vehicle separately and sends to it (`city.delivery =
-//! "unicast"`): each vehicle has its own city policy instance and channel.
+//! Delivery (`city.delivery`): with "unicast" (the default) each vehicle has its own city
+//! policy instance and the city decides for it and sends to it. With "broadcast" one city
+//! decides: a table city (learned, optimal, full) for each vehicle on that vehicle's state,
+//! a standard city (cpm, periodic: ETSI broadcasts) once per step over every person its
+//! cameras see; the step's one message carries the union of the persons chosen, is priced
+//! once ([`FleetRun::broadcast_bytes`]) and is received, through its own channel, by every
+//! vehicle in the city's range (its front inside a camera's disc), each in its own frame.
+//! Free-space reports are unicast only.
 
 use super::bridge::{Bridge, Collision};
 use super::cosim::{watch, world_of, Common, CosimRun, Link, Setup, SumoWorld};
 use super::runtime::Runtime;
 use crate::agent::learning::TablePolicy;
 use crate::error::{Error, Result};
+use crate::frame::{self, Detection};
+use crate::grid::config::Delivery;
 use crate::grid::config::GridConfig;
-use crate::pipeline::{CityPolicy, Ending, Episode, Rules, StepRecord, World};
+use crate::pipeline::{
+    CityChoice, CityInput, CityPolicy, Ending, Episode, Rules, Sight, StepRecord, World,
+};
+use std::collections::{HashMap, HashSet};
 
 /// A city policy of its own for each vehicle.
 pub type MakePair<'a> = dyn FnMut() -> Result<(TablePolicy, Box<dyn CityPolicy + Send>)> + 'a;
@@ -32,6 +43,9 @@ pub struct Fleet {
     pub ids: Vec<String>,
     /// Every vehicle of this vType (empty: none).
     pub vtype: String,
+    /// The city is a standard one (cpm, periodic): with broadcast delivery it decides once
+    /// per step over everything its cameras see.
+    pub standard: bool,
 }
 
 /// One vehicle's run in a fleet.
@@ -50,6 +64,20 @@ pub struct FleetRun {
     pub seconds: f64,
     /// Step length (s).
     pub step_length: f64,
+    /// Broadcast delivery: the objects of the step's messages, each counted once (None:
+    /// unicast, where the vehicles' rows count what was sent to each).
+    pub broadcast_objects: Option<u64>,
+    /// Broadcast delivery: their bytes, each message priced once.
+    pub broadcast_bytes: Option<u64>,
+}
+
+/// A city that sends what it is given (the vehicle's share of a broadcast).
+struct Given(CityChoice);
+
+impl CityPolicy for Given {
+    fn decide(&mut self, _input: &CityInput) -> CityChoice {
+        self.0.clone()
+    }
 }
 
 /// A controlled vehicle while it drives.
@@ -83,31 +111,117 @@ impl Member {
         }
     }
 
-    /// Observes and takes its step; false when it has left the network.
-    fn step(&mut self, bridge: &Bridge, rules: &Rules) -> Result<Option<(String, f64)>> {
+    /// Observes the step (None: it has left the network).
+    fn observe(&mut self, bridge: &Bridge) -> Result<Option<Sight>> {
         let seen = bridge.fleet_observe(&self.id)?;
         self.world.link = Link::Fleet {
             seen: Some(seen),
             speed: None,
         };
-        let Some(sight) = self.world.observe()? else {
-            return Ok(None);
+        self.world.observe()
+    }
+
+    /// Takes its step on `sight`, its own city deciding (unicast) or receiving the persons of
+    /// the step's broadcast (`broadcast`); returns its id and commanded speed.
+    fn step(
+        &mut self,
+        rules: &Rules,
+        sight: &Sight,
+        broadcast: Option<&HashSet<String>>,
+    ) -> Result<(String, f64)> {
+        let mut given;
+        let city: &mut dyn CityPolicy = match broadcast {
+            Some(names) => {
+                let mine: Vec<Detection> = if sight.zone == crate::domain::Zone::In {
+                    let w = &self.world;
+                    w.seen()
+                        .iter()
+                        .filter(|o| w.person_name(o.id).is_some_and(|n| names.contains(n)))
+                        .copied()
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                given = Given(CityChoice::Objects(mine));
+                &mut given
+            }
+            None => self.city.as_mut(),
         };
-        let (record, ending) = self.episode.step(
-            &mut self.world,
-            rules,
-            self.city.as_mut(),
-            &mut self.vehicle,
-            &sight,
-        )?;
+        let (record, ending) =
+            self.episode
+                .step(&mut self.world, rules, city, &mut self.vehicle, sight)?;
         self.trace.push(record);
         self.ending = ending;
         let speed = match self.world.link {
             Link::Fleet { speed, .. } => speed.unwrap_or(0.0),
             Link::Own(_) => 0.0,
         };
-        Ok(Some((self.id.clone(), speed)))
+        Ok((self.id.clone(), speed))
     }
+}
+
+/// The persons of a broadcast step: the union of what `city` chose for each vehicle (a table
+/// city, on each vehicle's state) or of what it chose once over every person its cameras see
+/// (a standard city; `ids` numbers persons fleet-wide, as its generation rules need).
+fn broadcast_choice(
+    city: &mut dyn CityPolicy,
+    standard: bool,
+    members: &[(Member, Sight)],
+    rules: &Rules,
+    ids: &mut HashMap<String, u64>,
+) -> HashSet<String> {
+    let mut union = HashSet::new();
+    let Some(now) = members.first().map(|(_, s)| s.now) else {
+        return union;
+    };
+    let name = |m: &Member, o: &Detection| m.world.person_name(o.id).map(String::from);
+    if standard {
+        let mut everyone: Vec<Detection> = Vec::new();
+        let mut names = Vec::new();
+        for (m, _) in members {
+            for o in m.world.seen() {
+                let Some(n) = name(m, o) else { continue };
+                let next = ids.len() as u64;
+                let id = *ids.entry(n.clone()).or_insert(next);
+                if !everyone.iter().any(|e| e.id == id) {
+                    everyone.push(Detection { id, ..*o });
+                    names.push(n);
+                }
+            }
+        }
+        let input = CityInput {
+            state: 0,
+            acts: true,
+            now,
+            seen: &everyone,
+        };
+        if let CityChoice::Objects(chosen) = city.decide(&input) {
+            for o in chosen {
+                if let Some(k) = everyone.iter().position(|e| e.id == o.id) {
+                    union.insert(names[k].clone());
+                }
+            }
+        }
+        return union;
+    }
+    let mut message = Vec::new();
+    for (m, sight) in members {
+        let input = CityInput {
+            state: rules.city_states.index(sight.zone, sight.nearest),
+            acts: rules.city_acts(sight.zone, sight.nearest),
+            now: sight.now,
+            seen: m.world.seen(),
+        };
+        match city.decide(&input) {
+            CityChoice::Table(action) => {
+                frame::city_message(m.world.city_frame(), action, &mut message)
+            }
+            CityChoice::Full => message.clone_from(&m.world.city_frame().objects),
+            CityChoice::Objects(o) => message = o,
+        }
+        union.extend(message.iter().filter_map(|o| name(m, o)));
+    }
+    union
 }
 
 /// The seeds of the `k`-th vehicle to depart: the setup's for the first (a fleet of one runs
@@ -146,6 +260,11 @@ pub fn run_fleet(
     let (mut active, mut done): (Vec<Member>, Vec<VehicleRun>) = (Vec::new(), Vec::new());
     let mut speeds: Vec<(String, f64)> = Vec::new();
     let (mut taken, mut first, mut last) = (0u64, None, 0.0);
+    let mut shared = match cfg.city.delivery {
+        Delivery::Broadcast => Some(make()?.1),
+        Delivery::Unicast => None,
+    };
+    let (mut ids, mut sent) = (HashMap::new(), (0u64, 0u64));
     loop {
         let stepped = bridge.fleet_step(std::mem::take(&mut speeds))?;
         // The last moves: SUMO's collisions, arrivals, endings.
@@ -194,23 +313,33 @@ pub fn run_fleet(
         if (end >= 0.0 && t >= end) || stepped.expected == 0 || (all_listed && active.is_empty()) {
             break;
         }
-        let mut still = Vec::new();
+        let mut seeing = Vec::new();
         for mut m in active.drain(..) {
-            match m.step(&bridge, &rules)? {
-                Some(speed) => {
-                    speeds.push(speed);
-                    still.push(m);
-                }
+            match m.observe(&bridge)? {
+                Some(sight) => seeing.push((m, sight)),
                 None => done.push(m.finish(&version)),
             }
         }
-        active = still;
+        let union = shared
+            .as_mut()
+            .map(|city| broadcast_choice(city.as_mut(), fleet.standard, &seeing, &rules, &mut ids));
+        if let Some(u) = &union {
+            sent.0 += u.len() as u64;
+            sent.1 += rules.message.bytes(u.len() as u32) as u64;
+        }
+        for (mut m, sight) in seeing {
+            speeds.push(m.step(&rules, &sight, union.as_ref())?);
+            active.push(m);
+        }
         if !speeds.is_empty() {
             first.get_or_insert(t - step_length);
             last = t;
         }
     }
     done.extend(active.into_iter().map(|m| m.finish(&version)));
+    if let Some(city) = shared.as_mut() {
+        city.end_run();
+    }
     bridge.close()?;
     if let Some(id) = fleet
         .ids
@@ -228,5 +357,7 @@ pub fn run_fleet(
         vehicles,
         seconds: first.map_or(0.0, |f| last - f),
         step_length,
+        broadcast_objects: shared.is_some().then_some(sent.0),
+        broadcast_bytes: shared.is_some().then_some(sent.1),
     })
 }
