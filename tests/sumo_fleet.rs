@@ -148,3 +148,51 @@ fn bad_fleet_flags_get_one_line() {
         assert!(!d.join("o").exists(), "{extra:?} left output behind");
     }
 }
+
+#[test]
+fn a_broadcast_is_priced_once_and_reaches_the_vehicles_in_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cfg = project().join("sumo/city/fleet_dense.sumocfg");
+    let cfg = cfg.to_str().unwrap();
+    let run = |delivery: &str| {
+        let out = format!("cpm_{delivery}");
+        let args = [
+            "sumo",
+            "-c",
+            cfg,
+            "--ev-type",
+            "fleetType",
+            "--policy",
+            "cpm",
+            "--seed",
+            "1",
+            "--delivery",
+            delivery,
+            "--out",
+            &out,
+        ];
+        let report = ok(d, &args);
+        assert!(report.contains(&format!("{delivery} delivery")), "{report}");
+        summary(&d.join(&out))
+    };
+    let (uni, broad) = (run("unicast"), run("broadcast"));
+    let bytes = |rows: &[HashMap<String, String>]| -> (u64, u64) {
+        let (fleet, vehicles) = rows.split_last().unwrap();
+        let sum = vehicles
+            .iter()
+            .map(|r| r["tx_bytes"].parse::<u64>().unwrap())
+            .sum();
+        (fleet["tx_bytes"].parse().unwrap(), sum)
+    };
+    let (u_fleet, u_sum) = bytes(&uni);
+    let (b_fleet, b_sum) = bytes(&broad);
+    // Unicast: the fleet sent what each vehicle was sent; broadcast: each message once, though
+    // the vehicles in range together received more.
+    assert_eq!(u_fleet, u_sum);
+    assert!(b_fleet < b_sum, "{b_fleet} {b_sum}");
+    assert!(b_fleet < u_fleet, "{b_fleet} {u_fleet}");
+    for r in &broad {
+        assert_eq!(r["arrived"], "true", "{}", r["vehicle"]);
+    }
+}
