@@ -159,6 +159,7 @@ fn fleet_row(a: &SumoArgs, kind: PolicyKind, fleet: &FleetRun, rows: &[SummaryRo
     row.sumo_vehicle_collisions = sum(|r| r.sumo_vehicle_collisions);
     row.signal_violations = sum(|r| r.signal_violations);
     row.waiting_seconds = Some(rows.iter().filter_map(|r| r.waiting_seconds).sum());
+    row.distance_m = Some(rows.iter().filter_map(|r| r.distance_m).sum());
     row.trace = Some(trace_name(a, kind));
     row.vehicle = Some("fleet".into());
     if let (Some(objects), Some(bytes)) = (fleet.broadcast_objects, fleet.broadcast_bytes) {

@@ -8,8 +8,13 @@
 //! Vehicle safety: each controlled vehicle keeps the single EV's leader rule
 //! (`SumoWorld::command`): its speed never exceeds its gap to the vehicle ahead (SUMO's
 //! `getLeader`, minGap kept) per step. Vehicles only move forward, so a leader that moves in
-//! the same step only widens the gap: no controlled vehicle drives into its leader, whether
-//! the leader is controlled or not. Uncontrolled traffic keeps SUMO's car-following.
+//! the same step only widens the gap. That rule sees the lanes of the vehicle's own path only
+//! (as for the single EV, whose speed mode 32 every fleet vehicle keeps): a car crossing a
+//! junction on a foe lane is not seen, and on `sumo/city/fleet_dense` seed 2 (cpm, periodic,
+//! full, learned) vehicle `fleet.6` ran into an uncontrolled left-turning car at t = 201 s
+//! (docs/fleets.md). SUMO's own safe speed (speed mode 9) avoids it but also makes SUMO yield
+//! to persons for the controller, so it is not used. Uncontrolled traffic keeps SUMO's
+//! car-following.
 //!
 //! Delivery (`city.delivery`): with "unicast" (the default) each vehicle has its own city
 //! policy instance and the city decides for it and sends to it. With "broadcast" one city
