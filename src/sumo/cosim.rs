@@ -1070,6 +1070,24 @@ pub(crate) struct Common<'s> {
     pub(crate) end: f64,
 }
 
+impl<'s> Common<'s> {
+    /// The shared parts; `clock`: SUMO's step length and end time (s).
+    pub(crate) fn of(
+        setup: &'s Setup,
+        cfg: &'s GridConfig,
+        cameras: &'s [Camera],
+        (step_length, end): (f64, f64),
+    ) -> Common<'s> {
+        Common {
+            setup,
+            cfg,
+            cameras,
+            step_length,
+            end,
+        }
+    }
+}
+
 /// The world of vehicle `ev` (just taken: `route` is its path) with its own channel and
 /// sensor streams (`seeds`: channel, perception).
 pub(crate) fn world_of<'a>(
@@ -1149,7 +1167,7 @@ fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
 
 /// The cameras of the loaded files, subscribed to the persons in their discs, and (with
 /// occlusion) the vehicles that may hide them watched.
-pub(crate) fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
+fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
     let cameras = parse_cameras(bridge.cameras()?)?;
     if cameras.is_empty() {
         eprintln!(
@@ -1167,6 +1185,32 @@ pub(crate) fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
         bridge.watch_vehicles(&zones, setup.sense_radius + OCCLUDER_MARGIN)?;
     }
     Ok(cameras)
+}
+
+/// A started co-simulation: SUMO's version, the cameras watched, the step length and the end
+/// time (s; negative: none).
+pub(crate) struct Started {
+    pub(crate) bridge: Bridge,
+    pub(crate) version: String,
+    pub(crate) cameras: Vec<Camera>,
+    pub(crate) step_length: f64,
+    pub(crate) end: f64,
+}
+
+/// Starts SUMO for `setup` and watches its cameras.
+pub(crate) fn start(runtime: &Runtime, setup: &Setup) -> Result<Started> {
+    let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
+    let version = bridge.version()?;
+    let cameras = watch(&bridge, setup)?;
+    let step_length = bridge.delta_t()?;
+    let end = bridge.end_time()?;
+    Ok(Started {
+        bridge,
+        version,
+        cameras,
+        step_length,
+        end,
+    })
 }
 
 /// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
@@ -1190,11 +1234,13 @@ pub fn run_with<V: Policy + ?Sized>(
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
     let rules = Rules::from(cfg);
-    let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
-    let sumo_version = bridge.version()?;
-    let cameras = watch(&bridge, setup)?;
-    let step_length = bridge.delta_t()?;
-    let end = bridge.end_time()?;
+    let Started {
+        mut bridge,
+        version: sumo_version,
+        cameras,
+        step_length,
+        end,
+    } = start(runtime, setup)?;
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
@@ -1206,13 +1252,7 @@ pub fn run_with<V: Policy + ?Sized>(
             .collect();
         bridge.gui_setup(&discs, GUI_ZOOM)?;
     }
-    let common = Common {
-        setup,
-        cfg,
-        cameras: &cameras,
-        step_length,
-        end,
-    };
+    let common = Common::of(setup, cfg, &cameras, (step_length, end));
     let seeds = (setup.channel_seed, setup.perception_seed);
     let (mut world, shapes) = world_of(Link::Own(&mut bridge), &common, &setup.ev, route, seeds)?;
     let mut trace = Vec::new();

@@ -26,7 +26,7 @@
 //! Free-space reports are unicast only.
 
 use super::bridge::{Bridge, Collision};
-use super::cosim::{watch, world_of, Common, CosimRun, Link, Setup, SumoWorld};
+use super::cosim::{start, world_of, Common, CosimRun, Link, Setup, Started, SumoWorld};
 use super::runtime::Runtime;
 use crate::agent::learning::TablePolicy;
 use crate::error::{Error, Result};
@@ -249,19 +249,15 @@ pub fn run_fleet(
     make: &mut MakePair,
 ) -> Result<FleetRun> {
     let rules = Rules::from(cfg);
-    let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
-    let version = bridge.version()?;
-    let cameras = watch(&bridge, setup)?;
-    let step_length = bridge.delta_t()?;
-    let end = bridge.end_time()?;
-    bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
-    let common = Common {
-        setup,
-        cfg,
-        cameras: &cameras,
+    let Started {
+        mut bridge,
+        version,
+        cameras,
         step_length,
         end,
-    };
+    } = start(runtime, setup)?;
+    bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
+    let common = Common::of(setup, cfg, &cameras, (step_length, end));
     let (mut active, mut done): (Vec<Member>, Vec<VehicleRun>) = (Vec::new(), Vec::new());
     let mut speeds: Vec<(String, f64)> = Vec::new();
     let (mut taken, mut first, mut last) = (0u64, None, 0.0);
