@@ -246,28 +246,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
             (PolicyKind::Learned, cfg, Some(pair))
         }
     };
-    if let Some(p) = a.loss {
-        check_probability("--loss", p)?;
-        cfg.channel.loss = p;
-    }
-    if let Some(s) = a.latency {
-        if !(s.is_finite() && s >= 0.0) {
-            return Err(Error::input(
-                "--latency",
-                format!("{s} is not a delay of 0 s or more"),
-            ));
-        }
-        cfg.channel.latency_s = s;
-    }
-    if a.free_space {
-        cfg.city.free_space_reports = true;
-    }
-    if let Some(d) = a.delivery {
-        cfg.city.delivery = d;
-    }
-    if is_fleet(a) {
-        super::fleet::check_config(&cfg)?;
-    }
+    overrides(a, &mut cfg)?;
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
@@ -328,6 +307,33 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     }
     write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
     Ok((row, None))
+}
+
+/// The flags that override the config: `--loss`, `--latency`, `--free-space`, `--delivery`.
+fn overrides(a: &SumoArgs, cfg: &mut crate::grid::config::GridConfig) -> Result<()> {
+    if let Some(p) = a.loss {
+        check_probability("--loss", p)?;
+        cfg.channel.loss = p;
+    }
+    if let Some(s) = a.latency {
+        if !(s.is_finite() && s >= 0.0) {
+            return Err(Error::input(
+                "--latency",
+                format!("{s} is not a delay of 0 s or more"),
+            ));
+        }
+        cfg.channel.latency_s = s;
+    }
+    if a.free_space {
+        cfg.city.free_space_reports = true;
+    }
+    if let Some(d) = a.delivery {
+        cfg.city.delivery = d;
+    }
+    if is_fleet(a) {
+        super::fleet::check_config(cfg)?;
+    }
+    Ok(())
 }
 
 /// Is this a fleet run (several `--ev` ids, or `--ev-type`)?

@@ -25,7 +25,7 @@
 //! vehicle in the city's range (its front inside a camera's disc), each in its own frame.
 //! Free-space reports are unicast only.
 
-use super::bridge::{Bridge, Collision};
+use super::bridge::{Bridge, Collision, FleetStepped};
 use super::cosim::{start, world_of, Common, CosimRun, Link, Setup, Started, SumoWorld};
 use super::runtime::Runtime;
 use crate::agent::learning::TablePolicy;
@@ -114,6 +114,32 @@ impl Member {
             id,
             run: world.into_run(totals, trace, version.to_string()),
         }
+    }
+
+    /// Takes control of vehicle `id`, which just departed.
+    fn take(
+        bridge: &Bridge,
+        common: &Common,
+        id: &str,
+        seeds: (u64, u64),
+        make: &mut MakePair,
+    ) -> Result<Member> {
+        let route = bridge.fleet_take(id, common.setup.sense_radius)?;
+        let link = Link::Fleet {
+            seen: None,
+            speed: None,
+        };
+        let (world, _) = world_of(link, common, id, route, seeds)?;
+        let (vehicle, city) = make()?;
+        Ok(Member {
+            id: id.to_string(),
+            world,
+            episode: Episode::default(),
+            vehicle,
+            city,
+            trace: Vec::new(),
+            ending: Ending::Continue,
+        })
     }
 
     /// Observes the step (None: it has left the network).
@@ -240,6 +266,52 @@ fn seeds_of(setup: &Setup, k: u64) -> (u64, u64) {
     }
 }
 
+/// The outcome of the last moves: SUMO's collisions, arrivals and endings; the vehicles whose
+/// run ended there go to `done`.
+fn settle(
+    active: Vec<Member>,
+    stepped: &FleetStepped,
+    version: &str,
+    done: &mut Vec<VehicleRun>,
+) -> Vec<Member> {
+    let mut still = Vec::new();
+    for mut m in active {
+        let mine: Vec<Collision> = stepped
+            .collisions
+            .iter()
+            .filter(|c| c.collider == m.id || c.victim == m.id)
+            .cloned()
+            .collect();
+        m.world.count_collisions(mine);
+        let ending = if stepped.arrived.contains(&m.id) {
+            Ending::Arrived
+        } else {
+            m.ending
+        };
+        if m.episode.conclude(m.city.as_mut(), &mut m.vehicle, ending) {
+            done.push(m.finish(version));
+        } else {
+            still.push(m);
+        }
+    }
+    still
+}
+
+/// Every vehicle `--ev` names must have departed.
+fn check_departed(fleet: &Fleet, done: &[VehicleRun]) -> Result<()> {
+    match fleet
+        .ids
+        .iter()
+        .find(|id| !done.iter().any(|v| &v.id == *id))
+    {
+        Some(id) => Err(Error::input(
+            format!("--ev {id}"),
+            "never departed before the end of the simulation (check the route files)",
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Runs one co-simulation controlling `fleet`; `make` gives each vehicle its policies.
 pub fn run_fleet(
     runtime: &Runtime,
@@ -268,46 +340,11 @@ pub fn run_fleet(
     let (mut ids, mut sent) = (HashMap::new(), (0u64, 0u64));
     loop {
         let stepped = bridge.fleet_step(std::mem::take(&mut speeds))?;
-        // The last moves: SUMO's collisions, arrivals, endings.
-        let mut still = Vec::new();
-        for mut m in active.drain(..) {
-            let mine: Vec<Collision> = stepped
-                .collisions
-                .iter()
-                .filter(|c| c.collider == m.id || c.victim == m.id)
-                .cloned()
-                .collect();
-            m.world.count_collisions(mine);
-            let ending = if stepped.arrived.contains(&m.id) {
-                Ending::Arrived
-            } else {
-                m.ending
-            };
-            if m.episode.conclude(m.city.as_mut(), &mut m.vehicle, ending) {
-                done.push(m.finish(&version));
-            } else {
-                still.push(m);
-            }
-        }
-        active = still;
+        active = settle(active, &stepped, &version, &mut done);
         for id in &stepped.departed {
-            let route = bridge.fleet_take(id, setup.sense_radius)?;
-            let link = Link::Fleet {
-                seen: None,
-                speed: None,
-            };
-            let (world, _) = world_of(link, &common, id, route, seeds_of(setup, taken))?;
+            let seeds = seeds_of(setup, taken);
             taken += 1;
-            let (vehicle, city) = make()?;
-            active.push(Member {
-                id: id.clone(),
-                world,
-                episode: Episode::default(),
-                vehicle,
-                city,
-                trace: Vec::new(),
-                ending: Ending::Continue,
-            });
+            active.push(Member::take(&bridge, &common, id, seeds, make)?);
         }
         let t = stepped.time;
         let all_listed = fleet.vtype.is_empty() && taken as usize >= fleet.ids.len();
@@ -342,16 +379,7 @@ pub fn run_fleet(
         city.end_run();
     }
     bridge.close()?;
-    if let Some(id) = fleet
-        .ids
-        .iter()
-        .find(|id| !done.iter().any(|v| &v.id == *id))
-    {
-        return Err(Error::input(
-            format!("--ev {id}"),
-            "never departed before the end of the simulation (check the route files)",
-        ));
-    }
+    check_departed(fleet, &done)?;
     let mut vehicles = done;
     vehicles.sort_by(|a, b| a.run.depart_time.total_cmp(&b.run.depart_time));
     Ok(FleetRun {
