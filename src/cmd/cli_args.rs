@@ -278,6 +278,15 @@ pub enum BackendArg {
     Traci,
 }
 
+/// `--delivery`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum DeliveryArg {
+    /// One message per vehicle.
+    Unicast,
+    /// One message per step for every vehicle in range.
+    Broadcast,
+}
+
 /// `goalcom sumo`.
 #[derive(clap::Args)]
 pub struct Sumo {
@@ -292,9 +301,18 @@ pub struct Sumo {
     /// Table 1 rule).
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
-    /// The ego vehicle's id.
+    /// The ego vehicle's id; a comma list controls a fleet of those vehicles (each taken when
+    /// it departs; one summary row and one trace per vehicle, and a fleet row).
     #[arg(long, default_value = "ev")]
     pub ev: String,
+    /// Also control every vehicle of this vType whenever it departs (a fleet run, with the
+    /// vehicles of --ev).
+    #[arg(long, value_name = "TYPE")]
+    pub ev_type: Option<String>,
+    /// How the city's messages reach a fleet: unicast (one per vehicle) or broadcast (one
+    /// per step, priced once, for every vehicle in range); overrides city.delivery.
+    #[arg(long, value_enum)]
+    pub delivery: Option<DeliveryArg>,
     /// Route file(s) replacing the config's: a comma list or the flag repeated (shorthand for
     /// -- --route-files A,B). Without the EV in them, the EV of the config's route files drives.
     #[arg(long, value_delimiter = ',')]
@@ -366,11 +384,16 @@ impl Sumo {
             (_, gui) => Backend::Traci { gui },
         };
         let summary = self.out.join("summary.csv");
-        let row = super::sumo::run(&super::sumo::SumoArgs {
+        let (row, fleet) = super::sumo::run_report(&super::sumo::SumoArgs {
             config: self.config,
             policy: self.policy,
             vehicle: self.vehicle,
             ev: self.ev,
+            ev_type: self.ev_type,
+            delivery: self.delivery.map(|d| match d {
+                DeliveryArg::Unicast => crate::grid::config::Delivery::Unicast,
+                DeliveryArg::Broadcast => crate::grid::config::Delivery::Broadcast,
+            }),
             demand: (!self.demand.is_empty()).then(|| {
                 let list: Vec<String> = self
                     .demand
@@ -394,7 +417,11 @@ impl Sumo {
             misses: self.misses,
             tracking: self.tracking,
         })?;
-        Ok(SumoReport { row, summary })
+        Ok(SumoReport {
+            row,
+            summary,
+            fleet,
+        })
     }
 }
 

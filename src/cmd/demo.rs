@@ -254,6 +254,8 @@ fn sumo_rows(
                     policy: policy.clone(),
                     vehicle: None,
                     ev: "ev".into(),
+                    ev_type: None,
+                    delivery: None,
                     demand: None,
                     seed,
                     backend: Backend::Libsumo,

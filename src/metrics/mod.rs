@@ -168,6 +168,10 @@ pub struct SummaryRow {
     pub aoi_peak: Option<f64>,
     /// Extension (grid, SUMO): share of the hazard samples the vehicle knew nothing of.
     pub aoi_unknown: Option<f64>,
+    /// SUMO fleets (`--ev a,b,c`, `--ev-type`): the controlled vehicle of the row, or `fleet`
+    /// for the fleet's row (single-EV runs have no such column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<String>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.

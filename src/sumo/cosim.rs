@@ -429,7 +429,7 @@ pub struct CosimRun {
 }
 
 /// The world shapes of the EV's path and its crossings (for the objects log's scene).
-struct Shapes {
+pub(crate) struct Shapes {
     lane_width: f64,
     path: Vec<[f64; 2]>,
     crossings: Vec<Vec<[f64; 2]>>,
@@ -596,9 +596,23 @@ impl Sensing<'_> {
     }
 }
 
+/// How a [`SumoWorld`] reaches SUMO.
+pub(crate) enum Link<'a> {
+    /// One EV: the world observes and steps SUMO itself.
+    Own(&'a mut Bridge),
+    /// One vehicle of a fleet ([`super::fleet`]): the fleet's loop hands it each observation
+    /// and steps SUMO once for every vehicle with the speeds the worlds leave here.
+    Fleet {
+        /// The observation of the coming step (None: the vehicle has left).
+        seen: Option<Observation>,
+        /// The speed (m/s) the last move commanded.
+        speed: Option<f64>,
+    },
+}
+
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
-struct SumoWorld<'a> {
-    bridge: &'a mut Bridge,
+pub(crate) struct SumoWorld<'a> {
+    pub(crate) link: Link<'a>,
     scene: Scene,
     cameras: Vec<Camera>,
     /// The path's covered intervals (s from the departure point).
@@ -651,11 +665,13 @@ impl SumoWorld<'_> {
             .into_iter()
             .map(|(id, s)| (self.name(id), s.rgba()))
             .collect();
-        self.bridge
-            .gui_paint(persons, objects::state_rgba(self.state))?;
+        let Link::Own(bridge) = &mut self.link else {
+            return Ok(()); // (fleets run without sumo-gui)
+        };
+        bridge.gui_paint(persons, objects::state_rgba(self.state))?;
         if let Some(shot) = self.gui.as_mut() {
             if let Some((path, _)) = shot.take_if(|(_, at)| self.label + 1e-9 >= *at) {
-                self.bridge.gui_screenshot(&path)?;
+                bridge.gui_screenshot(&path)?;
             }
         }
         Ok(())
@@ -922,7 +938,10 @@ impl World for SumoWorld<'_> {
             cameras,
             near_ev,
             vehicles,
-        } = self.bridge.observe()?;
+        } = match &mut self.link {
+            Link::Own(bridge) => bridge.observe()?,
+            Link::Fleet { seen, .. } => seen.take().unwrap_or_default(),
+        };
         let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
         };
@@ -992,28 +1011,20 @@ impl World for SumoWorld<'_> {
         if self.gui.is_some() {
             self.paint()?;
         }
-        let Stepped {
-            ev_arrived: done,
-            collisions,
-            ..
-        } = self.bridge.act(command)?;
-        let in_range = self.zone == Zone::In;
-        let r = &mut self.reports;
-        if command == 0.0 {
-            r.waiting_seconds += self.step_length;
-        }
-        for Collision {
-            collider,
-            victim,
-            with_person,
-        } in collisions
-        {
-            if !with_person {
-                r.vehicles_hit.insert((collider, victim));
-            } else if r.persons_hit.insert((collider, victim)) && in_range {
-                r.persons_hit_in_range += 1;
+        let (done, collisions) = match &mut self.link {
+            Link::Own(bridge) => {
+                let stepped = bridge.act(command)?;
+                (stepped.ev_arrived, stepped.collisions)
             }
+            Link::Fleet { speed, .. } => {
+                *speed = Some(command);
+                (false, Vec::new()) // the fleet's step reports them: `count_collisions`
+            }
+        };
+        if command == 0.0 {
+            self.reports.waiting_seconds += self.step_length;
         }
+        self.count_collisions(collisions);
         let depart = self.depart_time.unwrap_or(self.label);
         let advance = Advance {
             time: depart + self.step as f64 * self.step_length,
@@ -1044,6 +1055,140 @@ impl World for SumoWorld<'_> {
     fn log_objects(&self, record: &StepRecord, out: &mut Vec<crate::objects::ObjectRow>) {
         crate::objects::step_rows(record, &self.frames, self, out);
     }
+}
+
+impl SumoWorld<'_> {
+    /// What the city's cameras see this step in this vehicle's frame (every person, hazards
+    /// of this vehicle as pedestrians).
+    pub(crate) fn city_frame(&self) -> &crate::frame::SemanticFrame {
+        &self.frames.city
+    }
+
+    /// SUMO's id of a person of this world's frames.
+    pub(crate) fn person_name(&self, id: u64) -> Option<&str> {
+        self.scene.ids.1.get(id as usize).map(String::as_str)
+    }
+
+    /// Counts the collisions SUMO reported for the step of the last move (distinct pairs).
+    pub(crate) fn count_collisions(&mut self, collisions: Vec<Collision>) {
+        let in_range = self.zone == Zone::In;
+        let r = &mut self.reports;
+        for Collision {
+            collider,
+            victim,
+            with_person,
+        } in collisions
+        {
+            if !with_person {
+                r.vehicles_hit.insert((collider, victim));
+            } else if r.persons_hit.insert((collider, victim)) && in_range {
+                r.persons_hit_in_range += 1;
+            }
+        }
+    }
+
+    /// The run of this world once it ended: its totals and trace and what SUMO reported.
+    pub(crate) fn into_run(
+        self,
+        totals: Totals,
+        trace: Vec<StepRecord>,
+        sumo_version: String,
+    ) -> CosimRun {
+        let r = self.reports;
+        CosimRun {
+            objects: None,
+            trace,
+            arrived: totals.arrived,
+            totals,
+            depart_time: self.depart_time.unwrap_or(f64::NAN),
+            step_length: self.step_length,
+            sumo_collisions: r.persons_hit.len() as u32,
+            sumo_collisions_in_range: r.persons_hit_in_range,
+            sumo_vehicle_collisions: r.vehicles_hit.len() as u32,
+            signal_violations: r.signal_violations,
+            waiting_seconds: r.waiting_seconds,
+            sumo_version,
+            cameras: self.cameras.len(),
+            misses: self.misses,
+        }
+    }
+}
+
+/// What every vehicle's world of one simulation shares: the cameras, SUMO's clock and the
+/// run's settings.
+pub(crate) struct Common<'s> {
+    pub(crate) setup: &'s Setup,
+    pub(crate) cfg: &'s GridConfig,
+    pub(crate) cameras: &'s [Camera],
+    pub(crate) step_length: f64,
+    pub(crate) end: f64,
+}
+
+impl<'s> Common<'s> {
+    /// The shared parts; `clock`: SUMO's step length and end time (s).
+    pub(crate) fn of(
+        setup: &'s Setup,
+        cfg: &'s GridConfig,
+        cameras: &'s [Camera],
+        (step_length, end): (f64, f64),
+    ) -> Common<'s> {
+        Common {
+            setup,
+            cfg,
+            cameras,
+            step_length,
+            end,
+        }
+    }
+}
+
+/// The world of vehicle `ev` (just taken: `route` is its path) with its own channel and
+/// sensor streams (`seeds`: channel, perception).
+pub(crate) fn world_of<'a>(
+    link: Link<'a>,
+    common: &Common,
+    ev: &str,
+    route: Route,
+    seeds: (u64, u64),
+) -> Result<(SumoWorld<'a>, Shapes)> {
+    let (setup, cfg) = (common.setup, common.cfg);
+    let shapes = Shapes::of(&route);
+    let scene = Scene::new(route, ev, setup.hazard_half_width, cfg.road.step_seconds)?;
+    let cameras = common.cameras.to_vec();
+    let spans = coverage(&scene.path, &cameras);
+    let gui = matches!(setup.backend, Backend::Traci { gui: true }) && matches!(link, Link::Own(_));
+    let world = SumoWorld {
+        link,
+        scene,
+        cameras,
+        spans,
+        frames: Frames::new(&cfg.receiver, cfg.road.step_seconds),
+        truth: Vec::new(),
+        conflicting: [Vec::new(), Vec::new()],
+        channel: Channel::new(&cfg.channel, cfg.road.step_seconds, seeds.0),
+        onboard_range: cfg.road.onboard_range,
+        step_seconds: cfg.road.step_seconds,
+        step_length: common.step_length,
+        end: common.end,
+        signal_blind: setup.signal_blind,
+        stop_line: None,
+        leader_gap: None,
+        time: 0.0,
+        label: 0.0,
+        zone: Zone::Before,
+        step: 0,
+        depart_time: None,
+        reports: Reports::default(),
+        places: (Vec::new(), (0.0, 0.0)),
+        gui: gui.then(|| setup.screenshot.clone()),
+        state: VehicleState::S0,
+        perception: setup.perception,
+        vehicles: Vec::new(),
+        misses: Vec::new(),
+        missed: setup.objects.then(Vec::new),
+        rng: Pcg64Mcg::seed_from_u64(seeds.1),
+    };
+    Ok((world, shapes))
 }
 
 /// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
@@ -1097,6 +1242,32 @@ fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
     Ok(cameras)
 }
 
+/// A started co-simulation: SUMO's version, the cameras watched, the step length and the end
+/// time (s; negative: none).
+pub(crate) struct Started {
+    pub(crate) bridge: Bridge,
+    pub(crate) version: String,
+    pub(crate) cameras: Vec<Camera>,
+    pub(crate) step_length: f64,
+    pub(crate) end: f64,
+}
+
+/// Starts SUMO for `setup` and watches its cameras.
+pub(crate) fn start(runtime: &Runtime, setup: &Setup) -> Result<Started> {
+    let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
+    let version = bridge.version()?;
+    let cameras = watch(&bridge, setup)?;
+    let step_length = bridge.delta_t()?;
+    let end = bridge.end_time()?;
+    Ok(Started {
+        bridge,
+        version,
+        cameras,
+        step_length,
+        end,
+    })
+}
+
 /// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
 pub fn run(
     runtime: &Runtime,
@@ -1118,22 +1289,16 @@ pub fn run_with<V: Policy + ?Sized>(
     city: &mut (dyn CityPolicy + Send),
 ) -> Result<CosimRun> {
     let rules = Rules::from(cfg);
-    let mut bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
-    let sumo_version = bridge.version()?;
-    let cameras = watch(&bridge, setup)?;
-    let step_length = bridge.delta_t()?;
-    let end = bridge.end_time()?;
+    let Started {
+        mut bridge,
+        version: sumo_version,
+        cameras,
+        step_length,
+        end,
+    } = start(runtime, setup)?;
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
-    let shapes = Shapes::of(&route);
-    let scene = Scene::new(
-        route,
-        &setup.ev,
-        setup.hazard_half_width,
-        cfg.road.step_seconds,
-    )?;
-    let spans = coverage(&scene.path, &cameras);
     let gui = matches!(setup.backend, Backend::Traci { gui: true });
     if gui {
         let discs: Vec<_> = cameras
@@ -1142,37 +1307,9 @@ pub fn run_with<V: Policy + ?Sized>(
             .collect();
         bridge.gui_setup(&discs, GUI_ZOOM)?;
     }
-    let mut world = SumoWorld {
-        bridge: &mut bridge,
-        scene,
-        cameras,
-        spans,
-        frames: Frames::new(&cfg.receiver, cfg.road.step_seconds),
-        truth: Vec::new(),
-        conflicting: [Vec::new(), Vec::new()],
-        channel: Channel::new(&cfg.channel, cfg.road.step_seconds, setup.channel_seed),
-        onboard_range: cfg.road.onboard_range,
-        step_seconds: cfg.road.step_seconds,
-        step_length,
-        end,
-        signal_blind: setup.signal_blind,
-        stop_line: None,
-        leader_gap: None,
-        time: 0.0,
-        label: 0.0,
-        zone: Zone::Before,
-        step: 0,
-        depart_time: None,
-        reports: Reports::default(),
-        places: (Vec::new(), (0.0, 0.0)),
-        gui: gui.then(|| setup.screenshot.clone()),
-        state: VehicleState::S0,
-        perception: setup.perception,
-        vehicles: Vec::new(),
-        misses: Vec::new(),
-        missed: setup.objects.then(Vec::new),
-        rng: Pcg64Mcg::seed_from_u64(setup.perception_seed),
-    };
+    let common = Common::of(setup, cfg, &cameras, (step_length, end));
+    let seeds = (setup.channel_seed, setup.perception_seed);
+    let (mut world, shapes) = world_of(Link::Own(&mut bridge), &common, &setup.ev, route, seeds)?;
     let mut trace = Vec::new();
     let mut objects = setup.objects.then(Vec::new);
     let totals = run_episode(&mut world, &rules, city, vehicle, |r, w| {
@@ -1185,25 +1322,10 @@ pub fn run_with<V: Policy + ?Sized>(
         rows,
         scene: scene_of(&world, &shapes),
     });
-    let (depart_time, r, cameras) = (world.depart_time, world.reports, world.cameras.len());
-    let misses = world.misses;
+    let mut run = world.into_run(totals, trace, sumo_version);
+    run.objects = objects;
     bridge.close()?;
-    Ok(CosimRun {
-        objects,
-        trace,
-        arrived: totals.arrived,
-        totals,
-        depart_time: depart_time.unwrap_or(f64::NAN),
-        step_length,
-        sumo_collisions: r.persons_hit.len() as u32,
-        sumo_collisions_in_range: r.persons_hit_in_range,
-        sumo_vehicle_collisions: r.vehicles_hit.len() as u32,
-        signal_violations: r.signal_violations,
-        waiting_seconds: r.waiting_seconds,
-        sumo_version,
-        cameras,
-        misses,
-    })
+    Ok(run)
 }
 
 #[cfg(test)]
