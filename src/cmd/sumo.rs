@@ -5,6 +5,7 @@
 
 use super::eval::load_grid_policy;
 use crate::error::{check_probability, Error, Result};
+use crate::grid::config::GridConfig;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, SumoColumns, TraceRow};
 use crate::pipeline::Rules;
 use crate::protocol::pair_of;
@@ -203,52 +204,8 @@ pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
 
 /// [`run`], with the fleet report of a fleet run ([`super::fleet`]).
 pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
-    must_exist("-c", &a.config)?;
-    if is_fleet(a) {
-        super::fleet::check_flags(a)?;
-    }
-    let demand = demand_files(a);
-    for d in &demand {
-        must_exist("--demand", d)?;
-    }
-    if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
-        return Err(no_display());
-    }
-    let standard = PolicyKind::standard(&a.policy);
-    if let (Some(v), None) = (&a.vehicle, standard) {
-        return Err(Error::input(
-            format!("--vehicle {}", v.display()),
-            "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
-        ));
-    }
-    let own_config = || super::train::grid_config(a.grid_config.as_deref());
-    let (kind, mut cfg, learned) = match (PolicyKind::baseline(&a.policy), standard) {
-        (Some(kind), _) => (kind, own_config()?, None),
-        (None, Some(kind)) => match &a.vehicle {
-            Some(v) => {
-                if let Some(c) = &a.grid_config {
-                    return Err(Error::input(
-                        format!("--grid-config {}", c.display()),
-                        "--vehicle's policy file carries its own config",
-                    ));
-                }
-                must_exist("--vehicle", v)?;
-                let (cfg, pair) = load_grid_policy(v)?;
-                (kind, cfg, Some(pair))
-            }
-            None => (kind, own_config()?, None),
-        },
-        (None, None) => {
-            if let Some(c) = &a.grid_config {
-                return Err(Error::input(
-                    format!("--grid-config {}", c.display()),
-                    "a policy file carries its own config; give --grid-config only with a baseline",
-                ));
-            }
-            let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
-            (PolicyKind::Learned, cfg, Some(pair))
-        }
-    };
+    let demand = check_inputs(a)?;
+    let (kind, mut cfg, learned) = policy_and_config(a)?;
     overrides(a, &mut cfg)?;
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
@@ -262,22 +219,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
         route_files(a, demand, scratch.path())?
     };
     let runtime = Runtime::locate_or_install()?;
-    let setup = Setup {
-        sumo_args: with_collision_output(a, sumo_command_with(a, &routes), scratch.path()),
-        backend: a.backend,
-        ev: a.ev.clone(),
-        sense_radius: 50.0,
-        hazard_half_width: None,
-        signal_blind: a.signal_blind,
-        objects: a.objects,
-        screenshot: a.screenshot.as_ref().map(|(p, t)| {
-            let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
-            (p.to_string_lossy().into_owned(), *t)
-        }),
-        perception: a.perception,
-        perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
-        channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
-    };
+    let setup = setup_of(a, &routes, scratch.path());
     if is_fleet(a) {
         let mut make = || pair_of(kind, &rules, learned.as_ref(), standard);
         let fleet = crate::sumo::fleet::run_fleet(
@@ -295,8 +237,97 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     crate::io::ensure_dir(&a.out)?;
     keep_collision_output(a, kind, scratch.path())?;
     drop(scratch);
-    let names = rules.city_states.names();
-    let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(&names, s)).collect();
+    write_run(a, kind, &run, &rules.city_states.names())?;
+    write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
+    Ok((row, None))
+}
+
+/// The files and flags checked before anything runs; returns the `--demand` files.
+fn check_inputs(a: &SumoArgs) -> Result<Vec<PathBuf>> {
+    must_exist("-c", &a.config)?;
+    if is_fleet(a) {
+        super::fleet::check_flags(a)?;
+    }
+    let demand = demand_files(a);
+    for d in &demand {
+        must_exist("--demand", d)?;
+    }
+    if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
+        return Err(no_display());
+    }
+    if let (Some(v), None) = (&a.vehicle, PolicyKind::standard(&a.policy)) {
+        return Err(Error::input(
+            format!("--vehicle {}", v.display()),
+            "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
+        ));
+    }
+    Ok(demand)
+}
+
+/// A learned pair of policy tables (vehicle, city).
+type Pair = (
+    crate::agent::learning::TablePolicy,
+    crate::agent::learning::TablePolicy,
+);
+
+/// The policy kind, the grid config the run uses and the learned pair (a policy file's, or
+/// `--vehicle`'s for a standard city), from `--policy`, `--vehicle` and `--grid-config`.
+fn policy_and_config(a: &SumoArgs) -> Result<(PolicyKind, GridConfig, Option<Pair>)> {
+    let own_config = || super::train::grid_config(a.grid_config.as_deref());
+    let refuse_grid_config = |why: &str| match &a.grid_config {
+        Some(c) => Err(Error::input(format!("--grid-config {}", c.display()), why)),
+        None => Ok(()),
+    };
+    Ok(
+        match (
+            PolicyKind::baseline(&a.policy),
+            PolicyKind::standard(&a.policy),
+        ) {
+            (Some(kind), _) => (kind, own_config()?, None),
+            (None, Some(kind)) => match &a.vehicle {
+                Some(v) => {
+                    refuse_grid_config("--vehicle's policy file carries its own config")?;
+                    must_exist("--vehicle", v)?;
+                    let (cfg, pair) = load_grid_policy(v)?;
+                    (kind, cfg, Some(pair))
+                }
+                None => (kind, own_config()?, None),
+            },
+            (None, None) => {
+                refuse_grid_config(
+                    "a policy file carries its own config; give --grid-config only with a baseline",
+                )?;
+                let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
+                (PolicyKind::Learned, cfg, Some(pair))
+            }
+        },
+    )
+}
+
+/// The co-simulation's setup: SUMO's command line (with `routes` and, for the tests, the
+/// collision output into `scratch`), the EV, the sensors and the seeds.
+fn setup_of(a: &SumoArgs, routes: &[PathBuf], scratch: &Path) -> Setup {
+    Setup {
+        sumo_args: with_collision_output(a, sumo_command_with(a, routes), scratch),
+        backend: a.backend,
+        ev: a.ev.clone(),
+        sense_radius: 50.0,
+        hazard_half_width: None,
+        signal_blind: a.signal_blind,
+        objects: a.objects,
+        screenshot: a.screenshot.as_ref().map(|(p, t)| {
+            let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
+            (p.to_string_lossy().into_owned(), *t)
+        }),
+        perception: a.perception,
+        perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
+        channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
+    }
+}
+
+/// Writes a single-EV run's trace and, when asked, its objects log and misses beside it.
+fn write_run(a: &SumoArgs, kind: PolicyKind, run: &CosimRun, names: &[String]) -> Result<()> {
+    let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(names, s)).collect();
     let trace = a.out.join(trace_name(a, kind));
     crate::io::write_csv(&trace, &rows)?;
     if let Some(log) = &run.objects {
@@ -308,8 +339,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
             &run.misses,
         )?;
     }
-    write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
-    Ok((row, None))
+    Ok(())
 }
 
 /// The flags that override the config: `--loss`, `--latency`, `--free-space`, `--delivery`.
