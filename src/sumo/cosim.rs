@@ -309,18 +309,23 @@ impl Scene {
     /// What a camera reports of the person: a pedestrian if it is a hazard, else a bystander,
     /// both at the body image (every person a camera detects is sensor data full sends).
     fn camera_detection(&mut self, p: &Person, camera: u32) -> Detection {
-        let (h, hazard) = self.classify(p);
-        let h = Hazard {
+        Detection {
             id: self.ids.get(&p.id),
-            ..h
-        };
+            ..self.sighting(p, Sensor::Camera(camera))
+        }
+    }
+
+    /// The person as `sensor` would report it, without an id (0): at its body image, a
+    /// pedestrian if it is a hazard, else a bystander.
+    fn sighting(&self, p: &Person, sensor: Sensor) -> Detection {
+        let (h, hazard) = self.classify(p);
         Detection {
             class: if hazard {
                 ObjectClass::Pedestrian
             } else {
                 ObjectClass::Bystander
             },
-            ..self.detection(&h, Sensor::Camera(camera))
+            ..self.detection(&h, sensor)
         }
     }
 
@@ -680,10 +685,7 @@ impl SumoWorld<'_> {
 
 impl crate::objects::Places for SumoWorld<'_> {
     fn name(&self, id: u64) -> String {
-        match self.scene.ids.1.get(id as usize) {
-            Some(name) => name.clone(),
-            None => "free_space".into(),
-        }
+        self.person_name(id).unwrap_or("free_space").to_string()
     }
 
     fn xy(&self, id: u64) -> Option<(f64, f64)> {
@@ -779,12 +781,6 @@ impl SumoWorld<'_> {
             let Some(p) = persons.find(|p| p.id == m.person) else {
                 continue;
             };
-            let (h, hazard) = self.scene.classify(p);
-            let class = if hazard {
-                ObjectClass::Pedestrian
-            } else {
-                ObjectClass::Bystander
-            };
             let why = match m.by.as_str() {
                 "" => format!("{} {}", m.sensor, m.reason),
                 by => format!("{} {} by {by}", m.sensor, m.reason),
@@ -792,10 +788,7 @@ impl SumoWorld<'_> {
             missed.push(crate::objects::Missed {
                 name: m.person.clone(),
                 xy: (p.x, p.y),
-                at: Detection {
-                    class,
-                    ..self.scene.detection(&h, Sensor::Truth)
-                },
+                at: self.scene.sighting(p, Sensor::Truth),
                 why,
             });
         }
