@@ -12,7 +12,7 @@ fn the_project_venv_passes_every_required_check() {
     let cfg = project().join("sumo/default/normal.sumocfg");
     let cfg = cfg.to_str().unwrap();
     common::ok(d.path(), &["sumo", "-c", cfg, "--out", "o"]);
-    let out = goalcom(&project(), &["doctor"]);
+    let out = goalcom(d.path(), &["doctor"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{text}");
     for name in [

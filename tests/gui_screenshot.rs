@@ -1,6 +1,8 @@
 //! `scripts/gui_screenshot.sh`: the demo's dense SUMO run in real sumo-gui under Xvfb, through
-//! traci, with SUMO's own screenshot. Skipped, with the reason printed, only where Xvfb is not
-//! installed (Debian/Ubuntu: `apt-get install -y xvfb`).
+//! traci, with SUMO's own screenshot. Skipped only where Xvfb is not installed (Debian/Ubuntu:
+//! `apt-get install -y xvfb`; `.ci/run` installs it), and then said so in `cargo test`'s own
+//! output: this binary has no libtest harness (`harness = false` in Cargo.toml), whose capture
+//! would swallow the reason and print a silent `ok`.
 
 mod common;
 
@@ -40,12 +42,21 @@ fn pixels(png: &std::path::Path, colours: &[[u8; 3]]) -> Vec<usize> {
         .collect()
 }
 
-#[test]
-fn sumo_gui_shows_coverage_persons_and_the_ev_state() {
+const NAME: &str = "sumo_gui_shows_coverage_persons_and_the_ev_state";
+
+fn main() {
+    println!("\nrunning 1 test");
     if Command::new("xvfb-run").arg("--help").output().is_err() {
-        println!("skipped: Xvfb is not installed (apt-get install -y xvfb)");
+        println!("test {NAME} ... skipped: Xvfb is not installed (apt-get install -y xvfb)");
+        println!("\ntest result: ok. 0 passed; 0 failed; 1 skipped\n");
         return;
     }
+    sumo_gui_shows_coverage_persons_and_the_ev_state();
+    println!("test {NAME} ... ok");
+    println!("\ntest result: ok. 1 passed; 0 failed\n");
+}
+
+fn sumo_gui_shows_coverage_persons_and_the_ev_state() {
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("gui");
     let o = Command::new(project().join("scripts/gui_screenshot.sh"))

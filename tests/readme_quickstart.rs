@@ -46,6 +46,7 @@ fn every_quickstart_command_runs_as_written() {
         bin.display(),
         std::env::var("PATH").unwrap_or_default()
     );
+    let since = common::truth::before_now();
     for script in scripts {
         let out = Command::new("sh")
             .arg("-ec")
@@ -64,7 +65,7 @@ fn every_quickstart_command_runs_as_written() {
     }
     // SUMO is the ground truth on every run the quickstart made.
     assert!(
-        common::truth::check_runs(dir) > 0,
+        common::truth::check_runs(dir, since) > 0,
         "the quickstart ran no SUMO run"
     );
     // What the quickstart says it writes.

@@ -35,7 +35,13 @@ fn config(name: &str) -> String {
 /// Runs scenario `name` in a child process with `cwd`, extra `envs` and `removed` variables.
 fn child(name: &str, cwd: &Path, envs: &[(&str, &str)], removed: &[&str]) -> Output {
     let mut cmd = Command::new(std::env::current_exe().unwrap());
-    cmd.args(["--exact", "scenario", "--nocapture", "--test-threads=1"])
+    cmd.args([
+        "--exact",
+        "scenario",
+        "--ignored",
+        "--nocapture",
+        "--test-threads=1",
+    ])
         .current_dir(cwd)
         .env(SCENARIO, name)
         .env_remove("GOALCOM_VENV")
@@ -91,12 +97,14 @@ fn result(key: &str, value: impl std::fmt::Display) {
     println!("RESULT {key}={value}");
 }
 
-/// The child side: runs the scenario named by `GOALCOM_TEST_SCENARIO`; a no-op otherwise.
+/// The child side: runs the scenario named by `GOALCOM_TEST_SCENARIO`. Not a test of its
+/// own: the tests above start it in a child process (`--ignored --exact scenario`), so a plain
+/// `cargo test` lists it as ignored instead of passing it without doing anything.
 #[test]
+#[ignore = "the child side of the tests above; they run it in a child process"]
 fn scenario() {
-    let Ok(name) = std::env::var(SCENARIO) else {
-        return;
-    };
+    let name = std::env::var(SCENARIO)
+        .unwrap_or_else(|_| panic!("run by the tests above, with {SCENARIO} set"));
     match name.as_str() {
         "locate" => {
             let t = Instant::now();

@@ -20,16 +20,40 @@ pub fn goalcom_command() -> Command {
     c
 }
 
-/// Runs `goalcom args…` in `dir`; then checks every new SUMO run it wrote (a failing batch
-/// keeps its good runs) against SUMO's collision output ([`truth::check_runs`]).
+/// Runs `goalcom args…` in `dir`; then checks every SUMO run it wrote (a failing batch keeps
+/// its good runs) against SUMO's collision output ([`truth::check_runs`]): only runs written by
+/// this command, never a user's earlier ones. A successful `goalcom sumo` must have written at
+/// least one. `dir` must be a test's own folder, never the checkout (whose `out/` is the
+/// user's).
 pub fn goalcom(dir: &Path, args: &[&str]) -> Output {
+    assert_own_folder(dir);
+    let since = truth::before_now();
     let out = goalcom_command()
         .current_dir(dir)
         .args(args)
         .output()
         .expect("run goalcom");
-    truth::check_runs(&truth::out_of(dir, args));
+    let checked = truth::check_runs(&truth::out_of(dir, args), since);
+    let help = args.iter().any(|a| *a == "--help" || *a == "-h");
+    if out.status.success() && args.first() == Some(&"sumo") && !help {
+        assert!(checked > 0, "goalcom {args:?}: no SUMO run was checked");
+    }
     out
+}
+
+/// Panics unless `dir` is outside the checkout or under cargo's target folder: tests never
+/// read or write the user's files (`out/` above all).
+pub fn assert_own_folder(dir: &Path) {
+    let dir = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
+    let root = project().canonicalize().unwrap();
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .canonicalize()
+        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_TARGET_TMPDIR")));
+    assert!(
+        !dir.starts_with(&root) || dir.starts_with(&target),
+        "{}: a test may run goalcom only in its own temporary folder",
+        dir.display()
+    );
 }
 
 /// The trace a SUMO summary row names (its `trace` column), in `out`.

@@ -30,12 +30,6 @@ const PERSON_TYPES: [&str; 4] = [
 /// Runs checked so far: (trace, its modification time), so a rerun is checked again.
 static CHECKED: Mutex<BTreeSet<(PathBuf, SystemTime)>> = Mutex::new(BTreeSet::new());
 
-fn attr(line: &str, name: &str) -> Option<String> {
-    let key = format!(" {name}=\"");
-    let i = line.find(&key)? + key.len();
-    Some(line[i..i + line[i..].find('"')?].to_string())
-}
-
 /// One collision of SUMO's collision output.
 #[derive(Debug)]
 pub struct Collision {
@@ -65,14 +59,20 @@ impl Collision {
 pub fn collisions(path: &Path) -> Vec<Collision> {
     let text = std::fs::read_to_string(path)
         .unwrap_or_else(|e| panic!("{}: no SUMO collision output ({e})", path.display()));
-    text.lines()
-        .map(str::trim)
-        .filter(|l| l.starts_with("<collision "))
-        .map(|l| Collision {
-            time: attr(l, "time").unwrap().parse().unwrap(),
-            kind: attr(l, "type").unwrap(),
-            collider: attr(l, "collider").unwrap(),
-            victim: attr(l, "victim").unwrap(),
+    let doc = roxmltree::Document::parse(&text)
+        .unwrap_or_else(|e| panic!("{}: not XML ({e})", path.display()));
+    let attr = |n: roxmltree::Node, name: &str| {
+        n.attribute(name)
+            .unwrap_or_else(|| panic!("{}: a collision without {name}", path.display()))
+            .to_string()
+    };
+    doc.descendants()
+        .filter(|n| n.has_tag_name("collision"))
+        .map(|n| Collision {
+            time: attr(n, "time").parse().unwrap(),
+            kind: attr(n, "type"),
+            collider: attr(n, "collider"),
+            victim: attr(n, "victim"),
         })
         .collect()
 }
@@ -151,23 +151,36 @@ fn summaries(root: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// Checks every co-simulation run under `root` not checked before ([`check_run`]); returns how
-/// many it checked.
-pub fn check_runs(root: &Path) -> usize {
+fn modified(path: &Path) -> Option<SystemTime> {
+    std::fs::metadata(path).and_then(|m| m.modified()).ok()
+}
+
+/// Checks every co-simulation run under `root` written since `since` ([`check_run`]) and not
+/// checked before; returns how many it checked. A run is new when its trace was modified
+/// since `since`; runs older than that (a user's earlier runs, another command's) are left
+/// alone. A `summary.csv` modified since `since` whose row names a trace that is not there is
+/// a failure: the command wrote a row without its trace.
+pub fn check_runs(root: &Path, since: SystemTime) -> usize {
     let mut found = Vec::new();
     summaries(root, &mut found);
     let mut checked = 0;
     for summary in found {
         let dir = summary.parent().unwrap();
+        let summary_is_new = modified(&summary).is_some_and(|m| m >= since);
         for row in rows(&summary) {
             let Some(name) = row.get("trace").filter(|t| !t.is_empty()) else {
                 continue;
             };
             let trace = dir.join(name);
-            let Ok(modified) = std::fs::metadata(&trace).and_then(|m| m.modified()) else {
-                continue; // a batch's staging copy, or a row whose folder moved
+            let Some(when) = modified(&trace) else {
+                assert!(
+                    !summary_is_new,
+                    "{}: a row names the trace {name}, which is not there",
+                    summary.display()
+                );
+                continue;
             };
-            if !CHECKED.lock().unwrap().insert((trace, modified)) {
+            if when < since || !CHECKED.lock().unwrap().insert((trace, when)) {
                 continue;
             }
             check_run(dir, &row);
@@ -175,6 +188,12 @@ pub fn check_runs(root: &Path) -> usize {
         }
     }
     checked
+}
+
+/// A moment just before a command starts, for [`check_runs`]: file times come from the
+/// kernel's coarse clock, which may run a few milliseconds behind [`SystemTime::now`].
+pub fn before_now() -> SystemTime {
+    SystemTime::now() - std::time::Duration::from_millis(50)
 }
 
 /// The folder a command writes to: its `--out` (against `dir`), else `dir`.
