@@ -62,3 +62,37 @@ pub fn check_probability(input: &str, p: f64) -> Result<()> {
     }
     Ok(())
 }
+
+/// The one of `candidates` that `value` most likely misspells (None: none is close), for a
+/// "did you mean" in an error.
+pub fn did_you_mean<'a>(value: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    candidates
+        .iter()
+        .map(|c| (strsim::jaro(value, c), *c))
+        .filter(|(score, _)| *score > 0.8)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, c)| c)
+}
+
+/// ` (did you mean X?)` for [`did_you_mean`], or nothing.
+pub fn did_you_mean_suffix(value: &str, candidates: &[&str]) -> String {
+    did_you_mean(value, candidates)
+        .map(|c| format!(" (did you mean {c}?)"))
+        .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_misses_are_suggested_and_far_ones_are_not() {
+        let names = ["optimal", "full", "silent", "cpm", "periodic"];
+        assert_eq!(did_you_mean("optimall", &names), Some("optimal"));
+        assert_eq!(did_you_mean("perodic", &names), Some("periodic"));
+        assert_eq!(did_you_mean("out/grid/policy.json", &names), None);
+        let keys = ["configs", "policies", "seeds"];
+        assert_eq!(did_you_mean("config", &keys), Some("configs"));
+        assert_eq!(did_you_mean("polices", &keys), Some("policies"));
+    }
+}

@@ -99,8 +99,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        Err(e) => match cli_args::value_error(&e) {
-            // A bad value says so in one line, as every other goalcom error.
+        Err(e) => match cli_args::one_line_error(&e) {
+            // A bad command line says so in one line, as every other goalcom error.
             Some(line) => {
                 eprintln!("goalcom: error: {line}");
                 return ExitCode::FAILURE;

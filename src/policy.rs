@@ -223,6 +223,40 @@ impl PolicyFile {
         })
     }
 
+    /// Checks `value`, given to `flag` (`--policy`, `--vehicle`), as a policy file's path
+    /// when it is not one of `names` (the baselines the flag takes): it must be a file. The
+    /// error names the flag, the value, the names it could have been (with "did you mean" for
+    /// a near miss) and, for a folder holding a policy.json, that file.
+    pub fn check_arg(flag: &str, value: &str, names: &[&str]) -> Result<()> {
+        let path = Path::new(value);
+        if path.is_file() {
+            return Ok(());
+        }
+        let input = format!("{flag} {value}");
+        if path.is_dir() {
+            let inner = path.join("policy.json");
+            let hint = if inner.is_file() {
+                format!(" (did you mean {}?)", inner.display())
+            } else {
+                String::new()
+            };
+            return Err(Error::input(
+                input,
+                format!("is a folder, not a policy file{hint}"),
+            ));
+        }
+        let what = if names.is_empty() {
+            "no such policy file".to_string()
+        } else {
+            format!(
+                "neither a baseline ({}) nor a policy file (no such file){}",
+                names.join(", "),
+                crate::error::did_you_mean_suffix(value, names)
+            )
+        };
+        Err(Error::input(input, what))
+    }
+
     /// Loads a policy file of world `C` and returns its config (parsed and validated) and its
     /// greedy (vehicle, city) tables, checked against the vehicle's Table 1 names and the city
     /// state names of that config.

@@ -42,10 +42,10 @@ fn child(name: &str, cwd: &Path, envs: &[(&str, &str)], removed: &[&str]) -> Out
         "--nocapture",
         "--test-threads=1",
     ])
-        .current_dir(cwd)
-        .env(SCENARIO, name)
-        .env_remove("GOALCOM_VENV")
-        .env_remove("VIRTUAL_ENV");
+    .current_dir(cwd)
+    .env(SCENARIO, name)
+    .env_remove("GOALCOM_VENV")
+    .env_remove("VIRTUAL_ENV");
     for (k, v) in envs {
         cmd.env(k, v);
     }

@@ -201,7 +201,11 @@ impl<'a> Checker<'a> {
                 format!(
                     "unknown policy {p:?}: neither a baseline (optimal, full, silent; in sumo \
                      also cpm, periodic) nor a policy file (no such file; paths are relative \
-                     to the plan's directory)"
+                     to the plan's directory){}",
+                    crate::error::did_you_mean_suffix(
+                        p,
+                        &["optimal", "full", "silent", "cpm", "periodic"]
+                    )
                 ),
             ));
         }

@@ -227,8 +227,24 @@ fn parse_spec(text: &str, what: &str) -> std::result::Result<(PlanSpec, Vec<Erro
     let mut errors = Vec::new();
     for key in unknown {
         table.remove(&key);
-        let why = format!("unknown key (a plan's keys: {})", KEYS.join(", "));
+        let why = match crate::error::did_you_mean(&key, &KEYS) {
+            Some(near) => format!("unknown key (did you mean {near}?)"),
+            None => format!("unknown key (a plan's keys: {})", KEYS.join(", ")),
+        };
         errors.push(Error::input(format!("{what}: {key}"), why));
+    }
+    // Every missing key at once (serde names only the first).
+    let sumo = table.get("world").and_then(toml::Value::as_str) == Some("sumo");
+    let missing: Vec<&str> = ["world", "seeds", "policies"]
+        .into_iter()
+        .chain(sumo.then_some("configs"))
+        .filter(|k| !table.contains_key(*k))
+        .collect();
+    if !missing.is_empty() {
+        for key in missing {
+            errors.push(Error::input(format!("{what}: {key}"), "missing key"));
+        }
+        return Err(errors);
     }
     match toml::Value::Table(table).try_into::<PlanSpec>() {
         Ok(spec) => Ok((spec, errors)),
@@ -483,6 +499,23 @@ mod tests {
     }
 
     #[test]
+    fn two_typos_are_each_named_with_the_key_they_miss() {
+        let text =
+            "world = \"sumo\"\nconfig = [\"a.sumocfg\"]\nseeds = 1\npolices = [\"optimal\"]\n";
+        let errors = parse_spec(text, "plan p").unwrap_err();
+        let e = combined("plan p", errors).to_string();
+        for part in [
+            "config: unknown key (did you mean configs?)",
+            "polices: unknown key (did you mean policies?)",
+            "policies: missing key",
+            "configs: missing key",
+        ] {
+            assert!(e.contains(part), "{e} has no {part:?}");
+        }
+        assert_eq!(e.lines().count(), 1);
+    }
+
+    #[test]
     fn an_unknown_key_does_not_hide_the_rest() {
         let text = "world = \"line\"\nseeds = \"1..2\"\npolices = [\"optimal\"]\n\
                     policies = [\"nope\"]\n";
@@ -492,10 +525,22 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.starts_with("plan p: 2 problems: polices: unknown key (a plan's keys: world,"),
+            e.starts_with("plan p: 2 problems: polices: unknown key (did you mean policies?)"),
             "{e}"
         );
         assert!(e.contains("; policies: unknown policy \"nope\""), "{e}");
+        let (_, errors) = parse_spec(
+            "world = \"line\"\nseeds = 1\nkeys = 1\npolicies = []\n",
+            "p",
+        )
+        .unwrap();
+        assert!(
+            errors[0]
+                .to_string()
+                .contains("unknown key (a plan's keys: world,"),
+            "{}",
+            errors[0]
+        );
         // Every key parse_spec knows is a key of PlanSpec: a plan of all of them parses.
         let all = "world = \"sumo\"\nconfigs = []\ndemands = []\nseeds = 1\npolicies = []\n\
                    sumo_options = []\np_enter = []\np_exit = []\nlosses = []\nlatencies = []\n\

@@ -33,7 +33,7 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 3)]
     pub dense_runs: u32,
     /// Seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::args::seed, allow_hyphen_values = true)]
     pub seed: u64,
     /// sumo: the .sumocfg to time (default: sumo/default/dense.sumocfg).
     #[arg(short = 'c', long = "config")]

@@ -13,14 +13,80 @@ use super::report::{
     TrainReport,
 };
 use crate::error::{Error, Result};
+use crate::sumo::scenario::Scenario;
 use crate::world::WorldKind;
 use std::fmt;
 use std::path::PathBuf;
 use std::str::FromStr;
 
-/// One line for a clap error about a value (`--seeds: "3..1" is an empty range …`), as
-/// goalcom prints its other errors; None for any other clap error (usage, help, version).
-pub fn value_error(e: &clap::Error) -> Option<String> {
+/// One line for a clap error, as goalcom prints its other errors: a bad value
+/// (`--seeds: "3..1" is an empty range …`), an unknown flag or subcommand with clap's "did you
+/// mean", a missing one. Never clap's tip to pass a value after `--`: after `--`, `goalcom sumo`
+/// hands everything to SUMO. None for help and version, which clap prints itself.
+pub fn one_line_error(e: &clap::Error) -> Option<String> {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => None,
+        _ => Some(
+            value_error(e)
+                .or_else(|| unknown_error(e))
+                .unwrap_or_else(|| first_line(e)),
+        ),
+    }
+}
+
+/// clap's own first line, without its `error: ` and its styling.
+fn first_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let line = text.lines().next().unwrap_or_default();
+    line.strip_prefix("error: ").unwrap_or(line).to_string()
+}
+
+/// A string of clap's error context.
+fn context(e: &clap::Error, kind: clap::error::ContextKind) -> Option<String> {
+    use clap::error::ContextValue;
+    match e.get(kind)? {
+        ContextValue::String(s) => Some(s.clone()),
+        ContextValue::Strings(v) if !v.is_empty() => Some(v.join(", ")),
+        _ => None,
+    }
+}
+
+/// An unknown flag or subcommand, or a missing required one, with what clap suggests.
+fn unknown_error(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ErrorKind};
+    let mean = |kind| {
+        context(e, kind)
+            .map(|s| format!(" (did you mean {s}?)"))
+            .unwrap_or_default()
+    };
+    let arg = context(e, ContextKind::InvalidArg);
+    match e.kind() {
+        ErrorKind::UnknownArgument => Some(format!(
+            "{}: no such flag{}; see --help",
+            arg?,
+            mean(ContextKind::SuggestedArg)
+        )),
+        ErrorKind::InvalidSubcommand => Some(format!(
+            "{}: no such subcommand{}; see goalcom --help",
+            context(e, ContextKind::InvalidSubcommand)?,
+            mean(ContextKind::SuggestedSubcommand)
+        )),
+        ErrorKind::MissingRequiredArgument => {
+            // A group comes as `<--a <A>|--b <B>>`.
+            let arg = arg?;
+            let group = arg.strip_prefix('<').and_then(|a| a.strip_suffix('>'));
+            let arg = group.map_or(arg.clone(), |g| g.replace('|', " or "));
+            Some(format!("missing {arg}; see --help"))
+        }
+        _ => None,
+    }
+}
+
+/// One line for a clap error about a value; None for any other clap error.
+fn value_error(e: &clap::Error) -> Option<String> {
     use clap::error::{ContextKind, ContextValue, ErrorKind};
     let arg = match e.get(ContextKind::InvalidArg)? {
         ContextValue::String(s) => s.split(' ').next().unwrap_or(s).to_string(),
@@ -289,10 +355,39 @@ pub enum DeliveryArg {
 
 /// `goalcom sumo`.
 #[derive(clap::Args)]
+#[command(group(clap::ArgGroup::new("scenario").required(true).args(["config", "net_file"])))]
 pub struct Sumo {
-    /// The .sumocfg to run.
+    /// The .sumocfg to run (or give the network and routes as to sumo: -n, -r, -a).
     #[arg(short = 'c', long = "config")]
-    pub config: PathBuf,
+    pub config: Option<PathBuf>,
+    /// Instead of -c: the network (.net.xml), as sumo's -n; needs -r.
+    #[arg(
+        short = 'n',
+        long = "net-file",
+        value_name = "NET",
+        requires = "route_files",
+        conflicts_with = "config"
+    )]
+    pub net_file: Option<PathBuf>,
+    /// With -n: the route file(s), as sumo's -r (a comma list or the flag repeated).
+    #[arg(
+        short = 'r',
+        long = "route-files",
+        value_name = "ROUTES",
+        value_delimiter = ',',
+        requires = "net_file"
+    )]
+    pub route_files: Vec<PathBuf>,
+    /// With -n: the additional file(s), as sumo's -a: camera POIs, vTypes, signals (a comma
+    /// list or the flag repeated).
+    #[arg(
+        short = 'a',
+        long = "additional-files",
+        value_name = "ADDITIONALS",
+        value_delimiter = ',',
+        requires = "net_file"
+    )]
+    pub additional_files: Vec<PathBuf>,
     /// A grid policy.json, or one of optimal, full, silent (Table 1 vehicle), or one of the
     /// standard city baselines cpm, periodic (vehicle from --vehicle).
     #[arg(long, default_value = "optimal")]
@@ -301,12 +396,13 @@ pub struct Sumo {
     /// Table 1 rule).
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
-    /// The ego vehicle's id; a comma list controls a fleet of those vehicles (each taken when
-    /// it departs; one summary row and one trace per vehicle, and a fleet row).
-    #[arg(long, default_value = "ev")]
-    pub ev: String,
-    /// Also control every vehicle of this vType whenever it departs (a fleet run, with the
-    /// vehicles of --ev).
+    /// The ego vehicle's id (default: ev); a comma list controls a fleet of those vehicles
+    /// (each taken when it departs; one summary row and one trace per vehicle, and a fleet
+    /// row).
+    #[arg(long)]
+    pub ev: Option<String>,
+    /// Control every vehicle of this vType whenever it departs (a fleet run), and the vehicles
+    /// of --ev; without --ev, the vehicle ev too if the route files define one.
     #[arg(long, value_name = "TYPE")]
     pub ev_type: Option<String>,
     /// With --ev-type: control at most N vehicles, every one of --ev plus the first of the
@@ -322,7 +418,7 @@ pub struct Sumo {
     #[arg(long, value_delimiter = ',')]
     pub demand: Vec<PathBuf>,
     /// SUMO's --seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = args::seed, allow_hyphen_values = true)]
     pub seed: u64,
     /// libsumo (in process) or traci (a sumo process on a free loopback port).
     #[arg(long, value_enum, default_value_t = BackendArg::Libsumo)]
@@ -392,11 +488,24 @@ impl Sumo {
             (_, gui) => Backend::Traci { gui },
         };
         let summary = self.out.join("summary.csv");
+        let scenario = match (self.config, self.net_file) {
+            (Some(config), _) => Scenario::Config(config),
+            (None, net) => Scenario::Files {
+                net: net.expect("clap requires -c or -n"),
+                routes: self.route_files,
+                additionals: self.additional_files,
+            },
+        };
+        let demand: Vec<PathBuf> = self.demand.clone();
+        let ev = match self.ev {
+            Some(ev) => ev,
+            None => super::fleet::default_ev(&scenario, &demand, self.ev_type.is_some())?,
+        };
         let (row, fleet) = super::sumo::run_report(&super::sumo::SumoArgs {
-            config: self.config,
+            scenario,
             policy: self.policy,
             vehicle: self.vehicle,
-            ev: self.ev,
+            ev,
             ev_type: self.ev_type,
             fleet_size: self.fleet_size,
             delivery: self.delivery.map(|d| match d {

@@ -8,6 +8,7 @@ use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
 use crate::pipeline::Totals;
 use crate::sumo::bridge::Backend;
 use crate::sumo::fleet::{Fleet, FleetRun};
+use crate::sumo::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
 /// Which vehicles the flags name.
@@ -18,6 +19,25 @@ pub fn fleet_of(a: &SumoArgs) -> Fleet {
         standard: PolicyKind::standard(&a.policy).is_some(),
         max: a.fleet_size,
     }
+}
+
+/// `--ev` when it is not given: `ev`; with `--ev-type` only if the route files (`demand`, or
+/// the scenario's own) define a vehicle `ev`, else none, so that `--ev-type T` alone controls
+/// the vehicles of T on a demand without an `ev`.
+pub fn default_ev(scenario: &Scenario, demand: &[PathBuf], ev_type: bool) -> Result<String> {
+    const EV: &str = "ev";
+    if !ev_type {
+        return Ok(EV.into());
+    }
+    let files = if demand.is_empty() {
+        scenario.route_files()
+    } else {
+        demand.to_vec()
+    };
+    // Unreadable files keep `ev`: the run's own checks name them before SUMO starts.
+    let defined = files.iter().all(|f| f.is_file())
+        && crate::sumo::demand::defines_vehicle(&files, EV).unwrap_or(true);
+    Ok(if defined { EV.into() } else { String::new() })
 }
 
 /// The `--ev` ids.
@@ -90,8 +110,9 @@ pub fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result
     {
         return Ok(demand);
     }
+    let own = a.scenario.route_files();
     for id in ids(a) {
-        let files = crate::sumo::demand::route_files(&a.config, &demand, &id, scratch)?;
+        let files = crate::sumo::demand::route_files(&own, &demand, &id, scratch)?;
         if !demand.is_empty() && files.len() != demand.len() {
             return Err(Error::input(
                 format!("--ev {id}"),

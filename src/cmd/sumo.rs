@@ -12,13 +12,15 @@ use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
 use crate::sumo::cosim::{self, CosimRun, Setup};
 use crate::sumo::perception::{Perception, PERCEPTION_STREAM};
+use crate::sumo::scenario::{must_exist, Scenario};
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
 
 /// Flags of `goalcom sumo`.
 pub struct SumoArgs {
-    /// The `.sumocfg`.
-    pub config: PathBuf,
+    /// What SUMO runs: a `.sumocfg` (`-c`), or a network with its route and additional files
+    /// (`-n`, `-r`, `-a`).
+    pub scenario: Scenario,
     /// A grid policy file, or a baseline name.
     pub policy: String,
     /// With `cpm`/`periodic`: the grid policy file whose vehicle drives (None: Table 1).
@@ -75,7 +77,7 @@ impl SumoArgs {
     /// flag at its default (no option given).
     pub fn plain(config: PathBuf, policy: String, seed: u64, out: PathBuf) -> Self {
         SumoArgs {
-            config,
+            scenario: Scenario::Config(config),
             policy,
             vehicle: None,
             ev: "ev".into(),
@@ -100,17 +102,6 @@ impl SumoArgs {
             tracking: false,
         }
     }
-}
-
-/// A file the user named must exist.
-fn must_exist(flag: &str, path: &Path) -> Result<()> {
-    if !path.is_file() {
-        return Err(Error::input(
-            format!("{flag} {}", path.display()),
-            "no such file",
-        ));
-    }
-    Ok(())
 }
 
 /// The value of SUMO option `name` among `options` (`--name value` or `--name=value`).
@@ -149,9 +140,9 @@ pub fn sumo_command(a: &SumoArgs) -> Vec<String> {
     sumo_command_with(a, &demand_files(a))
 }
 
-/// [`sumo_command`] with `routes` as the route files (none: the config's).
+/// [`sumo_command`] with `routes` as the route files (none: the scenario's).
 fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
-    let mut args = vec!["-c".to_string(), a.config.to_string_lossy().into_owned()];
+    let mut args = a.scenario.sumo_args();
     let user = &a.sumo_options;
     if option_value(user, &["--seed"]).is_none() {
         args.extend(["--seed".to_string(), a.seed.to_string()]);
@@ -159,12 +150,10 @@ fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
     if option_value(user, &["--collision.check-junctions"]).is_none() {
         args.extend(["--collision.check-junctions".into(), "true".into()]);
     }
-    if !routes.is_empty() {
-        let list: Vec<String> = routes
-            .iter()
-            .map(|r| r.to_string_lossy().into_owned())
-            .collect();
-        args.extend(["--route-files".into(), list.join(",")]);
+    // (`-- --route-files` is the user's own: a network's own routes are not given then)
+    let user_routes = option_value(user, &["--route-files", "-r"]).is_some();
+    if let Some(list) = a.scenario.routes_for_sumo(routes).filter(|_| !user_routes) {
+        args.extend(["--route-files".into(), list]);
     }
     args.extend(user.iter().cloned());
     args
@@ -178,8 +167,8 @@ fn demand_name(a: &SumoArgs) -> String {
     if let Some(d) = &a.demand {
         return d.to_string_lossy().into_owned();
     }
-    // The config's own route files.
-    crate::sumo::demand::config_route_value(&a.config).unwrap_or_default()
+    // The scenario's own route files.
+    a.scenario.route_value().unwrap_or_default()
 }
 
 /// The route files to give SUMO (none: the config's). The EV's definition is checked (and, for
@@ -189,7 +178,8 @@ fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec
     if option_value(&a.sumo_options, &["--route-files", "-r"]).is_some() {
         return Ok(demand);
     }
-    let routes = crate::sumo::demand::route_files(&a.config, &demand, &a.ev, scratch)?;
+    let own = a.scenario.route_files();
+    let routes = crate::sumo::demand::route_files(&own, &demand, &a.ev, scratch)?;
     Ok(if demand.is_empty() {
         Vec::new()
     } else {
@@ -281,7 +271,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
 
 /// The files and flags checked before anything runs; returns the `--demand` files.
 fn check_inputs(a: &SumoArgs) -> Result<Vec<PathBuf>> {
-    must_exist("-c", &a.config)?;
+    a.scenario.check()?;
     if is_fleet(a) {
         super::fleet::check_flags(a)?;
     }
@@ -324,7 +314,7 @@ fn policy_and_config(a: &SumoArgs) -> Result<(PolicyKind, GridConfig, Option<Pai
             (None, Some(kind)) => match &a.vehicle {
                 Some(v) => {
                     refuse_grid_config("--vehicle's policy file carries its own config")?;
-                    must_exist("--vehicle", v)?;
+                    crate::policy::PolicyFile::check_arg("--vehicle", &v.to_string_lossy(), &[])?;
                     let (cfg, pair) = load_grid_policy(v)?;
                     (kind, cfg, Some(pair))
                 }
@@ -334,6 +324,8 @@ fn policy_and_config(a: &SumoArgs) -> Result<(PolicyKind, GridConfig, Option<Pai
                 refuse_grid_config(
                     "a policy file carries its own config; give --grid-config only with a baseline",
                 )?;
+                let names = ["optimal", "full", "silent", "cpm", "periodic"];
+                crate::policy::PolicyFile::check_arg("--policy", &a.policy, &names)?;
                 let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
                 (PolicyKind::Learned, cfg, Some(pair))
             }
@@ -424,7 +416,7 @@ pub fn is_fleet(a: &SumoArgs) -> bool {
 fn run_key_text(a: &SumoArgs) -> String {
     let path = |p: &Path| p.to_string_lossy().into_owned();
     let mut parts = vec![
-        format!("scenario={}", path(&a.config)),
+        a.scenario.key(),
         format!("demand={}", demand_name(a)),
         format!("policy={}", a.policy),
     ];
@@ -478,12 +470,13 @@ pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
             .map(|s| s.to_string_lossy().trim_end_matches(".rou").to_string())
             .unwrap_or_default()
     };
-    let folder = a.config.parent().and_then(Path::file_name);
+    let scenario = a.scenario.path();
+    let folder = scenario.parent().and_then(Path::file_name);
     let mut label: Vec<String> = folder
         .map(|f| name_part(&f.to_string_lossy()))
         .into_iter()
         .collect();
-    label.push(name_part(&stem(&a.config)));
+    label.push(name_part(&stem(scenario).trim_end_matches(".net")));
     let mut label = label.join("-");
     for d in demand_files(a) {
         label.push('+');
@@ -566,7 +559,7 @@ pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
     let mut row = SummaryRow::of_run(kind, a.seed, None, &run.totals, run.step_length);
     row.truncated = false; // SUMO's end time ends a run: `arrived` says whether the EV made it
     row.with_sumo(SumoColumns {
-        scenario: a.config.to_string_lossy().into_owned(),
+        scenario: a.scenario.path().to_string_lossy().into_owned(),
         demand: demand_name(a),
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
@@ -591,7 +584,7 @@ mod tests {
         let base = args("sumo/city/normal.sumocfg");
         let name = trace_name(&base, PolicyKind::Optimal);
         // The hash is FNV-1a over the key text, the same on every machine and every build.
-        let demand = crate::sumo::demand::config_route_value(&base.config).unwrap();
+        let demand = base.scenario.route_value().unwrap();
         let key = format!("scenario=sumo/city/normal.sumocfg\ndemand={demand}\npolicy=optimal");
         assert_eq!(run_key_text(&base), key);
         let want = crate::batch::fnv1a64(key.as_bytes()) >> 32;

@@ -70,6 +70,11 @@ struct EvDefinition {
     route: Option<String>,
 }
 
+/// Whether one of `files` defines vehicle `id` (a `<vehicle>` or `<trip>`).
+pub fn defines_vehicle(files: &[PathBuf], id: &str) -> Result<bool> {
+    Ok(find_ev(files, id)?.is_some())
+}
+
 /// The EV's definition in `files` (its `<vehicle>` or `<trip>`).
 fn find_ev(files: &[PathBuf], ev: &str) -> Result<Option<EvDefinition>> {
     for f in files {
@@ -122,15 +127,16 @@ fn ev_file(ev: &EvDefinition, demand: &[PathBuf]) -> Result<String> {
     Ok(out)
 }
 
-/// The route files of a run: `demand` (none: the config's) plus, when the demand lacks the EV,
-/// a file in `scratch` with the config's EV. Errors name `--ev` when no file defines it.
+/// The route files of a run: `demand` (none: the scenario's `own`) plus, when the demand lacks
+/// the EV, a file in `scratch` with the scenario's EV. Errors name `--ev` when no file defines
+/// it.
 pub fn route_files(
-    config: &Path,
+    own: &[PathBuf],
     demand: &[PathBuf],
     ev: &str,
     scratch: &Path,
 ) -> Result<Vec<PathBuf>> {
-    let own = config_route_files(config);
+    let own = own.to_vec();
     if demand.is_empty() {
         if !own.is_empty() && find_ev(&own, ev)?.is_none() {
             return Err(not_defined(ev, &own));
@@ -217,7 +223,8 @@ mod tests {
             "<routes><vType id=\"evType\"/><person id=\"p\"/></routes>",
         )
         .unwrap();
-        let files = route_files(&cfg, std::slice::from_ref(&peds), "ev2", d.path()).unwrap();
+        let own = config_route_files(&cfg);
+        let files = route_files(&own, std::slice::from_ref(&peds), "ev2", d.path()).unwrap();
         assert_eq!(files.len(), 2);
         let made = std::fs::read_to_string(&files[1]).unwrap();
         assert!(made.contains("<route id=\"main\""), "{made}");
@@ -225,12 +232,9 @@ mod tests {
             !made.contains("<vType"),
             "the demand defines evType: {made}"
         );
-        assert_eq!(
-            route_files(&cfg, std::slice::from_ref(&own), "ev", d.path()).unwrap(),
-            vec![own]
-        );
-        let e = route_files(&cfg, &[peds], "nobody", d.path()).unwrap_err();
+        assert_eq!(route_files(&own, &own, "ev", d.path()).unwrap(), own);
+        let e = route_files(&own, &[peds], "nobody", d.path()).unwrap_err();
         assert!(e.to_string().contains("--ev nobody"), "{e}");
-        assert!(route_files(&cfg, &[], "nobody", d.path()).is_err());
+        assert!(route_files(&own, &[], "nobody", d.path()).is_err());
     }
 }

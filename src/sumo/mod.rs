@@ -14,6 +14,7 @@
 //! - `safety`: the hazard rule and the body distances (pure functions).
 //! - `perception`: what a sensor can see: camera sectors and vehicles hiding persons (pure).
 //! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
+//! - `scenario`: what SUMO runs: a `.sumocfg`, or a network with its route and additional files.
 //! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
 //! - `train`: the grid's learners and protocol trained in the co-simulation (`train sumo`).
 
@@ -25,6 +26,7 @@ pub mod fleet;
 pub mod perception;
 pub mod runtime;
 pub mod safety;
+pub mod scenario;
 pub mod train;
 pub mod venv;
 

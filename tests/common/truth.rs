@@ -171,6 +171,9 @@ pub fn check_runs(root: &Path, since: SystemTime) -> usize {
             let Some(name) = row.get("trace").filter(|t| !t.is_empty()) else {
                 continue;
             };
+            if row.get("vehicle").is_some_and(|v| v == "fleet") {
+                continue; // a fleet's own row: its vehicles' rows name their traces
+            }
             let trace = dir.join(name);
             let Some(when) = modified(&trace) else {
                 assert!(
@@ -191,9 +194,9 @@ pub fn check_runs(root: &Path, since: SystemTime) -> usize {
 }
 
 /// A moment just before a command starts, for [`check_runs`]: file times come from the
-/// kernel's coarse clock, which may run a few milliseconds behind [`SystemTime::now`].
+/// kernel's coarse clock, which may run a few milliseconds (a tick) behind [`SystemTime::now`].
 pub fn before_now() -> SystemTime {
-    SystemTime::now() - std::time::Duration::from_millis(50)
+    SystemTime::now() - std::time::Duration::from_millis(10)
 }
 
 /// The folder a command writes to: its `--out` (against `dir`), else `dir`.
