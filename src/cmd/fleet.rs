@@ -92,7 +92,8 @@ pub fn check_flags(a: &SumoArgs) -> Result<()> {
             ));
         }
     }
-    if ids(a).len() != a.ev.split(',').count() {
+    // (an empty --ev is the default's "no vehicle ev" of --ev-type alone: [`default_ev`])
+    if !a.ev.is_empty() && ids(a).len() != a.ev.split(',').count() {
         return Err(Error::input(
             format!("--ev {}", a.ev),
             "an empty vehicle id in the list",
