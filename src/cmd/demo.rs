@@ -46,11 +46,17 @@ pub struct DemoReport {
     pub headline: String,
     /// Wall seconds of the whole demo.
     pub seconds: f64,
+    /// How many stages it had, and their seconds together (the rest is writing REPORT.md).
+    pub stages: (usize, f64),
 }
 
 impl fmt::Display for DemoReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "demo done in {:.1} s. Headline numbers:", self.seconds)?;
+        writeln!(
+            f,
+            "demo done in {:.1} s ({} stages: {:.1} s). Headline numbers:",
+            self.seconds, self.stages.0, self.stages.1
+        )?;
         f.write_str(&self.headline)?;
         writeln!(
             f,
@@ -71,15 +77,48 @@ struct Stage {
     bar: ProgressBar,
     label: String,
     started: Instant,
+    /// The seconds of every stage done so far, shared by the demo's stages.
+    spent: std::rc::Rc<std::cell::Cell<f64>>,
 }
 
-/// How many stages the demo has (cell road, grid ×2, SUMO ×3).
-const STAGES: usize = 6;
+/// The demo's stages, numbered as they start: the Python runtime's install (only when it is
+/// not there yet), the cell road, the grid ×2, SUMO, its animation, SUMO ×2. Every second the
+/// demo spends is in one of them.
+struct Stages {
+    total: usize,
+    next: std::cell::Cell<usize>,
+    spent: std::rc::Rc<std::cell::Cell<f64>>,
+}
+
+impl Stages {
+    /// The stages of a demo that first installs the Python runtime (`install`) or not.
+    fn new(install: bool) -> Stages {
+        Stages {
+            total: 7 + usize::from(install),
+            next: std::cell::Cell::new(1),
+            spent: Default::default(),
+        }
+    }
+
+    /// The next stage, named `what`, of `runs` SUMO runs (None: a spinner).
+    fn start(&self, what: &str, runs: Option<u64>) -> Stage {
+        let n = self.next.get();
+        self.next.set(n + 1);
+        let mut stage = Stage::start(n, self.total, what, runs);
+        stage.spent = self.spent.clone();
+        stage
+    }
+
+    /// The seconds of the stages done so far.
+    fn spent(&self) -> f64 {
+        self.spent.get()
+    }
+}
 
 impl Stage {
-    /// Stage `n` of [`STAGES`], named `what`, of `runs` SUMO runs (None: a training stage).
-    fn start(n: usize, what: &str, runs: Option<u64>) -> Stage {
-        let label = format!("demo [{n}/{STAGES}] {what}");
+    /// Stage `n` of `total`, named `what`, of `runs` SUMO runs (None: a spinner).
+    fn start(n: usize, total: usize, what: &str, runs: Option<u64>) -> Stage {
+        let label = format!("demo [{n}/{total}] {what}");
         let bar = if !std::io::stderr().is_terminal() {
             ProgressBar::hidden()
         } else if let Some(len) = runs {
@@ -93,9 +132,8 @@ impl Stage {
             bar
         } else {
             let bar = ProgressBar::new_spinner();
-            let style =
-                ProgressStyle::with_template("{spinner} {msg}: training and evaluating, {elapsed}")
-                    .unwrap_or_else(|_| ProgressStyle::default_spinner());
+            let style = ProgressStyle::with_template("{spinner} {msg}, {elapsed}")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner());
             bar.set_style(style);
             bar
         };
@@ -105,6 +143,7 @@ impl Stage {
             bar,
             label,
             started: Instant::now(),
+            spent: Default::default(),
         }
     }
 
@@ -116,11 +155,9 @@ impl Stage {
     /// Ends the stage: its one line, `what` it did and how long it took.
     fn done(self, what: &str) {
         self.bar.finish_and_clear();
-        eprintln!(
-            "{}: {what} in {:.1} s",
-            self.label,
-            self.started.elapsed().as_secs_f64()
-        );
+        let seconds = self.started.elapsed().as_secs_f64();
+        self.spent.set(self.spent.get() + seconds);
+        eprintln!("{}: {what} in {seconds:.1} s", self.label);
     }
 }
 
@@ -304,14 +341,14 @@ const BASELINES: [&str; 3] = ["optimal", "full", "silent"];
 /// `scenario` into `out/dir`, as stage `n`; its section.
 fn sumo_stage(
     out: &Path,
-    (n, what): (usize, &str),
+    (stages, what): (&Stages, &str),
     (dir, heading, scenario): (&str, &str, (&Path, &str)),
     (policy, config): (&Path, Option<&Path>),
     baselines: &[&str],
 ) -> Result<SumoSection> {
     // Two demands × (the pair and each baseline) × five seeds.
     let runs = 10 * (1 + baselines.len()) as u64;
-    let stage = Stage::start(n, what, Some(runs));
+    let stage = stages.start(what, Some(runs));
     let rows = sumo_rows(
         &out.join(dir),
         scenario.0,
@@ -332,12 +369,12 @@ traffic)";
 /// Trains, evaluates and plots one frame world as stage `n`; its section.
 fn frame_stage(
     out: &Path,
-    (n, what): (usize, &str),
+    (stages, what): (&Stages, &str),
     world: WorldKind,
     (dir, heading): (&str, &str),
     config: Option<PathBuf>,
 ) -> Result<Section> {
-    let stage = Stage::start(n, what, None);
+    let stage = stages.start(what, None);
     let section = world_section(out, world, (dir, heading), config)?;
     stage.done("trained, evaluated (seeds 1–5) and plotted");
     Ok(section)
@@ -345,13 +382,18 @@ fn frame_stage(
 
 /// The SUMO stages (4–6): the paper's pair and the variant's on the default scenario, and the
 /// variant's on the real network `sumo/city`, each against its baselines.
-fn sumo_stages(out: &Path, root: &Path, variant: &Path) -> Result<[SumoSection; 3]> {
+fn sumo_stages(
+    out: &Path,
+    stages: &Stages,
+    root: &Path,
+    variant: &Path,
+) -> Result<[SumoSection; 3]> {
     let scenario = root.join("sumo").join("default");
     let city = root.join("sumo").join("city");
     let policy = |dir: &str| out.join(dir).join("train").join("policy.json");
     let sumo = sumo_stage(
         out,
-        (4, "SUMO, the paper's values"),
+        (stages, "SUMO, the paper's values"),
         (
             "sumo",
             "SUMO co-simulation: the paper's values (the grid-trained pair, unchanged)",
@@ -361,10 +403,13 @@ fn sumo_stages(out: &Path, root: &Path, variant: &Path) -> Result<[SumoSection; 
         &BASELINES,
     )?;
     // The animation of the learned pair's first dense run (docs/outputs.md, objects log).
-    super::plot::animate_dir(&out.join("sumo").join("dense"))?;
+    let stage = stages.start("animation of the paper's pair's first dense SUMO run", None);
+    let gifs = super::plot::animate_dir(&out.join("sumo").join("dense"))?;
+    let names: Vec<String> = gifs.iter().map(|g| g.display().to_string()).collect();
+    stage.done(&format!("wrote {}", names.join(", ")));
     let sumo_variant = sumo_stage(
         out,
-        (5, "SUMO, the reproducing variant"),
+        (stages, "SUMO, the reproducing variant"),
         (
             "sumo-reproduce",
             "SUMO co-simulation: the reproducing variant",
@@ -376,7 +421,7 @@ fn sumo_stages(out: &Path, root: &Path, variant: &Path) -> Result<[SumoSection; 
     let sumo_city = sumo_stage(
         out,
         (
-            6,
+            stages,
             "SUMO on a real network (sumo/city), the reproducing variant",
         ),
         (
@@ -395,23 +440,34 @@ pub fn run(out: &Path) -> Result<DemoReport> {
     let started = Instant::now();
     let root = project_root()?;
     let variant = root.join("configs").join("grid-reproduce.toml");
+    // The Python runtime (plots, SUMO) first, as its own stage when it must be installed.
+    let search = crate::sumo::Search::from_env();
+    let stages = Stages::new(crate::sumo::venv::locate(&search)?.is_none());
+    if stages.total > 7 {
+        let stage = stages.start(
+            "Python runtime: the pinned venv with SUMO (first use)",
+            None,
+        );
+        let venv = crate::sumo::venv::locate_or_install(&search)?;
+        stage.done(&format!("installed into {}", venv.root.display()));
+    }
     let line = frame_stage(
         out,
-        (1, "cell road"),
+        (&stages, "cell road"),
         WorldKind::Line,
         ("line", "Cell road (paper §3)"),
         None,
     )?;
     let grid = frame_stage(
         out,
-        (2, "semantic grid, the paper's values"),
+        (&stages, "semantic grid, the paper's values"),
         WorldKind::Grid,
         ("grid", "Semantic grid (paper §4), the paper's values"),
         None,
     )?;
     let reproduce = frame_stage(
         out,
-        (3, "semantic grid, the reproducing variant"),
+        (&stages, "semantic grid, the reproducing variant"),
         WorldKind::Grid,
         (
             "grid-reproduce",
@@ -419,7 +475,7 @@ pub fn run(out: &Path) -> Result<DemoReport> {
         ),
         Some(variant.clone()),
     )?;
-    let [sumo, sumo_variant, sumo_city] = sumo_stages(out, &root, &variant)?;
+    let [sumo, sumo_variant, sumo_city] = sumo_stages(out, &stages, &root, &variant)?;
     let side = text::side_by_side(
         (&grid.rows, &reproduce.rows),
         (&sumo.rows, &sumo_variant.rows),
@@ -445,7 +501,7 @@ pub fn run(out: &Path) -> Result<DemoReport> {
         headline: text::headline(
             &line.rows,
             (&grid.rows, &reproduce.rows),
-            (&sumo.rows, &sumo_variant.rows),
+            (&sumo.rows, &sumo_variant.rows, &sumo_city.rows),
         ),
         figures: [&line.figures, &grid.figures, &reproduce.figures]
             .into_iter()
@@ -453,6 +509,7 @@ pub fn run(out: &Path) -> Result<DemoReport> {
             .cloned()
             .collect(),
         seconds,
+        stages: (stages.total, stages.spent()),
     })
 }
 
@@ -589,7 +646,7 @@ travel times in seconds.\n\n";
     pub fn headline(
         line: &[SummaryRow],
         (grid, variant): (&[SummaryRow], &[SummaryRow]),
-        (sumo, sumo_variant): (&Labelled, &Labelled),
+        (sumo, sumo_variant, city): (&Labelled, &Labelled, &Labelled),
     ) -> String {
         let (l_time, tx, full, _) = pooled(line.iter(), PolicyKind::Learned);
         let (o_time, ..) = pooled(line.iter(), PolicyKind::Optimal);
@@ -597,13 +654,19 @@ travel times in seconds.\n\n";
         let (g_time, ..) = pooled(variant.iter(), PolicyKind::Learned);
         let (go_time, ..) = pooled(variant.iter(), PolicyKind::Optimal);
         let hits = |rows: &Labelled, p| pooled(rows.iter().map(|(_, r)| r), p).3;
+        let baselines = |rows: &Labelled| {
+            [PolicyKind::Optimal, PolicyKind::Full, PolicyKind::Silent]
+                .map(|p| format!("{} {}", p.name(), hits(rows, p)))
+                .join(", ")
+        };
         format!(
             "  1. cell road: the learned city sends {} of full transmission's objects over the \
              same steps (learned travel time {} steps, optimal {})\n\
              \x20 2. semantic grid: learned travel time {} s at the paper's values (does not \
              reproduce, see REPORT.md), {} s with the reproducing variant; optimal {} s\n\
-             \x20 3. SUMO (normal and dense demand): EV–person collisions reported by SUMO, \
-             paper's pair {}, reproducing variant {}, optimal {}\n",
+             \x20 3. SUMO, EV–person collisions reported by SUMO (normal and dense demand, seeds \
+             1–5): straight road: paper's pair {}, reproducing variant {}, {}; real network \
+             (sumo/city): reproducing variant {}, {}\n",
             percent(tx, full),
             cell(l_time),
             cell(o_time),
@@ -612,7 +675,9 @@ travel times in seconds.\n\n";
             cell(go_time),
             hits(sumo, PolicyKind::Learned),
             hits(sumo_variant, PolicyKind::Learned),
-            hits(sumo, PolicyKind::Optimal),
+            baselines(sumo),
+            hits(city, PolicyKind::Learned),
+            baselines(city),
         )
     }
 
@@ -696,7 +761,12 @@ mod tests {
             .map(|r| ("dense".to_string(), r))
             .collect();
         let sumo_variant = vec![("dense".to_string(), row("learned", 1.0, (0, 1), 0))];
-        let h = text::headline(&line, (&grid, &variant), (&sumo, &sumo_variant));
+        let city: Vec<(String, SummaryRow)> = [row("learned", 1.0, (0, 1), 3)]
+            .into_iter()
+            .chain([row("full", 1.0, (0, 1), 4), row("full", 1.0, (0, 1), 1)])
+            .map(|r| ("normal".to_string(), r))
+            .collect();
+        let h = text::headline(&line, (&grid, &variant), (&sumo, &sumo_variant, &city));
         assert_eq!(h.lines().count(), 3, "{h}");
         // (1 + 3) of (100 + 300) objects; mean of 10 and 20 steps.
         assert!(h.contains("sends 1.00 % of full"), "{h}");
@@ -710,7 +780,11 @@ mod tests {
             "{h}"
         );
         assert!(
-            h.contains("paper's pair 2, reproducing variant 0, optimal 1"),
+            h.contains("paper's pair 2, reproducing variant 0, optimal 1, full 0, silent 0;"),
+            "{h}"
+        );
+        assert!(
+            h.contains("(sumo/city): reproducing variant 3, optimal 0, full 5, silent 0"),
             "{h}"
         );
     }
@@ -723,6 +797,7 @@ mod tests {
             figures: vec![PathBuf::from("out/demo/line/eval/figures")],
             headline: "  1. one\n  2. two\n  3. three\n".into(),
             seconds: 12.3,
+            stages: (7, 12.2),
         };
         let shown = report.to_string();
         assert!(!shown.contains("the whole report"), "{shown}");
