@@ -200,6 +200,10 @@ class Session:
             "vehicle_class": vclass,
             "length": S.vehicle.getLength(ev),
             "width": S.vehicle.getWidth(ev),
+            "vtype": S.vehicle.getTypeID(ev),
+            "accel": S.vehicle.getAccel(ev),
+            "decel": S.vehicle.getDecel(ev),
+            "max_speed": S.vehicle.getMaxSpeed(ev),
         }
 
     def _path(self, lane, edges, vclass):

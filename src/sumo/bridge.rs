@@ -141,6 +141,46 @@ pub struct Route {
     pub length: f64,
     /// The EV's width (m).
     pub width: f64,
+    /// The EV's vType.
+    pub vtype: String,
+    /// Its vType's acceleration (m/s²).
+    pub accel: f64,
+    /// Its vType's deceleration (m/s²).
+    pub decel: f64,
+    /// Its vType's maximum speed (m/s).
+    pub max_speed: f64,
+}
+
+impl Route {
+    /// A warning when the EV's vType cannot make the speed changes of `speeds` (m/s) within
+    /// one step of `step_length` s: goalcom sets the speed anyway (speed mode 32 ignores the
+    /// vType's limits), so the EV would brake or speed up harder than its vType says it can;
+    /// or its maximum speed is below the fastest one, which it then never reaches.
+    pub fn vtype_warning(&self, ev: &str, speeds: &[f64], step_length: f64) -> Option<String> {
+        let fastest = speeds.iter().copied().fold(0.0, f64::max);
+        let need = fastest / step_length;
+        let short = |have: f64| have + 1e-9 < need;
+        let what = if self.max_speed + 1e-9 < fastest {
+            format!(
+                "max speed {} m/s is below the fastest action's {fastest} m/s, which it never reaches",
+                self.max_speed
+            )
+        } else if short(self.accel) || short(self.decel) {
+            format!(
+                "accel {} and decel {} m/s² cannot change between 0 and {fastest} m/s within one \
+                 {step_length} s step (that needs {need} m/s²); goalcom sets the speed anyway, \
+                 so the EV brakes and speeds up harder than its vType allows",
+                self.accel, self.decel
+            )
+        } else {
+            return None;
+        };
+        Some(format!(
+            "goalcom: warning: --ev {ev}: its vType {:?}: {what}; give it accel and decel ≥ {need} \
+             (the shipped evType: accel 5, decel 9, maxSpeed 5; docs/sumo.md)",
+            self.vtype
+        ))
+    }
 }
 
 /// The session methods the co-simulation calls, looked up once at start.
@@ -306,4 +346,44 @@ pub fn no_display() -> Error {
         "--gui",
         "no display (DISPLAY and WAYLAND_DISPLAY are unset): sumo-gui cannot start",
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn route(accel: f64, decel: f64, max_speed: f64) -> Route {
+        Route {
+            lanes: Vec::new(),
+            internal: Vec::new(),
+            crossings: Vec::new(),
+            lane_width: 3.2,
+            vehicle_class: "passenger".into(),
+            length: 4.5,
+            width: 1.8,
+            vtype: "t".into(),
+            accel,
+            decel,
+            max_speed,
+        }
+    }
+
+    #[test]
+    fn a_vtype_that_cannot_make_table_1s_speed_changes_is_warned_about() {
+        let speeds = [0.0, 1.0, 5.0];
+        assert_eq!(route(5.0, 9.0, 5.0).vtype_warning("ev", &speeds, 1.0), None);
+        // SUMO's default passenger vType.
+        let w = route(2.6, 4.5, 55.56)
+            .vtype_warning("ev", &speeds, 1.0)
+            .unwrap();
+        assert!(
+            w.contains("--ev ev") && w.contains("accel 2.6 and decel 4.5"),
+            "{w}"
+        );
+        assert!(!w.contains("  "), "{w}");
+        let w = route(5.0, 9.0, 3.0)
+            .vtype_warning("ev", &speeds, 1.0)
+            .unwrap();
+        assert!(w.contains("max speed 3 m/s"), "{w}");
+    }
 }

@@ -1220,6 +1220,26 @@ fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
     }
 }
 
+/// Warns once per vType (per process: a fleet has many vehicles of one type) when a controlled
+/// vehicle's vType cannot make the Table 1 speed changes within one step ([`Route::vtype_warning`]).
+pub(crate) fn warn_vtype(route: &Route, ev: &str, cfg: &GridConfig) {
+    static WARNED: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+    let step = cfg.road.step_seconds;
+    let speeds = [
+        0.0,
+        cfg.vehicle.slow_speed / step,
+        cfg.vehicle.fast_speed / step,
+    ];
+    let Some(w) = route.vtype_warning(ev, &speeds, step) else {
+        return;
+    };
+    let mut warned = WARNED.lock().unwrap_or_else(|e| e.into_inner());
+    if !warned.contains(&route.vtype) {
+        warned.push(route.vtype.clone());
+        eprintln!("{w}");
+    }
+}
+
 /// The cameras of the loaded files, subscribed to the persons in their discs, and (with
 /// occlusion) the vehicles that may hide them watched.
 fn watch(bridge: &Bridge, setup: &Setup) -> Result<Vec<Camera>> {
@@ -1299,6 +1319,7 @@ pub fn run_with<V: Policy + ?Sized>(
     bridge.set_ev(&setup.ev)?;
     wait_for_ev(&mut bridge, &setup.ev, end)?;
     let route = bridge.take_ev(setup.sense_radius)?;
+    warn_vtype(&route, &setup.ev, cfg);
     let gui = matches!(setup.backend, Backend::Traci { gui: true });
     if gui {
         let discs: Vec<_> = cameras

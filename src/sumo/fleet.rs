@@ -184,6 +184,7 @@ impl Member {
         make: &mut MakePair,
     ) -> Result<Member> {
         let route = bridge.fleet_take(id, common.setup.sense_radius)?;
+        super::cosim::warn_vtype(&route, id, common.cfg);
         let link = Link::Fleet {
             seen: None,
             speed: None,
