@@ -8,31 +8,13 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-/// The fenced blocks of `lang` in the README section that starts with `heading`.
-fn blocks(readme: &str, heading: &str, lang: &str) -> Vec<String> {
-    let start = readme.find(heading).expect("the README has a quickstart");
-    let section = &readme[start..];
-    let end = section[heading.len()..]
-        .find("\n## ")
-        .map_or(section.len(), |i| i + heading.len());
-    let mut out = Vec::new();
-    let mut lines = section[..end].lines();
-    while let Some(line) = lines.next() {
-        if line.trim() == format!("```{lang}") {
-            let body: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
-            out.push(body.join("\n"));
-        }
-    }
-    out
-}
-
 #[test]
 fn every_quickstart_command_runs_as_written() {
     let project = common::project();
     let readme = std::fs::read_to_string(project.join("README.md")).unwrap();
     let heading = "## Quickstart";
-    let scripts = blocks(&readme, heading, "sh");
-    let plans = blocks(&readme, heading, "toml");
+    let scripts = common::blocks(&readme, heading, "sh");
+    let plans = common::blocks(&readme, heading, "toml");
     assert!(scripts.len() >= 3, "the quickstart lost its commands");
     let d = tempfile::tempdir().unwrap();
     let dir = d.path();

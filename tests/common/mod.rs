@@ -147,3 +147,24 @@ pub fn rows(path: &Path) -> Vec<HashMap<String, String>> {
         })
         .collect()
 }
+
+/// The fenced blocks of `lang` in the Markdown section of `text` that starts with `heading`
+/// (up to the next heading of level 2).
+pub fn blocks(text: &str, heading: &str, lang: &str) -> Vec<String> {
+    let start = text
+        .find(heading)
+        .unwrap_or_else(|| panic!("no section {heading:?}"));
+    let section = &text[start..];
+    let end = section[heading.len()..]
+        .find("\n## ")
+        .map_or(section.len(), |i| i + heading.len());
+    let mut out = Vec::new();
+    let mut lines = section[..end].lines();
+    while let Some(line) = lines.next() {
+        if line.trim() == format!("```{lang}") {
+            let body: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
+            out.push(body.join("\n"));
+        }
+    }
+    out
+}
