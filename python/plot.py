@@ -72,13 +72,17 @@ import csv
 import math
 import os
 import sys
+import xml.etree.ElementTree as ET
 
 try:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.text
+    from matplotlib.container import BarContainer, ErrorbarContainer
     from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, NullFormatter
+    from matplotlib.transforms import Bbox
 except ImportError as e:  # pragma: no cover - depends on the venv
     sys.stderr.write(
         f"plot.py: matplotlib is not importable in {sys.prefix} ({e}); install it with "
@@ -338,6 +342,204 @@ class Trace:
             raise Fail(f"{path}: bad number ({e})")
 
 
+# ---------------------------------------------------------------------------- SUMO cameras
+
+# A camera covers a point within its range less this tie margin (`safety::TIE` in
+# src/sumo/safety.rs, the margin of `Camera::covers` in src/sumo/cosim.rs).
+TIE = 1e-4
+
+
+class NoGeometry(Exception):
+    """The cameras' coverage of the EV's path cannot be read from the scenario's files."""
+
+
+def xml_root(path):
+    try:
+        return ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise NoGeometry(f"{path}: cannot read ({e})")
+
+
+def file_list(cfg_dir, value):
+    """The files of a sumocfg option (comma or space separated, relative to the config)."""
+    return [os.path.join(cfg_dir, p) for p in value.replace(",", " ").split()]
+
+
+def shape_points(text):
+    return [tuple(float(v) for v in p.split(",")[:2]) for p in text.split()]
+
+
+def polyline_length(pts):
+    return sum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+
+
+def read_cameras(files):
+    """The camera POIs (`type="camera"`) of the additional files: (x, y, range, heading, fov)."""
+    cams = []
+    for f in files:
+        for poi in xml_root(f).iter("poi"):
+            if poi.get("type") != "camera":
+                continue
+            params = {p.get("key"): p.get("value", "") for p in poi.iter("param")}
+            try:
+                x, y, r = float(poi.get("x")), float(poi.get("y")), float(params["range"])
+                heading = float(params.get("heading") or 0.0)
+                fov = float(params.get("fov") or 360.0)
+            except (TypeError, KeyError, ValueError):
+                raise NoGeometry(f"{f}: camera {poi.get('id')!r} has no numeric x, y and range")
+            cams.append((x, y, r, heading, fov))
+    return cams
+
+
+def covers(cam, p):
+    """`Camera::covers` of src/sumo/cosim.rs: inside the disc (less TIE) and its sector."""
+    x, y, r, heading, fov = cam
+    dx, dy = p[0] - x, p[1] - y
+    if math.hypot(dx, dy) + TIE > r:
+        return False
+    if fov >= 360.0 or (dx == 0.0 and dy == 0.0):
+        return True
+    bearing = math.degrees(math.atan2(dx, dy))  # clockwise from north
+    off = (bearing - heading + 540.0) % 360.0 - 180.0
+    return abs(off) <= fov / 2.0
+
+
+def crossings(cam, a, b):
+    """Parameters t in (0, 1) where segment a→b crosses the camera's circle or the edges of
+    its sector: between two of them the segment is either inside or outside."""
+    x, y, r, heading, fov = cam
+    r -= TIE
+    (ax, ay), (bx, by) = (a[0] - x, a[1] - y), (b[0] - x, b[1] - y)
+    ux, uy = bx - ax, by - ay
+    out = []
+    qa, qb, qc = ux * ux + uy * uy, 2 * (ax * ux + ay * uy), ax * ax + ay * ay - r * r
+    disc = qb * qb - 4 * qa * qc
+    if qa > 0 and disc >= 0:
+        root = math.sqrt(disc)
+        out += [(-qb - root) / (2 * qa), (-qb + root) / (2 * qa)]
+    if fov < 360.0:
+        for edge in (heading - fov / 2.0, heading + fov / 2.0):
+            # The edge's ray from the camera, direction (sin, cos) of a clockwise-from-north angle.
+            ex, ey = math.sin(math.radians(edge)), math.cos(math.radians(edge))
+            den = ux * ey - uy * ex
+            if den != 0:
+                out.append(-(ax * ey - ay * ex) / den)
+    return sorted(t for t in out if 0.0 < t < 1.0)
+
+
+def coverage(path, cams):
+    """The exact arc-length intervals of polyline `path` inside the union of the cameras'
+    coverage, in order (what `coverage` of src/sumo/cosim.rs samples every 0.25 m)."""
+    spans, s0 = [], 0.0
+    for a, b in zip(path, path[1:]):
+        length = math.dist(a, b)
+        if length == 0:
+            continue
+        ts = sorted({0.0, 1.0, *(t for c in cams for t in crossings(c, a, b))})
+        for t0, t1 in zip(ts, ts[1:]):
+            m = (t0 + t1) / 2
+            mid = (a[0] + (b[0] - a[0]) * m, a[1] + (b[1] - a[1]) * m)
+            if any(covers(c, mid) for c in cams):
+                lo, hi = s0 + t0 * length, s0 + t1 * length
+                if spans and lo - spans[-1][1] < 1e-9:
+                    spans[-1] = (spans[-1][0], hi)
+                else:
+                    spans.append((lo, hi))
+        s0 += length
+    return spans
+
+
+def ev_path(net, vehicle, routes):
+    """The EV's path (world points) and the arc length of its front at departure, from the
+    net's connections, as the bridge follows them (`_path` of src/sumo/bridge.py): from the
+    depart lane, on each edge of the route the lane the previous one connects to, with the
+    internal lanes of the connection."""
+    edges = None
+    route = vehicle.find("route")
+    if route is not None:
+        edges = route.get("edges", "").split()
+    elif vehicle.get("route") in routes:
+        edges = routes[vehicle.get("route")]
+    if not edges:
+        raise NoGeometry(f"vehicle {vehicle.get('id')!r} has no route of edges")
+    lane_index = vehicle.get("departLane", "0")
+    if not lane_index.isdigit():
+        raise NoGeometry(f"departLane {lane_index!r} is SUMO's choice at run time")
+    lanes, links = {}, {}
+    for edge in net.iter("edge"):
+        for lane in edge.iter("lane"):
+            lanes[lane.get("id")] = (shape_points(lane.get("shape", "")),
+                                     float(lane.get("length", "nan")))
+    for c in net.iter("connection"):
+        frm = f"{c.get('from')}_{c.get('fromLane')}"
+        links.setdefault(frm, []).append((f"{c.get('to')}_{c.get('toLane')}", c.get("to"),
+                                          c.get("via")))
+    lane = f"{edges[0]}_{lane_index}"
+    if lane not in lanes:
+        raise NoGeometry(f"no lane {lane} in the network")
+    path = [lane]
+    for edge in edges[1:]:
+        nxt = next(((to, via) for to, e, via in links.get(lane, []) if e == edge), None)
+        if nxt is None:
+            raise NoGeometry(f"lane {lane} has no connection to edge {edge}")
+        to, via = nxt
+        while via:
+            path.append(via)
+            via = next((v for t, _, v in links.get(via, []) if t == to), None)
+        path.append(to)
+        lane = to
+    points = []
+    for lane in path:
+        for p in lanes.get(lane, ([], 0))[0]:
+            if not points or math.dist(points[-1], p) > 1e-9:
+                points.append(p)
+    first, length = lanes[path[0]]
+    pos = vehicle.get("departPos", "base")
+    try:
+        depart = float(pos)
+    except ValueError:
+        raise NoGeometry(f"departPos {pos!r} is not a number")
+    if depart < 0:
+        depart += length
+    # SUMO places lane positions on the lane's shape scaled to its length.
+    geometry = polyline_length(first)
+    origin = depart * geometry / length if length > 0 else depart
+    return points, origin
+
+
+def sumo_city_range(scenario, ev="ev"):
+    """The intervals of the EV's position (m from its front at departure) inside the cameras'
+    coverage, from the scenario's .sumocfg: the camera POIs of its additional files, the EV's
+    route and depart lane in its route files, the lanes and connections of its network.
+    Raises NoGeometry when the files do not say (no config, no vehicle `ev`, a depart lane
+    or position SUMO chooses at run time)."""
+    if not scenario.endswith(".sumocfg"):
+        raise NoGeometry(f"{scenario!r} is not a .sumocfg")
+    if not os.path.isfile(scenario):
+        raise NoGeometry(f"{scenario}: no such file")
+    cfg, cfg_dir = xml_root(scenario), os.path.dirname(scenario)
+    option = {e.tag: e.get("value", "") for e in cfg.iter() if e.get("value") is not None}
+    if "net-file" not in option:
+        raise NoGeometry(f"{scenario}: no net-file")
+    route_files = file_list(cfg_dir, option.get("route-files", ""))
+    additional = file_list(cfg_dir, option.get("additional-files", ""))
+    cams = read_cameras(additional)
+    vehicle, routes = None, {}
+    for f in route_files + additional:
+        root = xml_root(f)
+        for r in root.iter("route"):
+            if r.get("id"):
+                routes[r.get("id")] = r.get("edges", "").split()
+        for v in root.iter("vehicle"):
+            if v.get("id") == ev and vehicle is None:
+                vehicle = v
+    if vehicle is None:
+        raise NoGeometry(f"no vehicle {ev!r} in {', '.join(route_files) or 'the route files'}")
+    net = xml_root(file_list(cfg_dir, option["net-file"])[0])
+    path, origin = ev_path(net, vehicle, routes)
+    return [(a - origin, b - origin) for a, b in coverage(path, cams)]
+
+
 # ---------------------------------------------------------------------------- drawing
 
 
@@ -377,22 +579,6 @@ def spans(times, flags):
     return out
 
 
-def coverage_spans(trace):
-    """(first, last) positions of consecutive steps the trace marks in the city's range."""
-    out, start, last = [], None, None
-    for pos, inside in zip(trace.position, trace.in_range):
-        if inside and start is None:
-            start = pos
-        if inside:
-            last = pos
-        if not inside and start is not None:
-            out.append((round(start, 1), round(last, 1)))
-            start = None
-    if start is not None:
-        out.append((round(start, 1), round(last, 1)))
-    return out
-
-
 def shade_range(ax, trace, label=True):
     for i, (a, b) in enumerate(spans(trace.time, trace.in_range)):
         ax.axvspan(a, b, color="0.88", zorder=0, label="EV in city range" if label and i == 0 else None)
@@ -428,13 +614,156 @@ def plain_log_ticks(axis):
     axis.set_minor_formatter(NullFormatter())
 
 
-def save(fig, out_dir, name):
+# Every text of a figure is at least this big at the saved size (points × DPI / 72 pixels:
+# 8 pt at 110 dpi is 12.2 px, its digits about 9 px tall); value labels on bars are 9 pt.
+MIN_TEXT_PT = 8.0
+LABEL_PT = 9.0
+
+
+def value_label(ax, text, xy, **kw):
+    """A value label above a bar (or its whisker), 9 pt, placed by `place_labels`."""
+    a = ax.annotate(text, xy, xytext=(0, 3), textcoords="offset points", ha="center",
+                    va="bottom", fontsize=LABEL_PT, **kw)
+    ax.__dict__.setdefault("value_labels", []).append(a)
+    return a
+
+
+def obstacles(ax, renderer):
+    """Display boxes a value label must not cover: the whiskers with their caps, the bars and
+    the legend."""
+    out = []
+    for c in ax.containers:
+        if isinstance(c, ErrorbarContainer):
+            _, caps, cols = c.lines
+            half = max((cap.get_markersize() for cap in caps), default=0) / 2 * DPI / 72 + 1
+            for col in cols:
+                for seg in col.get_segments():
+                    (x0, y0), (x1, y1) = ax.transData.transform(seg)
+                    out.append(Bbox([[min(x0, x1) - half, min(y0, y1)],
+                                     [max(x0, x1) + half, max(y0, y1)]]))
+        elif isinstance(c, BarContainer):
+            out += [b.get_window_extent(renderer) for b in c.patches if b.get_height() > 0]
+    if ax.get_legend() is not None:
+        out.append(ax.get_legend().get_window_extent(renderer))
+    return out
+
+
+def hits(a, b, gap=0.0):
+    """Do two display boxes overlap by more than half a pixel (or come closer than `gap`
+    pixels)?"""
+    return (min(a.x1, b.x1) - max(a.x0, b.x0) > 0.5 - gap
+            and min(a.y1, b.y1) - max(a.y0, b.y0) > 0.5 - gap)
+
+
+# Pixels kept free between two value labels.
+LABEL_GAP = 3.0
+
+
+def label_overlaps(ax, renderer):
+    """The value labels of `ax` that cover an obstacle or another label, or leave the axes."""
+    labels = ax.__dict__.get("value_labels", [])
+    boxes = [lab.get_window_extent(renderer) for lab in labels]
+    walls = obstacles(ax, renderer)
+    frame = ax.get_window_extent(renderer)
+    bad = []
+    for i, (lab, e) in enumerate(zip(labels, boxes)):
+        if (any(hits(e, w) for w in walls)
+                or any(hits(e, o, LABEL_GAP) for j, o in enumerate(boxes) if j != i)
+                or e.y1 > frame.y1 + 0.5):
+            bad.append(lab.get_text())
+    return bad
+
+
+def place_labels(fig, axes):
+    """Lifts each value label (lowest first) in 2-point steps until it covers no whisker, bar,
+    legend or label placed before it; where that leaves the axes, the axes grow upwards
+    (linear: +20 %, log: ×3) and the labels are placed again."""
+    for _ in range(8):
+        fig.canvas.draw()
+        renderer = fig.canvas.get_renderer()
+        grow = []
+        for ax in axes:
+            labels = ax.__dict__.get("value_labels", [])
+            for lab in labels:
+                lab.xyann = (0, 3)
+            walls = obstacles(ax, renderer)
+            placed = []
+            for lab in sorted(labels, key=lambda a: (a.get_window_extent(renderer).y0,
+                                                      a.get_window_extent(renderer).x0)):
+                for _ in range(150):
+                    e = lab.get_window_extent(renderer)
+                    if not (any(hits(e, w) for w in walls)
+                            or any(hits(e, o, LABEL_GAP + 0.5) for o in placed)):
+                        break
+                    lab.xyann = (0, lab.xyann[1] + 2)
+                placed.append(lab.get_window_extent(renderer))
+            if any(e.y1 > ax.get_window_extent(renderer).y1 for e in placed):
+                grow.append(ax)
+        if not grow:
+            return
+        for ax in grow:
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, hi * 3 if ax.get_yscale() == "log" else lo + (hi - lo) * 1.2)
+
+
+def texts_of(fig):
+    """The visible, non-empty texts of `fig` (of its visible axes)."""
+    out = []
+    for t in fig.findobj(matplotlib.text.Text):
+        ax = t.axes
+        if not t.get_visible() or not t.get_text().strip() or (ax is not None and not ax.get_visible()):
+            continue
+        out.append(t)
+    return out
+
+
+def clipped(fig, renderer):
+    """The titles, axis labels, legend texts and annotations reaching out of the figure."""
+    box = fig.bbox
+    out = []
+    parts = [fig._suptitle] if fig._suptitle is not None else []
+    for ax in fig.axes:
+        if not ax.get_visible():
+            continue
+        parts += [ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label]
+        parts += [c for c in ax.texts]
+        if ax.get_legend() is not None:
+            parts += ax.get_legend().get_texts()
+    parts += [t for lg in fig.legends for t in lg.get_texts()] + list(fig.texts)
+    for t in parts:
+        if not t.get_visible() or not t.get_text().strip():
+            continue
+        e = t.get_window_extent(renderer)
+        if e.x0 < box.x0 - 0.5 or e.x1 > box.x1 + 0.5 or e.y0 < box.y0 - 0.5 or e.y1 > box.y1 + 0.5:
+            out.append(t.get_text().replace("\n", " "))
+    return out
+
+
+def audit(fig, notes):
+    """What the saved figure is checked for, as PNG text keys (tests read them): the smallest
+    text in pixels, the texts cut off at the figure's edge, and the value labels that overlap
+    a whisker, a bar, a legend or another label (see `place_labels`)."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    sizes = [t.get_fontsize() for t in texts_of(fig)]
+    smallest = min(sizes) * DPI / 72 if sizes else 0.0
+    cut = clipped(fig, renderer)
+    overlaps = sum(len(label_overlaps(ax, renderer)) for ax in fig.axes if ax.get_visible())
+    out = dict(notes or {})
+    out["smallest text (px)"] = f"{smallest:.2f}"
+    out["cut-off texts"] = str(len(cut)) + "".join(f"\n{c}" for c in cut)
+    out["overlapping value labels"] = str(overlaps)
+    return out
+
+
+def save(fig, out_dir, name, notes=None):
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, name)
     tmp = os.path.join(out_dir, f".{name}.tmp")
     try:
+        metadata = {"Software": None, **audit(fig, notes)}
         # No Software (matplotlib version) key: the bytes depend on the data only.
-        fig.savefig(tmp, format="png", dpi=DPI, metadata={"Software": None})
+        fig.savefig(tmp, format="png", dpi=DPI, metadata=metadata)
         os.replace(tmp, path)
     finally:
         plt.close(fig)
@@ -471,58 +800,171 @@ def legend_below(ax, **kw):
                      frameon=False, **kw)
 
 
+def wrap_title(ax):
+    """Breaks the axes title between words so that each line fits the axes' width; True if
+    it had to."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    limit = ax.get_window_extent(renderer).width
+    text = ax.get_title()
+    probe = fig.text(0, 0, "", fontsize=ax.title.get_fontsize())
+    lines = []
+    for para in text.split("\n"):
+        line = ""
+        for word in para.split(" "):
+            trial = f"{line} {word}" if line else word
+            probe.set_text(trial)
+            if line and probe.get_window_extent(renderer).width > limit:
+                lines.append(line)
+                line = word
+            else:
+                line = trial
+        lines.append(line)
+    probe.remove()
+    wrapped = "\n".join(lines)
+    if wrapped != text:
+        ax.set_title(wrapped, fontsize=ax.title.get_fontsize())
+    return wrapped != text
+
+
 def title(fig, text):
     fig.suptitle(text, fontsize=13)
     fig.tight_layout()
 
 
-def arrival(data, key, policy, seed, trace, unit):
-    """`arrives N <unit>` from the summary row of the run, else from the trace (steps x step)."""
+def travel_time(data, key, policy, seed, trace):
+    """The run's travel time from its summary row (None: it did not arrive), else from the
+    trace (steps × step)."""
     for k, r in data.rows:
         if k == key and r["policy"] == policy and r["seed"] == str(seed):
             t = r.get("travel_time", "")
-            return f"arrives {float(t):g} {unit}" if t != "" else "did not arrive"
+            return float(t) if t != "" else None
     step = trace.time[1] - trace.time[0] if len(trace.time) > 1 else 1.0
-    return f"arrives {len(trace.time) * step:g} {unit}"
+    return len(trace.time) * step
 
 
-def fig_position(world, data, runs, city_range, out_dir):
+def arrival(data, key, policy, seed, trace, unit):
+    """`arrives at T <unit>` on the figure's clock (the trace's `time`: SUMO's clock in SUMO,
+    where the EV departs later than 0), with the travel time when the two differ."""
+    travel = travel_time(data, key, policy, seed, trace)
+    if travel is None:
+        return "did not arrive"
+    depart = trace.time[0]
+    text = f"arrives at {depart + travel:g} {unit}"
+    return text + (f", travel time {travel:g} {unit}" if depart != 0 else "")
+
+
+def arrival_time(data, key, policy, seed, trace):
+    """The arrival on the figure's clock (`none`: it did not arrive), as the PNG's text says."""
+    travel = travel_time(data, key, policy, seed, trace)
+    return "none" if travel is None else f"{trace.time[0] + travel:g}"
+
+
+def fmt_range(spans, unit):
+    """`59.4–180.6 m` (several spans joined by commas), to 0.1."""
+    return ", ".join(f"{round(a, 1):g}–{round(b, 1):g}" for a, b in spans) + f" {unit}"
+
+
+def traces_band(data, scenario):
+    """The city range of a scenario from its traces: the spans of positions whose steps were
+    in range, over every trace of the scenario (positions sorted), to the step."""
+    points = []
+    for (key, _, _), path in sorted(data.traces.items()):
+        if key[0] == scenario:
+            t = Trace(path)
+            points += zip(t.position, t.in_range)
+    spans, start, last = [], None, None
+    for pos, inside in sorted(points):
+        if inside and start is None:
+            start = pos
+        if inside:
+            last = pos
+        if not inside and start is not None:
+            spans.append((start, last))
+            start = None
+    if start is not None:
+        spans.append((start, last))
+    return spans
+
+
+def city_ranges(world, data, runs, override):
+    """One city range per scenario, computed once: `--range` if given; the cell road's and
+    the grid's configured range; in SUMO the exact coverage of the EV's path by the
+    scenario's cameras (`sumo_city_range`), or, where the scenario's files do not give it,
+    the positions its traces marked in range (said on stderr)."""
+    default = WORLDS[world][2]
+    bands, cache = {}, {}
+    for key, _, _ in runs:
+        if override:
+            bands[key] = ([tuple(override)], "--range")
+        elif world != "sumo":
+            bands[key] = ([tuple(default)], "this world's default; --range sets it")
+        else:
+            scenario = key[0]
+            if scenario not in cache:
+                try:
+                    cache[scenario] = (sumo_city_range(scenario), "the cameras' coverage of "
+                                       "the EV's path")
+                except NoGeometry as e:
+                    spans = traces_band(data, scenario)
+                    print(f"{PROG}: {scenario}: city range from the steps its traces mark "
+                          f"in range ({fmt_range(spans, 'm')}), not from the cameras: {e}",
+                          file=sys.stderr)
+                    cache[scenario] = (spans, "the traces' in-range steps")
+            bands[key] = cache[scenario]
+    return bands
+
+
+def fig_position(world, data, runs, bands, out_dir):
+    """EV position over time, one panel per density; `bands` maps a density key to its
+    (city range spans, where they come from), one per scenario, the same in every panel."""
     name, unit, _, _ = WORLDS[world]
-    fig, axes = panels(len(runs))
+    fig, axes = panels(len(runs), height=4.8)
+    ranges, arrivals = [], []
     for ax, (key, seed, traces) in zip(axes, runs):
-        # SUMO: where the cameras covered the EV, from the trace itself (disjoint cameras
-        # leave gaps; any network). Line and grid: their configured range, which is exact.
-        covered = coverage_spans(next(iter(traces.values()))) if traces and world == "sumo" else []
-        if not covered:
-            covered = [tuple(city_range)]
+        covered, source = bands[key]
+        # The PNG's text keys repeat what is drawn, in ASCII, for the tests.
+        ranges.append(f"{density_label(world, key)}: "
+                      + ", ".join(f"{a:.3f} to {b:.3f}" for a, b in covered) + f" {unit} ({source})")
+        arrivals.append(f"{density_label(world, key)}: " + ", ".join(
+            f"{p} {arrival_time(data, key, p, seed, t)}" for p, t in sorted(traces.items())
+            if p in ("learned", "optimal", "silent")))
         for i, (lo, hi) in enumerate(covered):
-            label = f"city range {', '.join(f'{a:g}–{b:g}' for a, b in covered)} {unit}"
+            label = f"city range {fmt_range(covered, unit)}"
             ax.axhspan(lo, hi, color="0.93", zorder=0)
             ax.axhline(lo, color="0.35", linestyle=":", linewidth=1.2, label=label if i == 0 else None)
             ax.axhline(hi, color="0.35", linestyle=":", linewidth=1.2)
+        tu = TIME_UNIT[world]
         if "optimal" in traces:
             t = traces["optimal"]
             ax.plot(t.time, t.position, color=COLOURS["optimal"], linewidth=4, alpha=0.45,
-                    label=f"optimal ({arrival(data, key, 'optimal', seed, t, TIME_UNIT[world])})")
+                    label=f"optimal ({arrival(data, key, 'optimal', seed, t, tu)})")
         if "learned" in traces:
             t = traces["learned"]
             same = "optimal" in traces and traces["optimal"].position == t.position
             ax.plot(t.time, t.position, color=COLOURS["learned"], linewidth=1.5,
-                    label=f"learned ({arrival(data, key, 'learned', seed, t, TIME_UNIT[world])})" + (", same path as optimal" if same else ""))
+                    label=f"learned ({arrival(data, key, 'learned', seed, t, tu)})"
+                    + (", same path as optimal" if same else ""))
         if "silent" in traces:
             t = traces["silent"]
             ax.plot(t.time, t.position, color=COLOURS["silent"], linewidth=1.5, linestyle="--",
-                    label=f"silent city ({arrival(data, key, 'silent', seed, t, TIME_UNIT[world])})")
-        ax.set_xlabel(f"time ({TIME_UNIT[world]})")
+                    label=f"silent city ({arrival(data, key, 'silent', seed, t, tu)})")
+        departs = {t.time[0] for t in traces.values()}
+        if world == "sumo":
+            when = f"; the EV departs at {departs.pop():g} s" if len(departs) == 1 else ""
+            ax.set_xlabel(f"SUMO time (s){when}")
+        else:
+            ax.set_xlabel(f"time ({tu})")
         ax.set_ylabel(f"EV position ({unit})")
         ax.set_title(f"{density_label(world, key)}, seed {seed}")
         ax.set_xlim(left=0)
         ax.set_ylim(bottom=0)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="lower right", fontsize=9)
+        legend_below(ax)
     same_scale(axes)
     title(fig, f"{name}: EV position over time")
-    return save(fig, out_dir, f"fig_position_{world}.png")
+    return save(fig, out_dir, f"fig_position_{world}.png",
+                {"city range": "\n".join(ranges), "arrives at": "\n".join(arrivals)})
 
 
 def count_formatter(v, _pos):
@@ -564,6 +1006,7 @@ def reduction(tx, full, tx_bytes, full_bytes):
 def fig_transmissions(world, runs, out_dir):
     name, _, _, _ = WORLDS[world]
     fig, axes = panels(len(runs))
+    titled = []
     for ax, (key, seed, traces) in zip(axes, runs):
         ref = traces.get("learned") or next(iter(traces.values()))
         # What full transmission (all sensor data, every step) would have sent over the same
@@ -603,11 +1046,15 @@ def fig_transmissions(world, runs, out_dir):
             ax.set_xlabel(f"time ({TIME_UNIT[world]}); lines: means over blocks of "
                           f"{counted(width, 'step')}")
         ax.set_title(f"{density_label(world, key)}, seed {seed}{note}", fontsize=10)
+        titled.append(ax)
         ax.grid(True, axis="y", alpha=0.3)
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=9,
                   frameon=False)
     same_scale(axes)
     title(fig, f"{name}: city transmissions per step")
+    # A long reduction note is wrapped to its panel's width (it was cut off at the edge).
+    if any([wrap_title(ax) for ax in titled]):
+        fig.tight_layout()
     return save(fig, out_dir, f"fig_transmissions_{world}.png")
 
 
@@ -724,8 +1171,7 @@ def log_rates(ax, positive):
     # Zero bars (e.g. silent) are not drawable on a log axis: label them at the bottom.
     for patch in ax.patches:
         if patch.get_height() <= 0:
-            ax.annotate("0", (patch.get_x() + patch.get_width() / 2, lo), xytext=(0, 3),
-                        textcoords="offset points", ha="center", va="bottom", fontsize=7)
+            value_label(ax, "0", (patch.get_x() + patch.get_width() / 2, lo))
     ax.yaxis.set_major_formatter(FuncFormatter(count_formatter))
 
 
@@ -760,6 +1206,21 @@ def bar_style(policy, policies):
     same = [q for q in policies if policy_colour(q) == colour]
     hatch = HATCHES[same.index(policy) % len(HATCHES)]
     return dict(color=colour, hatch=hatch, edgecolor="white" if hatch else None, linewidth=0)
+
+
+def skipped(figure, why):
+    """One line on stderr per figure not drawn, with the reason."""
+    print(f"{PROG}: skipped {figure}: {why}", file=sys.stderr)
+
+
+def summary_skip_reason(world, data, dir_):
+    """Why `fig_summary` draws nothing for this world's data."""
+    if not data.rows:
+        return f"{dir_} has no summary.csv or results.csv rows of {world} runs"
+    seeds = sorted({int(r["seed"]) for _, r in data.rows if r.get("seed", "").isdigit()})
+    which = f"only seed {seeds[0]}" if len(seeds) == 1 else "one seed per policy and density"
+    return (f"it needs at least 2 seeds per policy and density (bars are means over the seeds, "
+            f"whiskers their min–max), and {dir_} has {which}")
 
 
 def fig_summary(world, data, out_dir):
@@ -823,8 +1284,7 @@ def fig_summary(world, data, out_dir):
             text = f"{m:.0f}" if arrived else "none\narrived"
             if arrived and arrived < n:
                 text += f"\n{arrived}/{n} arr."
-            ax_t.annotate(text, (x, top), xytext=(0, 3), textcoords="offset points", ha="center",
-                          va="bottom", fontsize=7)
+            value_label(ax_t, text, (x, top))
         rate_bars = [(ax_o, o_mean, o_err, o_share)]
         rate_bars += [(ax_b, b_mean, b_err, b_share)] if with_bytes else []
         for ax_r, r_mean, r_err, r_share in rate_bars:
@@ -833,9 +1293,7 @@ def fig_summary(world, data, out_dir):
             for x, m, (_, hi), sh in zip(xs, r_mean, r_err, r_share):
                 if m > 0:
                     # The value, and its share of what full would have sent over the same steps.
-                    ax_r.annotate(f"{m:.3g}\n{sh}", (x, m + hi), xytext=(0, 3),
-                                  textcoords="offset points", ha="center", va="bottom",
-                                  fontsize=6)
+                    value_label(ax_r, f"{m:.3g}\n{sh}", (x, m + hi))
     labels = [density_label(world, k).replace(", ", "\n") for k in densities]
     for ax in axes:
         ax.set_xticks(range(len(densities)))
@@ -872,6 +1330,7 @@ def fig_summary(world, data, out_dir):
         fig.tight_layout(rect=(0, 0.06 + 0.05 * ((len(labels) - 1) // 3), 1, 1))
     else:
         fig.tight_layout()
+    place_labels(fig, axes)
     return save(fig, out_dir, f"fig_summary_{world}.png")
 
 
@@ -1157,15 +1616,22 @@ def main(argv):
         written = []
         for world in sorted(worlds):
             data = worlds[world]
-            _, _, default_range, default_dmin = WORLDS[world]
+            default_dmin = WORLDS[world][3]
             runs = pick_runs(data)
             if runs:
-                written.append(fig_position(world, data, runs, args.range or default_range, out_dir))
+                bands = city_ranges(world, data, runs, args.range)
+                written.append(fig_position(world, data, runs, bands, out_dir))
                 written.append(fig_transmissions(world, runs, out_dir))
                 written.append(fig_distance(world, runs, args.dmin or default_dmin, out_dir))
+            else:
+                for kind in ("position", "transmissions", "distance"):
+                    skipped(f"fig_{kind}_{world}.png", f"{args.dir} has no trace_*.csv of {world} "
+                            "runs (or only empty ones)")
             s = fig_summary(world, data, out_dir)
             if s:
                 written.append(s)
+            else:
+                skipped(f"fig_summary_{world}.png", summary_skip_reason(world, data, args.dir))
         if not written:
             raise Fail(f"{args.dir}: nothing to plot (no traces, and fewer than 2 seeds per "
                        "policy and density in the summary)")
