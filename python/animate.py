@@ -37,6 +37,8 @@ from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
 
 PROG = "animate.py"
 DPI = 80
+# The smallest text: 8.5 pt is 9.4 px at DPI (points × DPI / 72).
+SMALL_PT = 8.5
 # Okabe-Ito: colour-blind safe.
 PERSON = {"unseen": "#BBBBBB", "seen": "#0072B2", "sent": "#E69F00", "received": "#009E73"}
 PERSON_LABEL = {"unseen": "unseen (truth only)", "seen": "seen by a sensor",
@@ -189,7 +191,7 @@ def legend(fig):
                           label=PERSON_LABEL[k]) for k in PERSON]
     handles += [Rectangle((0, 0), 1, 1, color=EV_STATE[k], label=EV_LABEL[k]) for k in EV_STATE]
     handles.append(Circle((0, 0), 1, facecolor="#0072B2", alpha=0.25, label="camera coverage"))
-    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=7.5, frameon=False,
+    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=SMALL_PT, frameon=False,
                bbox_to_anchor=(0.5, 0.0))
 
 
@@ -209,12 +211,12 @@ class Animation:
             draw_scene(ax, scene)
             ax.set_xticks([])
             ax.set_yticks([])
-        self.over.set_title("the whole route", fontsize=8, loc="left", pad=2)
+        self.over.set_title("the whole route", fontsize=SMALL_PT, loc="left", pad=2)
         self.zoom.set_title(f"{2 * ZOOM:.0f} m around the EV (labels: id, and when the city first "
-                            "sent it)", fontsize=8, loc="left", pad=2)
+                            "sent it)", fontsize=SMALL_PT, loc="left", pad=2)
         legend(fig)
         self.clock = fig.text(0.04, 0.95, "", fontsize=10, family="monospace", va="center")
-        self.news = fig.text(0.04, 0.91, "", fontsize=8, family="monospace", va="center")
+        self.news = fig.text(0.04, 0.91, "", fontsize=SMALL_PT, family="monospace", va="center")
         self.dynamic = []
         path = scene["path"]
         self.angle = math.atan2(path[-1][1] - path[0][1], path[-1][0] - path[0][0])
@@ -271,8 +273,8 @@ class Animation:
                 text = r["id"] if when is None else f"{r['id']} (sent {when:.0f} s)"
                 labelled += 1
                 self.dynamic.append(self.zoom.annotate(
-                    text, at, xytext=(4, 4 if labelled % 2 else -11), textcoords="offset points",
-                    fontsize=6.5, color="0.15", zorder=7, clip_on=True))
+                    text, at, xytext=(4, 4 if labelled % 2 else -12), textcoords="offset points",
+                    fontsize=SMALL_PT, color="0.15", zorder=7, clip_on=True))
         return sent, received
 
     def draw(self, group):

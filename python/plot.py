@@ -729,7 +729,8 @@ def clipped(fig, renderer):
         parts += [c for c in ax.texts]
         if ax.get_legend() is not None:
             parts += ax.get_legend().get_texts()
-    parts += [t for lg in fig.legends for t in lg.get_texts()] + list(fig.texts)
+    parts += [t for lg in fig.legends for t in lg.get_texts()]
+    parts += [t for t in fig.texts if t is not fig._suptitle]
     for t in parts:
         if not t.get_visible() or not t.get_text().strip():
             continue
@@ -800,14 +801,10 @@ def legend_below(ax, **kw):
                      frameon=False, **kw)
 
 
-def wrap_title(ax):
-    """Breaks the axes title between words so that each line fits the axes' width; True if
-    it had to."""
-    fig = ax.figure
+def wrapped(fig, text, fontsize, limit):
+    """`text` broken between words so that each line is at most `limit` pixels wide."""
     renderer = fig.canvas.get_renderer()
-    limit = ax.get_window_extent(renderer).width
-    text = ax.get_title()
-    probe = fig.text(0, 0, "", fontsize=ax.title.get_fontsize())
+    probe = fig.text(0, 0, "", fontsize=fontsize)
     lines = []
     for para in text.split("\n"):
         line = ""
@@ -821,14 +818,25 @@ def wrap_title(ax):
                 line = trial
         lines.append(line)
     probe.remove()
-    wrapped = "\n".join(lines)
-    if wrapped != text:
-        ax.set_title(wrapped, fontsize=ax.title.get_fontsize())
-    return wrapped != text
+    return "\n".join(lines)
+
+
+def wrap_title(ax):
+    """Breaks the axes title between words so that each line fits the axes' width; True if
+    it had to."""
+    text = ax.get_title()
+    size = ax.title.get_fontsize()
+    new = wrapped(ax.figure, text, size, ax.get_window_extent(ax.figure.canvas.get_renderer()).width)
+    if new != text:
+        ax.set_title(new, fontsize=size)
+    return new != text
 
 
 def title(fig, text):
+    """The figure's title, broken between words where it is wider than the figure."""
     fig.suptitle(text, fontsize=13)
+    fig.canvas.draw()
+    fig.suptitle(wrapped(fig, text, 13, fig.bbox.width - 20), fontsize=13)
     fig.tight_layout()
 
 
