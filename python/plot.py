@@ -57,8 +57,18 @@ in steps, grid and SUMO time in seconds. On the distance figure, points below D_
 stood are circled: a standing EV is not judged (`road.standing_is_safe`), so they are no
 violations.
 
-The city range and D_min are not in the CSVs; they default per world (cell road 2000-7500
-cells, D_min 1 cell; grid and SUMO 60-180 m, D_min 3 m) and --range/--dmin override them.
+The city range is one band per scenario, drawn the same in every panel: the cell road's
+2000-7500 cells, the grid's 60-180 m, and in SUMO the exact stretch of the EV's path inside the
+cameras' coverage, computed once per scenario from its .sumocfg (camera POIs, the EV `ev`'s
+route, depart lane and position, the network's lanes and connections); where those files do
+not give it, the positions the scenario's traces mark in range (one stderr line says so).
+D_min defaults to 1 cell (cell road) and 3 m (grid, SUMO). --range/--dmin override them.
+Arrivals are labelled on the x-axis clock (the traces' `time`: SUMO's clock in SUMO).
+
+A figure that cannot be drawn (no trace; a summary of fewer than 2 seeds) is named on stderr,
+one line each, with the reason. Each PNG carries text keys with what was measured on the drawn
+figure (`smallest text (px)`, `cut-off texts`, `overlapping value labels`; the position figure
+adds `city range` and `arrives at`).
 
 Output is deterministic (fixed size and dpi, no software/date metadata): the same input gives
 the same bytes. One line `wrote <path>` per PNG on stdout. A directory without goalcom output
@@ -1599,7 +1609,8 @@ def main(argv):
     ap.add_argument("--out", help="where the PNGs go (default: DIR/figures; with --frontier or "
                     "--channel, the CSV's directory)")
     ap.add_argument("--range", type=parse_range, help="city range A,B in position units "
-                    "(default: cell road 2000,7500; grid and SUMO 60,180)")
+                    "(default: cell road 2000,7500; grid 60,180; SUMO the cameras' coverage "
+                    "of the EV's path)")
     ap.add_argument("--dmin", type=parse_dmin, help="D_min in position units "
                     "(default: cell road 1; grid and SUMO 3)")
     args = ap.parse_args(argv)

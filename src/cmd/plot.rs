@@ -21,8 +21,8 @@ pub const SCRIPT: &str = "python/plot.py";
 pub struct PlotOptions {
     /// Where the PNGs go (default: `DIR/figures`).
     pub out: Option<PathBuf>,
-    /// The city range `[A, B]` in position units (default: cell road 2000–7500 cells; grid and
-    /// SUMO 60–180 m).
+    /// The city range `[A, B]` in position units (default: cell road 2000–7500 cells; grid
+    /// 60–180 m; SUMO the stretch of the EV's path its scenario's cameras cover).
     pub range: Option<(f64, f64)>,
     /// D_min in position units (default: cell road 1 cell; grid and SUMO 3 m).
     pub d_min: Option<f64>,
@@ -43,7 +43,8 @@ pub struct PlotArgs {
     /// becomes a GIF of the road from above (python/animate.py).
     #[arg(long, value_name = "OBJECTS_CSV", conflicts_with_all = ["dir", "range", "dmin"])]
     pub animate: Option<PathBuf>,
-    /// City range A,B in position units (default: line 2000,7500; grid and SUMO 60,180).
+    /// City range A,B in position units (default: line 2000,7500; grid 60,180; SUMO the
+    /// stretch of the EV's path its scenario's cameras cover).
     #[arg(long, num_args = 2, value_delimiter = ',')]
     pub range: Option<Vec<f64>>,
     /// D_min in position units (default: line 1; grid and SUMO 3).
