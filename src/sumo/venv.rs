@@ -335,7 +335,7 @@ fn install(root: &Path, requirements: &Path) -> Result<()> {
     let started = Instant::now();
     eprintln!(
         "goalcom: no Python venv with libsumo found; creating {} with {PYTHON} and installing {} \
-         (downloads about 750 MB on first use)",
+         (downloads about 280 MB, about 1 GB on disk; 20–40 s)",
         root.display(),
         requirements.display()
     );
