@@ -26,7 +26,7 @@ enum Command {
     Eval(cli_args::Eval),
     /// Drive an ego vehicle in Eclipse SUMO with a grid-trained policy (or a baseline).
     /// Everything after `--` goes to SUMO unchanged.
-    Sumo(cli_args::Sumo),
+    Sumo(cli_args::RunRequest),
     /// Draw the paper's figures (PNG) from the CSVs of `eval` or a SUMO run in DIR.
     Plot(cmd::plot::PlotArgs),
     /// Run a plan: configs × demands × seeds × policies × SUMO options (or rates × seeds ×
@@ -62,7 +62,7 @@ fn dispatch(command: Command) -> goalcom::error::Result<Box<dyn Report>> {
     Ok(match command {
         Command::Train(a) => Box::new(a.run()?),
         Command::Eval(a) => Box::new(a.run()?),
-        Command::Sumo(a) => Box::new(a.run()?),
+        Command::Sumo(a) => Box::new(cli_args::run_sumo(a)?),
         Command::Plot(a) => Box::new(a.run()?),
         Command::Batch(a) => Box::new(a.run()?),
         Command::Merge(a) => Box::new(a.run()?),

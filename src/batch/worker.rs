@@ -71,7 +71,7 @@ struct WorkerCli {
 #[derive(clap::Subcommand)]
 #[allow(clippy::large_enum_variant)] // parsed once per run
 enum WorkerRun {
-    Sumo(cli_args::Sumo),
+    Sumo(cli_args::RunRequest),
     Eval(cli_args::Eval),
 }
 
@@ -86,7 +86,7 @@ fn run_args(args: &[String]) -> std::result::Result<(), String> {
             .to_string()
     })?;
     let report: Box<dyn Report> = match cli.run {
-        WorkerRun::Sumo(a) => Box::new(a.run().map_err(|e| e.to_string())?),
+        WorkerRun::Sumo(a) => Box::new(cli_args::run_sumo(a).map_err(|e| e.to_string())?),
         WorkerRun::Eval(a) => Box::new(a.run().map_err(|e| e.to_string())?),
     };
     print!("{report}");

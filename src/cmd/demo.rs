@@ -9,7 +9,7 @@
 
 use super::args::{Probability, Seeds};
 use super::cli_args::{Eval, Train};
-use super::sumo::SumoArgs;
+use super::sumo::RunRequest;
 use crate::error::{Error, Result};
 use crate::metrics::{sumo_markdown_table, SummaryRow};
 use crate::world::WorldKind;
@@ -285,11 +285,11 @@ fn sumo_rows(
             .chain(baselines.iter().map(|b| (b.to_string(), config)));
         for (k, (policy, config)) in policies.enumerate() {
             for seed in 1..=5 {
-                let row = super::sumo::run(&SumoArgs {
+                let row = super::sumo::run(&RunRequest {
                     grid_config: config.map(Path::to_path_buf),
                     // The objects log of the pair's first dense run: the animation's source.
                     objects: k == 0 && seed == 1 && density == "dense",
-                    ..SumoArgs::plain(
+                    ..RunRequest::plain(
                         scenario.join(format!("{density}.sumocfg")),
                         policy.clone(),
                         seed,

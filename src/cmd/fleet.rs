@@ -1,7 +1,7 @@
 //! `goalcom sumo --ev a,b,c` / `--ev-type TYPE`: a fleet run's checks, traces, summary rows
 //! (one per vehicle, a `vehicle` column, and a `fleet` row) and its report.
 
-use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary, SumoArgs};
+use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary, RunRequest};
 use crate::error::{Error, Result};
 use crate::grid::config::Delivery;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
@@ -12,7 +12,7 @@ use crate::sumo::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
 /// Which vehicles the flags name.
-pub fn fleet_of(a: &SumoArgs) -> Fleet {
+pub fn fleet_of(a: &RunRequest) -> Fleet {
     Fleet {
         ids: ids(a),
         vtype: a.ev_type.clone().unwrap_or_default(),
@@ -41,8 +41,9 @@ pub fn default_ev(scenario: &Scenario, demand: &[PathBuf], ev_type: bool) -> Res
 }
 
 /// The `--ev` ids.
-fn ids(a: &SumoArgs) -> Vec<String> {
-    a.ev.split(',')
+fn ids(a: &RunRequest) -> Vec<String> {
+    a.ev()
+        .split(',')
         .map(str::trim)
         .filter(|s| !s.is_empty())
         .map(String::from)
@@ -61,18 +62,18 @@ pub fn check_config(cfg: &crate::grid::config::GridConfig) -> Result<()> {
 }
 
 /// The flags a fleet run does not take, refused before SUMO starts.
-pub fn check_flags(a: &SumoArgs) -> Result<()> {
+pub fn check_flags(a: &RunRequest) -> Result<()> {
     let refused = [
         (a.objects, "--objects"),
         (a.misses, "--misses"),
-        (matches!(a.backend, Backend::Traci { gui: true }), "--gui"),
+        (matches!(a.backend(), Backend::Traci { gui: true }), "--gui"),
     ];
     if let Some((_, flag)) = refused.iter().find(|(on, _)| *on) {
         return Err(Error::input(
             *flag,
             format!(
                 "applies to a single ego vehicle, not to a fleet (--ev {}{})",
-                a.ev,
+                a.ev(),
                 a.ev_type
                     .as_ref()
                     .map(|t| format!(", --ev-type {t}"))
@@ -87,15 +88,15 @@ pub fn check_flags(a: &SumoArgs) -> Result<()> {
                 format!("--fleet-size {n}"),
                 format!(
                     "needs --ev-type and at least the {listed} vehicle(s) of --ev {}",
-                    a.ev
+                    a.ev()
                 ),
             ));
         }
     }
     // (an empty --ev is the default's "no vehicle ev" of --ev-type alone: [`default_ev`])
-    if !a.ev.is_empty() && ids(a).len() != a.ev.split(',').count() {
+    if !a.ev().is_empty() && ids(a).len() != a.ev().split(',').count() {
         return Err(Error::input(
-            format!("--ev {}", a.ev),
+            format!("--ev {}", a.ev()),
             "an empty vehicle id in the list",
         ));
     }
@@ -104,14 +105,14 @@ pub fn check_flags(a: &SumoArgs) -> Result<()> {
 
 /// The route files of a fleet run (none: the config's): every `--ev` vehicle must be defined
 /// in them (checked before SUMO starts; a fleet's vehicles are not copied from the config).
-pub fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
+pub fn route_files(a: &RunRequest, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
     if a.sumo_options
         .iter()
         .any(|o| o == "-r" || o.starts_with("--route-files"))
     {
         return Ok(demand);
     }
-    let own = a.scenario.route_files();
+    let own = a.scenario().route_files();
     for id in ids(a) {
         let files = crate::sumo::demand::route_files(&own, &demand, &id, scratch)?;
         if !demand.is_empty() && files.len() != demand.len() {
@@ -125,7 +126,7 @@ pub fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result
 }
 
 /// The trace of vehicle `id` of a fleet run: the run's trace name with `_<id>` before `.csv`.
-pub fn vehicle_trace_name(a: &SumoArgs, kind: PolicyKind, id: &str) -> String {
+pub fn vehicle_trace_name(a: &RunRequest, kind: PolicyKind, id: &str) -> String {
     let base = trace_name(a, kind);
     let stem = base.trim_end_matches(".csv");
     let part: String = id
@@ -144,7 +145,7 @@ pub fn vehicle_trace_name(a: &SumoArgs, kind: PolicyKind, id: &str) -> String {
 /// Writes a fleet run's traces (and SUMO's collision output beside each) and its summary rows;
 /// returns the fleet row and the fleet report.
 pub fn write(
-    a: &SumoArgs,
+    a: &RunRequest,
     kind: PolicyKind,
     fleet: &FleetRun,
     names: &[String],
@@ -176,7 +177,12 @@ pub fn write(
 /// The fleet's row: the vehicles' totals over every step of every vehicle, SUMO's counts
 /// summed, `arrived` when every vehicle arrived, `travel_time` the mean of those that arrived,
 /// `trace` the run's trace name (no file: the vehicles' traces carry `_<id>`).
-fn fleet_row(a: &SumoArgs, kind: PolicyKind, fleet: &FleetRun, rows: &[SummaryRow]) -> SummaryRow {
+fn fleet_row(
+    a: &RunRequest,
+    kind: PolicyKind,
+    fleet: &FleetRun,
+    rows: &[SummaryRow],
+) -> SummaryRow {
     let mut totals = Totals::default();
     for v in &fleet.vehicles {
         for r in &v.run.trace {

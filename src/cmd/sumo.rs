@@ -9,100 +9,13 @@ use crate::grid::config::GridConfig;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, SumoColumns, TraceRow};
 use crate::pipeline::Rules;
 use crate::protocol::pair_of;
+pub use crate::request::RunRequest;
 use crate::sumo::bridge::{display_available, no_display, Backend};
 use crate::sumo::cosim::{self, CosimRun, Setup};
-use crate::sumo::perception::{Perception, PERCEPTION_STREAM};
-use crate::sumo::scenario::{must_exist, Scenario};
+use crate::sumo::perception::PERCEPTION_STREAM;
+use crate::sumo::scenario::must_exist;
 use crate::sumo::Runtime;
 use std::path::{Path, PathBuf};
-
-/// Flags of `goalcom sumo`.
-pub struct SumoArgs {
-    /// What SUMO runs: a `.sumocfg` (`-c`), or a network with its route and additional files
-    /// (`-n`, `-r`, `-a`).
-    pub scenario: Scenario,
-    /// A grid policy file, or a baseline name.
-    pub policy: String,
-    /// With `cpm`/`periodic`: the grid policy file whose vehicle drives (None: Table 1).
-    pub vehicle: Option<PathBuf>,
-    /// The EV's id, or a comma list of the ids of a fleet ([`crate::sumo::fleet`]).
-    pub ev: String,
-    /// Also control every vehicle of this vType (`--ev-type`: a fleet run).
-    pub ev_type: Option<String>,
-    /// At most this many controlled vehicles (`--fleet-size`, with `--ev-type`).
-    pub fleet_size: Option<usize>,
-    /// Overrides the config's `city.delivery` (`--delivery`; fleets only).
-    pub delivery: Option<crate::grid::config::Delivery>,
-    /// Route files replacing the config's (a comma list, as SUMO's `--route-files`).
-    pub demand: Option<PathBuf>,
-    /// SUMO's `--seed`.
-    pub seed: u64,
-    /// How SUMO is driven.
-    pub backend: Backend,
-    /// Output directory.
-    pub out: PathBuf,
-    /// Options passed to SUMO unchanged.
-    pub sumo_options: Vec<String>,
-    /// Overrides the policy config's `channel.loss` (`--loss`).
-    pub loss: Option<f64>,
-    /// Overrides the policy config's `channel.latency_s` (`--latency`, seconds).
-    pub latency: Option<f64>,
-    /// Overrides the config's `channel.bandwidth_bytes_per_step` (`--bandwidth`; a fleet's
-    /// city shares it, [`crate::sumo::fleet`]).
-    pub bandwidth: Option<u32>,
-    /// Turns free-space reports on (`--free-space`).
-    pub free_space: bool,
-    /// A grid config (TOML) for runs without a policy file: baselines, and cpm/periodic
-    /// without `--vehicle` (`--grid-config`).
-    pub grid_config: Option<PathBuf>,
-    /// The EV ignores traffic signals, as in the paper's world (`--signal-blind`).
-    pub signal_blind: bool,
-    /// Write the objects log beside the trace (`--objects`, [`crate::objects`]).
-    pub objects: bool,
-    /// sumo-gui: SUMO's own screenshot into this file at this SUMO time (s) (`--screenshot`,
-    /// `--screenshot-at`).
-    pub screenshot: Option<(PathBuf, f64)>,
-    /// How the sensors see (`--no-occlusion` turns occlusion off).
-    pub perception: Perception,
-    /// Write `misses_<policy>_<seed>.csv`: the hazards a sensor did not detect, and why
-    /// (`--misses`).
-    pub misses: bool,
-    /// The vehicle keeps tracks of the city's reports (`--tracking`: `receiver.tracking`,
-    /// [`crate::receiver`]).
-    pub tracking: bool,
-}
-
-impl SumoArgs {
-    /// One EV (`ev`) with `policy` on `config` and `seed` into `out`, libsumo, every other
-    /// flag at its default (no option given).
-    pub fn plain(config: PathBuf, policy: String, seed: u64, out: PathBuf) -> Self {
-        SumoArgs {
-            scenario: Scenario::Config(config),
-            policy,
-            vehicle: None,
-            ev: "ev".into(),
-            ev_type: None,
-            fleet_size: None,
-            delivery: None,
-            demand: None,
-            seed,
-            backend: Backend::Libsumo,
-            out,
-            sumo_options: Vec::new(),
-            loss: None,
-            latency: None,
-            bandwidth: None,
-            free_space: false,
-            grid_config: None,
-            signal_blind: false,
-            objects: false,
-            screenshot: None,
-            perception: Perception::default(),
-            misses: false,
-            tracking: false,
-        }
-    }
-}
 
 /// The value of SUMO option `name` among `options` (`--name value` or `--name=value`).
 fn option_value<'a>(options: &'a [String], names: &[&str]) -> Option<&'a str> {
@@ -121,28 +34,19 @@ fn option_value<'a>(options: &'a [String], names: &[&str]) -> Option<&'a str> {
 }
 
 /// The files of `--demand` (a comma list).
-pub fn demand_files(a: &SumoArgs) -> Vec<PathBuf> {
-    a.demand
-        .iter()
-        .flat_map(|d| {
-            d.to_string_lossy()
-                .split(',')
-                .filter(|f| !f.is_empty())
-                .map(PathBuf::from)
-                .collect::<Vec<_>>()
-        })
-        .collect()
+pub fn demand_files(a: &RunRequest) -> Vec<PathBuf> {
+    a.demand.clone()
 }
 
 /// The SUMO command line: the config, the seed, collision checks on junctions (so SUMO reports
 /// person–vehicle collisions), `--demand`, then the user's options unchanged.
-pub fn sumo_command(a: &SumoArgs) -> Vec<String> {
+pub fn sumo_command(a: &RunRequest) -> Vec<String> {
     sumo_command_with(a, &demand_files(a))
 }
 
 /// [`sumo_command`] with `routes` as the route files (none: the scenario's).
-fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
-    let mut args = a.scenario.sumo_args();
+fn sumo_command_with(a: &RunRequest, routes: &[PathBuf]) -> Vec<String> {
+    let mut args = a.scenario().sumo_args();
     let user = &a.sumo_options;
     if option_value(user, &["--seed"]).is_none() {
         args.extend(["--seed".to_string(), a.seed.to_string()]);
@@ -152,7 +56,11 @@ fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
     }
     // (`-- --route-files` is the user's own: a network's own routes are not given then)
     let user_routes = option_value(user, &["--route-files", "-r"]).is_some();
-    if let Some(list) = a.scenario.routes_for_sumo(routes).filter(|_| !user_routes) {
+    if let Some(list) = a
+        .scenario()
+        .routes_for_sumo(routes)
+        .filter(|_| !user_routes)
+    {
         args.extend(["--route-files".into(), list]);
     }
     args.extend(user.iter().cloned());
@@ -160,26 +68,31 @@ fn sumo_command_with(a: &SumoArgs, routes: &[PathBuf]) -> Vec<String> {
 }
 
 /// What the run used as demand, for the summary.
-fn demand_name(a: &SumoArgs) -> String {
+fn demand_name(a: &RunRequest) -> String {
     if let Some(v) = option_value(&a.sumo_options, &["--route-files", "-r"]) {
         return v.to_string();
     }
-    if let Some(d) = &a.demand {
-        return d.to_string_lossy().into_owned();
+    if !a.demand.is_empty() {
+        let names: Vec<String> = a
+            .demand
+            .iter()
+            .map(|d| d.to_string_lossy().into_owned())
+            .collect();
+        return names.join(",");
     }
     // The scenario's own route files.
-    a.scenario.route_value().unwrap_or_default()
+    a.scenario().route_value().unwrap_or_default()
 }
 
 /// The route files to give SUMO (none: the config's). The EV's definition is checked (and, for
 /// a demand without it, taken from the config's route files into `scratch`) before SUMO
 /// starts; `-- --route-files` is the user's own business.
-fn route_files(a: &SumoArgs, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
+fn route_files(a: &RunRequest, demand: Vec<PathBuf>, scratch: &Path) -> Result<Vec<PathBuf>> {
     if option_value(&a.sumo_options, &["--route-files", "-r"]).is_some() {
         return Ok(demand);
     }
-    let own = a.scenario.route_files();
-    let routes = crate::sumo::demand::route_files(&own, &demand, &a.ev, scratch)?;
+    let own = a.scenario().route_files();
+    let routes = crate::sumo::demand::route_files(&own, &demand, a.ev(), scratch)?;
     Ok(if demand.is_empty() {
         Vec::new()
     } else {
@@ -195,7 +108,7 @@ pub const COLLISION_OUTPUT_ENV: &str = "GOALCOM_SUMO_COLLISION_OUTPUT";
 
 /// `args` with SUMO's collision output into `scratch` when [`COLLISION_OUTPUT_ENV`] is set (it
 /// is moved beside the trace once the run has succeeded: [`keep_collision_output`]).
-fn with_collision_output(a: &SumoArgs, mut args: Vec<String>, scratch: &Path) -> Vec<String> {
+fn with_collision_output(a: &RunRequest, mut args: Vec<String>, scratch: &Path) -> Vec<String> {
     let asked = std::env::var_os(COLLISION_OUTPUT_ENV).is_some_and(|v| !v.is_empty());
     if asked && option_value(&a.sumo_options, &["--collision-output"]).is_none() {
         let file = scratch.join("collisions.xml");
@@ -208,12 +121,12 @@ fn with_collision_output(a: &SumoArgs, mut args: Vec<String>, scratch: &Path) ->
 }
 
 /// Copies SUMO's collision output of [`with_collision_output`] (if any) beside the trace.
-fn keep_collision_output(a: &SumoArgs, kind: PolicyKind, scratch: &Path) -> Result<()> {
+fn keep_collision_output(a: &RunRequest, kind: PolicyKind, scratch: &Path) -> Result<()> {
     keep_collision_output_as(a, &trace_name(a, kind), scratch)
 }
 
 /// [`keep_collision_output`] beside the trace `trace`.
-pub(super) fn keep_collision_output_as(a: &SumoArgs, trace: &str, scratch: &Path) -> Result<()> {
+pub(super) fn keep_collision_output_as(a: &RunRequest, trace: &str, scratch: &Path) -> Result<()> {
     let file = scratch.join("collisions.xml");
     if !file.is_file() {
         return Ok(());
@@ -223,14 +136,29 @@ pub(super) fn keep_collision_output_as(a: &SumoArgs, trace: &str, scratch: &Path
     Ok(())
 }
 
+/// Runs `goalcom sumo` as the command line asked: `--ev` resolved (with `--ev-type` alone, the
+/// vehicle `ev` only where the route files define one), then the run; its report.
+pub fn run_cli(mut a: RunRequest) -> Result<super::report::SumoReport> {
+    if a.ev.is_none() && a.ev_type.is_some() {
+        a.ev = Some(super::fleet::default_ev(&a.scenario(), &a.demand, true)?);
+    }
+    let summary = a.out.join("summary.csv");
+    let (row, fleet) = run_report(&a)?;
+    Ok(super::report::SumoReport {
+        row,
+        summary,
+        fleet,
+    })
+}
+
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`; a fleet's
 /// row for a fleet run).
-pub fn run(a: &SumoArgs) -> Result<SummaryRow> {
+pub fn run(a: &RunRequest) -> Result<SummaryRow> {
     run_report(a).map(|(row, _)| row)
 }
 
 /// [`run`], with the fleet report of a fleet run ([`super::fleet`]).
-pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
+pub fn run_report(a: &RunRequest) -> Result<(SummaryRow, Option<String>)> {
     let demand = check_inputs(a)?;
     let (kind, mut cfg, learned) = policy_and_config(a)?;
     overrides(a, &mut cfg)?;
@@ -246,7 +174,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
         route_files(a, demand, scratch.path())?
     };
     let runtime = Runtime::locate_or_install()?;
-    let setup = setup_of(a, &routes, scratch.path());
+    let setup = setup_of(a, &routes, scratch.path())?;
     if is_fleet(a) {
         let mut make = || pair_of(kind, &rules, learned.as_ref(), standard);
         let fleet = crate::sumo::fleet::run_fleet(
@@ -270,8 +198,8 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
 }
 
 /// The files and flags checked before anything runs; returns the `--demand` files.
-fn check_inputs(a: &SumoArgs) -> Result<Vec<PathBuf>> {
-    a.scenario.check()?;
+fn check_inputs(a: &RunRequest) -> Result<Vec<PathBuf>> {
+    a.scenario().check()?;
     if is_fleet(a) {
         super::fleet::check_flags(a)?;
     }
@@ -279,7 +207,7 @@ fn check_inputs(a: &SumoArgs) -> Result<Vec<PathBuf>> {
     for d in &demand {
         must_exist("--demand", d)?;
     }
-    if matches!(a.backend, Backend::Traci { gui: true }) && !display_available() {
+    if matches!(a.backend(), Backend::Traci { gui: true }) && !display_available() {
         return Err(no_display());
     }
     if let (Some(v), None) = (&a.vehicle, PolicyKind::standard(&a.policy)) {
@@ -299,7 +227,7 @@ type Pair = (
 
 /// The policy kind, the grid config the run uses and the learned pair (a policy file's, or
 /// `--vehicle`'s for a standard city), from `--policy`, `--vehicle` and `--grid-config`.
-fn policy_and_config(a: &SumoArgs) -> Result<(PolicyKind, GridConfig, Option<Pair>)> {
+fn policy_and_config(a: &RunRequest) -> Result<(PolicyKind, GridConfig, Option<Pair>)> {
     let own_config = || super::train::grid_config(a.grid_config.as_deref());
     let refuse_grid_config = |why: &str| match &a.grid_config {
         Some(c) => Err(Error::input(format!("--grid-config {}", c.display()), why)),
@@ -335,27 +263,27 @@ fn policy_and_config(a: &SumoArgs) -> Result<(PolicyKind, GridConfig, Option<Pai
 
 /// The co-simulation's setup: SUMO's command line (with `routes` and, for the tests, the
 /// collision output into `scratch`), the EV, the sensors and the seeds.
-fn setup_of(a: &SumoArgs, routes: &[PathBuf], scratch: &Path) -> Setup {
-    Setup {
+fn setup_of(a: &RunRequest, routes: &[PathBuf], scratch: &Path) -> Result<Setup> {
+    Ok(Setup {
         sumo_args: with_collision_output(a, sumo_command_with(a, routes), scratch),
-        backend: a.backend,
-        ev: a.ev.clone(),
+        backend: a.backend(),
+        ev: a.ev().to_string(),
         sense_radius: 50.0,
         hazard_half_width: None,
         signal_blind: a.signal_blind,
         objects: a.objects,
-        screenshot: a.screenshot.as_ref().map(|(p, t)| {
-            let p = std::path::absolute(p).unwrap_or_else(|_| p.clone());
-            (p.to_string_lossy().into_owned(), *t)
+        screenshot: a.screenshot().map(|(p, t)| {
+            let p = std::path::absolute(&p).unwrap_or(p);
+            (p.to_string_lossy().into_owned(), t)
         }),
-        perception: a.perception,
+        perception: a.perception.perception()?,
         perception_seed: crate::seed::derive(a.seed, &[PERCEPTION_STREAM]),
         channel_seed: crate::seed::derive(a.seed, &[crate::grid::world::CHANNEL_STREAM]),
-    }
+    })
 }
 
 /// Writes a single-EV run's trace and, when asked, its objects log and misses beside it.
-fn write_run(a: &SumoArgs, kind: PolicyKind, run: &CosimRun, names: &[String]) -> Result<()> {
+fn write_run(a: &RunRequest, kind: PolicyKind, run: &CosimRun, names: &[String]) -> Result<()> {
     let rows: Vec<TraceRow> = run.trace.iter().map(|s| trace_row(names, s)).collect();
     let trace = a.out.join(trace_name(a, kind));
     crate::io::write_csv(&trace, &rows)?;
@@ -372,7 +300,7 @@ fn write_run(a: &SumoArgs, kind: PolicyKind, run: &CosimRun, names: &[String]) -
 }
 
 /// The flags that override the config: `--loss`, `--latency`, `--free-space`, `--delivery`.
-fn overrides(a: &SumoArgs, cfg: &mut crate::grid::config::GridConfig) -> Result<()> {
+fn overrides(a: &RunRequest, cfg: &mut crate::grid::config::GridConfig) -> Result<()> {
     if let Some(p) = a.loss {
         check_probability("--loss", p)?;
         cfg.channel.loss = p;
@@ -406,46 +334,20 @@ fn overrides(a: &SumoArgs, cfg: &mut crate::grid::config::GridConfig) -> Result<
 
 /// Is this a fleet run (several `--ev` ids, `--ev-type`, or `--fleet-size`, refused
 /// without `--ev-type`)?
-pub fn is_fleet(a: &SumoArgs) -> bool {
-    a.ev.contains(',') || a.ev_type.is_some() || a.fleet_size.is_some()
+pub fn is_fleet(a: &RunRequest) -> bool {
+    a.ev().contains(',') || a.ev_type.is_some() || a.fleet_size.is_some()
 }
 
-/// What tells runs apart beyond the policy kind and the seed: the scenario, the demand and every
-/// option given that changes a run (`--backend`/`--traci`/`--gui` do not: both backends give the
-/// same run), one `name=value` a line, in a fixed order.
-fn run_key_text(a: &SumoArgs) -> String {
-    let path = |p: &Path| p.to_string_lossy().into_owned();
+/// What tells runs apart beyond the policy kind and the seed: the scenario, the demand, the
+/// policy, then every option given that changes a run ([`RunRequest::option_lines`]:
+/// `--backend`/`--gui` do not, both backends give the same run), one `name=value` a line.
+fn run_key_text(a: &RunRequest) -> String {
     let mut parts = vec![
-        a.scenario.key(),
+        a.scenario().key(),
         format!("demand={}", demand_name(a)),
         format!("policy={}", a.policy),
     ];
-    let optional = [
-        (a.ev != "ev").then(|| format!("ev={}", a.ev)),
-        a.ev_type.as_ref().map(|t| format!("ev-type={t}")),
-        a.fleet_size.map(|n| format!("fleet-size={n}")),
-        a.delivery.map(|d| format!("delivery={d:?}").to_lowercase()),
-        a.vehicle.as_deref().map(|v| format!("vehicle={}", path(v))),
-        a.grid_config
-            .as_deref()
-            .map(|c| format!("grid-config={}", path(c))),
-        a.loss.map(|l| format!("loss={l}")),
-        a.latency.map(|l| format!("latency={l}")),
-        a.bandwidth.map(|b| format!("bandwidth={b}")),
-        a.free_space.then(|| "free-space".to_string()),
-        a.tracking.then(|| "tracking".to_string()),
-        a.signal_blind.then(|| "signal-blind".to_string()),
-        (!a.perception.occlusion).then(|| "no-occlusion".to_string()),
-        (!a.perception.detector.is_perfect()).then(|| {
-            let d = a.perception.detector;
-            format!(
-                "detect={},{} noise={},{}",
-                d.p_near, d.p_far, d.pos_sigma, d.vel_sigma
-            )
-        }),
-        (!a.sumo_options.is_empty()).then(|| format!("sumo={}", a.sumo_options.join("\u{1f}"))),
-    ];
-    parts.extend(optional.into_iter().flatten());
+    parts.extend(a.option_lines());
     parts.join("\n")
 }
 
@@ -464,13 +366,14 @@ fn name_part(text: &str) -> String {
 /// characters); `hash` is the first 8 hex digits of FNV-1a 64 over everything that tells runs
 /// apart ([`run_key_text`]: scenario, demand, the policy as given and every non-default
 /// option), so two runs into one `--out` never share a trace unless they are the same run.
-pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
+pub fn trace_name(a: &RunRequest, kind: PolicyKind) -> String {
     let stem = |p: &Path| {
         p.file_stem()
             .map(|s| s.to_string_lossy().trim_end_matches(".rou").to_string())
             .unwrap_or_default()
     };
-    let scenario = a.scenario.path();
+    let scenario = a.scenario();
+    let scenario = scenario.path();
     let folder = scenario.parent().and_then(Path::file_name);
     let mut label: Vec<String> = folder
         .map(|f| name_part(&f.to_string_lossy()))
@@ -555,11 +458,11 @@ pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
 }
 
 /// The summary row of a co-simulation run.
-pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
+pub fn summary(a: &RunRequest, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
     let mut row = SummaryRow::of_run(kind, a.seed, None, &run.totals, run.step_length);
     row.truncated = false; // SUMO's end time ends a run: `arrived` says whether the EV made it
     row.with_sumo(SumoColumns {
-        scenario: a.scenario.path().to_string_lossy().into_owned(),
+        scenario: a.scenario().path().to_string_lossy().into_owned(),
         demand: demand_name(a),
         sumo_collisions: run.sumo_collisions,
         sumo_collisions_in_range: run.sumo_collisions_in_range,
@@ -575,8 +478,8 @@ pub fn summary(a: &SumoArgs, kind: PolicyKind, run: &CosimRun) -> SummaryRow {
 mod tests {
     use super::*;
 
-    fn args(config: &str) -> SumoArgs {
-        SumoArgs::plain(config.into(), "optimal".into(), 3, "o".into())
+    fn args(config: &str) -> RunRequest {
+        RunRequest::plain(config.into(), "optimal".into(), 3, "o".into())
     }
 
     #[test]
@@ -584,51 +487,48 @@ mod tests {
         let base = args("sumo/city/normal.sumocfg");
         let name = trace_name(&base, PolicyKind::Optimal);
         // The hash is FNV-1a over the key text, the same on every machine and every build.
-        let demand = base.scenario.route_value().unwrap();
+        let demand = base.scenario().route_value().unwrap();
         let key = format!("scenario=sumo/city/normal.sumocfg\ndemand={demand}\npolicy=optimal");
         assert_eq!(run_key_text(&base), key);
         let want = crate::batch::fnv1a64(key.as_bytes()) >> 32;
         assert_eq!(name, format!("trace_optimal_3_city-normal_h{want:08x}.csv"));
         let variants = [
             args("sumo/default/normal.sumocfg"),
-            SumoArgs {
-                demand: Some("a_b.rou.xml,c.rou.xml".into()),
+            RunRequest {
+                demand: vec!["a_b.rou.xml".into(), "c.rou.xml".into()],
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
+            RunRequest {
                 loss: Some(0.2),
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
+            RunRequest {
                 signal_blind: true,
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
+            RunRequest {
                 tracking: true,
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
+            RunRequest {
                 sumo_options: vec!["--step-length".into(), "0.5".into()],
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
+            RunRequest {
                 seed: 4,
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
-                perception: Perception {
-                    occlusion: false,
-                    ..Perception::default()
+            RunRequest {
+                perception: crate::request::PerceptionFlags {
+                    no_occlusion: true,
+                    ..Default::default()
                 },
                 ..args("sumo/city/normal.sumocfg")
             },
-            SumoArgs {
-                perception: Perception {
-                    detector: crate::sumo::perception::Detector {
-                        p_far: 0.5,
-                        ..Default::default()
-                    },
-                    ..Perception::default()
+            RunRequest {
+                perception: crate::request::PerceptionFlags {
+                    detect: Some(vec![1.0, 0.5]),
+                    ..Default::default()
                 },
                 ..args("sumo/city/normal.sumocfg")
             },
@@ -644,8 +544,8 @@ mod tests {
         let unique: std::collections::HashSet<&String> = names.iter().collect();
         assert_eq!(unique.len(), names.len(), "{names:?}");
         // Both backends give the same run, so the same name.
-        let traci = SumoArgs {
-            backend: Backend::Traci { gui: false },
+        let traci = RunRequest {
+            backend: crate::request::BackendArg::Traci,
             ..args("sumo/city/normal.sumocfg")
         };
         assert_eq!(trace_name(&traci, PolicyKind::Optimal), name);

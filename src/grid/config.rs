@@ -216,8 +216,8 @@ pub struct GridCityConfig {
     pub delivery: Delivery,
 }
 
-/// How the city's messages reach a fleet (`city.delivery`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+/// How the city's messages reach a fleet (`city.delivery`, `--delivery`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Delivery {
     /// One message per vehicle.
