@@ -177,15 +177,18 @@ fn bad_plans_are_refused_before_any_run() {
         assert_eq!(err.lines().count(), 1, "not one line: {err}");
         assert!(!dir.join("out").exists(), "{plan} created the output");
     }
-    // A misspelt key is named, and so is what its absence leaves missing.
+    // A misspelt key is named with the key it misses, and so is every key its absence (and
+    // the others') leaves missing.
     let typo = "seed";
     write(&dir.join("typo.toml"), &toml(&[(typo, "[1]".into())]));
     let err = fails(
         dir,
         &words("batch --plan typo.toml --out out"),
-        &format!("plan typo.toml: 2 problems: {typo}: unknown key"),
+        &format!("plan typo.toml: 4 problems: {typo}: unknown key (did you mean seeds?)"),
     );
-    assert!(err.contains("missing field `world`"), "{err}");
+    for key in ["world", "seeds", "policies"] {
+        assert!(err.contains(&format!("; {key}: missing key")), "{err}");
+    }
     write(&dir.join("good.toml"), &toml(&line(&[])));
     for shard in ["3/2", "0/4", "1/0", "x"] {
         let args = format!("batch --plan good.toml --out out --shard {shard}");

@@ -567,9 +567,11 @@ mod tests {
         let plan = Plan::new(&s, project(), "plan").unwrap();
         assert_eq!(plan.runs[0].kind(), PolicyKind::Cpm);
         assert_eq!(plan.runs.last().unwrap().kind(), PolicyKind::Periodic);
-        let args = plan.runs[0].worker_args(Path::new("o"));
-        let i = args.iter().position(|a| a == "--policy").unwrap();
-        assert_eq!(args[i + 1], "cpm");
+        let request = |run: &crate::batch::spec::Run| match run.job(Path::new("o")).unwrap() {
+            crate::batch::worker::Job::Sumo(r) => *r,
+            other => panic!("not a SUMO job: {other:?}"),
+        };
+        assert_eq!(request(&plan.runs[0]).policy, "cpm");
     }
 
     #[test]
@@ -588,9 +590,11 @@ mod tests {
         .unwrap();
         assert_eq!(plain.id, zero.id);
         assert_eq!(plain.runs, zero.runs);
-        assert!(!plain.runs[0]
-            .worker_args(Path::new("o"))
-            .contains(&"--loss".into()));
+        let request = |run: &crate::batch::spec::Run| match run.job(Path::new("o")).unwrap() {
+            crate::batch::worker::Job::Sumo(r) => *r,
+            other => panic!("not a SUMO job: {other:?}"),
+        };
+        assert_eq!(request(&plain.runs[0]).loss, None);
         let losses = vec![0.0, 0.25];
         let plan = Plan::new(
             &sumo(Some(losses.clone()), Some(vec![true])),
@@ -603,10 +607,9 @@ mod tests {
         let last = plan.runs.last().unwrap();
         let want = format!(";policy=optimal;loss={};free_space=true;seed=3", losses[1]);
         assert!(last.key().ends_with(&want), "{}", last.key());
-        let args = last.worker_args(Path::new("o"));
-        let i = args.iter().position(|a| a == "--loss").unwrap();
-        assert_eq!(args[i + 1], losses[1].to_string().as_str());
-        assert!(args.contains(&"--free-space".into()));
+        let r = request(last);
+        assert_eq!(r.loss, Some(losses[1]));
+        assert!(r.free_space);
         // A vehicle needs a cpm or periodic run.
         let mut s = sumo(None, None);
         s.vehicle = Some("Cargo.toml".into());

@@ -9,7 +9,7 @@
 //! worker.
 
 use super::spec::Run;
-use super::worker::{string_args, Request, Worker};
+use super::worker::{Request, Worker};
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 use std::fs;
@@ -120,10 +120,10 @@ fn execute(run: &Run, slot: &mut Slot) -> Result<Finished> {
     let out_path = tmp.join("stdout.txt");
     let err_path = tmp.join("stderr.txt");
     let start = Instant::now();
-    let result = string_args(&run.worker_args(&tmp)).and_then(|args| {
+    let result = run.job(&tmp).and_then(|job| {
         slot.run(&Request {
             key: run.key(),
-            args,
+            job,
             stdout: out_path.clone(),
             stderr: err_path.clone(),
         })

@@ -1,7 +1,9 @@
 //! One run of a plan: its policy and seed, and what its world needs ([`RunSpec`], one variant
 //! per world); its key, the name of its directory, and the worker's command line.
 
+use super::worker::{string_args, Job};
 use crate::metrics::PolicyKind;
+use crate::request::RunRequest;
 use crate::world::WorldKind;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -132,32 +134,19 @@ impl SumoRun {
         extra
     }
 
-    /// `goalcom sumo …` for this run (paths resolved against `run.base`).
-    fn worker_args(&self, run: &Run, policy: OsString, out: &Path) -> Vec<OsString> {
-        let mut a: Vec<OsString> = vec!["sumo".into(), "-c".into(), run.resolve(&self.config)];
-        a.extend(["--policy".into(), policy]);
-        a.extend(["--seed".into(), run.seed.to_string().into()]);
+    /// The co-simulation request of this run (paths resolved against `run.base`), writing
+    /// into `out`.
+    fn request(&self, run: &Run, policy: String, out: &Path) -> RunRequest {
+        let mut r = RunRequest::plain(run.base.join(&self.config), policy, run.seed, out.into());
         if !self.demand.is_empty() {
-            a.extend(["--demand".into(), run.resolve(&self.demand)]);
+            r.demand = self.demand.split(',').map(|d| run.base.join(d)).collect();
         }
-        if let Some(v) = &self.vehicle {
-            a.extend(["--vehicle".into(), run.resolve(v)]);
-        }
-        if self.loss != 0.0 {
-            a.extend(["--loss".into(), self.loss.to_string().into()]);
-        }
-        if self.latency != 0.0 {
-            a.extend(["--latency".into(), self.latency.to_string().into()]);
-        }
-        if self.free_space {
-            a.push("--free-space".into());
-        }
-        a.extend(["--out".into(), out.as_os_str().to_owned()]);
-        if !self.options.is_empty() {
-            a.push("--".into());
-            a.extend(self.options.iter().map(OsString::from));
-        }
-        a
+        r.vehicle = self.vehicle.as_ref().map(|v| run.base.join(v));
+        r.loss = (self.loss != 0.0).then_some(self.loss);
+        r.latency = (self.latency != 0.0).then_some(self.latency);
+        r.free_space = self.free_space;
+        r.sumo_options = self.options.clone();
+        r
     }
 }
 
@@ -206,17 +195,23 @@ impl Run {
         self.base.join(path).into_os_string()
     }
 
-    /// The worker's arguments (after the executable), writing into `out`.
-    pub fn worker_args(&self, out: &Path) -> Vec<OsString> {
-        let policy: OsString = match self.named() {
+    /// The policy as the worker gets it: a name, or the file resolved against the plan.
+    fn policy_arg(&self) -> OsString {
+        match self.named() {
             Some(_) => self.policy.clone().into(),
             None => self.resolve(&self.policy),
-        };
+        }
+    }
+
+    /// What the worker runs, writing into `out`: the typed request of a SUMO run, the command
+    /// line of an eval run (its paths must be UTF-8).
+    pub fn job(&self, out: &Path) -> std::result::Result<Job, String> {
         if let RunSpec::Sumo(s) = &self.spec {
-            return s.worker_args(self, policy, out);
+            let policy = self.policy_arg().to_string_lossy().into_owned();
+            return Ok(Job::Sumo(Box::new(s.request(self, policy, out))));
         }
         let mut a: Vec<OsString> = vec!["eval".into(), self.world().name().into()];
-        a.extend(["--policy".into(), policy]);
+        a.extend(["--policy".into(), self.policy_arg()]);
         if let Some(p) = self.spec.p_enter() {
             a.extend(["--p-enter".into(), p.to_string().into()]);
         }
@@ -225,7 +220,7 @@ impl Run {
         }
         a.extend(["--seeds".into(), self.seed.to_string().into()]);
         a.extend(["--out".into(), out.as_os_str().to_owned()]);
-        a
+        string_args(&a).map(Job::Eval)
     }
 }
 

@@ -23,6 +23,7 @@
 use crate::cmd::cli_args;
 use crate::cmd::report::Report;
 use crate::error::{Error, Result};
+use crate::request::RunRequest;
 use serde::{Deserialize, Serialize};
 use std::ffi::OsString;
 use std::fs::File;
@@ -38,13 +39,23 @@ pub const SUBCOMMAND: &str = "batch-worker";
 /// The fault-injection variable (see the module doc).
 pub const FAULT: &str = "GOALCOM_WORKER_FAULT";
 
+/// What a worker runs: a co-simulation run, typed and serialised as it is, or an
+/// `eval line|grid` command line.
+#[derive(Debug, Serialize, Deserialize)]
+pub enum Job {
+    /// `goalcom sumo` with this request (boxed: a request is large, an eval line small).
+    Sumo(Box<RunRequest>),
+    /// `goalcom eval …` with these arguments (after the executable).
+    Eval(Vec<String>),
+}
+
 /// One run asked of a worker.
 #[derive(Debug, Serialize, Deserialize)]
 pub struct Request {
     /// The run's key (for the fault injection and messages).
     pub key: String,
-    /// The run's subcommand and flags, as a one-process-per-run worker gets them.
-    pub args: Vec<String>,
+    /// What to run.
+    pub job: Job,
     /// The file the run's stdout goes to.
     pub stdout: PathBuf,
     /// The file the run's stderr goes to.
@@ -60,34 +71,37 @@ pub struct Reply {
     pub error: String,
 }
 
-/// The subcommands a worker runs.
+/// The eval command line a worker runs.
 #[derive(clap::Parser)]
 #[command(name = "goalcom", no_binary_name = true)]
-struct WorkerCli {
+struct EvalCli {
     #[command(subcommand)]
-    run: WorkerRun,
+    run: EvalRun,
 }
 
 #[derive(clap::Subcommand)]
-#[allow(clippy::large_enum_variant)] // parsed once per run
-enum WorkerRun {
-    Sumo(cli_args::RunRequest),
+enum EvalRun {
     Eval(cli_args::Eval),
 }
 
-/// Runs `args` as `goalcom ARGS…` would: prints the report to stdout, returns the failure.
-fn run_args(args: &[String]) -> std::result::Result<(), String> {
+/// Runs `job` as `goalcom …` would: prints the report to stdout, returns the failure.
+fn run_job(job: &Job) -> std::result::Result<(), String> {
     use clap::Parser;
-    let cli = WorkerCli::try_parse_from(args).map_err(|e| {
-        let text = e.to_string();
-        text.lines()
-            .next()
-            .unwrap_or("bad worker arguments")
-            .to_string()
-    })?;
-    let report: Box<dyn Report> = match cli.run {
-        WorkerRun::Sumo(a) => Box::new(cli_args::run_sumo(a).map_err(|e| e.to_string())?),
-        WorkerRun::Eval(a) => Box::new(a.run().map_err(|e| e.to_string())?),
+    let report: Box<dyn Report> = match job {
+        Job::Sumo(request) => {
+            Box::new(cli_args::run_sumo((**request).clone()).map_err(|e| e.to_string())?)
+        }
+        Job::Eval(args) => {
+            let cli = EvalCli::try_parse_from(args).map_err(|e| {
+                let text = e.to_string();
+                text.lines()
+                    .next()
+                    .unwrap_or("bad worker arguments")
+                    .to_string()
+            })?;
+            let EvalRun::Eval(a) = cli.run;
+            Box::new(a.run().map_err(|e| e.to_string())?)
+        }
     };
     print!("{report}");
     report.failure().map_or(Ok(()), Err)
@@ -165,7 +179,7 @@ pub fn serve() -> Result<()> {
             .map_err(|e| Error::input("batch worker request", e.to_string()))?;
         fds.to_run(&req).map_err(|e| fd("run files", e))?;
         inject_fault(&req.key);
-        let result = run_args(&req.args);
+        let result = run_job(&req.job);
         if let Err(e) = &result {
             eprintln!("goalcom: error: {e}");
         }

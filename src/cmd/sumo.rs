@@ -379,7 +379,7 @@ pub fn trace_name(a: &RunRequest, kind: PolicyKind) -> String {
         .map(|f| name_part(&f.to_string_lossy()))
         .into_iter()
         .collect();
-    label.push(name_part(&stem(scenario).trim_end_matches(".net")));
+    label.push(name_part(stem(scenario).trim_end_matches(".net")));
     let mut label = label.join("-");
     for d in demand_files(a) {
         label.push('+');
