@@ -599,7 +599,9 @@ travel times in seconds.\n\n";
         let mut s = String::from(
             "## The paper's values and the reproducing variant, side by side\n\n\
              The learned pair of each (seed 1), evaluated on seeds 1–5. Objects and bytes are \
-             against what full transmission would have sent over the same steps.\n\n\
+             against what full transmission would have sent over the same steps. The SUMO rows \
+             are the straight road (`sumo/default`); the real network (`sumo/city`) runs the \
+             variant only, in its own section below.\n\n\
              | world | density | values | learned travel time (s) | optimal travel time (s) | \
              objects vs full | bytes vs full | true violations/km (outside camera range) | \
              close passes/km | conflicts/km | SUMO collisions/km |\n\
@@ -612,8 +614,8 @@ travel times in seconds.\n\n";
             s.push_str(&side_row("grid", "variant", at, &v));
         }
         for at in ["normal", "dense"] {
-            s.push_str(&side_row("SUMO", "paper", at, &sp));
-            s.push_str(&side_row("SUMO", "variant", at, &sv));
+            s.push_str(&side_row("SUMO, straight road", "paper", at, &sp));
+            s.push_str(&side_row("SUMO, straight road", "variant", at, &sv));
         }
         s.push('\n');
         s
@@ -708,7 +710,8 @@ travel times in seconds.\n\n";
              so rarely that +15 beats +5 despite −200, which is the correct optimum of the MDP \
              the paper states. So the learned pair is much faster than the optimal expected \
              policy instead of within 2 % (grid) or 5 % (SUMO) of it ({}; {}; SUMO {}; {}). Its \
-             speed is not free: in this report's grid and SUMO runs it had {} true violations \
+             speed is not free: in this report's grid runs and its SUMO runs on the straight \
+             road (the paper's pair is not run on sumo/city) it had {} true violations \
              outside the cameras' range (optimal: {}) and {} EV–person collisions reported by \
              SUMO (optimal: {}); docs/results.md measures the same over 500 grid seeds and 100 \
              SUMO seeds per density. The reproducing variant above learns Table 1 and drives \
