@@ -71,7 +71,7 @@ impl PerceptionFlags {
 }
 
 /// A probability flag's value: a number in [0, 1].
-fn probability(text: &str) -> Result<f64> {
+pub fn probability(text: &str) -> Result<f64> {
     let p: f64 = text
         .trim()
         .parse()
@@ -81,7 +81,7 @@ fn probability(text: &str) -> Result<f64> {
 }
 
 /// A time flag's value: seconds, finite and at least 0.
-fn seconds(text: &str) -> Result<f64> {
+pub fn seconds(text: &str) -> Result<f64> {
     match text.trim().parse::<f64>() {
         Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
         Ok(x) => Err(Error::input(
@@ -95,16 +95,21 @@ fn seconds(text: &str) -> Result<f64> {
     }
 }
 
-/// A seed: a whole number from 0 up, a negative one refused in words.
-fn seed(text: &str) -> Result<u64> {
+/// One seed as `--seed` takes it: a whole number from 0 up, a negative one refused in words
+/// (clap's own message would suggest `-- -1`, which would hand `-1` to SUMO).
+pub fn seed(text: &str) -> Result<u64> {
     let s = text.trim();
-    s.parse().map_err(|_| match s.strip_prefix('-') {
-        Some(_) => Error::input(
+    match (s.parse::<u64>(), s.strip_prefix('-')) {
+        (Ok(n), _) => Ok(n),
+        (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(Error::input(
             "seed",
             format!("{s} is negative: seeds are whole numbers from 0 up"),
-        ),
-        None => Error::input("seed", format!("{s:?} is not a whole number")),
-    })
+        )),
+        _ => Err(Error::input(
+            "seed",
+            format!("{s:?} is not a whole number from 0 up"),
+        )),
+    }
 }
 
 /// One co-simulation run (`goalcom sumo`). The fields that change a run come first, in the

@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::process::Command;
-
 #[test]
 fn the_own_network_example_runs_as_written() {
     let project = common::project();
@@ -22,29 +20,8 @@ fn the_own_network_example_runs_as_written() {
         &["sumo", "-c", cfg.to_str().unwrap(), "--out", "first"],
     );
     std::os::unix::fs::symlink(project.join(".venv"), dir.join(".venv")).unwrap();
-    let bin = std::path::Path::new(env!("CARGO_BIN_EXE_goalcom"))
-        .parent()
-        .unwrap();
-    let path = format!(
-        "{}:{}",
-        bin.display(),
-        std::env::var("PATH").unwrap_or_default()
-    );
     let since = common::truth::before_now();
-    let out = Command::new("sh")
-        .arg("-ec")
-        .arg(&scripts[0])
-        .current_dir(dir)
-        .env("PATH", &path)
-        .env(common::truth::ENV, "1")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "the example failed:\n--- stdout\n{}\n--- stderr\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = common::run_script(dir, &scripts[0], "docs/sumo.md's own-network example");
     let result = dir.join("out/mynet/result");
     assert_eq!(common::truth::check_runs(&result, since), 2);
     let rows = common::rows(&result.join("summary.csv"));

@@ -5,9 +5,6 @@
 
 mod common;
 
-use std::path::Path;
-use std::process::Command;
-
 #[test]
 fn every_quickstart_command_runs_as_written() {
     let project = common::project();
@@ -22,28 +19,9 @@ fn every_quickstart_command_runs_as_written() {
     if let Some(plan) = plans.first() {
         std::fs::write(dir.join("plan.toml"), plan).unwrap();
     }
-    let bin = Path::new(env!("CARGO_BIN_EXE_goalcom")).parent().unwrap();
-    let path = format!(
-        "{}:{}",
-        bin.display(),
-        std::env::var("PATH").unwrap_or_default()
-    );
     let since = common::truth::before_now();
     for script in scripts {
-        let out = Command::new("sh")
-            .arg("-ec")
-            .arg(&script)
-            .current_dir(dir)
-            .env("PATH", &path)
-            .env(common::truth::ENV, "1")
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "README quickstart failed:\n{script}\n--- stdout\n{}\n--- stderr\n{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
+        common::run_script(dir, &script, "README quickstart");
     }
     // SUMO is the ground truth on every run the quickstart made.
     assert!(

@@ -5,7 +5,7 @@
 //! `probability`, `delay`); whoever knows the flag puts its name there instead
 //! ([`relabel`]; the binary does it for every flag clap parses).
 
-use crate::error::{check_probability, Error, Result};
+use crate::error::{Error, Result};
 use crate::road::config::LineConfig;
 use crate::world::WorldKind;
 use std::fmt;
@@ -23,21 +23,9 @@ impl Seeds {
     }
 }
 
-/// One seed as `--seed` takes it: a whole number from 0 up, a negative one refused in words
-/// (clap's own message would suggest `-- -1`, which fails too).
+/// One seed as `--seed` takes it ([`crate::request::seed`]).
 pub fn seed(text: &str) -> Result<u64> {
-    let s = text.trim();
-    match (s.parse::<u64>(), s.strip_prefix('-')) {
-        (Ok(n), _) => Ok(n),
-        (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(Error::input(
-            "seed",
-            format!("{s} is negative: seeds are whole numbers from 0 up"),
-        )),
-        _ => Err(Error::input(
-            "seed",
-            format!("{s:?} is not a whole number from 0 up"),
-        )),
-    }
+    crate::request::seed(text)
 }
 
 impl FromStr for Seeds {
@@ -85,12 +73,7 @@ impl FromStr for Probability {
     type Err = Error;
 
     fn from_str(s: &str) -> Result<Probability> {
-        let p: f64 = s
-            .trim()
-            .parse()
-            .map_err(|_| Error::input("probability", format!("{s:?} is not a number")))?;
-        check_probability("probability", p)?;
-        Ok(Probability(p))
+        crate::request::probability(s).map(Probability)
     }
 }
 
@@ -102,17 +85,7 @@ impl FromStr for Delay {
     type Err = Error;
 
     fn from_str(s: &str) -> Result<Delay> {
-        match s.trim().parse::<f64>() {
-            Ok(x) if x.is_finite() && x >= 0.0 => Ok(Delay(x)),
-            Ok(x) => Err(Error::input(
-                "delay",
-                format!("{x} is not a delay of 0 s or more"),
-            )),
-            Err(_) => Err(Error::input(
-                "delay",
-                format!("{s:?} is not a number of seconds"),
-            )),
-        }
+        crate::request::seconds(s).map(Delay)
     }
 }
 

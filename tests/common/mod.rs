@@ -168,3 +168,30 @@ pub fn blocks(text: &str, heading: &str, lang: &str) -> Vec<String> {
     }
     out
 }
+
+/// Runs `script` with `sh -e` in `dir` as a user would, with the built `goalcom` first on PATH
+/// (and SUMO's collision output kept for the truth check); panics with its output if it fails,
+/// naming it `what`.
+pub fn run_script(dir: &Path, script: &str, what: &str) -> Output {
+    let bin = Path::new(env!("CARGO_BIN_EXE_goalcom")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let out = Command::new("sh")
+        .arg("-ec")
+        .arg(script)
+        .current_dir(dir)
+        .env("PATH", &path)
+        .env(truth::ENV, "1")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{what} failed:\n{script}\n--- stdout\n{}\n--- stderr\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
