@@ -9,9 +9,9 @@
 
 use super::args::{Probability, Seeds};
 use super::cli_args::{Eval, Train};
-use super::sumo::RunRequest;
 use crate::error::{Error, Result};
 use crate::metrics::{sumo_markdown_table, SummaryRow};
+use crate::request::RunRequest;
 use crate::world::WorldKind;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt;

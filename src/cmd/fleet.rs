@@ -1,11 +1,12 @@
 //! `goalcom sumo --ev a,b,c` / `--ev-type TYPE`: a fleet run's checks, traces, summary rows
 //! (one per vehicle, a `vehicle` column, and a `fleet` row) and its report.
 
-use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary, RunRequest};
+use super::sumo::{keep_collision_output_as, summary, trace_name, write_summary};
 use crate::error::{Error, Result};
 use crate::grid::config::Delivery;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
 use crate::pipeline::Totals;
+use crate::request::{RunRequest, DEFAULT_EV};
 use crate::sumo::bridge::Backend;
 use crate::sumo::fleet::{Fleet, FleetRun};
 use crate::sumo::scenario::Scenario;
@@ -25,9 +26,8 @@ pub fn fleet_of(a: &RunRequest) -> Fleet {
 /// the scenario's own) define a vehicle `ev`, else none, so that `--ev-type T` alone controls
 /// the vehicles of T on a demand without an `ev`.
 pub fn default_ev(scenario: &Scenario, demand: &[PathBuf], ev_type: bool) -> Result<String> {
-    const EV: &str = "ev";
     if !ev_type {
-        return Ok(EV.into());
+        return Ok(DEFAULT_EV.into());
     }
     let files = if demand.is_empty() {
         scenario.route_files()
@@ -36,8 +36,12 @@ pub fn default_ev(scenario: &Scenario, demand: &[PathBuf], ev_type: bool) -> Res
     };
     // Unreadable files keep `ev`: the run's own checks name them before SUMO starts.
     let defined = files.iter().all(|f| f.is_file())
-        && crate::sumo::demand::defines_vehicle(&files, EV).unwrap_or(true);
-    Ok(if defined { EV.into() } else { String::new() })
+        && crate::sumo::demand::defines_vehicle(&files, DEFAULT_EV).unwrap_or(true);
+    Ok(if defined {
+        DEFAULT_EV.into()
+    } else {
+        String::new()
+    })
 }
 
 /// The `--ev` ids.
