@@ -21,6 +21,10 @@ pub enum Error {
         path: PathBuf,
         cause: std::io::Error,
     },
+    /// A stop signal (SIGINT, SIGTERM) ended the command cleanly before it was done; the
+    /// binary exits with 128 + `signal`.
+    #[error("{message}")]
+    Stopped { signal: i32, message: String },
 }
 
 impl Error {

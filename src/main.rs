@@ -97,6 +97,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
 }
 
 fn main() -> ExitCode {
+    // A write past `ulimit -f` fails with an error line instead of killing the process.
+    let _ = goalcom::signals::ignore_file_size();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => match cli_args::value_error(&e) {
@@ -112,7 +114,13 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("goalcom: error: {e:#}");
-            ExitCode::FAILURE
+            match e.downcast_ref::<goalcom::error::Error>() {
+                // Stopped by a signal: 128 + its number, as a shell reports it.
+                Some(goalcom::error::Error::Stopped { signal, .. }) => {
+                    ExitCode::from(128u8.saturating_add(*signal as u8))
+                }
+                _ => ExitCode::FAILURE,
+            }
         }
     }
 }

@@ -17,7 +17,13 @@ fn parallel_runs(dir: &Path, first: u64, n: u64) {
         .map(|seed| {
             goalcom_command()
                 .current_dir(dir)
-                .args(["sumo", "-c", config.to_str().unwrap(), "--policy", "optimal"])
+                .args([
+                    "sumo",
+                    "-c",
+                    config.to_str().unwrap(),
+                    "--policy",
+                    "optimal",
+                ])
                 .args(["--seed", &seed.to_string(), "--out", "out"])
                 .stdout(Stdio::null())
                 .stderr(Stdio::piped())
@@ -27,11 +33,7 @@ fn parallel_runs(dir: &Path, first: u64, n: u64) {
         .collect();
     for c in children {
         let o = c.wait_with_output().unwrap();
-        assert!(
-            o.status.success(),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
 }
 
@@ -84,7 +86,10 @@ fn repeated_rounds_of_parallel_runs_never_lose_a_row() {
             .and_then(|v| v.parse().ok())
             .unwrap_or(default)
     };
-    let (runs, rounds) = (var("GOALCOM_STRESS_RUNS", 8), var("GOALCOM_STRESS_ROUNDS", 2));
+    let (runs, rounds) = (
+        var("GOALCOM_STRESS_RUNS", 8),
+        var("GOALCOM_STRESS_ROUNDS", 2),
+    );
     let d = tempfile::tempdir().unwrap();
     for round in 0..rounds {
         parallel_runs(d.path(), 100 + round * runs, runs);

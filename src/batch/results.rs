@@ -264,13 +264,22 @@ impl ResultsFile {
         ))
     }
 
-    /// Appends `row` as one line with a single write, then flushes.
+    /// Appends `row` as one line with a single write under an exclusive lock on the file, then
+    /// flushes. A write cut short (a full disk, a file size limit) is undone: the file is cut
+    /// back to its length before, so it never ends in half a row.
     pub fn append(&mut self, row: &Row) -> Result<()> {
         let line = row.to_line();
-        self.file
-            .write_all(&line)
-            .and_then(|_| self.file.flush())
-            .map_err(|e| Error::io(&self.path, e))
+        let file = &mut self.file;
+        let result = file.lock().and_then(|()| {
+            let before = file.metadata()?.len();
+            let written = file.write_all(&line).and_then(|()| file.flush());
+            if written.is_err() {
+                let _ = file.set_len(before);
+            }
+            written
+        });
+        let _ = file.unlock();
+        result.map_err(|e| Error::io(&self.path, e))
     }
 }
 

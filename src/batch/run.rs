@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::sync::{mpsc, Arc};
 use std::time::{Duration, Instant};
 
 /// How a run ended.
@@ -63,6 +63,9 @@ pub struct PoolOptions {
     pub runs_per_worker: Option<usize>,
     /// The longest a run may take (None: no limit).
     pub timeout: Option<Duration>,
+    /// Not 0 once a stop signal came ([`crate::signals::catch_stop`]): no run starts, the
+    /// running ones are killed and left unrecorded.
+    pub stop: Arc<AtomicUsize>,
 }
 
 /// One pool thread's worker, started when needed and replaced when it must be.
@@ -89,14 +92,16 @@ impl Slot<'_> {
                 empty.insert(Worker::spawn(&self.options.exe)?)
             }
         };
-        worker.run(req, self.options.timeout).map_err(|(e, alive)| {
-            if !alive {
-                if let Some(mut w) = self.worker.take() {
-                    w.kill();
+        worker
+            .run(req, self.options.timeout, &self.options.stop)
+            .map_err(|(e, alive)| {
+                if !alive {
+                    if let Some(mut w) = self.worker.take() {
+                        w.kill();
+                    }
                 }
-            }
-            e
-        })
+                e
+            })
     }
 
     fn finish(self) -> usize {
@@ -108,8 +113,9 @@ impl Slot<'_> {
 }
 
 /// Runs `run` on `slot`'s worker, its files under `runs_dir`. Only a failure to manage the
-/// run's directories is an error; a failing run is a [`Finished`] without summary.
-fn execute(run: &Run, slot: &mut Slot) -> Result<Finished> {
+/// run's directories is an error; a failing run is a [`Finished`] without summary; a run that
+/// a stop signal cut short is `None` (nothing of it is kept).
+fn execute(run: &Run, slot: &mut Slot) -> Result<Option<Finished>> {
     let runs_dir = &slot.options.runs_dir;
     let hash = run.hash();
     let tmp = runs_dir.join(format!(".tmp-{hash}"));
@@ -129,6 +135,10 @@ fn execute(run: &Run, slot: &mut Slot) -> Result<Finished> {
         })
     });
     let wall_seconds = start.elapsed().as_secs_f64();
+    if result.is_err() && slot.options.stop.load(Ordering::SeqCst) != 0 {
+        remove(&tmp)?;
+        return Ok(None);
+    }
     let result = result.and_then(|()| {
         summary_row(&tmp, run).map_err(|e| format!("worker wrote no usable summary: {e}"))
     });
@@ -144,12 +154,12 @@ fn execute(run: &Run, slot: &mut Slot) -> Result<Finished> {
     remove(&runs_dir.join(&hash))?;
     remove(&runs_dir.join(format!("{hash}.failed")))?;
     fs::rename(&tmp, &dir).map_err(|e| Error::io(&dir, e))?;
-    Ok(Finished {
+    Ok(Some(Finished {
         summary,
         error,
         wall_seconds,
         dir,
-    })
+    }))
 }
 
 /// What the pool did.
@@ -159,6 +169,8 @@ pub struct PoolReport {
     pub jobs: usize,
     /// Worker processes started.
     pub workers: usize,
+    /// Runs a stop signal cut short (not recorded).
+    pub interrupted: usize,
 }
 
 /// Runs `runs` with up to `options.jobs` workers at once and calls `on_done` (on this thread,
@@ -170,7 +182,7 @@ where
 {
     let next = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
-    let (tx, rx) = mpsc::channel::<(usize, Result<Finished>)>();
+    let (tx, rx) = mpsc::channel::<(usize, Result<Option<Finished>>)>();
     let jobs = options.jobs.max(1).min(runs.len());
     std::thread::scope(|scope| {
         let threads: Vec<_> = (0..jobs)
@@ -184,7 +196,7 @@ where
                         started: 0,
                     };
                     let mut ran = false;
-                    while !stop.load(Ordering::SeqCst) {
+                    while !stop.load(Ordering::SeqCst) && options.stop.load(Ordering::SeqCst) == 0 {
                         let i = next.fetch_add(1, Ordering::SeqCst);
                         let Some(run) = runs.get(i) else { break };
                         ran = true;
@@ -198,14 +210,24 @@ where
             .collect();
         drop(tx);
         let mut first: Option<Error> = None;
+        let mut interrupted = 0;
         for (i, finished) in rx {
-            let r = finished.and_then(|f| on_done(runs[i], f));
+            let r = finished.and_then(|f| match f {
+                Some(f) => on_done(runs[i], f),
+                None => {
+                    interrupted += 1;
+                    Ok(())
+                }
+            });
             if let Err(e) = r {
                 stop.store(true, Ordering::SeqCst);
                 first.get_or_insert(e);
             }
         }
-        let mut report = PoolReport::default();
+        let mut report = PoolReport {
+            interrupted,
+            ..PoolReport::default()
+        };
         for t in threads {
             let (ran, started) = t.join().unwrap_or((false, 0));
             report.jobs += usize::from(ran);

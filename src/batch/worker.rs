@@ -30,8 +30,12 @@ use std::io::{BufRead, BufReader, Write};
 use std::os::fd::{AsFd, OwnedFd};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
+
+/// How often a waiting batch looks at its stop flag.
+const TICK: Duration = Duration::from_millis(50);
 
 /// The hidden subcommand that serves runs.
 pub const SUBCOMMAND: &str = "batch-worker";
@@ -159,6 +163,8 @@ pub fn serve() -> Result<()> {
             .map_err(|e| fd("/dev/null", e))?,
     };
     fds.back().map_err(|e| fd("descriptors", e))?;
+    // The batch stops its workers itself (crate::signals).
+    crate::signals::ignore_stop()?;
     for line in std::io::stdin().lock().lines() {
         let line = line.map_err(|e| fd("stdin", e))?;
         let req: Request = serde_json::from_str(&line)
@@ -236,12 +242,14 @@ impl Worker {
         })
     }
 
-    /// Runs `req`; waits at most `timeout` (None: no limit). `Err((message, alive))`: the run
+    /// Runs `req`; waits at most `timeout` (None: no limit), and kills the worker as soon as
+    /// `stop` is not 0 (a stop signal: [`crate::signals`]). `Err((message, alive))`: the run
     /// failed; `alive` is false when the worker died or was killed (it must be replaced).
     pub fn run(
         &mut self,
         req: &Request,
         timeout: Option<Duration>,
+        stop: &AtomicUsize,
     ) -> std::result::Result<(), (String, bool)> {
         self.runs += 1;
         let mut line = serde_json::to_string(req).map_err(|e| (e.to_string(), true))?;
@@ -252,12 +260,23 @@ impl Worker {
                 false,
             ));
         }
-        let reply = match timeout {
-            Some(t) => self.replies.recv_timeout(t).map_err(|e| match e {
-                mpsc::RecvTimeoutError::Timeout => None,
-                mpsc::RecvTimeoutError::Disconnected => Some(()),
-            }),
-            None => self.replies.recv().map_err(|_| Some(())),
+        let deadline = timeout.map(|t| Instant::now() + t);
+        let reply = loop {
+            let wait = deadline.map_or(TICK, |d| {
+                d.saturating_duration_since(Instant::now()).min(TICK)
+            });
+            match self.replies.recv_timeout(wait) {
+                Ok(text) => break Ok(text),
+                Err(mpsc::RecvTimeoutError::Disconnected) => break Err(Some(())),
+                Err(mpsc::RecvTimeoutError::Timeout) => {}
+            }
+            if stop.load(Ordering::SeqCst) != 0 {
+                self.kill();
+                return Err(("stopped by a signal; its worker was killed".into(), false));
+            }
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                break Err(None);
+            }
         };
         match reply {
             Ok(text) => match serde_json::from_str::<Reply>(&text) {

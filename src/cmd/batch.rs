@@ -91,6 +91,8 @@ pub struct BatchArgs {
     pub shard: Option<Shard>,
     /// List the runs (of the shard) and run nothing.
     pub dry_run: bool,
+    /// Exit at once if another batch holds `out`'s lock (else wait for it).
+    pub no_wait: bool,
     /// Runs a worker process serves before it is replaced (None: no limit; 1: one process per
     /// run).
     pub runs_per_worker: Option<usize>,
@@ -221,6 +223,46 @@ fn announce(
     )
 }
 
+/// Takes `out/batch.lock` for the whole batch (see [`crate::lock`]): waits for another batch
+/// into `out` (saying so) or, with `no_wait`, fails at once naming its pid; says so when it
+/// takes over the lock of a batch that was killed.
+fn lock_out(out: &Path, no_wait: bool) -> Result<crate::lock::FileLock> {
+    use crate::lock::{FileLock, Taken, Wait};
+    let path = out.join("batch.lock");
+    let holder = |pid: Option<u32>| match pid {
+        Some(pid) => format!("pid {pid}"),
+        None => "its pid not written yet".to_string(),
+    };
+    let wait = if no_wait { Wait::Fail } else { Wait::Block };
+    let taken = FileLock::take(&path, wait, |pid| {
+        eprintln!(
+            "batch: blocking: waiting for the lock on {} (held by {}, another goalcom batch into {})",
+            path.display(),
+            holder(pid),
+            out.display()
+        );
+    })?;
+    match taken {
+        Taken::Held(lock) => {
+            if let Some(pid) = lock.stale() {
+                eprintln!(
+                    "batch: took over {} from pid {pid}, which ended without letting go of it",
+                    path.display()
+                );
+            }
+            Ok(lock)
+        }
+        Taken::Busy(pid) => Err(Error::input(
+            out.display().to_string(),
+            format!(
+                "another goalcom batch ({}) is running into this folder (it holds {}); wait for it to end, or leave out --no-wait to wait for it",
+                holder(pid),
+                path.display()
+            ),
+        )),
+    }
+}
+
 /// Runs the runs of `runs` that `DIR/results.csv` does not have as ok, appending their rows.
 fn run_pending(
     a: &BatchArgs,
@@ -230,6 +272,8 @@ fn run_pending(
     outcome: &mut BatchOutcome,
 ) -> Result<()> {
     let exe = std::env::current_exe().map_err(|e| Error::input("goalcom", e.to_string()))?;
+    crate::io::ensure_dir(&a.out)?;
+    let _lock = lock_out(&a.out, a.no_wait)?;
     let runs_dir = a.out.join("runs");
     crate::io::ensure_dir(&runs_dir)?;
     let keys: HashSet<String> = runs.iter().map(|r| r.key()).collect();
@@ -257,6 +301,7 @@ fn run_pending(
         runs_dir,
         runs_per_worker: a.runs_per_worker,
         timeout: a.run_timeout,
+        stop: crate::signals::catch_stop()?,
     };
     let result = batch::run_pool(&pending, &options, |run, f| {
         let row = Row::new(&plan.id, run, f.summary.as_ref(), &f.error, f.wall_seconds);
@@ -275,5 +320,19 @@ fn run_pending(
     let pool = result?;
     outcome.jobs = pool.jobs;
     outcome.workers = pool.workers;
+    let signal = options.stop.load(std::sync::atomic::Ordering::SeqCst);
+    if signal != 0 {
+        let finished = outcome.ok + outcome.failed;
+        return Err(Error::Stopped {
+            signal: signal as i32,
+            message: format!(
+                "batch: stopped by {}: {finished} run(s) finished and recorded in {}, {} cut short, {} not started; run the same command again to finish the rest",
+                crate::signals::name(signal),
+                results_path.display(),
+                pool.interrupted,
+                pending.len() - finished - pool.interrupted,
+            ),
+        });
+    }
     Ok(())
 }

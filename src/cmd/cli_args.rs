@@ -461,6 +461,10 @@ pub struct Batch {
     /// List the runs (of the shard) and run nothing.
     #[arg(long)]
     pub dry_run: bool,
+    /// Exit at once, naming its pid, if another batch is running into --out (default: wait
+    /// for it, saying so on stderr).
+    #[arg(long)]
+    pub no_wait: bool,
     /// Without --plan: sumo, line or grid.
     #[arg(long, value_enum, conflicts_with = "plan")]
     pub world: Option<WorldKind>,
@@ -526,6 +530,7 @@ impl Batch {
             jobs: self.jobs,
             shard: self.shard,
             dry_run: self.dry_run,
+            no_wait: self.no_wait,
             runs_per_worker: self.runs_per_worker.map(|n| n as usize),
             run_timeout: Some(f64::from(self.run_timeout))
                 .filter(|s| *s > 0.0)

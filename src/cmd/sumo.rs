@@ -501,6 +501,8 @@ pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
 
 /// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per trace (policy,
 /// seed, scenario, demand and options: [`trace_name`]); a rerun replaces its row. A file with other columns is replaced.
+/// Runs started side by side into one folder each add their row: the file is rewritten under
+/// an exclusive lock on `.summary.csv.lock` beside it ([`crate::lock`]).
 pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
     let Some(row) = rows.first() else {
         return Ok(());
@@ -516,8 +518,16 @@ pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
         .next()
         .unwrap_or_default()
         .to_string();
+    // Runs side by side into one folder: the read, the merge and the rename are one step
+    // under the folder's summary lock, so no run renames its copy over another's row.
+    let _lock = crate::lock::FileLock::wait_for(&crate::lock::beside(path))?;
     let mut kept: Vec<csv::StringRecord> = Vec::new();
-    if let Ok(mut r) = csv::Reader::from_path(path) {
+    let reader = match csv::Reader::from_path(path) {
+        Ok(r) => Some(r),
+        Err(_) if !path.exists() => None,
+        Err(e) => return Err(Error::input(path.display().to_string(), e.to_string())),
+    };
+    if let Some(mut r) = reader {
         let same_columns = r
             .headers()
             .map(|h| h.iter().collect::<Vec<_>>().join(",") == header_line)
