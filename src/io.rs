@@ -56,6 +56,26 @@ pub fn read_records(path: &Path) -> Result<Vec<HashMap<String, String>>> {
         .collect()
 }
 
+/// Checks, before a long run, that files can be created in `dir` (or, if it does not exist
+/// yet, in its nearest existing parent): an unnamed temporary file is made and dropped there,
+/// so nothing is left behind.
+pub fn check_writable(dir: &Path) -> Result<()> {
+    let existing = dir
+        .ancestors()
+        .find(|p| p.as_os_str().is_empty() || p.is_dir())
+        .map(|p| {
+            if p.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                p
+            }
+        })
+        .unwrap_or(Path::new("."));
+    tempfile::tempfile_in(existing)
+        .map(drop)
+        .map_err(|e| Error::io(existing, e))
+}
+
 /// Creates the output directory `dir` (and its parents) if needed.
 pub fn ensure_dir(dir: &Path) -> Result<()> {
     fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))

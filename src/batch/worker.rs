@@ -93,7 +93,11 @@ fn run_args(args: &[String]) -> std::result::Result<(), String> {
         WorkerRun::Sumo(a) => Box::new(a.run().map_err(|e| e.to_string())?),
         WorkerRun::Eval(a) => Box::new(a.run().map_err(|e| e.to_string())?),
     };
-    print!("{report}");
+    // Not print!: a full disk under the run's stdout.txt is the run's failure, not a panic.
+    let mut out = std::io::stdout().lock();
+    out.write_all(report.to_string().as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("its stdout.txt: {e}"))?;
     report.failure().map_or(Ok(()), Err)
 }
 
@@ -173,7 +177,8 @@ pub fn serve() -> Result<()> {
         inject_fault(&req.key);
         let result = run_args(&req.args);
         if let Err(e) = &result {
-            eprintln!("goalcom: error: {e}");
+            // Not eprintln!: a full disk under the run's stderr.txt must not panic the worker.
+            let _ = writeln!(std::io::stderr(), "goalcom: error: {e}");
         }
         fds.back().map_err(|e| fd("descriptors", e))?;
         let reply = Reply {

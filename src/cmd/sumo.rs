@@ -229,8 +229,8 @@ pub(super) fn keep_collision_output_as(a: &SumoArgs, trace: &str, scratch: &Path
         return Ok(());
     }
     let to = a.out.join(trace).with_extension("collisions.xml");
-    std::fs::copy(&file, &to).map_err(|e| Error::io(&to, e))?;
-    Ok(())
+    let mut from = std::fs::File::open(&file).map_err(|e| Error::io(&file, e))?;
+    crate::io::write_atomic(&to, |w| std::io::copy(&mut from, w).map(drop))
 }
 
 /// Runs `goalcom sumo`; returns the summary row (also written to `out/summary.csv`; a fleet's
@@ -272,9 +272,9 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
+    write_run(a, kind, &run, &rules.city_states.names())?;
     keep_collision_output(a, kind, scratch.path())?;
     drop(scratch);
-    write_run(a, kind, &run, &rules.city_states.names())?;
     write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
     Ok((row, None))
 }
@@ -298,6 +298,8 @@ fn check_inputs(a: &SumoArgs) -> Result<Vec<PathBuf>> {
             "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
         ));
     }
+    // A folder the run could not write to fails now, not after the run.
+    crate::io::check_writable(&a.out)?;
     Ok(demand)
 }
 
