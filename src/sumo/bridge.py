@@ -13,6 +13,10 @@ import contextlib
 import importlib
 import io
 import math
+import os
+import socket
+import subprocess
+import time
 
 
 # The junction rule (Session._junction_gap): vehicles within JUNCTION_NEAR m of the EV are
@@ -24,6 +28,111 @@ JUNCTION_NEAR = 80.0
 JUNCTION_LOOK = 10.0
 JUNCTION_GAP = 1.0
 JUNCTION_KEEP = 3.0
+
+
+# traci: SUMO's TraCI port. The port is one the OS has free on 127.0.0.1; goalcom connects to
+# 127.0.0.1 only, and only once its own SUMO child is the one listening on the port (Linux:
+# /proc), so a port taken in between by another program (or another SUMO) is never talked to:
+# SUMO then quits ("Address already in use") and the next port is tried, up to PORT_TRIES.
+# GOALCOM_TRACI_PORTS=P1,P2,... are tried first (tests/traci_port.rs hands it a taken port).
+PORT_TRIES = 10
+PORTS_ENV = "GOALCOM_TRACI_PORTS"
+
+
+def loopback_port():
+    """A TCP port free on 127.0.0.1 now (the OS's pick)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def candidate_ports():
+    """The ports to try, in order: GOALCOM_TRACI_PORTS, then free loopback ports."""
+    for p in os.environ.get(PORTS_ENV, "").split(","):
+        if p.strip():
+            yield int(p)
+    while True:
+        yield loopback_port()
+
+
+def listening_inodes(port):
+    """The inodes of the TCP sockets listening on `port`, or None without /proc/net/tcp."""
+    found, seen = set(), False
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        try:
+            with open(table) as f:
+                lines = f.read().splitlines()[1:]
+        except OSError:
+            continue
+        seen = True
+        for line in lines:
+            fields = line.split()
+            # local address "0100007F:1F90" (hex port), state 0A = LISTEN, inode
+            if fields[3] == "0A" and int(fields[1].rsplit(":", 1)[1], 16) == port:
+                found.add(fields[9])
+    return found if seen else None
+
+
+def family(pid):
+    """`pid` and its descendants (the venv's `sumo` is a wrapper that runs the real binary as
+    its child), from every process's parent in /proc/<pid>/stat."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % entry) as f:
+                stat = f.read()
+        except OSError:
+            continue
+        # "pid (comm) state ppid ...": comm may hold spaces and parentheses
+        ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        children.setdefault(ppid, []).append(int(entry))
+    found, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        found.append(p)
+        todo.extend(children.get(p, []))
+    return found
+
+
+def owns_socket(pid, inodes):
+    """Whether process `pid` or one of its descendants has one of the sockets `inodes` open."""
+    for p in family(pid):
+        try:
+            fds = os.listdir("/proc/%d/fd" % p)
+        except OSError:
+            continue
+        for fd in fds:
+            try:
+                link = os.readlink("/proc/%d/fd/%s" % (p, fd))
+            except OSError:
+                continue
+            if link.startswith("socket:[") and link[8:-1] in inodes:
+                return True
+    return False
+
+
+def wait_listening(proc, port):
+    """Waits until `proc` listens on `port` (True) or ends (False). Without /proc: True at
+    once (traci's connect then retries until SUMO listens)."""
+    while proc.poll() is None:
+        inodes = listening_inodes(port)
+        if inodes is None or (inodes and owns_socket(proc.pid, inodes)):
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def port_was_taken(argv):
+    """Whether SUMO's --error-log (in argv) says its port was in use."""
+    if "--error-log" not in argv:
+        return False
+    try:
+        with open(argv[argv.index("--error-log") + 1]) as f:
+            return "Address already in use" in f.read()
+    except (OSError, IndexError):
+        return False
 
 
 class Session:
@@ -57,10 +166,25 @@ class Session:
         sumo-gui binary for traci, which runs it on a free loopback port; traci's own
         "Retrying" chatter on stdout is swallowed)."""
         if self.traci:
-            with contextlib.redirect_stdout(io.StringIO()):
-                self.S.start(argv)
+            self.start_traci(argv)
         else:
             self.S.start(argv)
+
+    def start_traci(self, argv):
+        """Starts argv's sumo on a loopback port and connects to it (see PORT_TRIES)."""
+        ports = candidate_ports()
+        for _ in range(PORT_TRIES):
+            port = next(ports)
+            proc = subprocess.Popen(argv + ["--remote-port", str(port)])
+            if wait_listening(proc, port):
+                with contextlib.redirect_stdout(io.StringIO()):
+                    self.S.init(port, host="127.0.0.1", proc=proc)
+                return
+            if not port_was_taken(argv):
+                raise self.S.exceptions.FatalTraCIError("SUMO quit before it listened")
+        raise self.S.exceptions.FatalTraCIError(
+            "no free port: %d ports were taken before SUMO could listen" % PORT_TRIES
+        )
 
     def close(self):
         self.S.close()
