@@ -59,7 +59,7 @@ fn when_every_port_tried_is_taken_the_error_is_one_line() {
     let d = tempfile::tempdir().unwrap();
     let squatter = TcpListener::bind("127.0.0.1:0").unwrap();
     let port = squatter.local_addr().unwrap().port().to_string();
-    let ports = vec![port.as_str(); 10].join(",");
+    let ports = [port.as_str(); 10].join(",");
     let o = traci_run(d.path(), "out", Some(&ports));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
