@@ -53,6 +53,19 @@ impl Error {
     }
 }
 
+/// `text` on one line: control characters (a quoted `'\n'` in a parser's message) escaped.
+pub fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// The library's result type.
 pub type Result<T> = std::result::Result<T, Error>;
 

@@ -356,6 +356,24 @@ impl Axes {
         }
     }
 
+    /// How many runs [`Axes::product`] makes (None: more than a `usize` holds).
+    pub fn count(&self, policies: usize, seeds: usize) -> Option<usize> {
+        let lens = match self {
+            Axes::Sumo(a) => vec![
+                a.configs.len(),
+                a.demands.len(),
+                a.options.len(),
+                a.losses.len(),
+                a.latencies.len(),
+                a.free_space.len(),
+            ],
+            Axes::Line { p_enter, p_exit } => vec![p_enter.len(), p_exit.len()],
+            Axes::Grid { p_enter } => vec![p_enter.len()],
+        };
+        lens.into_iter()
+            .try_fold(policies.checked_mul(seeds)?, |n, l| n.checked_mul(l))
+    }
+
     /// The runs' policies, specs and seeds, in the plan's order: config, demand, options,
     /// policy, loss, latency, free_space, p_enter, p_exit, seed (the last varies fastest).
     pub fn product<'p>(

@@ -239,6 +239,10 @@ fn parse_spec(text: &str, what: &str) -> std::result::Result<(PlanSpec, Vec<Erro
     }
 }
 
+/// The most runs one plan may have: a bigger plan is a typo (a seed range with an extra
+/// digit), and listing its runs would exhaust memory.
+pub const MAX_RUNS: usize = 1_000_000;
+
 impl Plan {
     /// Reads and checks the plan file `path` (of `--plan`); every problem is reported at once.
     pub fn load(path: &Path) -> Result<Plan> {
@@ -276,6 +280,18 @@ impl Plan {
         let axes = Axes::check(spec, &mut check);
         check.policies(spec.world, &spec.policies);
         check.finish()?;
+        match axes.count(spec.policies.len(), seeds.len()) {
+            Some(n) if n <= MAX_RUNS => {}
+            n => {
+                return Err(Error::input(
+                    what,
+                    format!(
+                        "has {} runs, more than the {MAX_RUNS} one plan may have (split it, or check its axes for a typo)",
+                        n.map_or("too many".to_string(), |n| n.to_string())
+                    ),
+                ))
+            }
+        }
         let canonical = Canonical::new(spec.world, &axes, &seeds, &spec.policies, &check.files);
         let json =
             serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;

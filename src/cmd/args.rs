@@ -40,6 +40,10 @@ pub fn seed(text: &str) -> Result<u64> {
     }
 }
 
+/// The most seeds one `A..B` range may have (a bigger range is a typo; listing it would
+/// exhaust memory).
+pub const MAX_SEEDS: u64 = 1_000_000;
+
 impl FromStr for Seeds {
     type Err = Error;
 
@@ -61,6 +65,12 @@ impl FromStr for Seeds {
                 let (a, b) = (num(a)?, num(b.trim_start_matches('='))?);
                 if a > b {
                     return Err(bad("is an empty range".into()));
+                }
+                if b - a >= MAX_SEEDS {
+                    return Err(bad(format!(
+                        "is {} seeds, more than the {MAX_SEEDS} one range may have",
+                        (b - a).saturating_add(1)
+                    )));
                 }
                 (a..=b).collect()
             }

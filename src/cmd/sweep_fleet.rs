@@ -210,12 +210,20 @@ fn bad(flag: &str, why: impl Into<String>) -> Error {
     Error::input(flag, why)
 }
 
+/// The most vehicles one `<flow>` of a fleet may have (far more than any fleet goalcom
+/// drives; a bigger `number` is a typo, and listing it would exhaust memory).
+const MAX_FLOW: usize = 100_000;
+
 /// The fleet vehicles of `routes` of vType `vtype` in order of departure (`<vehicle>`,
 /// `<trip>`, and `<flow>` with `number`: ids `<flow>.<k>`).
 pub fn fleet_order(routes: &Path, vtype: &str) -> Result<Vec<String>> {
     let text = crate::io::read_text(routes)?;
-    let doc = roxmltree::Document::parse(&text)
-        .map_err(|e| bad(&routes.display().to_string(), e.to_string()))?;
+    let doc = roxmltree::Document::parse(&text).map_err(|e| {
+        bad(
+            &routes.display().to_string(),
+            crate::error::printable(&e.to_string()),
+        )
+    })?;
     let num = |n: &roxmltree::Node, k: &str| n.attribute(k).and_then(|v| v.parse::<f64>().ok());
     let mut found: Vec<(f64, String)> = Vec::new();
     for n in doc
@@ -227,8 +235,16 @@ pub fn fleet_order(routes: &Path, vtype: &str) -> Result<Vec<String>> {
             "vehicle" | "trip" => found.push((num(&n, "depart").unwrap_or(0.0), id.into())),
             "flow" => {
                 let (begin, period) = (num(&n, "begin").unwrap_or(0.0), num(&n, "period"));
-                let count = num(&n, "number").unwrap_or(0.0) as usize;
-                for k in 0..count {
+                let count = num(&n, "number").unwrap_or(0.0);
+                if !(0.0..=MAX_FLOW as f64).contains(&count) || count.fract() != 0.0 {
+                    return Err(bad(
+                        &routes.display().to_string(),
+                        format!(
+                            "flow {id}: number {count} is not a whole number of vehicles from 0 to {MAX_FLOW}"
+                        ),
+                    ));
+                }
+                for k in 0..count as usize {
                     let at = begin + period.unwrap_or(0.0) * k as f64;
                     found.push((at, format!("{id}.{k}")));
                 }

@@ -19,7 +19,10 @@ fn parse<'a>(text: &'a str, path: &Path) -> Result<roxmltree::Document<'a>> {
     roxmltree::Document::parse(text).map_err(|e| {
         Error::input(
             format!("route file {}", path.display()),
-            format!("is not well-formed XML ({e})"),
+            format!(
+                "is not well-formed XML ({})",
+                crate::error::printable(&e.to_string())
+            ),
         )
     })
 }
