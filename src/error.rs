@@ -21,6 +21,10 @@ pub enum Error {
         path: PathBuf,
         cause: std::io::Error,
     },
+    /// A stop signal (SIGINT, SIGTERM) ended the command cleanly before it was done; the
+    /// binary exits with 128 + `signal`.
+    #[error("{message}")]
+    Stopped { signal: i32, message: String },
 }
 
 impl Error {
@@ -47,6 +51,19 @@ impl Error {
             cause,
         }
     }
+}
+
+/// `text` on one line: control characters (a quoted `'\n'` in a parser's message) escaped.
+pub fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// The library's result type.

@@ -31,8 +31,12 @@ use std::io::{BufRead, BufReader, Write};
 use std::os::fd::{AsFd, OwnedFd};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
+
+/// How often a waiting batch looks at its stop flag.
+const TICK: Duration = Duration::from_millis(50);
 
 /// The hidden subcommand that serves runs.
 pub const SUBCOMMAND: &str = "batch-worker";
@@ -103,7 +107,11 @@ fn run_job(job: &Job) -> std::result::Result<(), String> {
             Box::new(a.run().map_err(|e| e.to_string())?)
         }
     };
-    print!("{report}");
+    // Not print!: a full disk under the run's stdout.txt is the run's failure, not a panic.
+    let mut out = std::io::stdout().lock();
+    out.write_all(report.to_string().as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("its stdout.txt: {e}"))?;
     report.failure().map_or(Ok(()), Err)
 }
 
@@ -173,6 +181,8 @@ pub fn serve() -> Result<()> {
             .map_err(|e| fd("/dev/null", e))?,
     };
     fds.back().map_err(|e| fd("descriptors", e))?;
+    // The batch stops its workers itself (crate::signals).
+    crate::signals::ignore_stop()?;
     for line in std::io::stdin().lock().lines() {
         let line = line.map_err(|e| fd("stdin", e))?;
         let req: Request = serde_json::from_str(&line)
@@ -181,7 +191,8 @@ pub fn serve() -> Result<()> {
         inject_fault(&req.key);
         let result = run_job(&req.job);
         if let Err(e) = &result {
-            eprintln!("goalcom: error: {e}");
+            // Not eprintln!: a full disk under the run's stderr.txt must not panic the worker.
+            let _ = writeln!(std::io::stderr(), "goalcom: error: {e}");
         }
         fds.back().map_err(|e| fd("descriptors", e))?;
         let reply = Reply {
@@ -250,12 +261,14 @@ impl Worker {
         })
     }
 
-    /// Runs `req`; waits at most `timeout` (None: no limit). `Err((message, alive))`: the run
+    /// Runs `req`; waits at most `timeout` (None: no limit), and kills the worker as soon as
+    /// `stop` is not 0 (a stop signal: [`crate::signals`]). `Err((message, alive))`: the run
     /// failed; `alive` is false when the worker died or was killed (it must be replaced).
     pub fn run(
         &mut self,
         req: &Request,
         timeout: Option<Duration>,
+        stop: &AtomicUsize,
     ) -> std::result::Result<(), (String, bool)> {
         self.runs += 1;
         let mut line = serde_json::to_string(req).map_err(|e| (e.to_string(), true))?;
@@ -266,12 +279,23 @@ impl Worker {
                 false,
             ));
         }
-        let reply = match timeout {
-            Some(t) => self.replies.recv_timeout(t).map_err(|e| match e {
-                mpsc::RecvTimeoutError::Timeout => None,
-                mpsc::RecvTimeoutError::Disconnected => Some(()),
-            }),
-            None => self.replies.recv().map_err(|_| Some(())),
+        let deadline = timeout.map(|t| Instant::now() + t);
+        let reply = loop {
+            let wait = deadline.map_or(TICK, |d| {
+                d.saturating_duration_since(Instant::now()).min(TICK)
+            });
+            match self.replies.recv_timeout(wait) {
+                Ok(text) => break Ok(text),
+                Err(mpsc::RecvTimeoutError::Disconnected) => break Err(Some(())),
+                Err(mpsc::RecvTimeoutError::Timeout) => {}
+            }
+            if stop.load(Ordering::SeqCst) != 0 {
+                self.kill();
+                return Err(("stopped by a signal; its worker was killed".into(), false));
+            }
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                break Err(None);
+            }
         };
         match reply {
             Ok(text) => match serde_json::from_str::<Reply>(&text) {

@@ -132,8 +132,8 @@ pub(super) fn keep_collision_output_as(a: &RunRequest, trace: &str, scratch: &Pa
         return Ok(());
     }
     let to = a.out.join(trace).with_extension("collisions.xml");
-    std::fs::copy(&file, &to).map_err(|e| Error::io(&to, e))?;
-    Ok(())
+    let mut from = std::fs::File::open(&file).map_err(|e| Error::io(&file, e))?;
+    crate::io::write_atomic(&to, |w| std::io::copy(&mut from, w).map(drop))
 }
 
 /// Runs `goalcom sumo` as the command line asked: `--ev` resolved (with `--ev-type` alone, the
@@ -190,9 +190,9 @@ pub fn run_report(a: &RunRequest) -> Result<(SummaryRow, Option<String>)> {
     let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
+    write_run(a, kind, &run, &rules.city_states.names())?;
     keep_collision_output(a, kind, scratch.path())?;
     drop(scratch);
-    write_run(a, kind, &run, &rules.city_states.names())?;
     write_summary(&a.out.join("summary.csv"), std::slice::from_ref(&row))?;
     Ok((row, None))
 }
@@ -216,6 +216,8 @@ fn check_inputs(a: &RunRequest) -> Result<Vec<PathBuf>> {
             "applies to --policy cpm or periodic only (a policy file carries its own vehicle)",
         ));
     }
+    // A folder the run could not write to fails now, not after the run.
+    crate::io::check_writable(&a.out)?;
     Ok(demand)
 }
 
@@ -397,6 +399,8 @@ pub fn trace_name(a: &RunRequest, kind: PolicyKind) -> String {
 
 /// Adds `row` to `path`'s summary: runs into one folder accumulate, one row per trace (policy,
 /// seed, scenario, demand and options: [`trace_name`]); a rerun replaces its row. A file with other columns is replaced.
+/// Runs started side by side into one folder each add their row: the file is rewritten under
+/// an exclusive lock on `.summary.csv.lock` beside it ([`crate::lock`]).
 pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
     let Some(row) = rows.first() else {
         return Ok(());
@@ -412,8 +416,16 @@ pub(super) fn write_summary(path: &Path, rows: &[SummaryRow]) -> Result<()> {
         .next()
         .unwrap_or_default()
         .to_string();
+    // Runs side by side into one folder: the read, the merge and the rename are one step
+    // under the folder's summary lock, so no run renames its copy over another's row.
+    let _lock = crate::lock::FileLock::wait_for(&crate::lock::beside(path))?;
     let mut kept: Vec<csv::StringRecord> = Vec::new();
-    if let Ok(mut r) = csv::Reader::from_path(path) {
+    let reader = match csv::Reader::from_path(path) {
+        Ok(r) => Some(r),
+        Err(_) if !path.exists() => None,
+        Err(e) => return Err(Error::input(path.display().to_string(), e.to_string())),
+    };
+    if let Some(mut r) = reader {
         let same_columns = r
             .headers()
             .map(|h| h.iter().collect::<Vec<_>>().join(",") == header_line)
