@@ -13,13 +13,14 @@
 //! (`python/fleet_plot.py`). docs/fleets.md describes them.
 
 use super::eval::load_grid_policy;
+use crate::batch::worker::{Job, Request, Worker};
 use crate::error::{Error, Result};
-use crate::grid::config::GridConfig;
+use crate::grid::config::{Delivery, GridConfig};
+use crate::request::RunRequest;
 use itertools::iproduct;
 use serde::Serialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -51,10 +52,10 @@ impl FleetPolicy {
     }
 
     /// Its delivery.
-    fn delivery(self) -> &'static str {
+    fn delivery(self) -> Delivery {
         match self {
-            FleetPolicy::LearnedUnicast | FleetPolicy::Full => "unicast",
-            _ => "broadcast",
+            FleetPolicy::LearnedUnicast | FleetPolicy::Full => Delivery::Unicast,
+            _ => Delivery::Broadcast,
         }
     }
 
@@ -362,63 +363,65 @@ fn options_tag(options: &[String]) -> String {
     format!("_o{h:08x}")
 }
 
-/// The `goalcom sumo` arguments of one run of `cell`.
-fn run_args(a: &FleetSweepArgs, cell: &Cell, seed: u64, out: &Path) -> Vec<String> {
-    let mut args: Vec<String> = vec![
-        "sumo".into(),
-        "-c".into(),
-        cell.config.to_string_lossy().into_owned(),
-        "--ev-type".into(),
-        a.fleet_type.clone(),
-        "--fleet-size".into(),
-        cell.size.to_string(),
-        "--policy".into(),
-        cell.policy.policy_flag(&a.policy),
-        "--delivery".into(),
-        cell.policy.delivery().into(),
-        "--seed".into(),
-        seed.to_string(),
-        "--out".into(),
-        out.to_string_lossy().into_owned(),
-    ];
-    if let Some(c) = cell.capacity {
-        args.extend(["--bandwidth".into(), c.to_string()]);
-    }
-    if !a.sumo_options.is_empty() {
-        args.push("--".into());
-        args.extend(a.sumo_options.iter().cloned());
-    }
-    args
+/// The co-simulation request of one run of `cell`.
+fn run_request(a: &FleetSweepArgs, cell: &Cell, seed: u64, out: &Path) -> RunRequest {
+    let policy = cell.policy.policy_flag(&a.policy);
+    let mut r = RunRequest::plain(cell.config.clone(), policy, seed, out.to_path_buf());
+    r.ev_type = Some(a.fleet_type.clone());
+    r.fleet_size = Some(cell.size);
+    r.delivery = Some(cell.policy.delivery());
+    r.bandwidth = cell.capacity;
+    r.sumo_options = a.sumo_options.clone();
+    r
 }
 
-/// Runs one `goalcom sumo` child; the error names the run and ends with its last line.
-fn run_child(args: &[String], dir: &Path) -> Result<()> {
-    let exe = std::env::current_exe().map_err(|e| bad("sweep fleet", e.to_string()))?;
-    let out = Command::new(exe)
-        .args(args)
-        .stdin(Stdio::null())
-        .output()
-        .map_err(|e| bad("sweep fleet", e.to_string()))?;
-    if out.status.success() {
-        return Ok(());
-    }
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let last = stderr.lines().rfind(|l| !l.trim().is_empty()).unwrap_or("");
-    Err(bad(
-        &format!("sweep fleet run {}", dir.display()),
-        last.trim().to_string(),
-    ))
+/// Runs `request` (writing into `dir`) on `worker`, started if there is none yet and dropped
+/// when it died; the error names the run and ends with what went wrong.
+fn run_on(
+    worker: &mut Option<Worker>,
+    (exe, stop): (&Path, &AtomicUsize),
+    (request, dir): (&RunRequest, &Path),
+    scratch: &Path,
+) -> Result<()> {
+    let w = match worker {
+        Some(w) => w,
+        None => worker.insert(Worker::spawn(exe).map_err(|e| bad("sweep fleet", e))?),
+    };
+    let req = Request {
+        key: dir.display().to_string(),
+        job: Job::Sumo(Box::new(request.clone())),
+        stdout: scratch.join("stdout.txt"),
+        stderr: scratch.join("stderr.txt"),
+    };
+    w.run(&req, None, stop).map_err(|(message, alive)| {
+        if !alive {
+            if let Some(mut dead) = worker.take() {
+                dead.kill();
+            }
+        }
+        bad(&format!("sweep fleet run {}", dir.display()), message)
+    })
 }
 
-/// Runs every (cell, seed) without a `summary.csv`, `jobs` at a time, stopping at the first
-/// failure.
-fn run_all(a: &FleetSweepArgs, runs: &[(Vec<String>, PathBuf)]) -> Result<()> {
-    let todo: Vec<&(Vec<String>, PathBuf)> = runs
+/// Runs every (cell, seed) without a `summary.csv` on `jobs` persistent worker processes
+/// (`goalcom batch-worker`, each run sent as its [`RunRequest`]), stopping at the first
+/// failure or at SIGINT/SIGTERM (the workers are killed; a run cut short has no
+/// `summary.csv`, so the next sweep runs it again).
+fn run_all(a: &FleetSweepArgs, runs: &[(RunRequest, PathBuf)]) -> Result<()> {
+    let todo: Vec<&(RunRequest, PathBuf)> = runs
         .iter()
         .filter(|(_, dir)| !dir.join("summary.csv").is_file())
         .collect();
+    let exe = std::env::current_exe().map_err(|e| bad("sweep fleet", e.to_string()))?;
+    let stop = crate::signals::catch_stop()?;
     let (next, failed) = (AtomicUsize::new(0), AtomicBool::new(false));
     let error: Mutex<Option<Error>> = Mutex::new(None);
+    let fail = |e: Error| {
+        failed.store(true, Ordering::SeqCst);
+        if let Ok(mut slot) = error.lock() {
+            slot.get_or_insert(e);
+        }
+    };
     let n = todo.len();
     eprintln!(
         "sweep fleet: {n} runs to do ({} already done)",
@@ -426,19 +429,28 @@ fn run_all(a: &FleetSweepArgs, runs: &[(Vec<String>, PathBuf)]) -> Result<()> {
     );
     std::thread::scope(|s| {
         for _ in 0..a.jobs.min(n.max(1)) {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= n || failed.load(Ordering::SeqCst) {
-                    break;
-                }
-                let (args, dir) = todo[i];
-                if let Err(e) = run_child(args, dir) {
-                    failed.store(true, Ordering::SeqCst);
-                    if let Ok(mut slot) = error.lock() {
-                        slot.get_or_insert(e);
+            s.spawn(|| {
+                let scratch = match tempfile::tempdir() {
+                    Ok(d) => d,
+                    Err(e) => return fail(bad("sweep fleet: a temporary folder", e.to_string())),
+                };
+                let mut worker = None;
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    if i >= n || failed.load(Ordering::SeqCst) {
+                        break;
                     }
-                } else if (i + 1) % 20 == 0 || i + 1 == n {
-                    eprintln!("sweep fleet: {}/{n}", i + 1);
+                    let (request, dir) = todo[i];
+                    match run_on(&mut worker, (&exe, &stop), (request, dir), scratch.path()) {
+                        Err(e) => fail(e),
+                        Ok(()) if (i + 1) % 20 == 0 || i + 1 == n => {
+                            eprintln!("sweep fleet: {}/{n}", i + 1)
+                        }
+                        Ok(()) => {}
+                    }
+                }
+                if let Some(w) = worker {
+                    w.finish();
                 }
             });
         }
@@ -467,7 +479,7 @@ pub fn run(a: &FleetSweepArgs) -> Result<FleetOutcome> {
     let mut runs = Vec::new();
     for (cell, dirs) in cells.iter().zip(&dirs) {
         for (&seed, dir) in a.seeds.iter().zip(dirs) {
-            runs.push((run_args(a, cell, seed, dir), dir.clone()));
+            runs.push((run_request(a, cell, seed, dir), dir.clone()));
         }
     }
     run_all(a, &runs)?;
@@ -528,7 +540,7 @@ fn aggregate(cell: &Cell, dirs: &[PathBuf]) -> Result<FleetRow> {
         demand: cell.demand.clone(),
         size: cell.size,
         policy: cell.policy.name().into(),
-        delivery: cell.policy.delivery().into(),
+        delivery: cell.policy.delivery().name().into(),
         capacity: cell.capacity,
         seeds: dirs.len(),
         vehicles: vehicles.len() as u64,

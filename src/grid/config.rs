@@ -232,6 +232,14 @@ impl Delivery {
     pub fn is_unicast(&self) -> bool {
         *self == Delivery::Unicast
     }
+
+    /// Its name in configs, on the command line and in CSV files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Delivery::Unicast => "unicast",
+            Delivery::Broadcast => "broadcast",
+        }
+    }
 }
 
 impl Default for GridCityConfig {
