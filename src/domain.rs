@@ -1,7 +1,8 @@
 //! The typed domain: where the EV is relative to the city's coverage, what the city may do,
-//! the vehicle's Table 1 states and its speed actions. Tabular learners index their Q-tables
+//! the vehicle's Table 1 states and its speed actions, and a run's pedestrian density. Tabular learners index their Q-tables
 //! by [`Zone::index`]-style indices; everything else speaks these enums.
 
+use itertools::iproduct;
 use std::fmt;
 
 macro_rules! indexed_enum {
@@ -115,6 +116,36 @@ impl VehicleState {
             VehicleState::S0 | VehicleState::S2 => VehicleAction::Slow,
             VehicleState::S1 => VehicleAction::Idle,
             VehicleState::S3 => VehicleAction::Fast,
+        }
+    }
+}
+
+/// A run's pedestrian density: P_enter, and P_exit where the world has one (the cell road).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Density {
+    /// P_enter.
+    pub p_enter: f64,
+    /// P_exit (None: the world has none).
+    pub p_exit: Option<f64>,
+}
+
+impl Density {
+    /// Every P_enter × P_exit (None: the world has no P_exit), P_enter outermost.
+    pub fn list(p_enters: &[f64], p_exits: Option<&[f64]>) -> Vec<Density> {
+        match p_exits {
+            None => p_enters
+                .iter()
+                .map(|&p_enter| Density {
+                    p_enter,
+                    p_exit: None,
+                })
+                .collect(),
+            Some(p_exits) => iproduct!(p_enters, p_exits)
+                .map(|(&p_enter, &p_exit)| Density {
+                    p_enter,
+                    p_exit: Some(p_exit),
+                })
+                .collect(),
         }
     }
 }

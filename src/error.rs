@@ -52,6 +52,15 @@ impl Error {
 /// The library's result type.
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// `e` with its input named `flag` (an input error keeps its problem; any other error is
+/// returned as it is).
+pub fn relabel(flag: &str, e: Error) -> Error {
+    match e {
+        Error::Input { problem, .. } => Error::input(flag, problem),
+        other => other,
+    }
+}
+
 /// Checks that `p` is a probability: finite and in [0, 1].
 pub fn check_probability(input: &str, p: f64) -> Result<()> {
     if p.is_nan() || !(0.0..=1.0).contains(&p) {

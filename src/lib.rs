@@ -22,6 +22,7 @@ pub mod pipeline;
 pub mod policy;
 pub mod protocol;
 pub mod receiver;
+pub mod record;
 pub mod request;
 pub mod road;
 pub mod seed;

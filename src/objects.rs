@@ -14,47 +14,11 @@ use crate::error::Result;
 use crate::frame::{Detection, ObjectClass, Sensor};
 use crate::frames::Frames;
 use crate::geometry::Xy;
-use crate::pipeline::StepRecord;
+use crate::record::StepRecord;
+// The row type lives below the pipeline (`record`), whose `World::log_objects` appends rows.
+pub use crate::record::ObjectRow;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
-
-/// One row of the objects log.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ObjectRow {
-    /// Step index, as in the trace.
-    pub step: u32,
-    /// Trace time of the step (s), as in the trace.
-    pub time: f64,
-    /// The object's id: SUMO's person id, the grid's pedestrian number, `free_space` for a
-    /// free-space report, `ev` for the EV.
-    pub id: String,
-    /// `ev`, `pedestrian`, `vehicle` or `free_space`.
-    pub class: &'static str,
-    /// Distance along the EV's path (m), as the frames hold it (SUMO: the body image the
-    /// policies see).
-    pub s: f64,
-    /// Lateral offset (m, left positive).
-    pub d: f64,
-    /// Velocity along the path (m per grid step).
-    pub v_s: f64,
-    /// Lateral velocity (m per grid step).
-    pub v_d: f64,
-    /// World position (m; SUMO: the person's or the EV's true position; empty on the grid).
-    pub x: Option<f64>,
-    /// World position (m).
-    pub y: Option<f64>,
-    /// Which sensors saw it: `onboard`, `camera<k>`, both joined by `+`, or `none` (ground
-    /// truth only, or only delivered); empty on the `ev` row.
-    pub sensor: String,
-    /// The city's message of this step carried it.
-    pub sent: bool,
-    /// The channel delivered it to the EV this step (after loss and latency; possibly sent
-    /// at an earlier step).
-    pub received: bool,
-    /// SUMO: the sensors that did not detect it this step and why (`camera:<POI id>
-    /// occluded by <vehicle>`, `onboard not_detected`, joined by `; `); empty otherwise.
-    pub missed: String,
-}
 
 /// A person a sensor did not detect this step (SUMO's occlusion and detection model): its
 /// name, its true position, where it is in road coordinates, its class, and why.
@@ -312,41 +276,6 @@ pub struct Scene {
     pub ev_length: f64,
     /// Body of the EV (m).
     pub ev_width: f64,
-}
-
-/// The grid's scene: its straight road in `[s, d]`, its cameras' spans, its crosswalks across
-/// the carriageway.
-pub fn grid_scene(r: &crate::grid::config::GridRoadConfig) -> Scene {
-    let half = r.road_width / 2.0;
-    let (a, b) = (
-        r.cameras.first().map_or(0.0, |c| c[0]),
-        r.cameras.last().map_or(0.0, |c| c[1]),
-    );
-    Scene {
-        world: "grid".into(),
-        path: vec![[0.0, 0.0], [r.length, 0.0]],
-        cameras: r
-            .cameras
-            .iter()
-            .enumerate()
-            .map(|(k, &span)| SceneCamera {
-                id: format!("camera{k}"),
-                x: None,
-                y: None,
-                range: None,
-                span: Some(span),
-            })
-            .collect(),
-        coverage: vec![[a, b]],
-        crossings: r
-            .crosswalks
-            .iter()
-            .map(|&s| vec![[s, -half], [s, half]])
-            .collect(),
-        road_width: r.road_width,
-        ev_length: r.ev_length,
-        ev_width: r.ev_width,
-    }
 }
 
 /// A run's objects log and scene.

@@ -4,7 +4,9 @@
 use crate::agent::learning::{argmax, QLearner, TablePolicy};
 use crate::domain::{CityAction, VehicleAction, VehicleState};
 use crate::error::{Error, Result};
+use crate::grid::config::GridConfig;
 use crate::protocol::{Learnable, Trained};
+use crate::road::config::LineConfig;
 use crate::world::WorldKind;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
@@ -280,4 +282,18 @@ impl PolicyFile {
             w.write_all(b"\n")
         })
     }
+}
+/// Loads a policy file of world `C`: its config and greedy tables ([`PolicyFile::load_pair`]).
+pub fn load_policy<C: Learnable>(path: &Path) -> Result<(C, (TablePolicy, TablePolicy))> {
+    PolicyFile::load_pair(path)
+}
+
+/// Loads a cell-road policy file.
+pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (TablePolicy, TablePolicy))> {
+    load_policy(path)
+}
+
+/// Loads a semantic-grid policy file.
+pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TablePolicy))> {
+    load_policy(path)
 }

@@ -12,6 +12,8 @@ use crate::agent::learning::{learner_pair, LearningConfig, QLearner, TablePolicy
 use crate::agent::standard::{CpmCity, PeriodicCity, StandardCityConfig};
 use crate::agent::vehicle;
 use crate::domain::CityAction;
+// A run's density is a domain value (`metrics` reads it too); the protocol's callers name it here.
+pub use crate::domain::Density;
 use crate::error::{Error, Result};
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, TraceRow};
 use crate::pipeline::{run_episode, CityPolicy, FullCity, Rules, StepRecord, Totals, World};
@@ -23,36 +25,6 @@ use rand_pcg::Pcg64Mcg;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
-
-/// A run's pedestrian density: P_enter, and P_exit where the world has one (the cell road).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Density {
-    /// P_enter.
-    pub p_enter: f64,
-    /// P_exit (None: the world has none).
-    pub p_exit: Option<f64>,
-}
-
-impl Density {
-    /// Every P_enter × P_exit (None: the world has no P_exit), P_enter outermost.
-    pub fn list(p_enters: &[f64], p_exits: Option<&[f64]>) -> Vec<Density> {
-        match p_exits {
-            None => p_enters
-                .iter()
-                .map(|&p_enter| Density {
-                    p_enter,
-                    p_exit: None,
-                })
-                .collect(),
-            Some(p_exits) => iproduct!(p_enters, p_exits)
-                .map(|(&p_enter, &p_exit)| Density {
-                    p_enter,
-                    p_exit: Some(p_exit),
-                })
-                .collect(),
-        }
-    }
-}
 
 /// The seeds of one run's world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,9 +4,9 @@
 
 use super::plan::PlanSpec;
 use super::spec::{RunSpec, SumoRun};
-use crate::cmd::eval::{load_grid_policy, load_line_policy};
 use crate::error::{check_probability, Error, Result};
 use crate::metrics::PolicyKind;
+use crate::policy::{load_grid_policy, load_line_policy};
 use crate::world::WorldKind;
 use itertools::iproduct;
 use std::collections::{BTreeMap, HashSet};

@@ -22,7 +22,8 @@ pub mod spec;
 pub mod staging;
 pub mod worker;
 
-pub use plan::{fnv1a64, Plan, PlanSpec, Seeds};
+pub use crate::seed::Seeds;
+pub use plan::{fnv1a64, Plan, PlanSpec};
 pub use progress::Progress;
 pub use results::{columns, MergeReport, ResultsFile, Row};
 pub use run::{run_pool, Finished, PoolOptions, PoolReport};

@@ -38,9 +38,9 @@
 use super::axes::{combined, Axes, Checker};
 use super::shard::Shard;
 use super::spec::Run;
-use crate::cmd::args;
 use crate::error::{Error, Result};
 use crate::road::config::one_line;
+use crate::seed::Seeds;
 use crate::world::WorldKind;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -54,18 +54,6 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
-}
-
-/// Seeds: `"A..B"` (inclusive), `"1,2,5"`, a list, or one number.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(untagged)]
-pub enum Seeds {
-    /// `A..B` or a comma list, as for `--seeds`.
-    Text(String),
-    /// One seed.
-    One(u64),
-    /// A list of seeds.
-    List(Vec<u64>),
 }
 
 /// A plan as written (the TOML file, or the flags of `goalcom batch`).
@@ -279,24 +267,17 @@ impl Plan {
     fn checked(spec: &PlanSpec, base: &Path, what: &str, earlier: Vec<Error>) -> Result<Plan> {
         let mut check = Checker::new(base, what);
         check.errors = earlier;
-        let seeds = match &spec.seeds {
-            Seeds::Text(t) => check.keep(|c| args::seeds(&c.field("seeds"), t)),
-            Seeds::One(s) => Some(vec![*s]),
-            Seeds::List(l) => Some(l.clone()),
-        };
-        if let Some(seeds) = &seeds {
-            check.keep(|c| c.unique("seeds", seeds));
-        }
-        let seeds = seeds.unwrap_or_default();
+        let seeds = spec.seeds.list();
+        check.keep(|c| c.unique("seeds", seeds));
         check.keep(|c| c.unique("policies", &spec.policies));
         let axes = Axes::check(spec, &mut check);
         check.policies(spec.world, &spec.policies);
         check.finish()?;
-        let canonical = Canonical::new(spec.world, &axes, &seeds, &spec.policies, &check.files);
+        let canonical = Canonical::new(spec.world, &axes, seeds, &spec.policies, &check.files);
         let json =
             serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;
         let runs = axes
-            .product(&spec.policies, &seeds)
+            .product(&spec.policies, seeds)
             .into_iter()
             .enumerate()
             .map(|(index, (policy, spec, seed))| Run {
@@ -342,7 +323,7 @@ mod tests {
             world: WorldKind::Line,
             configs: vec![],
             demands: vec![],
-            seeds: Seeds::Text("1..3".into()),
+            seeds: "1..3".parse().unwrap(),
             policies: policies.iter().map(|s| s.to_string()).collect(),
             sumo_options: None,
             p_enter: Some(vec![0.01, 0.05]),
@@ -458,7 +439,7 @@ mod tests {
             ),
             (
                 PlanSpec {
-                    seeds: Seeds::List(vec![]),
+                    seeds: Seeds::from(vec![]),
                     ..s.clone()
                 },
                 "seeds",
@@ -477,7 +458,7 @@ mod tests {
         let spec = PlanSpec {
             p_enter: Some(vec![1.5]),
             losses: Some(vec![0.2]),
-            seeds: Seeds::List(vec![2, 2]),
+            seeds: Seeds::from(vec![2, 2]),
             ..line_spec(&["optimal", "nope", "optimal"])
         };
         let e = Plan::new(&spec, Path::new("."), "plan")

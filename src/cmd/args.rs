@@ -5,77 +5,14 @@
 //! `probability`, `delay`); whoever knows the flag puts its name there instead
 //! ([`relabel`]; the binary does it for every flag clap parses).
 
+pub use crate::error::relabel;
 use crate::error::{check_probability, Error, Result};
 use crate::road::config::LineConfig;
+pub use crate::seed::{seed, Seeds};
 use crate::world::WorldKind;
 use std::fmt;
 use std::path::Path;
 use std::str::FromStr;
-
-/// Seeds: `A..B` (inclusive, also `A..=B`), a comma list, or one number.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Seeds(Vec<u64>);
-
-impl Seeds {
-    /// The seeds, in the order given.
-    pub fn list(&self) -> &[u64] {
-        &self.0
-    }
-}
-
-/// One seed as `--seed` takes it: a whole number from 0 up, a negative one refused in words
-/// (clap's own message would suggest `-- -1`, which fails too).
-pub fn seed(text: &str) -> Result<u64> {
-    let s = text.trim();
-    match (s.parse::<u64>(), s.strip_prefix('-')) {
-        (Ok(n), _) => Ok(n),
-        (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(Error::input(
-            "seed",
-            format!("{s} is negative: seeds are whole numbers from 0 up"),
-        )),
-        _ => Err(Error::input(
-            "seed",
-            format!("{s:?} is not a whole number from 0 up"),
-        )),
-    }
-}
-
-impl FromStr for Seeds {
-    type Err = Error;
-
-    fn from_str(text: &str) -> Result<Seeds> {
-        let bad = |why: String| {
-            Error::input("seeds", format!("{text:?} {why} (use e.g. 1..10 or 1,2,5)"))
-        };
-        let num = |s: &str| {
-            let s = s.trim();
-            seed(s).map_err(|_| match s.strip_prefix('-') {
-                Some(n) if n.parse::<u64>().is_ok() => bad(format!(
-                    "has the negative seed {s}: seeds are whole numbers from 0 up"
-                )),
-                _ => bad("is not a list of seeds".into()),
-            })
-        };
-        let list = match text.split_once("..") {
-            Some((a, b)) => {
-                let (a, b) = (num(a)?, num(b.trim_start_matches('='))?);
-                if a > b {
-                    return Err(bad("is an empty range".into()));
-                }
-                (a..=b).collect()
-            }
-            None => text.split(',').map(num).collect::<Result<Vec<_>>>()?,
-        };
-        Ok(Seeds(list))
-    }
-}
-
-impl fmt::Display for Seeds {
-    /// The comma list, which parses back to the same seeds.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&joined(&self.0))
-    }
-}
 
 /// A probability: a number in [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -147,15 +84,6 @@ pub fn numbers<T: Copy + Into<f64>>(values: &[T]) -> Vec<f64> {
     values.iter().map(|&v| v.into()).collect()
 }
 
-/// `e` with its input named `flag` (an input error keeps its problem; any other error is
-/// returned as it is).
-pub fn relabel(flag: &str, e: Error) -> Error {
-    match e {
-        Error::Input { problem, .. } => Error::input(flag, problem),
-        other => other,
-    }
-}
-
 /// Refuses `sumo` for a command that runs only on the line or the grid: SUMO runs policies
 /// trained on the grid; `instead` says what to do.
 pub fn not_sumo(command: &str, world: WorldKind, instead: &str) -> Result<()> {
@@ -171,7 +99,7 @@ pub fn not_sumo(command: &str, world: WorldKind, instead: &str) -> Result<()> {
 /// Parses `--seeds`: `A..B` (inclusive), a comma list, or one number.
 pub fn seeds(flag: &str, text: &str) -> Result<Vec<u64>> {
     text.parse::<Seeds>()
-        .map(|s| s.0)
+        .map(|s| s.list().to_vec())
         .map_err(|e| relabel(flag, e))
 }
 

@@ -6,7 +6,7 @@
 //! retries the failed ones (their old rows are dropped first). A run's files are in
 //! `DIR/runs/<hash>/` (`<hash>.failed/` for a failed run: its stdout and stderr).
 
-use crate::batch::{self, Plan, PlanSpec, Progress, ResultsFile, Row, Seeds, Shard};
+use crate::batch::{self, Plan, PlanSpec, Progress, ResultsFile, Row, Shard};
 use crate::error::{Error, Result};
 use crate::world::WorldKind;
 use std::collections::HashSet;
@@ -66,7 +66,9 @@ impl FlagPlan {
             world,
             configs: self.configs.clone(),
             demands: self.demands.clone(),
-            seeds: Seeds::Text(seeds),
+            seeds: seeds
+                .parse()
+                .map_err(|e| crate::error::relabel("--seeds", e))?,
             policies: self.policies.clone(),
             sumo_options: (!self.sumo_options.is_empty()).then(|| vec![self.sumo_options.clone()]),
             p_enter: some(&self.p_enter),

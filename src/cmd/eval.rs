@@ -1,12 +1,15 @@
 //! `goalcom eval line|grid`: runs the learned pair and the baselines, writes `summary.csv` and one
 //! trace per run. One generic [`run`] for every learning world.
 
-use crate::agent::learning::TablePolicy;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::metrics::{PolicyKind, SummaryRow};
-use crate::policy::PolicyFile;
-use crate::protocol::{evaluate_logged, Density, Learnable};
+use crate::policy::load_policy;
+// Until `cmd/sumo.rs` and `cmd/sweep_fleet.rs` (being rewritten for the RunRequest) import it
+// from `crate::policy`.
+use crate::domain::Density;
+pub use crate::policy::load_grid_policy;
+use crate::protocol::{evaluate_logged, Learnable};
 use crate::road::config::LineConfig;
 use crate::world::WorldKind;
 use std::path::Path;
@@ -27,21 +30,6 @@ pub struct EvalArgs<'a> {
     pub out: &'a Path,
     /// Write each run's objects log beside its trace (`--objects`; frame worlds only).
     pub objects: bool,
-}
-
-/// Loads a policy file of world `C`: its config and greedy tables.
-pub fn load_policy<C: Learnable>(path: &Path) -> Result<(C, (TablePolicy, TablePolicy))> {
-    PolicyFile::load_pair(path)
-}
-
-/// Loads a cell-road policy file.
-pub fn load_line_policy(path: &Path) -> Result<(LineConfig, (TablePolicy, TablePolicy))> {
-    load_policy(path)
-}
-
-/// Loads a semantic-grid policy file.
-pub fn load_grid_policy(path: &Path) -> Result<(GridConfig, (TablePolicy, TablePolicy))> {
-    load_policy(path)
 }
 
 /// The densities of the flags: P_enter × P_exit on the cell road, P_enter on the grid.

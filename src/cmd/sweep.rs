@@ -305,13 +305,13 @@ fn train_one(cfg: &Base, seed: u64, dir: &Path) -> Result<(TablePolicy, TablePol
             let t = crate::protocol::train(c, seed)?;
             crate::io::write_csv(&dir.join("training.csv"), &t.rows)?;
             crate::policy::PolicyFile::trained(c, seed, &t)?.save(&policy)?;
-            Ok(super::eval::load_grid_policy(&policy)?.1)
+            Ok(crate::policy::load_grid_policy(&policy)?.1)
         }
         Base::Line(c) => {
             let t = crate::protocol::train(c, seed)?;
             crate::io::write_csv(&dir.join("training.csv"), &t.rows)?;
             crate::policy::PolicyFile::trained(c, seed, &t)?.save(&policy)?;
-            Ok(super::eval::load_line_policy(&policy)?.1)
+            Ok(crate::policy::load_line_policy(&policy)?.1)
         }
     }
 }
@@ -327,8 +327,8 @@ fn evaluate(
 ) -> Result<Vec<SummaryRow>> {
     crate::io::ensure_dir(dir)?;
     let densities = match cfg {
-        Base::Grid(_) => crate::protocol::Density::list(&p.p_enters, None),
-        Base::Line(_) => crate::protocol::Density::list(&p.p_enters, Some(&p.p_exits)),
+        Base::Grid(_) => crate::domain::Density::list(&p.p_enters, None),
+        Base::Line(_) => crate::domain::Density::list(&p.p_enters, Some(&p.p_exits)),
     };
     let rows = match cfg {
         Base::Grid(c) => {

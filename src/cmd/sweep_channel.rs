@@ -25,15 +25,16 @@
 //! them too (one draw per transmission), so every cell of the sweep meets the same roads.
 
 use super::args;
-use super::eval::load_grid_policy;
 use crate::batch::axes::check_delay;
 use crate::batch::Staging;
+use crate::domain::Density;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::metrics::pool::pool;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::pipeline::Rules;
-use crate::protocol::{pair_of, run_one, Density, RunKey};
+use crate::policy::load_grid_policy;
+use crate::protocol::{pair_of, run_one, RunKey};
 use itertools::iproduct;
 use rayon::prelude::*;
 use serde::Serialize;

@@ -1,18 +1,20 @@
 //! The semantic grid as a [`World`]: pedestrians, cameras and the channel, seen through
 //! frames (see [`super::env`] for the step order).
 
-use super::config::GridConfig;
+use super::config::{GridConfig, GridRoadConfig};
 use super::env::GridEnv;
 use crate::agent::city::CityStates;
 use crate::agent::standard::StandardCityConfig;
 use crate::channel::Channel;
+use crate::domain::Density;
 use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::Result;
 use crate::frame::{self, Detection};
 use crate::frames::Frames;
 use crate::metrics::severity::Body;
+use crate::objects::{Scene, SceneCamera};
 use crate::pipeline::{Advance, CityChoice, Ending, Rules, Sight, Transmission, World};
-use crate::protocol::{uniform, Density, Learnable, Resettable, RunSeeds};
+use crate::protocol::{uniform, Learnable, Resettable, RunSeeds};
 use crate::seed::derive;
 use crate::world::WorldKind;
 use rand_pcg::Pcg64Mcg;
@@ -174,11 +176,45 @@ impl Learnable for GridConfig {
         }
     }
 
-    fn scene(&self) -> Option<crate::objects::Scene> {
-        Some(crate::objects::grid_scene(&self.road))
+    fn scene(&self) -> Option<Scene> {
+        Some(scene(&self.road))
     }
 
     fn standard(&self) -> Option<&StandardCityConfig> {
         Some(&self.standard)
+    }
+}
+/// The grid's scene: its straight road in `[s, d]`, its cameras' spans, its crosswalks across
+/// the carriageway.
+fn scene(r: &GridRoadConfig) -> Scene {
+    let half = r.road_width / 2.0;
+    let (a, b) = (
+        r.cameras.first().map_or(0.0, |c| c[0]),
+        r.cameras.last().map_or(0.0, |c| c[1]),
+    );
+    Scene {
+        world: "grid".into(),
+        path: vec![[0.0, 0.0], [r.length, 0.0]],
+        cameras: r
+            .cameras
+            .iter()
+            .enumerate()
+            .map(|(k, &span)| SceneCamera {
+                id: format!("camera{k}"),
+                x: None,
+                y: None,
+                range: None,
+                span: Some(span),
+            })
+            .collect(),
+        coverage: vec![[a, b]],
+        crossings: r
+            .crosswalks
+            .iter()
+            .map(|&s| vec![[s, -half], [s, half]])
+            .collect(),
+        road_width: r.road_width,
+        ev_length: r.ev_length,
+        ev_width: r.ev_width,
     }
 }

@@ -4,8 +4,8 @@
 pub mod pool;
 pub mod severity;
 
-use crate::pipeline::{StepRecord, Totals};
-use crate::protocol::Density;
+use crate::domain::Density;
+use crate::record::{min_option, StepRecord, Totals};
 use serde::Serialize;
 
 /// The policies an evaluation can run.
@@ -493,15 +493,6 @@ impl Aggregate {
             (Some(n), Some(km)) if km > 0.0 => Some(n as f64 / km),
             _ => None,
         }
-    }
-}
-
-/// The smaller of two optional values (a missing one does not count).
-pub fn min_option<T: PartialOrd + Copy>(a: Option<T>, b: Option<T>) -> Option<T> {
-    match (a, b) {
-        (Some(x), Some(y)) => Some(if y < x { y } else { x }),
-        (x, None) => x,
-        (None, y) => y,
     }
 }
 
