@@ -24,6 +24,7 @@ pub mod protocol;
 pub mod receiver;
 pub mod record;
 pub mod request;
+pub mod rewards;
 pub mod road;
 pub mod seed;
 pub mod sumo;

@@ -19,6 +19,7 @@ use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame};
 use crate::message::MessageConfig;
 use crate::metrics::severity::{self, Body};
 use crate::record::{min_option, ObjectRow};
+use crate::rewards::Rewards;
 // The step's record and the run's totals live below the pipeline (`record`), where `metrics`
 // reads them; they are the pipeline's output, so they are named from here too.
 pub use crate::record::{Extended, Judgement, StepRecord, Totals};
@@ -28,8 +29,6 @@ pub use crate::record::{Extended, Judgement, StepRecord, Totals};
 pub struct Rules {
     /// Distance per step of idle, slow, fast (cells or metres).
     pub speeds: [f64; 3],
-    /// Progress reward of idle, slow, fast.
-    pub progress: [f64; 3],
     /// Table 1's `near` threshold.
     pub near: f64,
     /// Table 1's `far` threshold.
@@ -38,16 +37,8 @@ pub struct Rules {
     pub d_min: f64,
     /// A standing EV is never judged to violate D_min.
     pub standing_is_safe: bool,
-    /// Vehicle reward of a true violation.
-    pub vehicle_collision: f64,
-    /// City reward of a true violation.
-    pub city_collision: f64,
-    /// City reward of a step without transmission.
-    pub no_transmission: f64,
-    /// City reward per object sent.
-    pub per_object: f64,
-    /// Weight of the vehicle's progress in the city's reward (0: Table 3 only).
-    pub progress_weight: f64,
+    /// The rewards of a step (vehicle and city).
+    pub rewards: Rewards,
     /// The city may send while the EV is outside its range.
     pub may_send_outside_range: bool,
     /// Free-space reports are on.
@@ -76,29 +67,6 @@ impl Rules {
             return true; // with nobody to report it may still report free space
         }
         nearest_seen.is_some() && (zone == Zone::In || self.may_send_outside_range)
-    }
-
-    /// The vehicle's and the city's reward for a step (Tables 4 and 5, team return); `reports`
-    /// counts every report sent, free-space ones included.
-    #[inline]
-    pub fn rewards(&self, action: VehicleAction, true_violation: bool, reports: u32) -> (f64, f64) {
-        let progress = self.progress[action.index()];
-        let r_vehicle = progress
-            + if true_violation {
-                self.vehicle_collision
-            } else {
-                0.0
-            };
-        let r_city = if true_violation {
-            self.city_collision
-        } else {
-            0.0
-        } + if reports == 0 {
-            self.no_transmission
-        } else {
-            self.per_object * reports as f64
-        } + self.progress_weight * progress;
-        (r_vehicle, r_city)
     }
 
     /// Judges a move of `speed` metres from frames (step order item 4): against the known
@@ -501,7 +469,8 @@ impl Episode {
         let moved = world.advance(action, rules)?;
         // 7. rewards, record
         let reports = sent.tx + sent.free.unwrap_or(0); // a free-space report is a report too
-        let (r_vehicle, r_city) = rules.rewards(action, moved.judgement.true_violation, reports);
+        let (r_vehicle, r_city) =
+            (rules.rewards).of_step(action, moved.judgement.true_violation, reports);
         let record = StepRecord {
             step: self.step,
             time: moved.time,

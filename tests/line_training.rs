@@ -141,7 +141,7 @@ fn learned_pair_matches_the_paper_for_seeds_1_to_5() {
 #[test]
 fn table3_only_city_never_sends() {
     let mut cfg = LineConfig::default();
-    cfg.city.objective = goalcom::road::config::CityObjective::Table3;
+    cfg.city.objective = goalcom::rewards::CityObjective::Table3;
     cfg.training.runs = 300;
     let t = train(&cfg, 1).unwrap();
     let greedy = t.city.greedy_table().0;

@@ -25,7 +25,7 @@
 use crate::agent::learning::LearningConfig;
 use crate::checks::{self, bad, positive};
 use crate::error::{check_probability, Error, Result};
-use crate::road::config::CityObjective;
+use crate::rewards::{CityObjective, CityRewards, Grid, VehicleRewards};
 use serde::{Deserialize, Serialize};
 
 /// Everything that defines a semantic-grid experiment.
@@ -149,7 +149,7 @@ pub struct GridVehicleConfig {
     /// S2 is near < min D ≤ this; S3 beyond (default 8 = D_min + fast).
     pub far: f64,
     /// Table 4 rewards.
-    pub rewards: GridVehicleRewards,
+    pub rewards: VehicleRewards<Grid>,
 }
 
 impl Default for GridVehicleConfig {
@@ -159,32 +159,7 @@ impl Default for GridVehicleConfig {
             fast_speed: 5.0,
             near: 4.0,
             far: 8.0,
-            rewards: GridVehicleRewards::default(),
-        }
-    }
-}
-
-/// Vehicle reward terms (paper Table 4).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct GridVehicleRewards {
-    /// A step with a pedestrian ahead closer than D_min (default −200).
-    pub collision: f64,
-    /// Choosing idle (default −2).
-    pub idle: f64,
-    /// Choosing slow (default +5).
-    pub slow: f64,
-    /// Choosing fast (default +15).
-    pub fast: f64,
-}
-
-impl Default for GridVehicleRewards {
-    fn default() -> Self {
-        GridVehicleRewards {
-            collision: -200.0,
-            idle: -2.0,
-            slow: 5.0,
-            fast: 15.0,
+            rewards: VehicleRewards::default(),
         }
     }
 }
@@ -203,7 +178,7 @@ pub struct GridCityConfig {
     /// anyway), ≤ 4, ≤ 8 or > 8.
     pub buckets: Vec<f64>,
     /// Table 5 rewards and the team weight.
-    pub rewards: GridCityRewards,
+    pub rewards: CityRewards<Grid>,
     /// Free-space reports (default false): when the city decides to send but sees no
     /// pedestrian ahead of the EV, it reports "road clear until" the end of its coverage, and
     /// the city also decides in range when it sees nobody (state `in:none`).
@@ -240,35 +215,9 @@ impl Default for GridCityConfig {
             objective: CityObjective::Team,
             may_send_outside_range: true,
             buckets: vec![2.0, 4.0, 8.0],
-            rewards: GridCityRewards::default(),
+            rewards: CityRewards::default(),
             free_space_reports: false,
             delivery: Delivery::Unicast,
-        }
-    }
-}
-
-/// City reward terms (paper Table 5) and the team weight.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct GridCityRewards {
-    /// A step with a pedestrian ahead closer than D_min (default −50).
-    pub collision: f64,
-    /// A step in which nothing is sent (default +1).
-    pub no_transmission: f64,
-    /// Per pedestrian sent (default −2).
-    pub per_object: f64,
-    /// Weight of the vehicle's idle/slow/fast reward in the team return (default 1.0; only
-    /// with objective "team").
-    pub vehicle_progress_weight: f64,
-}
-
-impl Default for GridCityRewards {
-    fn default() -> Self {
-        GridCityRewards {
-            collision: -50.0,
-            no_transmission: 1.0,
-            per_object: -2.0,
-            vehicle_progress_weight: 1.0,
         }
     }
 }
@@ -400,25 +349,6 @@ impl GridConfig {
             t.runs,
             &[("config key training.p_enter", "training.p_enter", t.p_enter)],
         )
-    }
-}
-
-impl GridVehicleRewards {
-    /// `[collision, idle, slow, fast]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [self.collision, self.idle, self.slow, self.fast]
-    }
-}
-
-impl GridCityRewards {
-    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [
-            self.collision,
-            self.no_transmission,
-            self.per_object,
-            self.vehicle_progress_weight,
-        ]
     }
 }
 

@@ -15,6 +15,7 @@ use crate::metrics::severity::Body;
 use crate::objects::{Scene, SceneCamera};
 use crate::pipeline::{Advance, CityChoice, Ending, Rules, Sight, Transmission, World};
 use crate::protocol::{uniform, Learnable, Resettable, RunSeeds};
+use crate::rewards::Rewards;
 use crate::seed::derive;
 use crate::world::WorldKind;
 use rand_pcg::Pcg64Mcg;
@@ -26,22 +27,13 @@ pub const CHANNEL_STREAM: u64 = 0xC4A7;
 impl From<&GridConfig> for Rules {
     fn from(cfg: &GridConfig) -> Self {
         let v = &cfg.vehicle;
-        let c = &cfg.city.rewards;
         Rules {
             speeds: [0.0, v.slow_speed, v.fast_speed],
-            progress: [v.rewards.idle, v.rewards.slow, v.rewards.fast],
             near: v.near,
             far: v.far,
             d_min: cfg.road.d_min,
             standing_is_safe: cfg.road.standing_is_safe,
-            vehicle_collision: v.rewards.collision,
-            city_collision: c.collision,
-            no_transmission: c.no_transmission,
-            per_object: c.per_object,
-            progress_weight: cfg
-                .city
-                .objective
-                .progress_weight(c.vehicle_progress_weight),
+            rewards: Rewards::new(&v.rewards, &cfg.city.rewards, cfg.city.objective),
             may_send_outside_range: cfg.city.may_send_outside_range,
             free_space: cfg.city.free_space_reports,
             message: cfg.message.clone(),

@@ -5,6 +5,7 @@ use super::chain::Initial;
 use crate::agent::learning::LearningConfig;
 use crate::checks::{self, bad};
 use crate::error::{Error, Result};
+use crate::rewards::{CityObjective, CityRewards, Line, VehicleRewards};
 use serde::{Deserialize, Serialize};
 
 /// Everything that defines a cell-road experiment.
@@ -77,7 +78,7 @@ pub struct VehicleConfig {
     /// S2 is near < min(D_EV) ≤ this; S3 is beyond it (default 5).
     pub far: u32,
     /// Table 2 rewards.
-    pub rewards: VehicleRewards,
+    pub rewards: VehicleRewards<Line>,
 }
 
 impl Default for VehicleConfig {
@@ -88,54 +89,6 @@ impl Default for VehicleConfig {
             near: 1,
             far: 5,
             rewards: VehicleRewards::default(),
-        }
-    }
-}
-
-/// Vehicle reward terms (paper Table 2); each is a column of the traces.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct VehicleRewards {
-    /// A step that ends with a pedestrian ahead closer than D_min (default −50).
-    pub collision: f64,
-    /// Choosing idle (default −2).
-    pub idle: f64,
-    /// Choosing slow (default +5).
-    pub slow: f64,
-    /// Choosing fast (default +15).
-    pub fast: f64,
-}
-
-impl Default for VehicleRewards {
-    fn default() -> Self {
-        VehicleRewards {
-            collision: -50.0,
-            idle: -2.0,
-            slow: 5.0,
-            fast: 15.0,
-        }
-    }
-}
-
-/// What the city optimises.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CityObjective {
-    /// Eq. (1) as a joint objective: Table 3 terms plus the vehicle's progress terms
-    /// (idle/slow/fast) times `vehicle_progress_weight`.
-    Team,
-    /// Table 3 alone (the city never has a reason to send: see docs/model.md, "Learning
-    /// choices").
-    Table3,
-}
-
-impl CityObjective {
-    /// The weight of the vehicle's progress in the city's reward: `weight` for the team
-    /// objective, 0 for Table 3 alone.
-    pub fn progress_weight(self, weight: f64) -> f64 {
-        match self {
-            CityObjective::Team => weight,
-            CityObjective::Table3 => 0.0,
         }
     }
 }
@@ -153,7 +106,7 @@ pub struct CityConfig {
     /// the nearest pedestrian ahead is "none", ≤ 1, ≤ 2, ≤ 5 or > 5.
     pub buckets: Vec<u32>,
     /// Table 3 rewards and the team weight.
-    pub rewards: CityRewards,
+    pub rewards: CityRewards<Line>,
 }
 
 impl Default for CityConfig {
@@ -163,33 +116,6 @@ impl Default for CityConfig {
             may_send_outside_range: true,
             buckets: vec![1, 2, 5],
             rewards: CityRewards::default(),
-        }
-    }
-}
-
-/// City reward terms (paper Table 3) and the weight of the vehicle's progress in the team
-/// return; each is a column of the traces.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct CityRewards {
-    /// A step that ends with a pedestrian ahead closer than D_min (default −20).
-    pub collision: f64,
-    /// A step in which nothing is sent (default +1).
-    pub no_transmission: f64,
-    /// Per pedestrian sent (default −2).
-    pub per_object: f64,
-    /// Weight of the vehicle's idle/slow/fast reward in the team return (default 1.0; used
-    /// only with objective "team").
-    pub vehicle_progress_weight: f64,
-}
-
-impl Default for CityRewards {
-    fn default() -> Self {
-        CityRewards {
-            collision: -20.0,
-            no_transmission: 1.0,
-            per_object: -2.0,
-            vehicle_progress_weight: 1.0,
         }
     }
 }
@@ -296,25 +222,6 @@ impl LineConfig {
 /// Collapses a multi-line parser message to one line.
 pub(crate) fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
-}
-
-impl VehicleRewards {
-    /// `[collision, idle, slow, fast]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [self.collision, self.idle, self.slow, self.fast]
-    }
-}
-
-impl CityRewards {
-    /// `[collision, no_transmission, per_object, vehicle_progress_weight]`, for the checks.
-    pub fn values(&self) -> [f64; 4] {
-        [
-            self.collision,
-            self.no_transmission,
-            self.per_object,
-            self.vehicle_progress_weight,
-        ]
-    }
 }
 
 #[cfg(test)]

@@ -14,6 +14,7 @@ use crate::frame::Detection;
 use crate::metrics::severity::Body;
 use crate::pipeline::{Advance, CityChoice, Ending, Judgement, Rules, Sight, Transmission, World};
 use crate::protocol::{uniform, Learnable, Resettable, RunSeeds};
+use crate::rewards::Rewards;
 use crate::seed::derive;
 use crate::world::WorldKind;
 use rand_pcg::Pcg64Mcg;
@@ -21,22 +22,13 @@ use rand_pcg::Pcg64Mcg;
 impl From<&LineConfig> for Rules {
     fn from(cfg: &LineConfig) -> Self {
         let v = &cfg.vehicle;
-        let c = &cfg.city.rewards;
         Rules {
             speeds: [0.0, v.slow_speed as f64, v.fast_speed as f64],
-            progress: [v.rewards.idle, v.rewards.slow, v.rewards.fast],
             near: v.near as f64,
             far: v.far as f64,
             d_min: cfg.road.d_min as f64,
             standing_is_safe: false, // the road judges every move itself (`LineEnv::step`)
-            vehicle_collision: v.rewards.collision,
-            city_collision: c.collision,
-            no_transmission: c.no_transmission,
-            per_object: c.per_object,
-            progress_weight: cfg
-                .city
-                .objective
-                .progress_weight(c.vehicle_progress_weight),
+            rewards: Rewards::new(&v.rewards, &cfg.city.rewards, cfg.city.objective),
             may_send_outside_range: cfg.city.may_send_outside_range,
             free_space: false,
             message: cfg.message.clone(),
