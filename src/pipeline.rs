@@ -14,7 +14,7 @@ use crate::agent::city::CityStates;
 use crate::agent::learning::Policy;
 use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame};
 use crate::message::MessageConfig;
 use crate::metrics::severity::{self, Body};
@@ -349,8 +349,12 @@ impl CityPolicy for PeriodicCity {
     }
 }
 
-/// A transition waiting for its successor state before it is learned.
-type Pending = Option<(usize, usize, f64)>;
+/// A transition (state, action, reward) waiting for its successor state before it is learned.
+type Pending<S, A> = Option<(S, A, f64)>;
+/// The city's: its table state and action.
+type CityPending = Pending<usize, CityAction>;
+/// The vehicle's: its Table 1 state and action.
+type VehiclePending = Pending<VehicleState, VehicleAction>;
 
 /// The city's part of a step.
 struct CityStep {
@@ -367,7 +371,7 @@ fn city_step<W, C>(
     rules: &Rules,
     city: &mut C,
     sight: &Sight,
-    pending: &mut Pending,
+    pending: &mut CityPending,
 ) -> Result<CityStep>
 where
     W: World,
@@ -375,12 +379,7 @@ where
 {
     let state = rules.city_states.index(sight.zone, sight.nearest);
     if let Some((s, a, r)) = pending.take() {
-        city.learn(
-            s,
-            CityAction::from_index(a).unwrap_or(CityAction::None),
-            r,
-            Some(state),
-        );
+        city.learn(s, a, r, Some(state));
     }
     let acts = rules.city_acts(sight.zone, sight.nearest);
     let choice = city.decide(&CityInput {
@@ -398,24 +397,38 @@ where
     })
 }
 
+/// Step order item 3: the vehicle policy's action in `state`; an index that is no
+/// [`VehicleAction`] is an error (a table or learner of another shape), never a silent idle.
+#[inline(always)]
+fn vehicle_action<V: Policy + ?Sized>(
+    vehicle: &mut V,
+    state: VehicleState,
+) -> Result<VehicleAction> {
+    let a = vehicle.act(state.index());
+    VehicleAction::from_index(a).ok_or_else(|| {
+        Error::input(
+            "vehicle policy",
+            format!(
+                "chose action {a} in state {state}: not an action ({})",
+                VehicleAction::names().join(", ")
+            ),
+        )
+    })
+}
+
 /// Learns the last transitions of a run that arrived (terminal: no successor).
 fn learn_terminal<C, V>(
     city: &mut C,
     vehicle: &mut V,
-    done: (usize, usize, f64),
-    city_done: Pending,
+    done: (VehicleState, VehicleAction, f64),
+    city_done: CityPending,
 ) where
     C: CityPolicy + ?Sized,
     V: Policy + ?Sized,
 {
-    vehicle.learn(done.0, done.1, done.2, None);
+    vehicle.learn(done.0.index(), done.1.index(), done.2, None);
     if let Some((s, a, r)) = city_done {
-        city.learn(
-            s,
-            CityAction::from_index(a).unwrap_or(CityAction::None),
-            r,
-            None,
-        );
+        city.learn(s, a, r, None);
     }
 }
 
@@ -427,11 +440,11 @@ fn learn_terminal<C, V>(
 #[derive(Debug, Default)]
 pub struct Episode {
     totals: Totals,
-    pending_city: Pending,
-    pending_vehicle: Pending,
+    pending_city: CityPending,
+    pending_vehicle: VehiclePending,
     step: u32,
     /// The last step's transitions, learned by [`Episode::conclude`].
-    last: Option<((usize, usize, f64), Pending)>,
+    last: Option<((VehicleState, VehicleAction, f64), CityPending)>,
 }
 
 impl Episode {
@@ -461,10 +474,9 @@ impl Episode {
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
         if let Some((s, a, r)) = self.pending_vehicle.take() {
-            vehicle.learn(s, a, r, Some(state.index()));
+            vehicle.learn(s.index(), a.index(), r, Some(state.index()));
         }
-        let action =
-            VehicleAction::from_index(vehicle.act(state.index())).unwrap_or(VehicleAction::Idle);
+        let action = vehicle_action(vehicle, state)?;
         // 4–6. judge, move
         let moved = world.advance(action, rules)?;
         // 7. rewards, record
@@ -495,8 +507,8 @@ impl Episode {
         };
         self.totals.add(&record);
         self.step += 1;
-        let done = (state.index(), action.index(), r_vehicle);
-        let city_done = acts.then_some((city_state, city_action.index(), r_city));
+        let done = (state, action, r_vehicle);
+        let city_done = acts.then_some((city_state, city_action, r_city));
         self.last = Some((done, city_done));
         Ok((record, moved.ending))
     }
@@ -564,4 +576,46 @@ where
         }
     }
     Ok(episode.finish(city, vehicle))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::learning::TablePolicy;
+    use crate::domain::Density;
+    use crate::protocol::{Learnable, Resettable, RunSeeds};
+    use crate::road::config::LineConfig;
+
+    /// A run on the cell road with `vehicle` as the vehicle and a silent city.
+    fn run(vehicle: &mut TablePolicy) -> Result<Totals> {
+        let cfg = LineConfig::default();
+        let rules = cfg.rules();
+        let mut world = cfg.world(false);
+        let density = Density {
+            p_enter: 0.05,
+            p_exit: Some(0.5),
+        };
+        world.reset(
+            density,
+            RunSeeds {
+                world: 1,
+                channel: 2,
+            },
+        )?;
+        let mut city = TablePolicy(vec![CityAction::None.index(); rules.city_states.len()]);
+        run_episode(&mut world, &rules, &mut city, vehicle, |_, _| {})
+    }
+
+    #[test]
+    fn an_action_that_is_none_is_an_error_not_idle() {
+        let fast = VehicleAction::Fast.index();
+        assert!(run(&mut TablePolicy(vec![fast; VehicleState::COUNT])).is_ok());
+        let mut bad = TablePolicy(vec![VehicleAction::COUNT; VehicleState::COUNT]);
+        let e = run(&mut bad).unwrap_err().to_string();
+        assert!(
+            e.starts_with("vehicle policy: chose action 3 in state ")
+                && e.contains("idle, slow, fast"),
+            "{e}"
+        );
+    }
 }
