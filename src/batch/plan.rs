@@ -44,16 +44,15 @@ use crate::seed::Seeds;
 use crate::world::WorldKind;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::hash::Hasher;
 use std::path::Path;
 
-/// FNV-1a, 64 bits: a stable hash (same bytes, same value on every machine and version).
+/// FNV-1a, 64 bits (the `fnv` crate's `FnvHasher`): a stable hash (same bytes, same value on
+/// every machine and version).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+    let mut h = fnv::FnvHasher::default();
+    h.write(bytes);
+    h.finish()
 }
 
 /// A plan as written (the TOML file, or the flags of `goalcom batch`).
@@ -316,6 +315,13 @@ mod tests {
         assert_eq!(fnv1a64(b""), 0xcbf29ce484222325);
         assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
         assert_eq!(fnv1a64(b"foobar"), 0x85944171f73967e8);
+        // FNV-1a's own test vector (draft-eastlake-fnv), and a run key's hash as the
+        // hand-written loop before the crate computed it: ids and keys must not change.
+        assert_eq!(fnv1a64(b"chongo was here!\n"), 0x46810940eff5f915);
+        assert_eq!(
+            fnv1a64(b"world=line;policy=optimal;seed=1"),
+            0x88c7d24b42b52d0e
+        );
     }
 
     fn line_spec(policies: &[&str]) -> PlanSpec {
