@@ -14,19 +14,21 @@ use crate::agent::city::CityStates;
 use crate::agent::learning::Policy;
 use crate::agent::standard::{CpmCity, PeriodicCity};
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame};
 use crate::message::MessageConfig;
-use crate::metrics::min_option;
 use crate::metrics::severity::{self, Body};
+use crate::record::{min_option, ObjectRow};
+use crate::rewards::Rewards;
+// The step's record and the run's totals live below the pipeline (`record`), where `metrics`
+// reads them; they are the pipeline's output, so they are named from here too.
+pub use crate::record::{Extended, Judgement, StepRecord, Totals};
 
 /// Everything the pipeline needs from a world's config, resolved once.
 #[derive(Clone, Debug)]
 pub struct Rules {
     /// Distance per step of idle, slow, fast (cells or metres).
     pub speeds: [f64; 3],
-    /// Progress reward of idle, slow, fast.
-    pub progress: [f64; 3],
     /// Table 1's `near` threshold.
     pub near: f64,
     /// Table 1's `far` threshold.
@@ -35,16 +37,8 @@ pub struct Rules {
     pub d_min: f64,
     /// A standing EV is never judged to violate D_min.
     pub standing_is_safe: bool,
-    /// Vehicle reward of a true violation.
-    pub vehicle_collision: f64,
-    /// City reward of a true violation.
-    pub city_collision: f64,
-    /// City reward of a step without transmission.
-    pub no_transmission: f64,
-    /// City reward per object sent.
-    pub per_object: f64,
-    /// Weight of the vehicle's progress in the city's reward (0: Table 3 only).
-    pub progress_weight: f64,
+    /// The rewards of a step (vehicle and city).
+    pub rewards: Rewards,
     /// The city may send while the EV is outside its range.
     pub may_send_outside_range: bool,
     /// Free-space reports are on.
@@ -73,29 +67,6 @@ impl Rules {
             return true; // with nobody to report it may still report free space
         }
         nearest_seen.is_some() && (zone == Zone::In || self.may_send_outside_range)
-    }
-
-    /// The vehicle's and the city's reward for a step (Tables 4 and 5, team return); `reports`
-    /// counts every report sent, free-space ones included.
-    #[inline]
-    pub fn rewards(&self, action: VehicleAction, true_violation: bool, reports: u32) -> (f64, f64) {
-        let progress = self.progress[action.index()];
-        let r_vehicle = progress
-            + if true_violation {
-                self.vehicle_collision
-            } else {
-                0.0
-            };
-        let r_city = if true_violation {
-            self.city_collision
-        } else {
-            0.0
-        } + if reports == 0 {
-            self.no_transmission
-        } else {
-            self.per_object * reports as f64
-        } + self.progress_weight * progress;
-        (r_vehicle, r_city)
     }
 
     /// Judges a move of `speed` metres from frames (step order item 4): against the known
@@ -197,34 +168,6 @@ impl Rules {
     ) -> u32 {
         (self.free_space && frame::add_free_space(seen, action, clear_until, message)) as u32
     }
-}
-
-/// How a step is judged.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Judgement {
-    /// Smallest judged distance to a known pedestrian ahead.
-    pub min_observed: Option<f64>,
-    /// Smallest judged distance to any pedestrian ahead (when measured).
-    pub min_true: Option<f64>,
-    /// A known pedestrian ahead was judged closer than D_min.
-    pub observed_violation: bool,
-    /// Any pedestrian ahead was judged closer than D_min.
-    pub true_violation: bool,
-    /// An observed violation that no speed would have avoided (frame worlds; None on the cell
-    /// road, which does not judge it).
-    pub unavoidable: Option<bool>,
-    /// Frame worlds: the smallest distance between the EV's body and any person during the
-    /// move (both at constant velocity; [`crate::metrics::severity::closest_approach`]).
-    pub min_body_distance: Option<f64>,
-    /// Frame worlds: `min_body_distance` fell below the close-pass threshold.
-    pub close_pass: bool,
-    /// Frame worlds: the smallest time-to-collision with any person at the step's start (s).
-    pub min_ttc: Option<f64>,
-    /// Frame worlds: conflicts (encounters with TTC below the threshold) that began this step.
-    pub conflicts: u32,
-    /// Frame worlds: the age of information of the hazards when the vehicle acted
-    /// ([`crate::receiver`]).
-    pub aoi: Option<crate::receiver::AoiStep>,
 }
 
 /// What the city sees at the start of a step.
@@ -337,7 +280,7 @@ pub trait World {
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance>;
     /// Appends the step's rows of the objects log ([`crate::objects`]); call it after the
     /// step's move (the frames still hold the step). A world without frames logs nothing.
-    fn log_objects(&self, _record: &StepRecord, _out: &mut Vec<crate::objects::ObjectRow>) {}
+    fn log_objects(&self, _record: &StepRecord, _out: &mut Vec<ObjectRow>) {}
 }
 
 /// What a city decides a step on.
@@ -406,162 +349,12 @@ impl CityPolicy for PeriodicCity {
     }
 }
 
-/// One step, as every world records it (the trace's source).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StepRecord {
-    /// Step index, from 0.
-    pub step: u32,
-    /// Trace time (s).
-    pub time: f64,
-    /// The EV's position when it decided.
-    pub position: f64,
-    /// Distance moved this step.
-    pub speed: f64,
-    /// Vehicle state.
-    pub state: VehicleState,
-    /// Vehicle action.
-    pub action: VehicleAction,
-    /// City state index.
-    pub city_state: usize,
-    /// City action.
-    pub city_action: CityAction,
-    /// The EV was in the city's range.
-    pub in_city_range: bool,
-    /// Pedestrians the city sent.
-    pub tx_objects: u32,
-    /// Objects full transmission would have sent (everything the city's sensors see).
-    pub full_objects: u32,
-    /// Bytes of the city's message.
-    pub tx_bytes: u32,
-    /// Bytes of full transmission's message.
-    pub full_bytes: u32,
-    /// Free-space reports sent (None where the world has none).
-    pub free_space: Option<u32>,
-    /// Objects delivered to the EV (None: no channel).
-    pub rx_objects: Option<u32>,
-    /// Objects found lost (None: no channel).
-    pub lost_objects: Option<u32>,
-    /// Pedestrians the city's sensors see (None on the cell road).
-    pub pedestrians_in_range: Option<u32>,
-    /// How the move was judged.
-    pub judgement: Judgement,
-    /// Vehicle reward.
-    pub reward_vehicle: f64,
-    /// City reward.
-    pub reward_city: f64,
-}
-
-/// Totals of one run, folded from its step records.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Totals {
-    /// Steps taken.
-    pub steps: u32,
-    /// The EV arrived.
-    pub arrived: bool,
-    /// The run hit the step cap.
-    pub truncated: bool,
-    /// Sum of vehicle rewards.
-    pub return_vehicle: f64,
-    /// Sum of city rewards.
-    pub return_city: f64,
-    /// Pedestrians sent.
-    pub tx_objects: u64,
-    /// Objects full transmission would have sent (everything the city's sensors saw).
-    pub full_objects: u64,
-    /// Bytes sent.
-    pub tx_bytes: u64,
-    /// Bytes full transmission would have sent.
-    pub full_bytes: u64,
-    /// Smallest judged distance to a known pedestrian.
-    pub min_observed_distance: Option<f64>,
-    /// Smallest judged distance to any pedestrian.
-    pub min_true_distance: Option<f64>,
-    /// Steps with an observed violation.
-    pub observed_violations: u32,
-    /// Steps with a true violation.
-    pub true_violations: u32,
-    /// Frame worlds only: in-range and unavoidable counts, channel and free-space totals.
-    pub extended: Option<Extended>,
-}
-
-/// The totals only frame worlds (grid, SUMO) have.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Extended {
-    /// Steps with an observed violation while the EV was in the city's range.
-    pub observed_violations_in_range: u32,
-    /// Steps with a true violation while the EV was in the city's range.
-    pub true_violations_in_range: u32,
-    /// Observed violations no speed would have avoided.
-    pub unavoidable_violations: u32,
-    /// Objects delivered to the EV.
-    pub rx_objects: u64,
-    /// Objects sent that never reached the EV.
-    pub lost_objects: u64,
-    /// Free-space reports sent.
-    pub free_space_reports: u64,
-    /// Metres driven.
-    pub distance_m: f64,
-    /// Steps with a close pass (body-to-person distance below the threshold).
-    pub close_passes: u32,
-    /// Conflicts: encounters whose TTC fell below the threshold.
-    pub conflicts: u32,
-    /// The smallest TTC of the run (s).
-    pub min_ttc: Option<f64>,
-    /// The smallest body-to-person distance of the run (m).
-    pub min_body_distance: Option<f64>,
-    /// Age of information ([`crate::receiver`]): the sum of the known hazard samples' ages
-    /// (s), their number, the unknown samples, the sum of the encounters' peaks (s) and the
-    /// encounters.
-    pub aoi: crate::receiver::AoiStep,
-}
-
-impl Totals {
-    /// Adds one step.
-    #[inline(always)]
-    pub fn add(&mut self, r: &StepRecord) {
-        let j = &r.judgement;
-        self.steps += 1;
-        self.return_vehicle += r.reward_vehicle;
-        self.return_city += r.reward_city;
-        self.tx_objects += r.tx_objects as u64;
-        self.tx_bytes += r.tx_bytes as u64;
-        self.full_bytes += r.full_bytes as u64;
-        self.full_objects += r.full_objects as u64;
-        self.observed_violations += j.observed_violation as u32;
-        self.true_violations += j.true_violation as u32;
-        self.min_observed_distance = min_option(self.min_observed_distance, j.min_observed);
-        self.min_true_distance = min_option(self.min_true_distance, j.min_true);
-        if let Some(unavoidable) = j.unavoidable {
-            let e = self.extended.get_or_insert_with(Extended::default);
-            e.observed_violations_in_range += (j.observed_violation && r.in_city_range) as u32;
-            e.true_violations_in_range += (j.true_violation && r.in_city_range) as u32;
-            e.unavoidable_violations += unavoidable as u32;
-            e.rx_objects += r.rx_objects.unwrap_or(0) as u64;
-            e.lost_objects += r.lost_objects.unwrap_or(0) as u64;
-            e.free_space_reports += r.free_space.unwrap_or(0) as u64;
-            e.distance_m += r.speed;
-            e.close_passes += j.close_pass as u32;
-            e.conflicts += j.conflicts;
-            e.min_ttc = min_option(e.min_ttc, j.min_ttc);
-            e.min_body_distance = min_option(e.min_body_distance, j.min_body_distance);
-            if let Some(a) = j.aoi {
-                e.aoi.add(&a);
-            }
-        }
-    }
-
-    /// Totals of a whole trace.
-    pub fn of(trace: &[StepRecord]) -> Totals {
-        let mut t = Totals::default();
-        for r in trace {
-            t.add(r);
-        }
-        t
-    }
-}
-
-/// A transition waiting for its successor state before it is learned.
-type Pending = Option<(usize, usize, f64)>;
+/// A transition (state, action, reward) waiting for its successor state before it is learned.
+type Pending<S, A> = Option<(S, A, f64)>;
+/// The city's: its table state and action.
+type CityPending = Pending<usize, CityAction>;
+/// The vehicle's: its Table 1 state and action.
+type VehiclePending = Pending<VehicleState, VehicleAction>;
 
 /// The city's part of a step.
 struct CityStep {
@@ -578,7 +371,7 @@ fn city_step<W, C>(
     rules: &Rules,
     city: &mut C,
     sight: &Sight,
-    pending: &mut Pending,
+    pending: &mut CityPending,
 ) -> Result<CityStep>
 where
     W: World,
@@ -586,12 +379,7 @@ where
 {
     let state = rules.city_states.index(sight.zone, sight.nearest);
     if let Some((s, a, r)) = pending.take() {
-        city.learn(
-            s,
-            CityAction::from_index(a).unwrap_or(CityAction::None),
-            r,
-            Some(state),
-        );
+        city.learn(s, a, r, Some(state));
     }
     let acts = rules.city_acts(sight.zone, sight.nearest);
     let choice = city.decide(&CityInput {
@@ -609,24 +397,38 @@ where
     })
 }
 
+/// Step order item 3: the vehicle policy's action in `state`; an index that is no
+/// [`VehicleAction`] is an error (a table or learner of another shape), never a silent idle.
+#[inline(always)]
+fn vehicle_action<V: Policy + ?Sized>(
+    vehicle: &mut V,
+    state: VehicleState,
+) -> Result<VehicleAction> {
+    let a = vehicle.act(state.index());
+    VehicleAction::from_index(a).ok_or_else(|| {
+        Error::input(
+            "vehicle policy",
+            format!(
+                "chose action {a} in state {state}: not an action ({})",
+                VehicleAction::names().join(", ")
+            ),
+        )
+    })
+}
+
 /// Learns the last transitions of a run that arrived (terminal: no successor).
 fn learn_terminal<C, V>(
     city: &mut C,
     vehicle: &mut V,
-    done: (usize, usize, f64),
-    city_done: Pending,
+    done: (VehicleState, VehicleAction, f64),
+    city_done: CityPending,
 ) where
     C: CityPolicy + ?Sized,
     V: Policy + ?Sized,
 {
-    vehicle.learn(done.0, done.1, done.2, None);
+    vehicle.learn(done.0.index(), done.1.index(), done.2, None);
     if let Some((s, a, r)) = city_done {
-        city.learn(
-            s,
-            CityAction::from_index(a).unwrap_or(CityAction::None),
-            r,
-            None,
-        );
+        city.learn(s, a, r, None);
     }
 }
 
@@ -638,11 +440,11 @@ fn learn_terminal<C, V>(
 #[derive(Debug, Default)]
 pub struct Episode {
     totals: Totals,
-    pending_city: Pending,
-    pending_vehicle: Pending,
+    pending_city: CityPending,
+    pending_vehicle: VehiclePending,
     step: u32,
     /// The last step's transitions, learned by [`Episode::conclude`].
-    last: Option<((usize, usize, f64), Pending)>,
+    last: Option<((VehicleState, VehicleAction, f64), CityPending)>,
 }
 
 impl Episode {
@@ -672,15 +474,15 @@ impl Episode {
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
         if let Some((s, a, r)) = self.pending_vehicle.take() {
-            vehicle.learn(s, a, r, Some(state.index()));
+            vehicle.learn(s.index(), a.index(), r, Some(state.index()));
         }
-        let action =
-            VehicleAction::from_index(vehicle.act(state.index())).unwrap_or(VehicleAction::Idle);
+        let action = vehicle_action(vehicle, state)?;
         // 4–6. judge, move
         let moved = world.advance(action, rules)?;
         // 7. rewards, record
         let reports = sent.tx + sent.free.unwrap_or(0); // a free-space report is a report too
-        let (r_vehicle, r_city) = rules.rewards(action, moved.judgement.true_violation, reports);
+        let (r_vehicle, r_city) =
+            (rules.rewards).of_step(action, moved.judgement.true_violation, reports);
         let record = StepRecord {
             step: self.step,
             time: moved.time,
@@ -705,8 +507,8 @@ impl Episode {
         };
         self.totals.add(&record);
         self.step += 1;
-        let done = (state.index(), action.index(), r_vehicle);
-        let city_done = acts.then_some((city_state, city_action.index(), r_city));
+        let done = (state, action, r_vehicle);
+        let city_done = acts.then_some((city_state, city_action, r_city));
         self.last = Some((done, city_done));
         Ok((record, moved.ending))
     }
@@ -774,4 +576,46 @@ where
         }
     }
     Ok(episode.finish(city, vehicle))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::learning::TablePolicy;
+    use crate::domain::Density;
+    use crate::protocol::{Learnable, Resettable, RunSeeds};
+    use crate::road::config::LineConfig;
+
+    /// A run on the cell road with `vehicle` as the vehicle and a silent city.
+    fn run(vehicle: &mut TablePolicy) -> Result<Totals> {
+        let cfg = LineConfig::default();
+        let rules = cfg.rules();
+        let mut world = cfg.world(false);
+        let density = Density {
+            p_enter: 0.05,
+            p_exit: Some(0.5),
+        };
+        world.reset(
+            density,
+            RunSeeds {
+                world: 1,
+                channel: 2,
+            },
+        )?;
+        let mut city = TablePolicy(vec![CityAction::None.index(); rules.city_states.len()]);
+        run_episode(&mut world, &rules, &mut city, vehicle, |_, _| {})
+    }
+
+    #[test]
+    fn an_action_that_is_none_is_an_error_not_idle() {
+        let fast = VehicleAction::Fast.index();
+        assert!(run(&mut TablePolicy(vec![fast; VehicleState::COUNT])).is_ok());
+        let mut bad = TablePolicy(vec![VehicleAction::COUNT; VehicleState::COUNT]);
+        let e = run(&mut bad).unwrap_err().to_string();
+        assert!(
+            e.starts_with("vehicle policy: chose action 3 in state ")
+                && e.contains("idle, slow, fast"),
+            "{e}"
+        );
+    }
 }

@@ -95,23 +95,6 @@ pub fn seconds(text: &str) -> Result<f64> {
     }
 }
 
-/// One seed as `--seed` takes it: a whole number from 0 up, a negative one refused in words
-/// (clap's own message would suggest `-- -1`, which would hand `-1` to SUMO).
-pub fn seed(text: &str) -> Result<u64> {
-    let s = text.trim();
-    match (s.parse::<u64>(), s.strip_prefix('-')) {
-        (Ok(n), _) => Ok(n),
-        (Err(_), Some(n)) if n.parse::<u64>().is_ok() => Err(Error::input(
-            "seed",
-            format!("{s} is negative: seeds are whole numbers from 0 up"),
-        )),
-        _ => Err(Error::input(
-            "seed",
-            format!("{s:?} is not a whole number from 0 up"),
-        )),
-    }
-}
-
 /// One co-simulation run (`goalcom sumo`). The fields that change a run come first, in the
 /// order of their lines in [`RunRequest::key_text`].
 #[derive(clap::Args, Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -157,7 +140,7 @@ pub struct RunRequest {
     #[arg(long, default_value = "optimal")]
     pub policy: String,
     /// SUMO's --seed.
-    #[arg(long, default_value_t = 1, value_parser = seed, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 1, value_parser = crate::seed::seed, allow_hyphen_values = true)]
     pub seed: u64,
     /// The ego vehicle's id (default: ev); a comma list controls a fleet of those vehicles
     /// (each taken when it departs; one summary row and one trace per vehicle, and a fleet

@@ -38,34 +38,21 @@
 use super::axes::{combined, Axes, Checker};
 use super::shard::Shard;
 use super::spec::Run;
-use crate::cmd::args;
 use crate::error::{Error, Result};
 use crate::road::config::one_line;
+use crate::seed::Seeds;
 use crate::world::WorldKind;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::hash::Hasher;
 use std::path::Path;
 
-/// FNV-1a, 64 bits: a stable hash (same bytes, same value on every machine and version).
+/// FNV-1a, 64 bits (the `fnv` crate's `FnvHasher`): a stable hash (same bytes, same value on
+/// every machine and version).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
-/// Seeds: `"A..B"` (inclusive), `"1,2,5"`, a list, or one number.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(untagged)]
-pub enum Seeds {
-    /// `A..B` or a comma list, as for `--seeds`.
-    Text(String),
-    /// One seed.
-    One(u64),
-    /// A list of seeds.
-    List(Vec<u64>),
+    let mut h = fnv::FnvHasher::default();
+    h.write(bytes);
+    h.finish()
 }
 
 /// A plan as written (the TOML file, or the flags of `goalcom batch`).
@@ -283,15 +270,8 @@ impl Plan {
     fn checked(spec: &PlanSpec, base: &Path, what: &str, earlier: Vec<Error>) -> Result<Plan> {
         let mut check = Checker::new(base, what);
         check.errors = earlier;
-        let seeds = match &spec.seeds {
-            Seeds::Text(t) => check.keep(|c| args::seeds(&c.field("seeds"), t)),
-            Seeds::One(s) => Some(vec![*s]),
-            Seeds::List(l) => Some(l.clone()),
-        };
-        if let Some(seeds) = &seeds {
-            check.keep(|c| c.unique("seeds", seeds));
-        }
-        let seeds = seeds.unwrap_or_default();
+        let seeds = spec.seeds.list();
+        check.keep(|c| c.unique("seeds", seeds));
         check.keep(|c| c.unique("policies", &spec.policies));
         let axes = Axes::check(spec, &mut check);
         check.policies(spec.world, &spec.policies);
@@ -308,11 +288,11 @@ impl Plan {
                 ))
             }
         }
-        let canonical = Canonical::new(spec.world, &axes, &seeds, &spec.policies, &check.files);
+        let canonical = Canonical::new(spec.world, &axes, seeds, &spec.policies, &check.files);
         let json =
             serde_json::to_string(&canonical).map_err(|e| Error::input(what, e.to_string()))?;
         let runs = axes
-            .product(&spec.policies, &seeds)
+            .product(&spec.policies, seeds)
             .into_iter()
             .enumerate()
             .map(|(index, (policy, spec, seed))| Run {
@@ -351,6 +331,13 @@ mod tests {
         assert_eq!(fnv1a64(b""), 0xcbf29ce484222325);
         assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
         assert_eq!(fnv1a64(b"foobar"), 0x85944171f73967e8);
+        // FNV-1a's own test vector (draft-eastlake-fnv), and a run key's hash as the
+        // hand-written loop before the crate computed it: ids and keys must not change.
+        assert_eq!(fnv1a64(b"chongo was here!\n"), 0x46810940eff5f915);
+        assert_eq!(
+            fnv1a64(b"world=line;policy=optimal;seed=1"),
+            0x88c7d24b42b52d0e
+        );
     }
 
     fn line_spec(policies: &[&str]) -> PlanSpec {
@@ -358,7 +345,7 @@ mod tests {
             world: WorldKind::Line,
             configs: vec![],
             demands: vec![],
-            seeds: Seeds::Text("1..3".into()),
+            seeds: "1..3".parse().unwrap(),
             policies: policies.iter().map(|s| s.to_string()).collect(),
             sumo_options: None,
             p_enter: Some(vec![0.01, 0.05]),
@@ -474,7 +461,7 @@ mod tests {
             ),
             (
                 PlanSpec {
-                    seeds: Seeds::List(vec![]),
+                    seeds: Seeds::from(vec![]),
                     ..s.clone()
                 },
                 "seeds",
@@ -493,7 +480,7 @@ mod tests {
         let spec = PlanSpec {
             p_enter: Some(vec![1.5]),
             losses: Some(vec![0.2]),
-            seeds: Seeds::List(vec![2, 2]),
+            seeds: Seeds::from(vec![2, 2]),
             ..line_spec(&["optimal", "nope", "optimal"])
         };
         let e = Plan::new(&spec, Path::new("."), "plan")
