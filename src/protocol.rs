@@ -181,29 +181,105 @@ pub struct Trained {
     pub steps: u64,
 }
 
+/// What the training protocol needs of a config: every [`Learnable`] world's, and SUMO's
+/// (`sumo::train`).
+pub trait Trainable {
+    /// Checks every value (one line naming the bad key) and gives what the protocol runs.
+    fn schedule(&self) -> Result<Schedule<'_>>;
+    /// Draws a training run's density from the protocol stream.
+    fn density(&self, protocol: &mut Pcg64Mcg) -> Density;
+}
+
+/// What the training protocol runs: the rules, the learners' parameters, the number of runs.
+pub struct Schedule<'c> {
+    /// The pipeline's rules.
+    pub rules: Rules,
+    /// The learners' parameters.
+    pub learning: &'c LearningConfig,
+    /// Training runs.
+    pub runs: u32,
+}
+
+impl<C: Learnable> Trainable for C {
+    fn schedule(&self) -> Result<Schedule<'_>> {
+        self.validate()?;
+        Ok(Schedule {
+            rules: self.rules(),
+            learning: self.learning(),
+            runs: self.runs(),
+        })
+    }
+
+    fn density(&self, protocol: &mut Pcg64Mcg) -> Density {
+        self.draw(protocol)
+    }
+}
+
+/// Where training runs its episodes: every [`Resettable`] world, and SUMO, which starts a
+/// fresh simulation for each run (`sumo::train`).
+pub trait Episodes {
+    /// Starts a run at `density` with `seeds` (the world reset).
+    fn start_run(&mut self, density: Density, seeds: RunSeeds) -> Result<()>;
+    /// The started run's episode with the learners; its totals.
+    fn episode(
+        &mut self,
+        rules: &Rules,
+        city: &mut QLearner,
+        vehicle: &mut QLearner,
+    ) -> Result<Totals>;
+}
+
+impl<W: Resettable> Episodes for W {
+    fn start_run(&mut self, density: Density, seeds: RunSeeds) -> Result<()> {
+        self.reset(density, seeds)
+    }
+
+    fn episode(
+        &mut self,
+        rules: &Rules,
+        city: &mut QLearner,
+        vehicle: &mut QLearner,
+    ) -> Result<Totals> {
+        run_episode(self, rules, city, vehicle, |_, _| {})
+    }
+}
+
 /// Trains both agents for `cfg.runs()` runs from `seed`.
 pub fn train<C: Learnable>(cfg: &C, seed: u64) -> Result<Trained> {
     train_in(cfg, seed, &mut cfg.world(false))
 }
 
 /// [`train`] in a given world (the benchmark compares pedestrian samplers).
-pub fn train_in<C: Learnable, W: Resettable>(cfg: &C, seed: u64, world: &mut W) -> Result<Trained> {
-    cfg.validate()?;
-    let rules = cfg.rules();
+pub fn train_in<C: Trainable, W: Episodes>(cfg: &C, seed: u64, world: &mut W) -> Result<Trained> {
+    train_with(cfg, seed, world, |_| {})
+}
+
+/// [`train_in`]; `progress` sees each run's row.
+pub fn train_with<C: Trainable, W: Episodes>(
+    cfg: &C,
+    seed: u64,
+    world: &mut W,
+    mut progress: impl FnMut(&TrainingRow),
+) -> Result<Trained> {
+    let Schedule {
+        rules,
+        learning,
+        runs,
+    } = cfg.schedule()?;
     let mut protocol = Pcg64Mcg::seed_from_u64(derive(seed, &[0]));
-    let (mut vehicle, mut city) = learner_pair(seed, cfg.learning(), rules.city_states.len());
-    let mut rows = Vec::with_capacity(cfg.runs() as usize);
+    let (mut vehicle, mut city) = learner_pair(seed, learning, rules.city_states.len());
+    let mut rows = Vec::with_capacity(runs as usize);
     let mut steps = 0u64;
-    for run in 0..cfg.runs() {
-        let density = cfg.draw(&mut protocol);
+    for run in 0..runs {
+        let density = cfg.density(&mut protocol);
         let seeds = RunSeeds {
             world: derive(seed, &[3, run as u64]),
             channel: derive(seed, &[4, run as u64]),
         };
-        world.reset(density, seeds)?;
-        let t = run_episode(world, &rules, &mut city, &mut vehicle, |_, _| {})?;
+        world.start_run(density, seeds)?;
+        let t = world.episode(&rules, &mut city, &mut vehicle)?;
         steps += t.steps as u64;
-        rows.push(TrainingRow {
+        let row = TrainingRow {
             run,
             p_enter: density.p_enter,
             p_exit: density.p_exit,
@@ -215,7 +291,9 @@ pub fn train_in<C: Learnable, W: Resettable>(cfg: &C, seed: u64, world: &mut W) 
             epsilon_end: vehicle.epsilon,
             epsilon_city_end: city.epsilon,
             true_violations: t.true_violations,
-        });
+        };
+        progress(&row);
+        rows.push(row);
     }
     Ok(Trained {
         vehicle,

@@ -10,7 +10,7 @@ use crate::metrics::{trace_row, PolicyKind, SummaryRow, SumoColumns, TraceRow};
 use crate::pipeline::Rules;
 use crate::protocol::pair_of;
 use crate::sumo::bridge::{display_available, no_display, Backend};
-use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::cosim::{CosimRun, Setup};
 use crate::sumo::perception::{Perception, PERCEPTION_STREAM};
 use crate::sumo::scenario::{must_exist, Scenario};
 use crate::sumo::Runtime;
@@ -237,7 +237,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
-    let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
+    let (vehicle, city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
     let scratch =
         tempfile::tempdir().map_err(|e| Error::input("temporary folder", e.to_string()))?;
     let routes = if is_fleet(a) {
@@ -259,7 +259,7 @@ pub fn run_report(a: &SumoArgs) -> Result<(SummaryRow, Option<String>)> {
         let names = rules.city_states.names();
         return super::fleet::write(a, kind, &fleet, &names, scratch.path());
     }
-    let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
+    let run = crate::sumo::fleet::run_one(&runtime, &setup, &cfg, vehicle, city)?;
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
     keep_collision_output(a, kind, scratch.path())?;
@@ -476,7 +476,7 @@ pub fn trace_name(a: &SumoArgs, kind: PolicyKind) -> String {
         .map(|f| name_part(&f.to_string_lossy()))
         .into_iter()
         .collect();
-    label.push(name_part(&stem(scenario).trim_end_matches(".net")));
+    label.push(name_part(stem(scenario).trim_end_matches(".net")));
     let mut label = label.join("-");
     for d in demand_files(a) {
         label.push('+');

@@ -414,8 +414,8 @@ class Session:
     def fleet_step(self, speeds):
         """speeds: [(vehicle id, m/s)] of the controlled vehicles; sets them, advances one step
         and reports it (FleetStepped): the time, vehicles still expected, the vehicles to
-        control that departed and the controlled ones that arrived in this step, and every
-        collision of a controlled vehicle."""
+        control that departed, those listed by id that were loaded and the controlled ones that
+        arrived in this step, and every collision of a controlled vehicle."""
         S = self.S
         for ev, v in speeds:
             S.vehicle.setSpeed(ev, v)
@@ -434,6 +434,7 @@ class Session:
             "time": sim.getTime(),
             "expected": sim.getMinExpectedNumber(),
             "departed": [v for v in sim.getDepartedIDList() if ours(v)],
+            "loaded": [v for v in sim.getLoadedIDList() if v in self.fleet_ids],
             "arrived": [v for v in sim.getArrivedIDList() if v in self.fleet],
             "collisions": hits,
         }

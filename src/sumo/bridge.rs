@@ -87,6 +87,8 @@ pub struct FleetStepped {
     pub expected: i64,
     /// The vehicles to control that departed in this step, in SUMO's order.
     pub departed: Vec<String>,
+    /// The vehicles listed by id that SUMO loaded in this step.
+    pub loaded: Vec<String>,
     /// The controlled vehicles that arrived in this step.
     pub arrived: Vec<String>,
     /// The collisions of this step that involve a controlled vehicle.
@@ -185,11 +187,8 @@ impl Route {
 
 /// The session methods the co-simulation calls, looked up once at start.
 struct Handles {
-    observe: Py<PyAny>,
     cameras: Py<PyAny>,
     subscribe_cameras: Py<PyAny>,
-    set_ev: Py<PyAny>,
-    take_ev: Py<PyAny>,
     watch_vehicles: Py<PyAny>,
     fleet_observe: Py<PyAny>,
     fleet_step: Py<PyAny>,
@@ -208,11 +207,8 @@ impl Bridge {
     pub fn start(runtime: &Runtime, backend: Backend, args: &[String]) -> Result<Bridge> {
         let sim = Simulation::start(runtime, backend, args)?;
         let handles = Handles {
-            observe: sim.handle("observe")?,
             cameras: sim.handle("cameras_found")?,
             subscribe_cameras: sim.handle("subscribe_cameras")?,
-            set_ev: sim.handle("set_ev")?,
-            take_ev: sim.handle("take_ev")?,
             watch_vehicles: sim.handle("watch_vehicles")?,
             fleet_observe: sim.handle("fleet_observe")?,
             fleet_step: sim.handle("fleet_step")?,
@@ -241,7 +237,7 @@ impl Bridge {
             .run_handle(&self.handles.subscribe_cameras, (cams.to_vec(),))
     }
 
-    /// From now on [`Bridge::observe`] also reports the vehicles other than the EV whose
+    /// From now on [`Bridge::fleet_observe`] also reports the vehicles other than the EV whose
     /// front is inside one of `zones` (`(x, y, radius)`, m) or within `ev_reach` m of the EV.
     pub fn watch_vehicles(&self, zones: &[(f64, f64, f64)], ev_reach: f64) -> Result<()> {
         self.sim
@@ -258,51 +254,25 @@ impl Bridge {
         self.sim.delta_t()
     }
 
-    /// Names the EV.
-    pub fn set_ev(&self, ev: &str) -> Result<()> {
-        self.sim.run_handle(&self.handles.set_ev, (ev,))
-    }
-
-    /// One step before the EV drives (it reports whether the EV was loaded or departed).
-    pub fn idle_step(&mut self) -> Result<Stepped> {
-        self.sim.step()
-    }
-
-    /// Takes control of the EV (speed mode 32, no lane changes), subscribes to its state and
-    /// to the persons within `radius` of it, and returns its path.
-    pub fn take_ev(&self, radius: f64) -> Result<Route> {
-        self.sim.call(&self.handles.take_ev, (radius,))
-    }
-
-    /// What the controller sees now.
-    pub fn observe(&self) -> Result<Observation> {
-        self.sim.call(&self.handles.observe, ())
-    }
-
-    /// Sets the EV's speed (m/s) and advances one step (it reports whether the EV arrived and
-    /// its collisions).
-    pub fn act(&mut self, speed: f64) -> Result<Stepped> {
-        self.sim.step_with(Some(speed))
-    }
-
-    /// Fleets: the vehicles to control, by id and (unless empty) by vType.
+    /// The vehicles to control, by id and (unless empty) by vType.
     pub fn fleet_setup(&self, ids: &[String], vtype: &str) -> Result<()> {
         let f = self.sim.handle("fleet_setup")?;
         self.sim.run_handle(&f, (ids.to_vec(), vtype))
     }
 
-    /// Fleets: [`Bridge::take_ev`] for vehicle `ev`.
+    /// Takes control of vehicle `ev`, which just departed (speed mode 32, no lane changes),
+    /// subscribes to its state and to the persons within `radius` of it, and returns its path.
     pub fn fleet_take(&self, ev: &str, radius: f64) -> Result<Route> {
         let f = self.sim.handle("fleet_take")?;
         self.sim.call(&f, (ev, radius))
     }
 
-    /// Fleets: [`Bridge::observe`] for vehicle `ev`.
+    /// What the controller of vehicle `ev` sees now.
     pub fn fleet_observe(&self, ev: &str) -> Result<Observation> {
         self.sim.call(&self.handles.fleet_observe, (ev,))
     }
 
-    /// Fleets: sets each controlled vehicle's speed (m/s) and advances one step.
+    /// Sets each controlled vehicle's speed (m/s) and advances one step.
     pub fn fleet_step(&mut self, speeds: Vec<(String, f64)>) -> Result<FleetStepped> {
         self.sim.call(&self.handles.fleet_step, (speeds,))
     }

@@ -38,13 +38,10 @@
 //! the discs: disjoint cameras leave gaps). Trace times are SUMO's own time labels (the state
 //! after the step from t to t + Δt is labelled t), so they line up with `--fcd-output`.
 
-use super::bridge::{
-    Backend, Bridge, CameraPoi, Collision, EvState, Observation, Person, Route, Stepped,
-};
+use super::bridge::{Backend, Bridge, CameraPoi, Collision, EvState, Observation, Person, Route};
 use super::perception::{self, Footprint, Miss, Perception, Sector};
 use super::runtime::Runtime;
 use super::safety::{self, Body, Corridor, Kerb};
-use crate::agent::learning::{Policy, TablePolicy};
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
@@ -53,8 +50,7 @@ use crate::frames::Frames;
 use crate::geometry::{Polyline, RoadPoint, Xy};
 use crate::grid::config::GridConfig;
 use crate::pipeline::{
-    run_episode, Advance, CityChoice, CityPolicy, Ending, Judgement, Rules, Sight, StepRecord,
-    Totals, Transmission, World,
+    Advance, CityChoice, Ending, Judgement, Rules, Sight, StepRecord, Totals, Transmission, World,
 };
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -452,7 +448,8 @@ impl Shapes {
 }
 
 /// The objects log's scene of a run: SUMO's path, cameras, coverage and crossings.
-fn scene_of(world: &SumoWorld, shapes: &Shapes) -> crate::objects::Scene {
+fn scene_of(world: &SumoWorld) -> crate::objects::Scene {
+    let shapes = &world.shapes;
     crate::objects::Scene {
         world: "sumo".into(),
         path: shapes.path.clone(),
@@ -498,7 +495,7 @@ const CLEAR_GAP: f64 = 0.0;
 const TOUCH: f64 = 0.01;
 
 /// sumo-gui's zoom (percent) while it follows the EV.
-const GUI_ZOOM: f64 = 600.0;
+pub(crate) const GUI_ZOOM: f64 = 600.0;
 /// How far (m) outside a camera's disc or the EV's sensing radius a vehicle's front may be
 /// and still count as a possible occluder (longer than a bus is not needed: a line of sight
 /// inside the disc meets only bodies that reach into it).
@@ -601,23 +598,13 @@ impl Sensing<'_> {
     }
 }
 
-/// How a [`SumoWorld`] reaches SUMO.
-pub(crate) enum Link<'a> {
-    /// One EV: the world observes and steps SUMO itself.
-    Own(&'a mut Bridge),
-    /// One vehicle of a fleet ([`super::fleet`]): the fleet's loop hands it each observation
-    /// and steps SUMO once for every vehicle with the speeds the worlds leave here.
-    Fleet {
-        /// The observation of the coming step (None: the vehicle has left).
-        seen: Option<Observation>,
-        /// The speed (m/s) the last move commanded.
-        speed: Option<f64>,
-    },
-}
-
 /// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
-pub(crate) struct SumoWorld<'a> {
-    pub(crate) link: Link<'a>,
+pub(crate) struct SumoWorld {
+    /// The observation of the coming step, handed over by the driver ([`super::fleet`]; None:
+    /// the vehicle has left).
+    pub(crate) seen: Option<Observation>,
+    /// The speed (m/s) the last move commanded, which the driver sets in SUMO's next step.
+    pub(crate) speed: f64,
     scene: Scene,
     cameras: Vec<Camera>,
     /// The path's covered intervals (s from the departure point).
@@ -661,20 +648,23 @@ pub(crate) struct SumoWorld<'a> {
     missed: Option<Vec<crate::objects::Missed>>,
     /// The sensors' draws (the run's perception stream).
     rng: Pcg64Mcg,
+    /// The world shapes of its path (the objects log's scene).
+    shapes: Shapes,
 }
 
-impl SumoWorld<'_> {
-    /// sumo-gui: colours this step's persons by what the city knows and sent and the EV by its
-    /// state, before SUMO advances; requests the screenshot once its time has come.
-    fn paint(&mut self) -> Result<()> {
+impl SumoWorld {
+    /// sumo-gui (the world of the vehicle it follows): colours this step's persons by what the
+    /// city knows and sent and the EV by its state, before SUMO advances; requests the
+    /// screenshot once its time has come.
+    pub(crate) fn paint(&mut self, bridge: &Bridge) -> Result<()> {
         use crate::objects::{self, Places};
+        if self.gui.is_none() {
+            return Ok(());
+        }
         let persons = objects::statuses(&self.frames)
             .into_iter()
             .map(|(id, s)| (self.name(id), s.rgba()))
             .collect();
-        let Link::Own(bridge) = &mut self.link else {
-            return Ok(()); // (fleets run without sumo-gui)
-        };
         bridge.gui_paint(persons, objects::state_rgba(self.state))?;
         if let Some(shot) = self.gui.as_mut() {
             if let Some((path, _)) = shot.take_if(|(_, at)| self.label + 1e-9 >= *at) {
@@ -685,7 +675,7 @@ impl SumoWorld<'_> {
     }
 }
 
-impl crate::objects::Places for SumoWorld<'_> {
+impl crate::objects::Places for SumoWorld {
     fn name(&self, id: u64) -> String {
         self.person_name(id).unwrap_or("free_space").to_string()
     }
@@ -703,7 +693,7 @@ impl crate::objects::Places for SumoWorld<'_> {
     }
 }
 
-impl SumoWorld<'_> {
+impl SumoWorld {
     /// Fills the frames from one observation: the hazards into the onboard and truth frames,
     /// every person the cameras see into the city's (non-hazards as bystanders). The onboard
     /// sensor (at the EV's front `at`) and each camera see the persons in their range and
@@ -928,7 +918,7 @@ impl SumoWorld<'_> {
     }
 }
 
-impl World for SumoWorld<'_> {
+impl World for SumoWorld {
     fn observe(&mut self) -> Result<Option<Sight>> {
         let Observation {
             time,
@@ -936,10 +926,7 @@ impl World for SumoWorld<'_> {
             cameras,
             near_ev,
             vehicles,
-        } = match &mut self.link {
-            Link::Own(bridge) => bridge.observe()?,
-            Link::Fleet { seen, .. } => seen.take().unwrap_or_default(),
-        };
+        } = self.seen.take().unwrap_or_default();
         let Some(ev) = ev else {
             return Ok(None); // left the network without arriving (e.g. teleported away)
         };
@@ -1007,23 +994,11 @@ impl World for SumoWorld<'_> {
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let command = self.command(action, rules); // m/s
         let judgement = self.judge(command * self.step_seconds, rules);
-        if self.gui.is_some() {
-            self.paint()?;
-        }
-        let (done, collisions) = match &mut self.link {
-            Link::Own(bridge) => {
-                let stepped = bridge.act(command)?;
-                (stepped.ev_arrived, stepped.collisions)
-            }
-            Link::Fleet { speed, .. } => {
-                *speed = Some(command);
-                (false, Vec::new()) // the fleet's step reports them: `count_collisions`
-            }
-        };
+        // (the driver sets the speed in SUMO's step, which reports arrivals and collisions)
+        self.speed = command;
         if command == 0.0 {
             self.reports.waiting_seconds += self.step_length;
         }
-        self.count_collisions(collisions);
         let depart = self.depart_time.unwrap_or(self.label);
         let advance = Advance {
             time: depart + self.step as f64 * self.step_length,
@@ -1039,9 +1014,7 @@ impl World for SumoWorld<'_> {
                     .filter(|o| o.class != ObjectClass::Bystander)
                     .count() as u32,
             ),
-            ending: if done {
-                Ending::Arrived
-            } else if self.end >= 0.0 && self.time >= self.end {
+            ending: if self.end >= 0.0 && self.time >= self.end {
                 Ending::Stopped
             } else {
                 Ending::Continue
@@ -1056,7 +1029,7 @@ impl World for SumoWorld<'_> {
     }
 }
 
-impl SumoWorld<'_> {
+impl SumoWorld {
     /// What the city's cameras see this step in this vehicle's frame (every person, hazards
     /// of this vehicle as pedestrians).
     pub(crate) fn city_frame(&self) -> &crate::frame::SemanticFrame {
@@ -1086,16 +1059,21 @@ impl SumoWorld<'_> {
         }
     }
 
-    /// The run of this world once it ended: its totals and trace and what SUMO reported.
+    /// The run of this world once it ended: its totals, trace and objects log (its rows) and
+    /// what SUMO reported.
     pub(crate) fn into_run(
         self,
         totals: Totals,
-        trace: Vec<StepRecord>,
+        (trace, objects): (Vec<StepRecord>, Option<Vec<crate::objects::ObjectRow>>),
         sumo_version: String,
     ) -> CosimRun {
+        let objects = objects.map(|rows| crate::objects::ObjectsLog {
+            rows,
+            scene: scene_of(&self),
+        });
         let r = self.reports;
         CosimRun {
-            objects: None,
+            objects,
             trace,
             arrived: totals.arrived,
             totals,
@@ -1142,22 +1120,22 @@ impl<'s> Common<'s> {
 }
 
 /// The world of vehicle `ev` (just taken: `route` is its path) with its own channel and
-/// sensor streams (`seeds`: channel, perception).
-pub(crate) fn world_of<'a>(
-    link: Link<'a>,
+/// sensor streams (`seeds`: channel, perception); with `gui`, the vehicle sumo-gui follows.
+pub(crate) fn world_of(
     common: &Common,
     ev: &str,
     route: Route,
     seeds: (u64, u64),
-) -> Result<(SumoWorld<'a>, Shapes)> {
+    gui: bool,
+) -> Result<SumoWorld> {
     let (setup, cfg) = (common.setup, common.cfg);
     let shapes = Shapes::of(&route);
     let scene = Scene::new(route, ev, setup.hazard_half_width, cfg.road.step_seconds)?;
     let cameras = common.cameras.to_vec();
     let spans = coverage(&scene.path, &cameras);
-    let gui = matches!(setup.backend, Backend::Traci { gui: true }) && matches!(link, Link::Own(_));
     let world = SumoWorld {
-        link,
+        seen: None,
+        speed: 0.0,
         scene,
         cameras,
         spans,
@@ -1187,37 +1165,9 @@ pub(crate) fn world_of<'a>(
         misses: Vec::new(),
         missed: setup.objects.then(Vec::new),
         rng: Pcg64Mcg::seed_from_u64(seeds.1),
+        shapes,
     };
-    Ok((world, shapes))
-}
-
-/// Steps SUMO until the EV departs; errors naming `--ev` if it never does.
-fn wait_for_ev(bridge: &mut Bridge, ev: &str, end: f64) -> Result<()> {
-    let mut loaded = false;
-    loop {
-        let Stepped {
-            time: t,
-            ev_loaded: now_loaded,
-            ev_departed: departed,
-            expected,
-            ..
-        } = bridge.idle_step()?;
-        loaded |= now_loaded;
-        if departed {
-            return Ok(());
-        }
-        if (end >= 0.0 && t >= end) || (end < 0.0 && expected == 0) {
-            let why = if loaded {
-                "was loaded but never departed before the end of the simulation"
-            } else {
-                "never appeared: no vehicle with this id departs before the end of the simulation (check the route files)"
-            };
-            return Err(Error::input(
-                format!("--ev {ev}"),
-                format!("{why} (t = {t} s)"),
-            ));
-        }
-    }
+    Ok(world)
 }
 
 /// Warns once per vType (per process: a fleet has many vehicles of one type) when a controlled
@@ -1286,67 +1236,6 @@ pub(crate) fn start(runtime: &Runtime, setup: &Setup) -> Result<Started> {
         step_length,
         end,
     })
-}
-
-/// Runs one co-simulation with the greedy `vehicle` table of a grid config and `city`.
-pub fn run(
-    runtime: &Runtime,
-    setup: &Setup,
-    cfg: &GridConfig,
-    vehicle: &TablePolicy,
-    city: &mut (dyn CityPolicy + Send),
-) -> Result<CosimRun> {
-    run_with(runtime, setup, cfg, &mut vehicle.clone(), city)
-}
-
-/// [`run`] with any vehicle policy, which acts and learns as in every world's
-/// [`run_episode`] (training in SUMO passes the Q-learners as vehicle and city).
-pub fn run_with<V: Policy + ?Sized>(
-    runtime: &Runtime,
-    setup: &Setup,
-    cfg: &GridConfig,
-    vehicle: &mut V,
-    city: &mut (dyn CityPolicy + Send),
-) -> Result<CosimRun> {
-    let rules = Rules::from(cfg);
-    let Started {
-        mut bridge,
-        version: sumo_version,
-        cameras,
-        step_length,
-        end,
-    } = start(runtime, setup)?;
-    bridge.set_ev(&setup.ev)?;
-    wait_for_ev(&mut bridge, &setup.ev, end)?;
-    let route = bridge.take_ev(setup.sense_radius)?;
-    warn_vtype(&route, &setup.ev, cfg);
-    let gui = matches!(setup.backend, Backend::Traci { gui: true });
-    if gui {
-        let discs: Vec<_> = cameras
-            .iter()
-            .map(|c| (c.id.clone(), c.x, c.y, c.range))
-            .collect();
-        bridge.gui_setup(&discs, GUI_ZOOM)?;
-    }
-    let common = Common::of(setup, cfg, &cameras, (step_length, end));
-    let seeds = (setup.channel_seed, setup.perception_seed);
-    let (mut world, shapes) = world_of(Link::Own(&mut bridge), &common, &setup.ev, route, seeds)?;
-    let mut trace = Vec::new();
-    let mut objects = setup.objects.then(Vec::new);
-    let totals = run_episode(&mut world, &rules, city, vehicle, |r, w| {
-        trace.push(*r);
-        if let Some(out) = objects.as_mut() {
-            w.log_objects(r, out);
-        }
-    })?;
-    let objects = objects.map(|rows| crate::objects::ObjectsLog {
-        rows,
-        scene: scene_of(&world, &shapes),
-    });
-    let mut run = world.into_run(totals, trace, sumo_version);
-    run.objects = objects;
-    bridge.close()?;
-    Ok(run)
 }
 
 #[cfg(test)]

@@ -41,13 +41,14 @@
 //! reports counts.
 
 use super::bridge::{Bridge, Collision, FleetStepped};
-use super::cosim::{start, world_of, Common, CosimRun, Link, Setup, Started, SumoWorld};
-use super::runtime::Runtime;
-use crate::agent::learning::TablePolicy;
+use super::cosim::{start, world_of, Common, CosimRun, Setup, Started, SumoWorld, GUI_ZOOM};
+use super::runtime::{Backend, Runtime};
+use crate::agent::learning::{Policy, TablePolicy};
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection};
 use crate::grid::config::Delivery;
 use crate::grid::config::GridConfig;
+use crate::objects::ObjectRow;
 use crate::pipeline::{
     CityChoice, CityInput, CityPolicy, Ending, Episode, Rules, Sight, StepRecord, World,
 };
@@ -131,14 +132,40 @@ impl CityPolicy for Given {
     }
 }
 
+/// A vehicle's policies for its run: its own, or lent by the caller ([`Lent`]).
+pub(crate) type Pair<'p> = (Box<dyn Policy + 'p>, Box<dyn CityPolicy + 'p>);
+
+/// Gives each vehicle its policies as it is taken.
+type MakeAny<'m, 'p> = dyn FnMut() -> Result<Pair<'p>> + 'm;
+
+/// A policy lent to one vehicle's run: the caller keeps what it learns (`train sumo`'s
+/// learners, as vehicle and as city).
+pub(crate) struct Lent<'a, P: ?Sized>(pub(crate) &'a mut P);
+
+impl<P: Policy + ?Sized> Policy for Lent<'_, P> {
+    fn act(&mut self, state: usize) -> usize {
+        self.0.act(state)
+    }
+
+    fn learn(&mut self, state: usize, action: usize, r: f64, next: Option<usize>) {
+        self.0.learn(state, action, r, next);
+    }
+
+    fn end_run(&mut self) {
+        self.0.end_run();
+    }
+}
+
 /// A controlled vehicle while it drives.
-struct Member {
+struct Member<'p> {
     id: String,
-    world: SumoWorld<'static>,
+    world: SumoWorld,
     episode: Episode,
-    vehicle: TablePolicy,
-    city: Box<dyn CityPolicy + Send>,
+    vehicle: Box<dyn Policy + 'p>,
+    city: Box<dyn CityPolicy + 'p>,
     trace: Vec<StepRecord>,
+    /// Its objects log's rows (with `Setup::objects`).
+    objects: Option<Vec<ObjectRow>>,
     /// How the world said its last move ended.
     ending: Ending,
     /// What the city's cap did to it so far.
@@ -154,7 +181,7 @@ enum Share<'a> {
     Broadcast(&'a HashSet<String>, u32),
 }
 
-impl Member {
+impl<'p> Member<'p> {
     /// Ends its run.
     fn finish(self, version: &str) -> VehicleRun {
         let Member {
@@ -164,32 +191,38 @@ impl Member {
             mut vehicle,
             mut city,
             trace,
+            objects,
             cap,
             ..
         } = self;
-        let totals = episode.finish(city.as_mut(), &mut vehicle);
+        let totals = episode.finish(city.as_mut(), vehicle.as_mut());
         VehicleRun {
             id,
-            run: world.into_run(totals, trace, version.to_string()),
+            run: world.into_run(totals, (trace, objects), version.to_string()),
             cap,
         }
     }
 
-    /// Takes control of vehicle `id`, which just departed.
+    /// Takes control of vehicle `id`, which just departed (with `gui`: the one sumo-gui
+    /// follows).
     fn take(
         bridge: &Bridge,
         common: &Common,
         id: &str,
-        seeds: (u64, u64),
-        make: &mut MakePair,
-    ) -> Result<Member> {
+        (seeds, gui): ((u64, u64), bool),
+        make: &mut MakeAny<'_, 'p>,
+    ) -> Result<Member<'p>> {
         let route = bridge.fleet_take(id, common.setup.sense_radius)?;
         super::cosim::warn_vtype(&route, id, common.cfg);
-        let link = Link::Fleet {
-            seen: None,
-            speed: None,
-        };
-        let (mut world, _) = world_of(link, common, id, route, seeds)?;
+        if gui {
+            let discs: Vec<_> = common
+                .cameras
+                .iter()
+                .map(|c| (c.id.clone(), c.x, c.y, c.range))
+                .collect();
+            bridge.gui_setup(&discs, GUI_ZOOM)?;
+        }
+        let mut world = world_of(common, id, route, seeds, gui)?;
         if common.cfg.city.delivery == Delivery::Broadcast {
             world.channel.set_bandwidth(None); // the cap is the broadcast's
         }
@@ -201,6 +234,7 @@ impl Member {
             vehicle,
             city,
             trace: Vec::new(),
+            objects: common.setup.objects.then(Vec::new),
             ending: Ending::Continue,
             cap: CapCounts::default(),
         })
@@ -208,11 +242,7 @@ impl Member {
 
     /// Observes the step (None: it has left the network).
     fn observe(&mut self, bridge: &Bridge) -> Result<Option<Sight>> {
-        let seen = bridge.fleet_observe(&self.id)?;
-        self.world.link = Link::Fleet {
-            seen: Some(seen),
-            speed: None,
-        };
+        self.world.seen = Some(bridge.fleet_observe(&self.id)?);
         self.world.observe()
     }
 
@@ -243,9 +273,10 @@ impl Member {
                 self.city.as_mut()
             }
         };
-        let (record, ending) =
-            self.episode
-                .step(&mut self.world, rules, city, &mut self.vehicle, sight)?;
+        let vehicle = self.vehicle.as_mut();
+        let (record, ending) = self
+            .episode
+            .step(&mut self.world, rules, city, vehicle, sight)?;
         let (capped, bytes) = match share {
             Share::Broadcast(_, cut) => (cut, 0),
             Share::Own(_) => {
@@ -260,12 +291,11 @@ impl Member {
             self.cap.lost_violations += 1;
         }
         self.trace.push(record);
+        if let Some(out) = self.objects.as_mut() {
+            self.world.log_objects(&record, out);
+        }
         self.ending = ending;
-        let speed = match self.world.link {
-            Link::Fleet { speed, .. } => speed.unwrap_or(0.0),
-            Link::Own(_) => 0.0,
-        };
-        Ok((self.id.clone(), speed, bytes))
+        Ok((self.id.clone(), self.world.speed, bytes))
     }
 }
 
@@ -445,12 +475,12 @@ fn seeds_of(setup: &Setup, k: u64) -> (u64, u64) {
 
 /// The outcome of the last moves: SUMO's collisions, arrivals and endings; the vehicles whose
 /// run ended there go to `done`.
-fn settle(
-    active: Vec<Member>,
+fn settle<'p>(
+    active: Vec<Member<'p>>,
     stepped: &FleetStepped,
     version: &str,
     done: &mut Vec<VehicleRun>,
-) -> Vec<Member> {
+) -> Vec<Member<'p>> {
     let mut still = Vec::new();
     for mut m in active {
         let mine: Vec<Collision> = stepped
@@ -465,7 +495,9 @@ fn settle(
         } else {
             m.ending
         };
-        if m.episode.conclude(m.city.as_mut(), &mut m.vehicle, ending) {
+        if m.episode
+            .conclude(m.city.as_mut(), m.vehicle.as_mut(), ending)
+        {
             done.push(m.finish(version));
         } else {
             still.push(m);
@@ -474,29 +506,14 @@ fn settle(
     still
 }
 
-/// Every vehicle `--ev` names must have departed.
-fn check_departed(fleet: &Fleet, done: &[VehicleRun]) -> Result<()> {
-    match fleet
-        .ids
-        .iter()
-        .find(|id| !done.iter().any(|v| &v.id == *id))
-    {
-        Some(id) => Err(Error::input(
-            format!("--ev {id}"),
-            "never departed before the end of the simulation (check the route files)",
-        )),
-        None => Ok(()),
-    }
-}
-
 /// Every active vehicle's observation of this step; the vehicles SUMO no longer drives are
 /// finished into `done`.
-fn look(
-    active: &mut Vec<Member>,
+fn look<'p>(
+    active: &mut Vec<Member<'p>>,
     bridge: &Bridge,
     version: &str,
     done: &mut Vec<VehicleRun>,
-) -> Result<Vec<(Member, Sight)>> {
+) -> Result<Vec<(Member<'p>, Sight)>> {
     let mut seeing = Vec::new();
     for mut m in active.drain(..) {
         match m.observe(bridge)? {
@@ -507,6 +524,193 @@ fn look(
     Ok(seeing)
 }
 
+/// The one SUMO loop's state over a run of 1..N controlled vehicles.
+struct Driver<'s, 'p> {
+    common: Common<'s>,
+    fleet: &'s Fleet,
+    rules: Rules,
+    version: String,
+    active: Vec<Member<'p>>,
+    done: Vec<VehicleRun>,
+    /// Vehicles taken so far, and how many of them by vType.
+    taken: (u64, usize),
+    /// The listed vehicles SUMO has loaded (for the error when one never departs).
+    loaded: HashSet<String>,
+    /// Broadcast delivery: the one city of every vehicle.
+    shared: Option<Box<dyn CityPolicy + 'p>>,
+    /// Broadcast with a standard city: persons numbered fleet-wide.
+    ids: HashMap<String, u64>,
+    air: Air,
+    /// The label of the first controlled step and the SUMO time of the last.
+    span: (Option<f64>, f64),
+}
+
+impl<'p> Driver<'_, 'p> {
+    /// After a SUMO step: the last moves settled, the vehicles that departed taken (none after
+    /// SUMO's end); true when the run is over: no vehicle is driving, and every listed one
+    /// has been taken, or SUMO's end is reached (without an end: nothing is left to run).
+    fn after(
+        &mut self,
+        bridge: &Bridge,
+        stepped: &FleetStepped,
+        make: &mut MakeAny<'_, 'p>,
+    ) -> Result<bool> {
+        let active = std::mem::take(&mut self.active);
+        self.active = settle(active, stepped, &self.version, &mut self.done);
+        self.loaded.extend(stepped.loaded.iter().cloned());
+        let (t, end) = (stepped.time, self.common.end);
+        if end < 0.0 || t <= end {
+            for id in &stepped.departed {
+                self.take(bridge, id, make)?;
+            }
+        }
+        let (fleet, typed) = (self.fleet, self.taken.1);
+        let all_listed = (fleet.vtype.is_empty() || !fleet.room(typed))
+            && self.taken.0 as usize - typed >= fleet.ids.len();
+        let ended = if end >= 0.0 {
+            t >= end
+        } else {
+            stepped.expected == 0
+        };
+        Ok(self.active.is_empty() && (all_listed || ended))
+    }
+
+    /// Takes vehicle `id`, which just departed, if it is one to control and there is room.
+    fn take(&mut self, bridge: &Bridge, id: &str, make: &mut MakeAny<'_, 'p>) -> Result<()> {
+        if !self.fleet.ids.iter().any(|i| i == id) {
+            if !self.fleet.room(self.taken.1) {
+                return Ok(()); // SUMO keeps it
+            }
+            self.taken.1 += 1;
+        }
+        let k = self.taken.0;
+        self.taken.0 += 1;
+        let setup = self.common.setup;
+        // sumo-gui follows the first vehicle (fleets run without it: `--gui` is refused)
+        let gui = k == 0 && matches!(setup.backend, Backend::Traci { gui: true });
+        let m = Member::take(bridge, &self.common, id, (seeds_of(setup, k), gui), make)?;
+        self.active.push(m);
+        Ok(())
+    }
+
+    /// One step of every vehicle still driving at SUMO time `t` (sumo-gui painted before SUMO
+    /// advances); returns their speeds.
+    fn serve(&mut self, bridge: &Bridge, t: f64) -> Result<Vec<(String, f64)>> {
+        let mut seeing = look(&mut self.active, bridge, &self.version, &mut self.done)?;
+        let (rules, cap) = (
+            &self.rules,
+            self.common.cfg.channel.bandwidth_bytes_per_step,
+        );
+        let message = self.shared.as_mut().map(|city| {
+            let standard = self.fleet.standard;
+            let chosen = broadcast_choice(city.as_mut(), standard, &seeing, rules, &mut self.ids);
+            broadcast_message(&chosen, &urgency(&seeing), reports_in(cap, rules))
+        });
+        let speeds = self.air.serve(&mut seeing, rules, cap, message.as_ref())?;
+        for (mut m, _) in seeing {
+            m.world.paint(bridge)?;
+            self.active.push(m);
+        }
+        if !speeds.is_empty() {
+            self.span.0.get_or_insert(t - self.common.step_length);
+            self.span.1 = t;
+        }
+        Ok(speeds)
+    }
+
+    /// Every vehicle `--ev` names must have departed (`t`: SUMO's time at the end).
+    fn check_departed(&self, t: f64) -> Result<()> {
+        let missing = self
+            .fleet
+            .ids
+            .iter()
+            .find(|id| !self.done.iter().any(|v| &v.id == *id));
+        let Some(id) = missing else {
+            return Ok(());
+        };
+        let why = if self.loaded.contains(id) {
+            "was loaded but never departed before the end of the simulation"
+        } else {
+            "never appeared: no vehicle with this id departs before the end of the simulation (check the route files)"
+        };
+        Err(Error::input(
+            format!("--ev {id}"),
+            format!("{why} (t = {t} s)"),
+        ))
+    }
+
+    /// Ends the run at SUMO time `t`: every vehicle's run, SUMO closed.
+    fn finish(mut self, bridge: Bridge, t: f64) -> Result<FleetRun> {
+        let version = std::mem::take(&mut self.version);
+        let active = std::mem::take(&mut self.active);
+        self.done
+            .extend(active.into_iter().map(|m| m.finish(&version)));
+        if let Some(city) = self.shared.as_mut() {
+            city.end_run();
+        }
+        bridge.close()?;
+        self.check_departed(t)?;
+        let mut vehicles = self.done;
+        vehicles.sort_by(|a, b| a.run.depart_time.total_cmp(&b.run.depart_time));
+        let broadcast = self.shared.is_some();
+        Ok(FleetRun {
+            vehicles,
+            seconds: self.span.0.map_or(0.0, |f| self.span.1 - f),
+            step_length: self.common.step_length,
+            broadcast_objects: broadcast.then_some(self.air.chosen.0),
+            broadcast_bytes: broadcast.then_some(self.air.chosen.1),
+            air_bytes: self.air.bytes,
+            peak_step_bytes: self.air.peak,
+        })
+    }
+}
+
+/// The one loop that drives SUMO, started, for the vehicles of `fleet` (one or many): every
+/// step each vehicle driving observes, decides and leaves its speed, then SUMO advances once
+/// with every speed set; `make` gives each vehicle its policies as it is taken.
+fn drive<'p>(
+    started: Started,
+    setup: &Setup,
+    cfg: &GridConfig,
+    fleet: &Fleet,
+    make: &mut MakeAny<'_, 'p>,
+) -> Result<FleetRun> {
+    let Started {
+        mut bridge,
+        version,
+        cameras,
+        step_length,
+        end,
+    } = started;
+    bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
+    let shared = match cfg.city.delivery {
+        Delivery::Broadcast => Some(make()?.1),
+        Delivery::Unicast => None,
+    };
+    let mut d = Driver {
+        common: Common::of(setup, cfg, &cameras, (step_length, end)),
+        fleet,
+        rules: Rules::from(cfg),
+        version,
+        active: Vec::new(),
+        done: Vec::new(),
+        taken: (0, 0),
+        loaded: HashSet::new(),
+        shared,
+        ids: HashMap::new(),
+        air: Air::default(),
+        span: (None, 0.0),
+    };
+    let mut speeds = Vec::new();
+    loop {
+        let stepped = bridge.fleet_step(std::mem::take(&mut speeds))?;
+        if d.after(&bridge, &stepped, make)? {
+            return d.finish(bridge, stepped.time);
+        }
+        speeds = d.serve(&bridge, stepped.time)?;
+    }
+}
+
 /// Runs one co-simulation controlling `fleet`; `make` gives each vehicle its policies.
 pub fn run_fleet(
     runtime: &Runtime,
@@ -515,72 +719,49 @@ pub fn run_fleet(
     fleet: &Fleet,
     make: &mut MakePair,
 ) -> Result<FleetRun> {
-    let rules = Rules::from(cfg);
-    let Started {
-        mut bridge,
-        version,
-        cameras,
-        step_length,
-        end,
-    } = start(runtime, setup)?;
-    bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
-    let common = Common::of(setup, cfg, &cameras, (step_length, end));
-    let (mut active, mut done): (Vec<Member>, Vec<VehicleRun>) = (Vec::new(), Vec::new());
-    let mut speeds: Vec<(String, f64)> = Vec::new();
-    let (mut taken, mut typed, mut first, mut last) = (0u64, 0, None, 0.0);
-    let mut shared = match cfg.city.delivery {
-        Delivery::Broadcast => Some(make()?.1),
-        Delivery::Unicast => None,
+    let started = start(runtime, setup)?;
+    let mut own = || -> Result<Pair<'static>> {
+        let (vehicle, city) = make()?;
+        Ok((Box::new(vehicle), city))
     };
-    let (mut ids, mut air) = (HashMap::new(), Air::default());
-    let cap = cfg.channel.bandwidth_bytes_per_step;
-    loop {
-        let stepped = bridge.fleet_step(std::mem::take(&mut speeds))?;
-        active = settle(active, &stepped, &version, &mut done);
-        for id in &stepped.departed {
-            if !fleet.ids.contains(id) {
-                if !fleet.room(typed) {
-                    continue; // SUMO keeps it
-                }
-                typed += 1;
-            }
-            let seeds = seeds_of(setup, taken);
-            taken += 1;
-            active.push(Member::take(&bridge, &common, id, seeds, make)?);
-        }
-        let t = stepped.time;
-        let all_listed = (fleet.vtype.is_empty() || !fleet.room(typed))
-            && taken as usize - typed >= fleet.ids.len();
-        if (end >= 0.0 && t >= end) || stepped.expected == 0 || (all_listed && active.is_empty()) {
-            break;
-        }
-        let mut seeing = look(&mut active, &bridge, &version, &mut done)?;
-        let message = shared.as_mut().map(|city| {
-            let chosen = broadcast_choice(city.as_mut(), fleet.standard, &seeing, &rules, &mut ids);
-            broadcast_message(&chosen, &urgency(&seeing), reports_in(cap, &rules))
-        });
-        speeds = air.serve(&mut seeing, &rules, cap, message.as_ref())?;
-        active.extend(seeing.into_iter().map(|(m, _)| m));
-        if !speeds.is_empty() {
-            first.get_or_insert(t - step_length);
-            last = t;
-        }
-    }
-    done.extend(active.into_iter().map(|m| m.finish(&version)));
-    if let Some(city) = shared.as_mut() {
-        city.end_run();
-    }
-    bridge.close()?;
-    check_departed(fleet, &done)?;
-    let mut vehicles = done;
-    vehicles.sort_by(|a, b| a.run.depart_time.total_cmp(&b.run.depart_time));
-    Ok(FleetRun {
-        vehicles,
-        seconds: first.map_or(0.0, |f| last - f),
-        step_length,
-        broadcast_objects: shared.is_some().then_some(air.chosen.0),
-        broadcast_bytes: shared.is_some().then_some(air.chosen.1),
-        air_bytes: air.bytes,
-        peak_step_bytes: air.peak,
-    })
+    drive(started, setup, cfg, fleet, &mut own)
+}
+
+/// Runs one co-simulation of the single EV `setup.ev` (a fleet of one) with the greedy
+/// `vehicle` table and `city`.
+pub fn run_one(
+    runtime: &Runtime,
+    setup: &Setup,
+    cfg: &GridConfig,
+    vehicle: TablePolicy,
+    city: Box<dyn CityPolicy + Send>,
+) -> Result<CosimRun> {
+    let started = start(runtime, setup)?;
+    alone(started, setup, cfg, (Box::new(vehicle), city))
+}
+
+/// The run of the one vehicle `setup.ev` in `started` with `pair` (a fleet of one). One
+/// vehicle's messages are its own: `city.delivery` does not apply (as it never did to the
+/// single EV).
+pub(crate) fn alone(
+    started: Started,
+    setup: &Setup,
+    cfg: &GridConfig,
+    pair: Pair<'_>,
+) -> Result<CosimRun> {
+    let mut cfg = cfg.clone();
+    cfg.city.delivery = Delivery::Unicast;
+    let fleet = Fleet {
+        ids: vec![setup.ev.clone()],
+        ..Fleet::default()
+    };
+    let mut pair = Some(pair);
+    let mut make = || {
+        pair.take()
+            .ok_or_else(|| Error::input(format!("--ev {}", setup.ev), "a second vehicle"))
+    };
+    let run = drive(started, setup, &cfg, &fleet, &mut make)?;
+    let only = run.vehicles.into_iter().next();
+    only.map(|v| v.run)
+        .ok_or_else(|| Error::input(format!("--ev {}", setup.ev), "did not drive"))
 }

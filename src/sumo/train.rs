@@ -1,23 +1,26 @@
 //! Training in the co-simulation itself (`goalcom train sumo`): the grid's tabular learners
-//! and protocol ([`crate::protocol::train`]'s seeds and rows), with SUMO as the world. Each
-//! run starts SUMO afresh (libsumo in this process: runs follow one another cleanly, see
-//! [`super::runtime`]) with its own SUMO seed and a pedestrian demand scaled by a factor drawn
-//! uniformly from `scale` (SUMO's `--scale`); the learners drive the EV from its departure
-//! until it arrives or SUMO's end.
+//! and the one protocol ([`crate::protocol::train_with`]: its seeds and rows), with SUMO as
+//! the world. [`SumoRuns`] starts SUMO afresh for each run (libsumo in this process: runs
+//! follow one another cleanly, see [`super::runtime`]) with its own SUMO seed and a pedestrian
+//! demand scaled by a factor drawn uniformly from `scale` (SUMO's `--scale`: the run's
+//! `p_enter`); the learners drive the EV through the one SUMO loop ([`super::fleet`], a fleet
+//! of one) from its departure until it arrives or SUMO's end.
 //!
 //! Streams: 0 the protocol (the scale draws), 1–2 the learners, 3 each run's SUMO seed, 4 each
 //! run's channel, as in the grid's training, and [`PERCEPTION_STREAM`] each run's sensors.
 
-use super::cosim::{self, Setup};
+use super::cosim::{self, Setup, Started};
+use super::fleet::{self, Lent};
 use super::perception::{Perception, PERCEPTION_STREAM};
 use super::runtime::{Backend, Runtime};
-use crate::agent::learning::learner_pair;
+use crate::agent::learning::QLearner;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
-use crate::pipeline::Rules;
-use crate::protocol::{uniform, Trained, TrainingRow};
+use crate::pipeline::{Rules, Totals};
+use crate::protocol::{
+    uniform, Density, Episodes, RunSeeds, Schedule, Trainable, Trained, TrainingRow,
+};
 use crate::seed::derive;
-use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use std::path::PathBuf;
 
@@ -67,59 +70,100 @@ fn sumo_args(t: &SumoTraining, seed: u64, scale: f64) -> Vec<String> {
     .collect()
 }
 
-/// Trains the pair for `t.cfg.training.runs` runs in SUMO; `progress` sees each run's row.
-pub fn train(
-    runtime: &Runtime,
-    t: &SumoTraining,
-    mut progress: impl FnMut(&TrainingRow),
-) -> Result<Trained> {
-    t.cfg.validate()?;
-    check_scale(t.scale)?;
-    let rules = Rules::from(&t.cfg);
-    let mut protocol = Pcg64Mcg::seed_from_u64(derive(t.seed, &[0]));
-    let (mut vehicle, mut city) = learner_pair(t.seed, &t.cfg.learning, rules.city_states.len());
-    let mut rows = Vec::new();
-    let mut steps = 0u64;
-    for run in 0..t.cfg.training.runs {
-        let scale = uniform(&mut protocol, t.scale);
+impl Trainable for SumoTraining {
+    fn schedule(&self) -> Result<Schedule<'_>> {
+        self.cfg.validate()?;
+        check_scale(self.scale)?;
+        Ok(Schedule {
+            rules: Rules::from(&self.cfg),
+            learning: &self.cfg.learning,
+            runs: self.cfg.training.runs,
+        })
+    }
+
+    /// The run's demand scale (as `p_enter`).
+    fn density(&self, protocol: &mut Pcg64Mcg) -> Density {
+        Density {
+            p_enter: uniform(protocol, self.scale),
+            p_exit: None,
+        }
+    }
+}
+
+/// SUMO as training's world: each run a fresh simulation.
+pub struct SumoRuns<'a> {
+    runtime: &'a Runtime,
+    training: &'a SumoTraining,
+    /// Runs started so far (run k's sensors draw from stream [`PERCEPTION_STREAM`], k).
+    runs: u64,
+    /// The run started and not yet driven.
+    started: Option<(Setup, Started)>,
+}
+
+impl<'a> SumoRuns<'a> {
+    /// No run started yet.
+    pub fn new(runtime: &'a Runtime, training: &'a SumoTraining) -> SumoRuns<'a> {
+        SumoRuns {
+            runtime,
+            training,
+            runs: 0,
+            started: None,
+        }
+    }
+}
+
+impl Episodes for SumoRuns<'_> {
+    /// Starts SUMO for the run: its seed `seeds.world`, its scale `density.p_enter`.
+    fn start_run(&mut self, density: Density, seeds: RunSeeds) -> Result<()> {
+        let t = self.training;
         let setup = Setup {
-            sumo_args: sumo_args(t, derive(t.seed, &[3, run as u64]), scale),
+            sumo_args: sumo_args(t, seeds.world, density.p_enter),
             backend: Backend::Libsumo,
             ev: t.ev.clone(),
             sense_radius: 50.0,
             hazard_half_width: None,
-            channel_seed: derive(t.seed, &[4, run as u64]),
+            channel_seed: seeds.channel,
             signal_blind: false,
             objects: false,
             screenshot: None,
             perception: t.perception,
-            perception_seed: derive(t.seed, &[PERCEPTION_STREAM, run as u64]),
+            perception_seed: derive(t.seed, &[PERCEPTION_STREAM, self.runs]),
         };
-        let r = cosim::run_with(runtime, &setup, &t.cfg, &mut vehicle, &mut city)?;
-        let totals = &r.totals;
-        steps += totals.steps as u64;
-        let row = TrainingRow {
-            run,
-            p_enter: scale,
-            p_exit: None,
-            steps: totals.steps,
-            truncated: !totals.arrived,
-            return_vehicle: totals.return_vehicle,
-            return_city: totals.return_city,
-            tx_objects: totals.tx_objects,
-            epsilon_end: vehicle.epsilon,
-            epsilon_city_end: city.epsilon,
-            true_violations: totals.true_violations,
-        };
-        progress(&row);
-        rows.push(row);
+        self.runs += 1;
+        self.started = None; // (a run started and never driven closes here)
+        let started = cosim::start(self.runtime, &setup)?;
+        self.started = Some((setup, started));
+        Ok(())
     }
-    Ok(Trained {
-        vehicle,
-        city,
-        rows,
-        steps,
-    })
+
+    /// Drives the EV with the learners; `truncated`: it had not arrived by SUMO's end.
+    fn episode(
+        &mut self,
+        _rules: &Rules,
+        city: &mut QLearner,
+        vehicle: &mut QLearner,
+    ) -> Result<Totals> {
+        let Some((setup, started)) = self.started.take() else {
+            return Err(Error::input(
+                "train sumo",
+                "an episode without a started run",
+            ));
+        };
+        let pair: fleet::Pair = (Box::new(Lent(vehicle)), Box::new(Lent(city)));
+        let run = fleet::alone(started, &setup, &self.training.cfg, pair)?;
+        let mut totals = run.totals;
+        totals.truncated = !totals.arrived;
+        Ok(totals)
+    }
+}
+
+/// Trains the pair for `t.cfg.training.runs` runs in SUMO; `progress` sees each run's row.
+pub fn train(
+    runtime: &Runtime,
+    t: &SumoTraining,
+    progress: impl FnMut(&TrainingRow),
+) -> Result<Trained> {
+    crate::protocol::train_with(t, t.seed, &mut SumoRuns::new(runtime, t), progress)
 }
 
 #[cfg(test)]
