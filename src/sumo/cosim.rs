@@ -19,7 +19,8 @@
 //!    others as [`ObjectClass::Bystander`]s. Full transmission and the standard cities send
 //!    them all (all sensor data); the city's state, the learned and optimal cities' messages,
 //!    the vehicle's state and the judge ignore bystanders ([`frame::ahead`]);
-//! 3. the city and the vehicle decide exactly as on the grid (the one [`run_episode`]), on frames whose
+//! 3. the city and the vehicle decide exactly as on the grid (the one step of
+//!    [`crate::pipeline::Episode`], driven by SUMO's one loop in [`super::fleet`]), on frames whose
 //!    velocities are metres per grid step, so eq. (4) projects one grid step ahead; the city's
 //!    message passes through the same [`Channel`] as on the grid, on SUMO's clock (bandwidth
 //!    is per SUMO step), and the vehicle acts on what it delivers; a standard city
@@ -598,7 +599,10 @@ impl Sensing<'_> {
     }
 }
 
-/// SUMO as a [`World`]: every step the persons near the EV and the cameras become frames.
+/// SUMO as a [`World`] for one controlled vehicle: every step the persons near it and the
+/// cameras become frames. It never calls SUMO: the driver ([`super::fleet`]) hands it each
+/// observation (`seen`) and sets the speed its move leaves (`speed`) in SUMO's next step,
+/// whose arrivals and collisions it then reports back (`count_collisions`).
 pub(crate) struct SumoWorld {
     /// The observation of the coming step, handed over by the driver ([`super::fleet`]; None:
     /// the vehicle has left).

@@ -1,9 +1,14 @@
-//! Fleets: several controlled vehicles in one SUMO run (`goalcom sumo --ev a,b,c`,
-//! `--ev-type TYPE`). Each vehicle is taken when it departs and released when it arrives; it
-//! has its own [`SumoWorld`] (path, frames, channel, sensor draws, reports), its own policies
-//! and its own [`Episode`], so every vehicle's step is the one step of
-//! [`crate::pipeline`]. One SUMO step serves them all: every vehicle observes the same SUMO
-//! state, decides, and leaves its speed; then SUMO advances once with every speed set.
+//! The one loop that drives SUMO, for 1..N controlled vehicles: the single EV (`goalcom sumo`,
+//! [`run_one`]; `train sumo`'s learners, `alone`) is a fleet of one; fleets are
+//! `goalcom sumo --ev a,b,c`, `--ev-type TYPE` ([`run_fleet`]). Each vehicle is taken when it
+//! departs and released when it arrives; it has its own [`SumoWorld`] (path, frames, channel,
+//! sensor draws, reports), its own policies and its own [`Episode`], so every vehicle's step
+//! is the one step of [`crate::pipeline`]. One SUMO step serves them all: every vehicle
+//! observes the same SUMO state, decides, and leaves its speed; then SUMO advances once with
+//! every speed set. A vehicle's run ends when it arrives, leaves the network, or at SUMO's
+//! end (its world says when: the step observed at the end time is its last); the loop ends
+//! when no vehicle drives and every listed one was taken, or at SUMO's end (without one: when
+//! nothing is left to run), and a listed vehicle that never departed is an error naming it.
 //!
 //! Vehicle safety: each controlled vehicle keeps the single EV's leader rule
 //! (`SumoWorld::command`): its speed never exceeds its gap to the vehicle ahead (SUMO's

@@ -16,7 +16,9 @@
 //! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
 //! - `scenario`: what SUMO runs: a `.sumocfg`, or a network with its route and additional files.
 //! - `cosim`: the controller: SUMO → semantic frames → the grid's rules → the EV's speed.
-//! - `train`: the grid's learners and protocol trained in the co-simulation (`train sumo`).
+//! - `fleet`: the one loop that drives SUMO for 1..N controlled vehicles (the single EV is a
+//!   fleet of one).
+//! - `train`: the grid's learners and the one protocol trained in the co-simulation (`train sumo`).
 
 pub mod bridge;
 mod conv;

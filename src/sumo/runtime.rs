@@ -170,7 +170,7 @@ pub struct Stepped {
     pub time: f64,
     /// Vehicles still running or waiting to be inserted (SUMO's "min expected number").
     pub expected: i64,
-    /// The EV (see `Bridge::set_ev`) was loaded in this step.
+    /// The EV (`Session.set_ev` in bridge.py) was loaded in this step.
     pub ev_loaded: bool,
     /// The EV departed in this step.
     pub ev_departed: bool,
