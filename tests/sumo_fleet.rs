@@ -2,7 +2,8 @@
 //! fleet of one runs exactly as the single EV does; 20 connected vehicles on the dense
 //! straight road and on `sumo/city/`, seeds 1–5, all arrive without a vehicle–vehicle
 //! collision, and every SUMO collision of every controlled vehicle is a true violation of its
-//! step (`common::truth`, on every run `goalcom` makes here); bad fleet flags get one line.
+//! step (`common::truth`, on every run `goalcom` makes here); bad fleet flags get one line, and
+//! a listed vehicle that never departs is named as the single EV is.
 
 mod common;
 
@@ -155,6 +156,26 @@ fn bad_fleet_flags_get_one_line() {
     ] {
         fails_one_line(d, &[&base[..], extra].concat(), needles);
         assert!(!d.join("o").exists(), "{extra:?} left output behind");
+    }
+}
+
+/// The single EV and a fleet of one go through one loop: an EV that departs after SUMO's end
+/// is named in the same words by both (the time is SUMO's at the end).
+#[test]
+fn a_listed_vehicle_that_never_departs_is_named_alike_alone_and_in_a_fleet() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cfg = project().join("sumo/default/normal.sumocfg");
+    let cfg = cfg.to_str().unwrap();
+    for fleet in [&[][..], &["--ev-type", "none"][..]] {
+        let args = [
+            &["sumo", "-c", cfg, "--out", "o"][..],
+            fleet,
+            &["--", "--end", "1"],
+        ]
+        .concat();
+        fails_one_line(d, &args, &["--ev ev", "never appeared", "(t = 1 s)"]);
+        assert!(!d.join("o").exists(), "{fleet:?} left output behind");
     }
 }
 
