@@ -11,7 +11,7 @@ use crate::pipeline::Rules;
 use crate::protocol::pair_of;
 pub use crate::request::RunRequest;
 use crate::sumo::bridge::{display_available, no_display, Backend};
-use crate::sumo::cosim::{self, CosimRun, Setup};
+use crate::sumo::cosim::{CosimRun, Setup};
 use crate::sumo::perception::PERCEPTION_STREAM;
 use crate::sumo::scenario::must_exist;
 use crate::sumo::Runtime;
@@ -165,7 +165,7 @@ pub fn run_report(a: &RunRequest) -> Result<(SummaryRow, Option<String>)> {
     cfg.channel.validate(&cfg.message)?;
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
-    let (vehicle, mut city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
+    let (vehicle, city) = pair_of(kind, &rules, learned.as_ref(), standard)?;
     let scratch =
         tempfile::tempdir().map_err(|e| Error::input("temporary folder", e.to_string()))?;
     let routes = if is_fleet(a) {
@@ -187,7 +187,7 @@ pub fn run_report(a: &RunRequest) -> Result<(SummaryRow, Option<String>)> {
         let names = rules.city_states.names();
         return super::fleet::write(a, kind, &fleet, &names, scratch.path());
     }
-    let run = cosim::run(&runtime, &setup, &cfg, &vehicle, city.as_mut())?;
+    let run = crate::sumo::fleet::run_one(&runtime, &setup, &cfg, vehicle, city)?;
     let row = summary(a, kind, &run);
     crate::io::ensure_dir(&a.out)?;
     write_run(a, kind, &run, &rules.city_states.names())?;
