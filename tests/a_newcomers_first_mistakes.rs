@@ -219,3 +219,37 @@ fn ev_type_alone_controls_that_type_on_a_demand_without_an_ev() {
     let summary = rows(&d.path().join("e/summary.csv"));
     assert!(summary.iter().any(|r| r["vehicle"] == "ev"));
 }
+
+#[test]
+fn an_ev_of_sumos_default_vtype_is_warned_about_once() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = path("sumo/default/normal.sumocfg");
+    // The shipped demand with the EV left at SUMO's default vType (accel 2.6, decel 4.5).
+    let demand = std::fs::read_to_string(path("sumo/default/demand_normal.rou.xml")).unwrap();
+    let untyped = demand.replace(r#"<vehicle id="ev" type="evType""#, r#"<vehicle id="ev""#);
+    assert_ne!(demand, untyped);
+    std::fs::write(d.path().join("untyped.rou.xml"), untyped).unwrap();
+    let out = common::goalcom(
+        d.path(),
+        &[
+            "sumo",
+            "-c",
+            &cfg,
+            "--demand",
+            "untyped.rou.xml",
+            "--out",
+            "o",
+        ],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(
+        warnings[0].contains("--ev ev") && warnings[0].contains("DEFAULT_VEHTYPE"),
+        "{err}"
+    );
+    // The shipped evType is fine: no warning.
+    let out = common::goalcom(d.path(), &["sumo", "-c", &cfg, "--out", "p"]);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
+}
