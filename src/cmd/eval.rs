@@ -1,14 +1,11 @@
 //! `goalcom eval line|grid`: runs the learned pair and the baselines, writes `summary.csv` and one
 //! trace per run. One generic [`run`] for every learning world.
 
+use crate::domain::Density;
 use crate::error::{Error, Result};
 use crate::grid::config::GridConfig;
 use crate::metrics::{PolicyKind, SummaryRow};
 use crate::policy::load_policy;
-// Until `cmd/sumo.rs` and `cmd/sweep_fleet.rs` (being rewritten for the RunRequest) import it
-// from `crate::policy`.
-use crate::domain::Density;
-pub use crate::policy::load_grid_policy;
 use crate::protocol::{evaluate_logged, Learnable};
 use crate::road::config::LineConfig;
 use crate::world::WorldKind;

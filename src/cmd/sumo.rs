@@ -3,11 +3,11 @@
 //! `periodic` the city is a standard baseline (`crate::agent::standard`, default parameters)
 //! and the vehicle is the grid policy file of `--vehicle` (default: the Table 1 rule).
 
-use super::eval::load_grid_policy;
 use crate::error::{check_probability, Error, Result};
 use crate::grid::config::GridConfig;
 use crate::metrics::{trace_row, PolicyKind, SummaryRow, SumoColumns, TraceRow};
 use crate::pipeline::Rules;
+use crate::policy::load_grid_policy;
 use crate::protocol::pair_of;
 pub use crate::request::RunRequest;
 use crate::sumo::bridge::{display_available, no_display, Backend};

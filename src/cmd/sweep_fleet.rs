@@ -12,10 +12,10 @@
 //! and capacity, [`Supported`]), `OUT/fleet.md` (both as markdown tables) and `OUT/fleet.png`
 //! (`python/fleet_plot.py`). docs/fleets.md describes them.
 
-use super::eval::load_grid_policy;
 use crate::batch::worker::{Job, Request, Worker};
 use crate::error::{Error, Result};
 use crate::grid::config::{Delivery, GridConfig};
+use crate::policy::load_grid_policy;
 use crate::request::RunRequest;
 use itertools::iproduct;
 use serde::Serialize;
