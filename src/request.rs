@@ -245,7 +245,7 @@ pub const NOT_IN_KEY: [&str; 14] = [
 /// The default EV's id.
 pub const DEFAULT_EV: &str = "ev";
 
-/// `--ev`-free parsing of a command line into a request (for [`RunRequest::plain`]).
+/// A command line parsed into a request: [`RunRequest::plain`] takes its defaults from here.
 #[derive(clap::Parser)]
 #[command(no_binary_name = true)]
 struct Parse {
