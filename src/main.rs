@@ -62,7 +62,7 @@ fn dispatch(command: Command) -> goalcom::error::Result<Box<dyn Report>> {
     Ok(match command {
         Command::Train(a) => Box::new(a.run()?),
         Command::Eval(a) => Box::new(a.run()?),
-        Command::Sumo(a) => Box::new(cli_args::run_sumo(a)?),
+        Command::Sumo(a) => Box::new(cmd::sumo::run_cli(a)?),
         Command::Plot(a) => Box::new(a.run()?),
         Command::Batch(a) => Box::new(a.run()?),
         Command::Merge(a) => Box::new(a.run()?),

@@ -304,8 +304,18 @@ impl RunRequest {
     /// every field not in [`NOT_IN_KEY`] that is not at its default, in field order (a true
     /// flag is its name alone; a list of SUMO options is joined with U+001F).
     pub fn option_lines(&self) -> Vec<String> {
-        let defaults = RunRequest::plain(PathBuf::new(), String::new(), 0, PathBuf::new());
-        let (mine, default) = (json(self), json(&defaults));
+        // The defaults' serialisation, made once per process (every trace name asks).
+        static DEFAULT: std::sync::OnceLock<serde_json::Map<String, serde_json::Value>> =
+            std::sync::OnceLock::new();
+        let default = DEFAULT.get_or_init(|| {
+            json(&RunRequest::plain(
+                PathBuf::new(),
+                String::new(),
+                0,
+                PathBuf::new(),
+            ))
+        });
+        let mine = json(self);
         let mut lines = Vec::new();
         for (name, value) in &mine {
             if NOT_IN_KEY.contains(&name.as_str()) || default.get(name) == Some(value) {

@@ -518,17 +518,8 @@ fn a_killed_batch_resumes_without_partial_rows() {
         .spawn()
         .unwrap();
     // Kill the batch and its worker (one process group) once the first row is in.
+    common::first_row(dir, &mut child);
     let results = dir.join("out/results.csv");
-    while std::fs::read_to_string(&results)
-        .map(|t| t.lines().count() < 2)
-        .unwrap_or(true)
-    {
-        // No clock: a batch that ends before its first row fails the test, not a timeout.
-        if let Some(status) = child.try_wait().unwrap() {
-            panic!("the batch ended ({status}) before its first row");
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
     let killed = Command::new("kill")
         .args(["-KILL", "--", &format!("-{}", child.id())])
         .status()

@@ -41,20 +41,6 @@ fn start(dir: &Path, plan: &str, extra: &[&str]) -> Child {
         .unwrap()
 }
 
-/// Waits until `dir/out/results.csv` has a row (the batch holds its lock by then).
-fn first_row(dir: &Path, child: &mut Child) {
-    let results = dir.join("out/results.csv");
-    while std::fs::read_to_string(&results)
-        .map(|t| t.lines().count() < 2)
-        .unwrap_or(true)
-    {
-        if let Some(status) = child.try_wait().unwrap() {
-            panic!("the batch ended ({status}) before its first row");
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-}
-
 /// How many runs a batch's last line says ran ok (`…: N ok, M failed; …`).
 fn ran_ok(stdout: &str) -> usize {
     let line = stdout.lines().last().unwrap_or_default();
@@ -113,7 +99,7 @@ fn a_second_batch_waits_or_with_no_wait_names_the_holder() {
     let seeds = 6;
     let plan = &plan(dir, seeds);
     let mut a = start(dir, plan, &[]);
-    first_row(dir, &mut a);
+    common::first_row(dir, &mut a);
     let pid = format!("pid {}", a.id());
     // --no-wait: at once, one line naming the holder, nothing written.
     let before = std::fs::read(dir.join("out/results.csv")).unwrap();
@@ -142,7 +128,7 @@ fn a_lock_left_by_a_killed_batch_is_taken_over() {
     let seeds = 4;
     let plan = &plan(dir, seeds);
     let mut a = start(dir, plan, &[]);
-    first_row(dir, &mut a);
+    common::first_row(dir, &mut a);
     let killed = Command::new("kill")
         .args(["-KILL", "--", &format!("-{}", a.id())])
         .status()

@@ -202,10 +202,7 @@ impl<'a> Checker<'a> {
                     "unknown policy {p:?}: neither a baseline (optimal, full, silent; in sumo \
                      also cpm, periodic) nor a policy file (no such file; paths are relative \
                      to the plan's directory){}",
-                    crate::error::did_you_mean_suffix(
-                        p,
-                        &["optimal", "full", "silent", "cpm", "periodic"]
-                    )
+                    crate::error::did_you_mean_suffix(p, &PolicyKind::NAMED)
                 ),
             ));
         }

@@ -93,7 +93,7 @@ fn run_job(job: &Job) -> std::result::Result<(), String> {
     use clap::Parser;
     let report: Box<dyn Report> = match job {
         Job::Sumo(request) => {
-            Box::new(cli_args::run_sumo((**request).clone()).map_err(|e| e.to_string())?)
+            Box::new(crate::cmd::sumo::run_cli((**request).clone()).map_err(|e| e.to_string())?)
         }
         Job::Eval(args) => {
             let cli = EvalCli::try_parse_from(args).map_err(|e| {

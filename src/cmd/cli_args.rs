@@ -9,8 +9,7 @@
 
 use super::args::{self, joined, not_sumo, numbers, Delay, Probability, Seeds};
 use super::report::{
-    BatchReport, ChannelReport, EvalReport, LambdaReport, MergeSummary, Report, SumoReport,
-    TrainReport,
+    BatchReport, ChannelReport, EvalReport, LambdaReport, MergeSummary, Report, TrainReport,
 };
 use crate::error::{Error, Result};
 pub use crate::request::{PerceptionFlags, RunRequest};
@@ -286,11 +285,6 @@ impl Eval {
             summary: self.out.join("summary.csv"),
         })
     }
-}
-
-/// `goalcom sumo`: one [`RunRequest`], run.
-pub fn run_sumo(request: RunRequest) -> Result<SumoReport> {
-    super::sumo::run_cli(request)
 }
 
 /// `goalcom batch`.

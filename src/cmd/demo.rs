@@ -104,9 +104,7 @@ impl Stages {
     fn start(&self, what: &str, runs: Option<u64>) -> Stage {
         let n = self.next.get();
         self.next.set(n + 1);
-        let mut stage = Stage::start(n, self.total, what, runs);
-        stage.spent = self.spent.clone();
-        stage
+        Stage::start((n, self.total), what, runs, self.spent.clone())
     }
 
     /// The seconds of the stages done so far.
@@ -116,8 +114,14 @@ impl Stages {
 }
 
 impl Stage {
-    /// Stage `n` of `total`, named `what`, of `runs` SUMO runs (None: a spinner).
-    fn start(n: usize, total: usize, what: &str, runs: Option<u64>) -> Stage {
+    /// Stage `n` of `total`, named `what`, of `runs` SUMO runs (None: a spinner); its time is
+    /// added to `spent` when it is done.
+    fn start(
+        (n, total): (usize, usize),
+        what: &str,
+        runs: Option<u64>,
+        spent: std::rc::Rc<std::cell::Cell<f64>>,
+    ) -> Stage {
         let label = format!("demo [{n}/{total}] {what}");
         let bar = if !std::io::stderr().is_terminal() {
             ProgressBar::hidden()
@@ -143,7 +147,7 @@ impl Stage {
             bar,
             label,
             started: Instant::now(),
-            spent: Default::default(),
+            spent,
         }
     }
 

@@ -59,8 +59,7 @@ pub fn run<C: Learnable>(a: &EvalArgs) -> Result<Vec<SummaryRow>> {
                     "a policy file carries its own config; give --config only with a baseline",
                 ));
             }
-            let names = ["optimal", "full", "silent", "cpm", "periodic"];
-            crate::policy::PolicyFile::check_arg("--policy", a.policy, &names)?;
+            crate::policy::PolicyFile::check_arg("--policy", a.policy, &PolicyKind::NAMED)?;
             let (cfg, pair) = load_policy::<C>(Path::new(a.policy))?;
             let mut all = vec![PolicyKind::Learned];
             all.extend(PolicyKind::BASELINES);

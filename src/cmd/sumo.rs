@@ -33,15 +33,10 @@ fn option_value<'a>(options: &'a [String], names: &[&str]) -> Option<&'a str> {
     None
 }
 
-/// The files of `--demand` (a comma list).
-pub fn demand_files(a: &RunRequest) -> Vec<PathBuf> {
-    a.demand.clone()
-}
-
 /// The SUMO command line: the config, the seed, collision checks on junctions (so SUMO reports
 /// person–vehicle collisions), `--demand`, then the user's options unchanged.
 pub fn sumo_command(a: &RunRequest) -> Vec<String> {
-    sumo_command_with(a, &demand_files(a))
+    sumo_command_with(a, &a.demand)
 }
 
 /// [`sumo_command`] with `routes` as the route files (none: the scenario's).
@@ -203,7 +198,7 @@ fn check_inputs(a: &RunRequest) -> Result<Vec<PathBuf>> {
     if is_fleet(a) {
         super::fleet::check_flags(a)?;
     }
-    let demand = demand_files(a);
+    let demand = a.demand.clone();
     for d in &demand {
         must_exist("--demand", d)?;
     }
@@ -254,8 +249,7 @@ fn policy_and_config(a: &RunRequest) -> Result<(PolicyKind, GridConfig, Option<P
                 refuse_grid_config(
                     "a policy file carries its own config; give --grid-config only with a baseline",
                 )?;
-                let names = ["optimal", "full", "silent", "cpm", "periodic"];
-                crate::policy::PolicyFile::check_arg("--policy", &a.policy, &names)?;
+                crate::policy::PolicyFile::check_arg("--policy", &a.policy, &PolicyKind::NAMED)?;
                 let (cfg, pair) = load_grid_policy(Path::new(&a.policy))?;
                 (PolicyKind::Learned, cfg, Some(pair))
             }
@@ -383,9 +377,9 @@ pub fn trace_name(a: &RunRequest, kind: PolicyKind) -> String {
         .collect();
     label.push(name_part(stem(scenario).trim_end_matches(".net")));
     let mut label = label.join("-");
-    for d in demand_files(a) {
+    for d in &a.demand {
         label.push('+');
-        label.push_str(&name_part(&stem(&d)));
+        label.push_str(&name_part(&stem(d)));
     }
     let label: String = label.chars().take(40).collect();
     let hash = crate::batch::fnv1a64(run_key_text(a).as_bytes());

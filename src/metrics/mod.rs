@@ -46,6 +46,9 @@ impl PolicyKind {
     /// The standard city baselines (SUMO only).
     pub const STANDARD: [PolicyKind; 2] = [PolicyKind::Cpm, PolicyKind::Periodic];
 
+    /// The names a policy flag takes besides a file: the baselines, then the standard cities.
+    pub const NAMED: [&'static str; 5] = ["optimal", "full", "silent", "cpm", "periodic"];
+
     /// A baseline by name (never a standard city baseline: see [`PolicyKind::standard`]).
     pub fn baseline(name: &str) -> Option<PolicyKind> {
         Self::BASELINES.into_iter().find(|k| k.name() == name)
@@ -641,4 +644,19 @@ pub fn sumo_markdown_table(rows: &[(String, SummaryRow)]) -> String {
         ));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::PolicyKind;
+
+    #[test]
+    fn the_named_policies_are_the_baselines_then_the_standard_cities() {
+        let names: Vec<&str> = PolicyKind::BASELINES
+            .into_iter()
+            .chain(PolicyKind::STANDARD)
+            .map(PolicyKind::name)
+            .collect();
+        assert_eq!(names, PolicyKind::NAMED);
+    }
 }

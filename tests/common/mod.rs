@@ -195,3 +195,18 @@ pub fn run_script(dir: &Path, script: &str, what: &str) -> Output {
     );
     out
 }
+
+/// Waits until `dir/out/results.csv` has a row (a batch holds its lock and has a finished run
+/// by then). No clock: a batch that ends before its first row fails the test, not a timeout.
+pub fn first_row(dir: &Path, child: &mut std::process::Child) {
+    let results = dir.join("out/results.csv");
+    while std::fs::read_to_string(&results)
+        .map(|t| t.lines().count() < 2)
+        .unwrap_or(true)
+    {
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the batch ended ({status}) before its first row");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
