@@ -39,6 +39,13 @@ AREA_MARGIN = 0.5
 # A vehicle waiting at an internal junction stops SPLIT_GAP m before the lane after it.
 SPLIT_GAP = 0.1
 WATCHDOG = 3.0
+# A vehicle enters a junction's conflict areas only with room for its body beyond the last one
+# before its leader, counting where the leader will be BOX_LOOK s on (Session._room_after).
+BOX_LOOK = 2.0
+# Gap acceptance (Session._holder): a vehicle that may enter a conflict area in this step waits
+# for SUMO's moving vehicles that reach it before it has left it, looked for up to ENTER_REACH
+# m back along the lanes leading to it.
+ENTER_REACH = 150.0
 
 
 def segment_distance(x, y, a, b):
@@ -251,6 +258,7 @@ class Session:
         self.incoming = None  # lane -> the links that enter it (`_incoming`), once per run
         self.paths = {}  # controlled vehicle id -> its path's lanes and conflict areas
         self.areas = {}  # (internal lane, foe lane) -> their conflict area, once per pair
+        self.edge_lanes = {}  # edge -> its lanes, asked once per edge
         self.on_lanes = (None, {})  # (time, lane -> its vehicles in lane coordinates)
         self.waits = {}  # controlled vehicle -> (the controlled vehicle it waits for, since, yields)
         self.flipped = set()  # (a, b): the watchdog let a go before b
@@ -736,16 +744,54 @@ class Session:
         held = self._occupancy_gap(t, lane, V.getLanePosition(ev))
         if held is not None:
             gap = held[0] if gap is None else min(gap, held[0])
+        box = self._box_ahead(lane, V.getLanePosition(ev))
+        if box is not None and not self._room_after(box[1]):
+            gap = box[0] if gap is None else min(gap, box[0])
         self._watch(t, speed, held)
         return gap
 
+    def _box_ahead(self, lane, pos):
+        """The next junction's conflict areas on the EV's path when its front has not reached
+        them yet: (stop, end), the distances (m) from its front to JUNCTION_GAP m before the
+        first and to the end of the last; None if it has none ahead or is in one."""
+        ahead = self._path_ahead(lane)
+        if ahead is None:
+            return None
+        start, inside_seen, first, last = -pos, ahead[1], None, None
+        for _, length, inside, areas in ahead[0]:
+            if start > JUNCTION_NEAR or (inside_seen and not inside):
+                break
+            inside_seen = inside_seen or inside
+            for _, a, b, _, _ in areas:
+                first = start + a if first is None else min(first, start + a)
+                last = start + b if last is None else max(last, start + b)
+            start += length
+        if first is None or first <= 0.0:
+            return None
+        return max(0.0, first - JUNCTION_GAP), last
+
+    def _room_after(self, end):
+        """Is there room for the EV beyond a junction's last conflict area `end` m ahead of its
+        front, before its leader (`vehicle.getLeader`, where the leader's back will be BOX_LOOK
+        s on at its present speed)? A vehicle that enters a junction it cannot leave stands in
+        other movements' way (SUMO's cars drive into it)."""
+        V = self.S.vehicle
+        leader = V.getLeader(self.ev, 50.0)
+        if not leader or not leader[0]:
+            return True
+        return leader[1] + V.getSpeed(leader[0]) * BOX_LOOK - end >= self._size(self.ev)[0]
+
     def _path_ahead(self, lane):
         """The EV's occupancy path (`_junction_path`) from the entry it is on (`lane`, or the
-        edge of a non-internal lane) on, None if it is on none."""
+        edge of a non-internal lane) on, and whether it entered that entry at an internal
+        junction (the second half of a left turn: it is committed there); None if it is on
+        none."""
         path = self.paths.get(self.ev, ())
         here = lane if lane.startswith(":") else lane.rsplit("_", 1)[0]
         k = next((i for i, p in enumerate(path) if p[0] == here), None)
-        return None if k is None else path[k:]
+        if k is None:
+            return None
+        return path[k:], k > 0 and path[k - 1][2] and path[k][2]
 
     def _split_ahead(self, lane, pos):
         """Where the EV waits for a conflict on the next lane of its path entered at an
@@ -756,10 +802,10 @@ class Session:
         (another movement's path, which SUMO's vehicles on it may drive through), then
         JUNCTION_GAP m before that area."""
         ahead = self._path_ahead(lane)
-        if ahead is None:
+        if ahead is None or ahead[1]:
             return None
         start, inside_seen, before = -pos, False, []
-        for _, length, inside, areas in ahead:
+        for _, length, inside, areas in ahead[0]:
             if start > JUNCTION_NEAR or (inside_seen and not inside):
                 return None
             if inside_seen and inside:
@@ -839,13 +885,17 @@ class Session:
         vehicle holds (`_holder`), read from the vehicles on the foe lanes themselves, with
         the vehicle that holds it and whether the EV yields to it: (gap, id, yields), None if
         no area is held. Only the next junction counts (its internal lanes up to the lane
-        after it); an area the EV's front has reached it goes on through and clears."""
+        after it); an area the EV's front has reached it goes on through and clears, also
+        where that foe lane's conflict goes on over the next internal lane."""
         ahead = self._path_ahead(lane)
         if ahead is None:
             return None
-        held, start, inside_seen = None, -pos, False
+        held, start, inside_seen, entered = None, -pos, ahead[1], set()
         wait = self._split_ahead(lane, pos)
-        for name, length, inside, areas in ahead:
+        V = self.S.vehicle
+        body, speed = self._size(self.ev)[0], V.getSpeed(self.ev)
+        reach = V.getAllowedSpeed(self.ev) * self.dt  # as far as the EV may go in this step
+        for name, length, inside, areas in ahead[0]:
             if start > JUNCTION_NEAR or (inside_seen and not inside):
                 break
             # a lane entered at an internal junction (the second half of a left turn): the EV
@@ -853,10 +903,16 @@ class Session:
             # to one already on it); once on it, it goes on unless the area itself is held
             split = inside_seen and inside
             inside_seen = inside_seen or inside
-            for foe, a, _, fa, fb in areas:
-                if start + a <= 0.0:
+            for foe, a, b, fa, fb in areas:
+                # an area the front has reached, and the same foe lane's area on the next lane
+                # (one conflict split by an internal junction), it goes on through
+                if start + a <= 0.0 or foe in entered:
+                    entered.add(foe)
                     continue
-                who = self._holder(t, name, foe, fa, fb, committed=split and start <= 0.0)
+                clear = 0.0
+                if start + a - JUNCTION_GAP <= reach:
+                    clear = (start + b + body + AREA_MARGIN) / max(speed, 1.0)
+                who = self._holder(t, name, foe, fa, fb, split and start <= 0.0, clear)
                 if who is None:
                     continue
                 stop = start + a - JUNCTION_GAP
@@ -867,7 +923,7 @@ class Session:
             start += length
         return held
 
-    def _holder(self, t, lane, foe, fa, fb, committed=False):
+    def _holder(self, t, lane, foe, fa, fb, committed=False, clear=0.0):
         """The vehicle that keeps the EV (on internal lane `lane`) out of the conflict area
         (fa, fb) of internal lane `foe`, with whether the EV yields to it (else it is in the
         way), None if none:
@@ -875,6 +931,10 @@ class Session:
         - one of SUMO's before it, inside the junction (on `foe`), that may reach it within 1.5
           steps at its speed and its vType's acceleration, standing or not (it may set off as
           the EV does); or approaching it on the lane before, moving and able to;
+        - one of SUMO's that moves, does not brake (`_cruising`) and, at its speed, reaches
+          the area within `clear` s (the time the EV, about to enter, needs to have left it),
+          up to ENTER_REACH m back on the lanes leading to `foe` (`_upstream`): gap
+          acceptance, as SUMO's own vehicles do it;
         - a controlled one before it that has the right of way (`_first`) and could reach it
           within the step at its top speed (`vehicle.getAllowedSpeed`), or that is committed
           (on a lane entered at an internal junction, `_split_on`).
@@ -896,7 +956,19 @@ class Session:
                     return vid, True
             elif (front >= 0.0 or v > 0.1) and v * soon + 0.5 * self._accel(vid) * soon * soon >= gap:
                 return vid, True
+            elif v > 0.1 and v * clear >= gap and self._cruising(vid):
+                return vid, True
+        if committed or clear <= 0.0:
+            return None
+        for vid, front, v in self._upstream(foe, ENTER_REACH):
+            if vid != self.ev and vid not in self.paths and v > 0.1 and v * clear >= fa - AREA_MARGIN - front and self._cruising(vid):
+                return vid, True
         return None
+
+    def _cruising(self, vid):
+        """Is SUMO's vehicle vid not braking (`vehicle.getAcceleration` ≥ 0)? One that brakes
+        may be yielding to the EV: waiting for it over a long horizon would be a deadlock."""
+        return self.S.vehicle.getAcceleration(vid) >= 0.0
 
     def _split_on(self, vid, lane):
         """Is controlled vehicle vid on `lane`, a lane of its path entered at an internal
@@ -1045,11 +1117,21 @@ class Session:
 
     def _change_clear(self):
         """Whether the EV's next lane change may start now (None: none is due on its lane):
-        each vehicle ahead on the target lane (`lane.getLastStepVehicleIDs`) has its rear more
-        than the change's length and LC_GAP m beyond the EV's front, and each one behind is,
-        and at its present speed stays, LC_GAP m and a second of its speed behind the EV's
-        rear over the change, also one still on a lane leading into the target lane (up to
-        LC_BEHIND m before its start: a car coming out of the junction behind)."""
+        - each vehicle ahead on the target lane (`lane.getLastStepVehicleIDs`), or on the EV's
+          lane with its own next change to the target lane (`_changing_to`), has its rear more
+          than the change's length, LC_GAP m and the EV's minGap beyond the EV's front (SUMO
+          counts a gap under the follower's minGap as a collision);
+        - each one behind, also one still on a lane leading into the target lane (up to
+          LC_BEHIND m before its start: a car coming out of the junction behind), stays behind
+          the EV's rear over the change and a second more by its minGap and LC_GAP m at its
+          present speed, one inside the junction also with its vType's acceleration (a car
+          standing at the junction's internal stop may set off; one queued beside the EV or at
+          a red light before the junction waits);
+        - no vehicle on the lane beyond the target lane that overlaps the change's stretch
+          (LC_GAP m and that vehicle's reach over the change around it) signals a change
+          towards the target lane or, moving, needs it for its route (SUMO's own model may
+          change in the same step).
+        """
         S, ev = self.S, self.ev
         state = self.lane_changes.get(ev)
         if not state or state["next"] >= len(state["plan"]):
@@ -1060,38 +1142,81 @@ class Session:
         V = S.vehicle
         front = V.getLanePosition(ev)
         rear = front - V.getLength(ev)
-        span, took = c["steps"] * c["move"], c["steps"] * self.dt
-        for vid in S.lane.getLastStepVehicleIDs(c["to"]):
+        span, took = c["steps"] * c["move"], c["steps"] * self.dt + 1.0
+        reach = lambda vid, v: v * took + 0.5 * self._accel(vid) * took * took
+        lane = [(vid, V.getLanePosition(vid), V.getSpeed(vid), False) for vid in S.lane.getLastStepVehicleIDs(c["to"])]
+        lane += [(vid, V.getLanePosition(vid), V.getSpeed(vid), False) for vid in S.lane.getLastStepVehicleIDs(c["from"])
+                 if vid != ev and self._changing_to(vid, c["to"])]
+        lane += [(vid, at, v, V.getLaneID(vid).startswith(":")) for vid, at, v in self._upstream(c["to"], LC_BEHIND)]
+        for vid, at, v, up in lane:
             if vid == ev:
                 continue
-            at = V.getLanePosition(vid)
             if at > front:
-                if at - V.getLength(vid) - front < span + LC_GAP:
+                if at - V.getLength(vid) - front - V.getMinGap(ev) < span + LC_GAP:
                     return False
-            elif rear - at < max(0.0, V.getSpeed(vid) * (took + 1.0) - span) + LC_GAP:
+            elif rear - at < max(0.0, (reach(vid, v) if up else v * took) - span) + V.getMinGap(vid) + LC_GAP:
                 return False
-        for vid, at, v in self._upstream(c["to"], LC_BEHIND):
-            if vid != ev and rear - at < max(0.0, v * (took + 1.0) - span) + LC_GAP:
-                return False
-        return True
+        return not self._beyond_changing(c, rear - LC_GAP, front + span + LC_GAP, reach)
+
+    def _changing_to(self, vid, lane):
+        """Is `lane` the target of controlled vehicle vid's next lane change (it may start in
+        this step too)?"""
+        state = self.lane_changes.get(vid)
+        return bool(state) and state["next"] < len(state["plan"]) and state["plan"][state["next"]]["to"] == lane
+
+    def _beyond_changing(self, c, lo, hi, reach):
+        """Does a vehicle on the lane beyond lane change c's target lane, overlapping [lo, hi]
+        (m along it, widened by its reach over the change), signal a change towards the target
+        lane (`vehicle.getSignals`: bit 0 the right blinker, bit 1 the left)?"""
+        edge, to, frm = c["to"].rsplit("_", 1)[0], int(c["to"].rsplit("_", 1)[1]), int(c["from"].rsplit("_", 1)[1])
+        beyond = to + (to - frm)
+        if beyond < 0 or beyond >= self.S.edge.getLaneNumber(edge):
+            return False
+        V, bit = self.S.vehicle, 1 if to > frm else 2  # moving left: they come from the left, blinking right
+        for vid in self.S.lane.getLastStepVehicleIDs("%s_%d" % (edge, beyond)):
+            at, v = V.getLanePosition(vid), V.getSpeed(vid)
+            if at + reach(vid, v) > lo and at - V.getLength(vid) < hi:
+                if V.getSignals(vid) & bit or (v > 0.1 and self._needs_side(vid, -1 if to > frm else 1)):
+                    return True
+        return False
+
+    def _needs_side(self, vid, side):
+        """Does vehicle vid's route need a lane on `side` of its lane (-1 right, 1 left; its
+        best-lane offset, `vehicle.getBestLanes`), so that SUMO's own model may change there?"""
+        here = self.S.vehicle.getLaneID(vid)
+        for lane, _, _, offset, _, _ in self.S.vehicle.getBestLanes(vid):
+            if lane == here:
+                return offset * side > 0
+        return False
 
     def _upstream(self, lane, reach):
         """The vehicles on the lanes that lead into `lane` (a junction's internal lanes and the
-        lanes before them), up to `reach` m back from its start: [(id, front, speed)], the
-        front in `lane`'s coordinates (negative)."""
+        lanes before them, with every lane of such a lane's edge: SUMO's cars change lanes on
+        the way), up to `reach` m back from its start: [(id, front, speed)], the front in
+        `lane`'s coordinates (negative)."""
         L, V = self.S.lane, self.S.vehicle
         out, todo, seen = [], [(lane, 0.0)], {lane}
         while todo:
             here, offset = todo.pop()
             for frm, _ in self._incoming().get(here, ()):
-                if frm in seen:
-                    continue
-                seen.add(frm)
                 at = offset - L.getLength(frm)
-                out += [(v, at + V.getLanePosition(v), V.getSpeed(v)) for v in L.getLastStepVehicleIDs(frm)]
-                if -at < reach:
-                    todo.append((frm, at))
+                group = [frm] if frm.startswith(":") else self._lanes_of_edge(frm)
+                for other in group:
+                    if other in seen:
+                        continue
+                    seen.add(other)
+                    out += [(v, at + V.getLanePosition(v), V.getSpeed(v)) for v in L.getLastStepVehicleIDs(other)]
+                    if -at < reach:
+                        todo.append((other, at))
         return out
+
+    def _lanes_of_edge(self, lane):
+        """Every lane of `lane`'s edge, asked once per edge."""
+        edge = lane.rsplit("_", 1)[0]
+        lanes = self.edge_lanes.get(edge)
+        if lanes is None:
+            lanes = self.edge_lanes[edge] = ["%s_%d" % (edge, k) for k in range(self.S.edge.getLaneNumber(edge))]
+        return lanes
 
     def fleet_observe(self, ev):
         """observe for one vehicle of the fleet."""
