@@ -200,6 +200,11 @@ impl Channel {
         self.cfg.bandwidth_bytes_per_step = cap;
     }
 
+    /// Reports in the channel not yet delivered: queued for bandwidth or in flight.
+    pub fn backlog(&self) -> u32 {
+        (self.queue.len() + self.flight.len()) as u32
+    }
+
     /// What the last [`Channel::send`] put on the air.
     pub fn sent(&self) -> Sent {
         self.sent

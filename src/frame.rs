@@ -102,6 +102,24 @@ pub struct SemanticFrame {
     pub objects: Vec<Detection>,
 }
 
+/// What the vehicle knows when it acts: its onboard view and what it knows beyond it, with the
+/// age of each report, and the channel's backlog. A policy that asks for it
+/// ([`crate::agent::learning::Policy::sees`]) gets it before each act (Python's rich
+/// observation); the table policies never do.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct VehicleView<'a> {
+    /// The EV.
+    pub ev: EgoState,
+    /// What the onboard sensor sees (age 0).
+    pub onboard: &'a [Detection],
+    /// What the vehicle knows beyond it (received or tracked reports, predicted to now).
+    pub known: &'a [Detection],
+    /// The age (s) of each entry of `known`.
+    pub known_ages: &'a [f64],
+    /// Reports in the channel not yet delivered (queued for bandwidth or in flight).
+    pub load: u32,
+}
+
 /// Eq. (4) for one object: `‖(r_EV + v_EV) − (r_i + v_i)‖` in metres.
 #[inline]
 pub fn projected_distance(ev: &EgoState, o: &Detection) -> f64 {

@@ -131,6 +131,17 @@ impl Frames {
         rules.vehicle_state(&self.onboard, &self.known)
     }
 
+    /// What the vehicle knows (after [`Frames::transmit`]), `load` reports still in its channel.
+    pub fn view(&self, load: u32) -> crate::frame::VehicleView<'_> {
+        crate::frame::VehicleView {
+            ev: self.onboard.ev,
+            onboard: &self.onboard.objects,
+            known: &self.known,
+            known_ages: &self.known_ages,
+            load,
+        }
+    }
+
     /// This step's age-of-information samples (after [`Frames::transmit`]).
     #[inline]
     pub fn aoi(&self) -> AoiStep {

@@ -28,6 +28,7 @@ pub mod receiver;
 pub mod record;
 pub mod request;
 pub mod rewards;
+pub mod rich;
 pub mod road;
 pub mod seed;
 pub mod signals;

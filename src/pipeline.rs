@@ -15,7 +15,7 @@ use crate::agent::learning::Policy;
 use crate::agent::standard::{CpmCity, EffectiveCity, PeriodicCity};
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
-use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame};
+use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, VehicleView};
 use crate::message::MessageConfig;
 use crate::metrics::severity::{self, Body};
 use crate::record::{min_option, ObjectRow};
@@ -284,6 +284,15 @@ pub trait World {
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState;
     /// Judges the move of `action` and carries it out (items 4–6).
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance>;
+    /// What the vehicle knows (after [`World::transmit`]): for a policy that
+    /// [`Policy::sees`] (default: nothing known).
+    fn vehicle_view(&self) -> VehicleView<'_> {
+        VehicleView::default()
+    }
+    /// Reports in the City → EV channel not yet delivered (default: none).
+    fn load(&self) -> u32 {
+        0
+    }
     /// Appends the step's rows of the objects log ([`crate::objects`]); call it after the
     /// step's move (the frames still hold the step). A world without frames logs nothing.
     fn log_objects(&self, _record: &StepRecord, _out: &mut Vec<ObjectRow>) {}
@@ -302,6 +311,8 @@ pub struct CityInput<'a> {
     pub seen: &'a [Detection],
     /// The vehicle `seen` is drawn for (its frame's ego state; default where no one vehicle's).
     pub ev: EgoState,
+    /// Reports in its channel not yet delivered, before this step's message ([`World::load`]).
+    pub load: u32,
 }
 
 /// A city: the learned table, the paper's baselines (tables), or a standard city.
@@ -312,6 +323,8 @@ pub trait CityPolicy {
     fn learn(&mut self, _state: usize, _action: CityAction, _r: f64, _next: Option<usize>) {}
     /// Called at the end of each run.
     fn end_run(&mut self) {}
+    /// A step's record once it is judged for good, before its reward is learned.
+    fn record(&mut self, _record: &StepRecord) {}
 }
 
 impl<P: Policy> CityPolicy for P {
@@ -330,6 +343,10 @@ impl<P: Policy> CityPolicy for P {
 
     fn end_run(&mut self) {
         Policy::end_run(self);
+    }
+
+    fn record(&mut self, record: &StepRecord) {
+        Policy::record(self, record);
     }
 }
 
@@ -410,6 +427,7 @@ where
         now: sight.now,
         seen: world.seen(),
         ev: world.seen_ev(),
+        load: world.load(),
     })?;
     let sent = world.transmit(&choice, rules)?;
     Ok(CityStep {
@@ -484,6 +502,8 @@ pub struct Episode {
     step: u32,
     /// The last step's transitions, learned by [`Episode::conclude`].
     last: Option<((VehicleState, VehicleAction, f64), CityPending)>,
+    /// The last step's record, given to the policies by [`Episode::conclude`].
+    last_record: Option<StepRecord>,
 }
 
 impl Episode {
@@ -512,6 +532,9 @@ impl Episode {
         } = city_step(world, rules, city, sight, &mut self.pending_city)?;
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
+        if vehicle.sees() {
+            vehicle.see(&world.vehicle_view());
+        }
         if let Some((s, a, r)) = self.pending_vehicle.take() {
             vehicle.learn(s.index(), a.index(), r, Some(state.index()));
         }
@@ -550,6 +573,7 @@ impl Episode {
         let done = (state, action, r_vehicle);
         let city_done = acts.then_some((city_state, city_action, r_city));
         self.last = Some((done, city_done));
+        self.last_record = Some(record);
         Ok((record, moved.ending))
     }
 
@@ -586,6 +610,7 @@ impl Episode {
         }
         record.judgement.true_violation = violation;
         (record.reward_vehicle, record.reward_city) = (r_vehicle, r_city);
+        self.last_record = Some(*record);
     }
 
     /// Item 8: learns the last step's transitions as `ending` says (terminal on arrival, none
@@ -598,6 +623,10 @@ impl Episode {
         let Some((done, city_done)) = self.last.take() else {
             return false;
         };
+        if let Some(r) = self.last_record.take() {
+            vehicle.record(&r);
+            city.record(&r);
+        }
         match ending {
             Ending::Continue => {
                 (self.pending_vehicle, self.pending_city) = (Some(done), city_done);

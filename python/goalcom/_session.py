@@ -12,7 +12,10 @@ from __future__ import annotations
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
+
+import gymnasium as gym
+import numpy as np
 
 from . import _core
 
@@ -20,7 +23,9 @@ CITY = "city"
 NAMED_CITIES = ("optimal", "full", "silent", "cpm", "periodic")
 STANDARD_CITIES = ("cpm", "periodic")
 # The environments' own kwargs; everything else of a SUMO env is a run-request field.
-OWN = ("city", "vehicle", "observation", "render_mode", "p_enter", "agent")
+OWN = ("city", "vehicle", "observation", "slots", "reward", "render_mode", "p_enter", "agent")
+OBSERVATIONS = ("table1", "rich")
+SLOTS = 8  # the rich observation's object slots by default
 
 
 def policy_of(city: str | None, vehicle: str | None) -> tuple[str, str | None]:
@@ -57,16 +62,95 @@ def libsumo_site() -> str:
     return os.path.dirname(os.path.dirname(os.path.abspath(libsumo.__file__)))
 
 
-def open_session(world: str, city, vehicle, kwargs: dict[str, Any]):
+@dataclass(frozen=True)
+class Face:
+    """What Python's agents observe and are rewarded with: ``observation`` "table1" or "rich"
+    (``slots`` object slots), ``reward`` None (the paper's) or ``callable(agent, info)``."""
+
+    observation: str = "table1"
+    slots: int = SLOTS
+    reward: Callable[[str, dict], float] | None = None
+
+    @staticmethod
+    def of(observation="table1", slots=SLOTS, reward=None) -> "Face":
+        if observation not in OBSERVATIONS:
+            raise ValueError(f"observation={observation!r}: not an observation (table1, rich)")
+        if reward is not None and not callable(reward):
+            raise TypeError(f"reward={reward!r}: give None (the paper's) or callable(agent, info)")
+        if not isinstance(slots, int) or isinstance(slots, bool) or slots < 1:
+            raise ValueError(f"slots={slots!r}: give a number of object slots from 1")
+        return Face(observation, slots, reward)
+
+    @property
+    def rich(self) -> bool:
+        return self.observation == "rich"
+
+    def core_args(self) -> dict:
+        return {"slots": self.slots if self.rich else None, "records": self.reward is not None}
+
+    def spaces(self, names, agent: str):
+        """The observation and action spaces of ``agent`` ("city" or a vehicle)."""
+        states, actions = (
+            (names["city_states"], names["city_actions"]) if agent == CITY
+            else (names["vehicle_states"], names["vehicle_actions"])
+        )
+        if not self.rich:
+            return gym.spaces.Discrete(len(states)), gym.spaces.Discrete(len(actions))
+        low, high = self.bounds(names)
+        obs = gym.spaces.Box(low, high, dtype=np.float32)
+        act = gym.spaces.MultiBinary(self.slots) if agent == CITY else gym.spaces.Discrete(len(actions))
+        return obs, act
+
+    def bounds(self, names):
+        """The rich observation's bounds: own speed, load, then per slot present, s, d, speed,
+        heading, age (docs/python.md)."""
+        head, per = names["rich_head"], names["rich_per_slot"]
+        slot_low = [0.0, -1e4, -1e4, 0.0, -np.pi, 0.0]
+        slot_high = [1.0, 1e4, 1e4, 100.0, np.pi, names["rich_age_cap"]]
+        assert head == 2 and per == len(slot_low)
+        low = np.array([0.0, 0.0] + slot_low * self.slots, dtype=np.float32)
+        high = np.array([100.0, 1e6] + slot_high * self.slots, dtype=np.float32)
+        return low, high
+
+    def observe(self, turn, space):
+        """The observation of the agent that decides in ``turn``."""
+        if not self.rich:
+            return np.int64(turn.state)
+        return np.clip(np.asarray(turn.rich, dtype=np.float32), space.low, space.high)
+
+    def action(self, agent: str, action) -> int:
+        """The core's action index (a rich city's send mask as one integer: bit k, slot k)."""
+        if self.rich and agent == CITY:
+            bits = np.asarray(action).astype(np.int64).ravel()
+            return int(sum(int(b != 0) << k for k, b in enumerate(bits)))
+        return int(action)
+
+    def rewards(self, turn, obs: dict) -> dict[str, float]:
+        """Each agent's reward in ``turn``: the paper's, or the hook's."""
+        paper = {a: float(r) for a, r in turn.rewards.items()}
+        if self.reward is None:
+            return paper
+        out = {}
+        for agent, r in paper.items():
+            info = {"paper_reward": r, "steps": turn.steps.get(agent, []),
+                    "observation": obs.get(agent)}
+            if turn.summary is not None:
+                info["summary"] = turn.summary
+            out[agent] = float(self.reward(agent, info))
+        return out
+
+
+def open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face = Face()):
     """A core session for ``world`` ("grid" or "sumo")."""
     agents = agents_of(city, vehicle)
     policy, standard_vehicle = policy_of(city, vehicle)
+    extra = face.core_args()
     if world == "grid":
         unknown = set(kwargs) - {"config"}
         if unknown:
             raise TypeError(f"unknown grid arguments: {', '.join(sorted(unknown))}")
         config = kwargs.get("config")
-        return _core.grid(policy, agents, vehicle=standard_vehicle, config=config)
+        return _core.grid(policy, agents, vehicle=standard_vehicle, config=config, **extra)
     if world == "sumo":
         request = {k: (os.fspath(v) if isinstance(v, os.PathLike) else v) for k, v in kwargs.items()}
         request["policy"] = policy
@@ -74,7 +158,7 @@ def open_session(world: str, city, vehicle, kwargs: dict[str, Any]):
             request["vehicle"] = standard_vehicle
         if isinstance(request.get("demand"), (str, os.PathLike)):
             request["demand"] = [request["demand"]]
-        return _core.sumo(json.dumps(request), agents, libsumo_site())
+        return _core.sumo(json.dumps(request), agents, libsumo_site(), **extra)
     raise ValueError(f"world={world!r}: not a world (grid, sumo)")
 
 
@@ -84,7 +168,9 @@ class Turn:
 
     agent: str | None = None  # who decides now (None: the episode is over)
     state: int = 0
+    rich: list | None = None  # its rich observation (observation="rich")
     rewards: dict[str, float] = field(default_factory=dict)
+    steps: dict[str, list] = field(default_factory=dict)  # agent -> step records (reward hook)
     ended: dict[str, bool] = field(default_factory=dict)  # agent -> arrived
     summary: dict | None = None  # the summary row, once the episode is over
 
@@ -95,13 +181,17 @@ def read(session, event) -> Turn:
     while True:
         kind = event[0]
         if kind == "ask":
-            _, agent, state, reward = event
+            _, agent, state, reward, rich, steps = event
             turn.rewards[agent] = turn.rewards.get(agent, 0.0) + reward
-            turn.agent, turn.state = agent, int(state)
+            if steps is not None:
+                turn.steps.setdefault(agent, []).extend(json.loads(steps))
+            turn.agent, turn.state, turn.rich = agent, int(state), rich
             return turn
         if kind == "end":
-            _, agent, reward, arrived = event
+            _, agent, reward, arrived, steps = event
             turn.rewards[agent] = turn.rewards.get(agent, 0.0) + reward
+            if steps is not None:
+                turn.steps.setdefault(agent, []).extend(json.loads(steps))
             if agent != CITY:
                 turn.ended[agent] = bool(arrived)
             event = session.next_event()

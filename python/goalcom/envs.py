@@ -1,6 +1,6 @@
 """``gymnasium.make("goalcom/Grid-v0")`` and ``gymnasium.make("goalcom/Sumo-v0")``: one agent
 (``agent="vehicle"`` or ``"city"``) played from Python, the other by the core (``city`` or
-``vehicle``), on the Table 1 observation.
+``vehicle``), on the Table 1 observation or (``observation="rich"``) the rich one.
 
 Spaces: the vehicle observes ``Discrete(4)``, its Table 1 state in the order of a policy
 file's ``vehicle.states``, and acts ``Discrete(3)`` in the order of ``vehicle.actions``; the
@@ -10,6 +10,13 @@ core's learners get them: the vehicle every step, the city for the steps it deci
 is asked only where a table city decides: a pedestrian in sight while the EV is in range).
 An episode ends ``terminated`` when the EV arrives, ``truncated`` otherwise (step cap,
 SUMO's end, a teleport, or a run that failed under way: then ``info["error"]`` says why).
+
+With ``observation="rich"`` (``slots=K``, default 8) each agent observes a ``Box`` of
+``2 + 6K`` floats (own speed, channel load, then K object slots present, s, d, speed,
+heading, age; docs/python.md), and the city acts with a ``MultiBinary(K)`` send mask over its
+slots. ``reward=callable(agent, info)`` replaces the paper's reward by its return value
+(``info``: ``paper_reward``, ``steps`` (the step records since the agent last decided),
+``observation``, and at the episode's end ``summary``).
 """
 
 from __future__ import annotations
@@ -17,7 +24,7 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
-from ._session import CITY, OWN, open_session, read
+from ._session import CITY, OWN, SLOTS, Face, open_session, read
 
 
 class GoalcomEnv(gym.Env):
@@ -33,6 +40,8 @@ class GoalcomEnv(gym.Env):
         vehicle: str | None = "table1",
         p_enter: float | None = None,
         observation: str = "table1",
+        slots: int = SLOTS,
+        reward=None,
         render_mode: str | None = None,
         seed: int = 1,
         seed_stride: int = 1,
@@ -40,8 +49,7 @@ class GoalcomEnv(gym.Env):
     ):
         if agent not in ("vehicle", CITY):
             raise ValueError(f"agent={agent!r}: not an agent (vehicle, city)")
-        if observation != "table1":
-            raise NotImplementedError(f"observation={observation!r}: only 'table1' so far")
+        self._face = face = Face.of(observation, slots, reward)
         if render_mode is not None:
             raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
         if agent == "vehicle":
@@ -55,7 +63,7 @@ class GoalcomEnv(gym.Env):
         self.world, self.agent = world, agent
         if world == "sumo":
             kwargs["seed"] = seed
-        self._session = open_session(world, city, vehicle, kwargs)
+        self._session = open_session(world, city, vehicle, kwargs, face)
         names = self._session.names()
         self.names = names
         if agent == "vehicle" and len(names["vehicles"]) != 1:
@@ -64,17 +72,11 @@ class GoalcomEnv(gym.Env):
                 "vehicle; use goalcom.env or goalcom.parallel_env (or agent='city')"
             )
         self._vehicle = names["vehicles"][0]
-        states, actions = (
-            (names["vehicle_states"], names["vehicle_actions"])
-            if agent == "vehicle"
-            else (names["city_states"], names["city_actions"])
-        )
-        self.observation_space = gym.spaces.Discrete(len(states))
-        self.action_space = gym.spaces.Discrete(len(actions))
+        self.observation_space, self.action_space = face.spaces(names, self._me())
         self.p_enter = p_enter
         self._next_seed = seed
         self._stride = seed_stride
-        self._obs = 0
+        self._obs = self.observation_space.sample() * 0
         self.render_mode = None
 
     def _me(self) -> str:
@@ -101,30 +103,33 @@ class GoalcomEnv(gym.Env):
             if turn.agent is not None:
                 break
             skipped += 1  # the city was never asked in that episode: the next seed
-        self._obs = turn.state
+        self._obs = self._face.observe(turn, self.observation_space)
         info = {"seed": ep_seed, "skipped_episodes": skipped}
         if p_enter is not None:
             info["p_enter"] = p_enter
-        return np.int64(self._obs), info
+        return self._obs, info
 
     def step(self, action):
         if not self._session.running:
             raise RuntimeError("step after the episode ended: call reset")
-        if not self.action_space.contains(action):
+        as_given = action if isinstance(self.action_space, gym.spaces.Discrete) else np.asarray(action)
+        if not self.action_space.contains(as_given):
             raise ValueError(f"action {action!r}: not in {self.action_space}")
+        me = self._me()
         try:
-            turn = read(self._session, self._session.act(int(action)))
+            turn = read(self._session, self._session.act(self._face.action(me, action)))
         except ValueError as e:
             # The run failed under way (SUMO's error, say): this episode ends, the learner
             # goes on; reset starts the next one.
-            return np.int64(self._obs), 0.0, False, True, {"error": str(e)}
-        reward = float(turn.rewards.get(self._me(), 0.0))
+            return self._obs, 0.0, False, True, {"error": str(e)}
         if turn.agent is not None:
-            self._obs = turn.state
-            return np.int64(self._obs), reward, False, False, {}
+            self._obs = self._face.observe(turn, self.observation_space)
+        reward = self._face.rewards(turn, {me: self._obs}).get(me, 0.0)
+        if turn.agent is not None:
+            return self._obs, reward, False, False, {}
         arrived = bool(turn.summary.get("arrived"))
         info = {"summary": turn.summary}
-        return np.int64(self._obs), reward, arrived, not arrived, info
+        return self._obs, reward, arrived, not arrived, info
 
     def close(self):
         self._session.stop()

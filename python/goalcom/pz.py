@@ -19,31 +19,24 @@ import gymnasium as gym
 import numpy as np
 from pettingzoo import AECEnv, ParallelEnv
 
-from ._session import CITY, open_session, read
+from ._session import CITY, SLOTS, Face, open_session, read
 
 
 class _Core:
     """The state both PettingZoo faces share: the session, spaces, seeds and the turn."""
 
-    def __init__(self, world, city, vehicle, p_enter, seed, kwargs):
+    def __init__(self, world, city, vehicle, p_enter, seed, kwargs, face):
         if world == "sumo":
             kwargs["seed"] = seed
-        self.world = world
-        self.session = open_session(world, city, vehicle, kwargs)
+        self.world, self.face = world, face
+        self.session = open_session(world, city, vehicle, kwargs, face)
         self.names = n = self.session.names()
         vehicles = n["vehicles"]
         self.agents = ([CITY] if city is None else []) + (list(vehicles) if vehicle is None else [])
         if not self.agents:
             raise ValueError("city and vehicle are both the core's: no agent left to Python")
-        vehicle_spaces = (
-            gym.spaces.Discrete(len(n["vehicle_states"])),
-            gym.spaces.Discrete(len(n["vehicle_actions"])),
-        )
-        self.spaces = {v: vehicle_spaces for v in vehicles}
-        self.spaces[CITY] = (
-            gym.spaces.Discrete(len(n["city_states"])),
-            gym.spaces.Discrete(len(n["city_actions"])),
-        )
+        self.spaces = {a: face.spaces(n, a) for a in list(vehicles) + [CITY]}
+        self.obs = {}
         self.p_enter = p_enter
         self.next_seed = seed
         self.rng = np.random.default_rng(seed)
@@ -57,10 +50,27 @@ class _Core:
         if self.world == "grid" and p_enter is None:
             lo, hi = self.names["p_enter_range"]
             p_enter = float(self.rng.uniform(lo, hi))
-        return read(self.session, self.session.start(ep_seed, p_enter))
+        self.obs = {}
+        return self.seen(read(self.session, self.session.start(ep_seed, p_enter)))
 
-    def act(self, action):
-        return read(self.session, self.session.act(int(action)))
+    def act(self, agent, action):
+        return self.seen(read(self.session, self.session.act(self.face.action(agent, action))))
+
+    def seen(self, turn):
+        """Keeps the deciding agent's observation; the turn's rewards (the paper's or the
+        hook's) go to ``turn.rewards``."""
+        if turn.agent is not None:
+            self.obs[turn.agent] = self.face.observe(turn, self.spaces[turn.agent][0])
+        turn.rewards = self.face.rewards(turn, self.obs)
+        return turn
+
+    def observation(self, agent):
+        """The last observation of ``agent`` (all zeros before its first)."""
+        if agent not in self.obs:
+            space = self.spaces[agent][0]
+            return np.int64(0) if isinstance(space, gym.spaces.Discrete) else np.zeros(
+                space.shape, dtype=np.float32)
+        return self.obs[agent]
 
 
 class GoalcomAEC(AECEnv):
@@ -69,14 +79,13 @@ class GoalcomAEC(AECEnv):
     metadata = {"render_modes": [], "name": "goalcom_v0", "is_parallelizable": False}
 
     def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
-                 observation="table1", render_mode=None, **kwargs):
+                 observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
         super().__init__()
-        if observation != "table1":
-            raise NotImplementedError(f"observation={observation!r}: only 'table1' so far")
+        face = Face.of(observation, slots, reward)
         if render_mode is not None:
             raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
         self.render_mode = None
-        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs)
+        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face)
         self.possible_agents = list(self._core.agents)
 
     @functools.lru_cache(maxsize=None)
@@ -88,7 +97,7 @@ class GoalcomAEC(AECEnv):
         return self._core.spaces[agent][1]
 
     def observe(self, agent):
-        return np.int64(self._obs.get(agent, 0))
+        return self._core.observation(agent)
 
     def reset(self, seed=None, options=None):
         self.agents = list(self.possible_agents)
@@ -97,7 +106,6 @@ class GoalcomAEC(AECEnv):
         self.terminations = {a: False for a in self.agents}
         self.truncations = {a: False for a in self.agents}
         self.infos = {a: {} for a in self.agents}
-        self._obs = {}
         while True:
             turn = self._core.start(seed)
             seed = None
@@ -109,7 +117,6 @@ class GoalcomAEC(AECEnv):
         for a in self.agents:
             self.rewards[a] = float(turn.rewards.get(a, 0.0))
         if turn.agent is not None:
-            self._obs[turn.agent] = turn.state
             dead = [a for a in turn.ended if a in self.agents]
             for a in dead:  # a fleet's vehicle whose run ended while the others drive on
                 self.terminations[a] = turn.ended[a]
@@ -134,7 +141,7 @@ class GoalcomAEC(AECEnv):
             self._was_dead_step(action)
             return
         self._cumulative_rewards[agent] = 0.0
-        self._apply(self._core.act(action))
+        self._apply(self._core.act(agent, action))
 
     def close(self):
         self._core.session.stop()
@@ -146,13 +153,12 @@ class GoalcomParallel(ParallelEnv):
     metadata = {"render_modes": [], "name": "goalcom_v0"}
 
     def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
-                 observation="table1", render_mode=None, **kwargs):
-        if observation != "table1":
-            raise NotImplementedError(f"observation={observation!r}: only 'table1' so far")
+                 observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
+        face = Face.of(observation, slots, reward)
         if render_mode is not None:
             raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
         self.render_mode = None
-        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs)
+        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face)
         self.possible_agents = list(self._core.agents)
         self.agents = []
 
@@ -165,17 +171,15 @@ class GoalcomParallel(ParallelEnv):
         return self._core.spaces[agent][1]
 
     def _out(self):
-        return {a: np.int64(self._obs.get(a, 0)) for a in self.agents}
+        return {a: self._core.observation(a) for a in self.agents}
 
     def reset(self, seed=None, options=None):
         self.agents = list(self.possible_agents)
-        self._obs = {}
         while True:
             turn = self._core.start(seed)
             seed = None
             if turn.agent is not None:
                 break
-        self._obs[turn.agent] = turn.state
         self._active = turn.agent
         return self._out(), {a: {"active_agent": self._active} for a in self.agents}
 
@@ -184,14 +188,13 @@ class GoalcomParallel(ParallelEnv):
             return {}, {}, {}, {}, {}
         if self._active not in actions:
             raise ValueError(f"no action for {self._active!r}, whose turn it is")
-        turn = self._core.act(actions[self._active])
+        turn = self._core.act(self._active, actions[self._active])
         live = list(self.agents)
         rewards = {a: float(turn.rewards.get(a, 0.0)) for a in live}
         terms = {a: False for a in live}
         truncs = {a: False for a in live}
         infos = {a: {} for a in live}
         if turn.agent is not None:
-            self._obs[turn.agent] = turn.state
             self._active = turn.agent
             for a, arrived in turn.ended.items():
                 if a in terms:
@@ -202,7 +205,7 @@ class GoalcomParallel(ParallelEnv):
                 terms[a] = turn.ended.get(a, arrived)
                 truncs[a] = not terms[a]
                 infos[a]["summary"] = turn.summary
-        obs = {a: np.int64(self._obs.get(a, 0)) for a in live}
+        obs = {a: self._core.observation(a) for a in live}
         self.agents = [a for a in live if not (terms[a] or truncs[a])]
         for a in self.agents:
             infos[a]["active_agent"] = self._active

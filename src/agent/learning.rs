@@ -1,6 +1,8 @@
 //! Tabular Q-learning with ε-greedy exploration, shared by the vehicle and the city.
 
 use crate::error::{Error, Result};
+use crate::frame::VehicleView;
+use crate::record::StepRecord;
 use rand::Rng;
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
@@ -98,6 +100,15 @@ pub trait Policy {
     fn learn(&mut self, _state: usize, _action: usize, _r: f64, _next: Option<usize>) {}
     /// Called at the end of each run.
     fn end_run(&mut self) {}
+    /// Whether it wants [`Policy::see`] before each act (default: no; Python's agents).
+    fn sees(&self) -> bool {
+        false
+    }
+    /// What the vehicle knows this step, just before [`Policy::act`] (only if it `sees`).
+    fn see(&mut self, _view: &VehicleView) {}
+    /// A step's record once it is judged for good (after a late rejudge too), before its
+    /// reward is learned.
+    fn record(&mut self, _record: &StepRecord) {}
 }
 
 /// A fixed state → action table (a greedy learned policy or a baseline rule).

@@ -110,6 +110,14 @@ impl World for GridWorld {
         self.frames.vehicle_state(rules)
     }
 
+    fn vehicle_view(&self) -> crate::frame::VehicleView<'_> {
+        self.frames.view(self.channel.backlog())
+    }
+
+    fn load(&self) -> u32 {
+        self.channel.backlog()
+    }
+
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let judgement = self.frames.judge(action, rules);
         let pedestrians_in_range = Some(self.env.pedestrians_in_range());

@@ -65,8 +65,11 @@ impl GridSpec {
                     (PolicyKind::Learned, cfg, Some(pair))
                 }
             };
+        let rules = cfg.rules();
+        let mut agents = agents;
+        agents.extras.step_seconds = rules.step_seconds;
         Ok(GridSpec {
-            rules: cfg.rules(),
+            rules,
             cfg,
             kind,
             learned,
@@ -79,11 +82,15 @@ impl GridSpec {
         let standard = Some((&self.cfg.standard, self.cfg.road.step_seconds));
         let (vehicle, city) = pair_of(self.kind, &self.rules, self.learned.as_ref(), standard)?;
         let vehicle: Box<dyn Policy> = match self.agents.vehicle {
-            true => Box::new(RemoteVehicle::new(VEHICLE, link.clone())),
+            true => Box::new(RemoteVehicle::new(
+                VEHICLE,
+                link.clone(),
+                self.agents.extras,
+            )),
             false => Box::new(vehicle),
         };
         let city: Box<dyn CityPolicy> = match self.agents.city {
-            true => Box::new(RemoteCity::new(link.clone())),
+            true => Box::new(RemoteCity::new(link.clone(), self.agents.extras)),
             false => city,
         };
         Ok((vehicle, city))

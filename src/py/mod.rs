@@ -9,7 +9,7 @@
 //! - `grid`, `sumo`: what one episode runs in each world.
 
 mod grid;
-mod remote;
+pub(crate) mod remote;
 mod session;
 mod sumo;
 
@@ -22,19 +22,35 @@ use session::{Session, Spec};
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// Which agents Python plays (the others are the core's tables).
+/// Which agents Python plays (the others are the core's tables), and what they are given.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Agents {
     /// The city.
     pub city: bool,
     /// The vehicle.
     pub vehicle: bool,
+    /// The rich observation, the step records (its `step_seconds` is set by the spec).
+    pub extras: remote::Extras,
 }
 
 impl Agents {
-    /// From the names `"city"` and `"vehicle"`.
-    fn of(names: &[String]) -> PyResult<Agents> {
-        let mut agents = Agents::default();
+    /// From the names `"city"` and `"vehicle"`, `slots` of a rich observation (None: Table 1
+    /// only) and whether the step records go to Python (a reward hook).
+    fn of(names: &[String], slots: Option<usize>, records: bool) -> PyResult<Agents> {
+        if let Some(k) = slots.filter(|k| !(1..=crate::rich::MAX_SLOTS).contains(k)) {
+            return Err(PyValueError::new_err(format!(
+                "slots={k}: give 1 to {} object slots",
+                crate::rich::MAX_SLOTS
+            )));
+        }
+        let mut agents = Agents {
+            extras: remote::Extras {
+                slots,
+                records,
+                step_seconds: 1.0,
+            },
+            ..Agents::default()
+        };
         for n in names {
             match n.as_str() {
                 "city" => agents.city = true,
@@ -56,15 +72,19 @@ fn value_error(e: crate::error::Error) -> PyErr {
 
 /// A grid session: `policy` as `goalcom eval grid --policy` takes it, `vehicle` a policy file
 /// beside a standard city, `config` a grid config TOML; `agents` the ones Python plays.
+/// `slots`: the rich observation's object slots (None: Table 1 only); `records`: the step
+/// records go to Python with each decision (a reward hook).
 #[pyfunction(name = "grid")]
-#[pyo3(signature = (policy, agents, vehicle=None, config=None))]
+#[pyo3(signature = (policy, agents, vehicle=None, config=None, slots=None, records=false))]
 fn grid_session(
     policy: &str,
     agents: Vec<String>,
     vehicle: Option<PathBuf>,
     config: Option<PathBuf>,
+    slots: Option<usize>,
+    records: bool,
 ) -> PyResult<Session> {
-    let agents = Agents::of(&agents)?;
+    let agents = Agents::of(&agents, slots, records)?;
     let spec = grid::GridSpec::new(policy, vehicle.as_deref(), config.as_deref(), agents)
         .map_err(value_error)?;
     Ok(Session::new(Spec::Grid(Arc::new(spec))))
@@ -72,10 +92,17 @@ fn grid_session(
 
 /// A SUMO session: `request` the run request's fields as a JSON object (`goalcom sumo`'s flags
 /// by their field names), `agents` the ones Python plays, `site` the site-packages holding
-/// the host's libsumo.
+/// the host's libsumo; `slots`, `records` as for the grid.
 #[pyfunction(name = "sumo")]
-fn sumo_session(request: &str, agents: Vec<String>, site: PathBuf) -> PyResult<Session> {
-    let agents = Agents::of(&agents)?;
+#[pyo3(signature = (request, agents, site, slots=None, records=false))]
+fn sumo_session(
+    request: &str,
+    agents: Vec<String>,
+    site: PathBuf,
+    slots: Option<usize>,
+    records: bool,
+) -> PyResult<Session> {
+    let agents = Agents::of(&agents, slots, records)?;
     let (request, write) = sumo::request_of(request).map_err(value_error)?;
     let spec = sumo::SumoSpec::new(request, write, agents, &site).map_err(value_error)?;
     Ok(Session::new(Spec::Sumo(Arc::new(spec))))
@@ -96,6 +123,9 @@ pub(crate) fn names<'py>(spec: &Spec, py: Python<'py>) -> PyResult<Bound<'py, Py
     d.set_item("city_actions", CityAction::names())?;
     d.set_item("vehicle", vehicle)?;
     d.set_item("step_seconds", rules.step_seconds)?;
+    d.set_item("rich_head", crate::rich::HEAD)?;
+    d.set_item("rich_per_slot", crate::rich::PER_SLOT)?;
+    d.set_item("rich_age_cap", crate::rich::AGE_CAP)?;
     match spec {
         Spec::Grid(g) => {
             d.set_item("p_enter_range", g.cfg.training.p_enter.to_vec())?;

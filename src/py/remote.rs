@@ -11,7 +11,10 @@
 use crate::agent::learning::Policy;
 use crate::domain::{CityAction, VehicleAction};
 use crate::error::{Error, Result};
-use crate::pipeline::{CityChoice, CityInput, CityPolicy};
+use crate::frame::{Detection, VehicleView};
+use crate::pipeline::{CityChoice, CityInput, CityPolicy, StepRecord};
+use crate::rich;
+use std::collections::HashMap;
 use std::sync::mpsc::{Receiver, Sender};
 use std::sync::{Arc, Mutex};
 
@@ -27,12 +30,18 @@ pub enum Event {
         agent: String,
         state: usize,
         reward: f64,
+        /// The rich observation (with `observation="rich"`).
+        rich: Option<Vec<f32>>,
+        /// The step records since it last decided, a JSON array (with a reward hook).
+        steps: Option<String>,
     },
     /// A vehicle's run ended (`terminated`: it arrived; its last reward came with it).
     End {
         agent: String,
         reward: f64,
         terminated: bool,
+        /// The step records since it last decided (with a reward hook).
+        steps: Option<String>,
     },
     /// The episode is over: its outcome, or the one-line error that ended it.
     Done(std::result::Result<Outcome, String>),
@@ -47,10 +56,58 @@ pub struct Outcome {
     pub last: Vec<(String, f64)>,
 }
 
+/// What Python's agents are given besides the Table 1 state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extras {
+    /// The rich observation with this many object slots.
+    pub slots: Option<usize>,
+    /// The step records (for a reward hook).
+    pub records: bool,
+    /// Seconds per step (velocities to m/s).
+    pub step_seconds: f64,
+}
+
+/// What an agent gathers between two asks: its steps (with a reward hook).
+#[derive(Debug, Default)]
+struct Steps(Vec<serde_json::Value>);
+
+impl Steps {
+    fn add(&mut self, extras: &Extras, r: &StepRecord) {
+        if extras.records {
+            self.0.push(step_json(r));
+        }
+    }
+
+    /// The steps gathered, as a JSON array (None without a reward hook).
+    fn take(&mut self, extras: &Extras) -> Option<String> {
+        let steps = std::mem::take(&mut self.0);
+        extras
+            .records
+            .then(|| serde_json::Value::Array(steps).to_string())
+    }
+}
+
+/// A step record as a reward hook sees it (the trace's names, docs/outputs.md).
+fn step_json(r: &StepRecord) -> serde_json::Value {
+    let j = &r.judgement;
+    serde_json::json!({
+        "step": r.step, "time": r.time, "position": r.position, "speed": r.speed,
+        "state": r.state.to_string(), "action": r.action.to_string(),
+        "city_state": r.city_state, "city_action": r.city_action.to_string(),
+        "in_city_range": r.in_city_range, "tx_objects": r.tx_objects, "tx_bytes": r.tx_bytes,
+        "full_objects": r.full_objects, "full_bytes": r.full_bytes,
+        "free_space": r.free_space, "rx_objects": r.rx_objects, "lost_objects": r.lost_objects,
+        "observed_violation": j.observed_violation, "true_violation": j.true_violation,
+        "min_true": j.min_true, "min_ttc": j.min_ttc, "close_pass": j.close_pass,
+        "conflicts": j.conflicts, "reward_vehicle": r.reward_vehicle,
+        "reward_city": r.reward_city,
+    })
+}
+
 /// Python's answer to an [`Event::Ask`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reply {
-    /// The action index.
+    /// The action index (a rich city: its send mask, bit k for slot k).
     Act(usize),
     /// End the episode now (reset or close before its end).
     Stop,
@@ -77,12 +134,20 @@ impl Link {
         self.events.send(event).is_ok()
     }
 
-    /// Asks `agent` to decide in `state`; None: Python stopped the episode.
-    fn ask(&self, agent: &str, state: usize, reward: f64) -> Option<usize> {
+    /// Asks `agent` to decide in `state` (and `rich`), with the `reward` and `steps` since it
+    /// last decided; None: Python stopped the episode.
+    fn ask(
+        &self,
+        agent: &str,
+        (state, rich): (usize, Option<Vec<f32>>),
+        (reward, steps): (f64, Option<String>),
+    ) -> Option<usize> {
         let asked = self.tell(Event::Ask {
             agent: agent.to_string(),
             state,
             reward,
+            rich,
+            steps,
         });
         let replies = self.replies.lock().ok()?;
         match (asked, replies.recv()) {
@@ -98,16 +163,25 @@ pub struct RemoteVehicle {
     link: Link,
     reward: f64,
     arrived: bool,
+    extras: Extras,
+    steps: Steps,
+    /// This step's rich observation (from [`Policy::see`]).
+    rich: Option<Vec<f32>>,
+    known: Vec<(Detection, f64)>,
 }
 
 impl RemoteVehicle {
-    /// Vehicle `id` over `link`.
-    pub fn new(id: &str, link: Link) -> RemoteVehicle {
+    /// Vehicle `id` over `link`, given `extras`.
+    pub fn new(id: &str, link: Link, extras: Extras) -> RemoteVehicle {
         RemoteVehicle {
             id: id.to_string(),
             link,
             reward: 0.0,
             arrived: false,
+            extras,
+            steps: Steps::default(),
+            rich: None,
+            known: Vec::new(),
         }
     }
 }
@@ -115,11 +189,29 @@ impl RemoteVehicle {
 impl Policy for RemoteVehicle {
     fn act(&mut self, state: usize) -> usize {
         let reward = std::mem::take(&mut self.reward);
+        let steps = self.steps.take(&self.extras);
         // A stopped episode answers with no action: the pipeline ends the run with its error
         // ("chose action … not an action"), which the session knows is its own stop.
         self.link
-            .ask(&self.id, state, reward)
+            .ask(&self.id, (state, self.rich.take()), (reward, steps))
             .unwrap_or(VehicleAction::COUNT)
+    }
+
+    fn sees(&self) -> bool {
+        self.extras.slots.is_some()
+    }
+
+    fn see(&mut self, view: &VehicleView) {
+        let Some(slots) = self.extras.slots else {
+            return;
+        };
+        rich::known(view, &mut self.known);
+        let at = (slots, view.load, self.extras.step_seconds);
+        self.rich = Some(rich::observe(&view.ev, &mut self.known, at).0);
+    }
+
+    fn record(&mut self, record: &StepRecord) {
+        self.steps.add(&self.extras, record);
     }
 
     fn learn(&mut self, _state: usize, _action: usize, r: f64, next: Option<usize>) {
@@ -132,6 +224,7 @@ impl Policy for RemoteVehicle {
             agent: self.id.clone(),
             reward: std::mem::take(&mut self.reward),
             terminated: self.arrived,
+            steps: self.steps.take(&self.extras),
         });
     }
 }
@@ -141,12 +234,63 @@ impl Policy for RemoteVehicle {
 pub struct RemoteCity {
     link: Link,
     reward: f64,
+    extras: Extras,
+    steps: Steps,
+    /// When it last sent each object (s): a rich slot's age.
+    sent: HashMap<u64, f64>,
 }
 
 impl RemoteCity {
-    /// The city over `link`.
-    pub fn new(link: Link) -> RemoteCity {
-        RemoteCity { link, reward: 0.0 }
+    /// The city over `link`, given `extras`.
+    pub fn new(link: Link, extras: Extras) -> RemoteCity {
+        RemoteCity {
+            link,
+            reward: 0.0,
+            extras,
+            steps: Steps::default(),
+            sent: HashMap::new(),
+        }
+    }
+
+    /// A rich city's decision: its slots (what its sensors see, each aged by the time since
+    /// it last sent it), and the objects of the mask Python answers.
+    fn decide_rich(&mut self, input: &CityInput, slots: usize) -> Result<CityChoice> {
+        let mut objects: Vec<(Detection, f64)> = input
+            .seen
+            .iter()
+            .map(|o| {
+                let age = self
+                    .sent
+                    .get(&o.id)
+                    .map_or(rich::AGE_CAP, |t| input.now - t);
+                (*o, age)
+            })
+            .collect();
+        let at = (slots, input.load, self.extras.step_seconds);
+        let (obs, ids) = rich::observe(&input.ev, &mut objects, at);
+        let reward = std::mem::take(&mut self.reward);
+        let steps = self.steps.take(&self.extras);
+        let Some(mask) = self
+            .link
+            .ask(CITY, (input.state, Some(obs)), (reward, steps))
+        else {
+            return Err(Error::input("python", STOPPED));
+        };
+        if mask >> slots != 0 {
+            return Err(Error::input(
+                "city send mask",
+                format!("{mask:#b}: more bits than its {slots} slots"),
+            ));
+        }
+        let chosen: Vec<Detection> = (objects.iter().zip(&ids))
+            .enumerate()
+            .filter(|(k, _)| mask >> k & 1 == 1)
+            .map(|(_, ((o, _), _))| *o)
+            .collect();
+        for o in &chosen {
+            self.sent.insert(o.id, input.now);
+        }
+        Ok(CityChoice::Objects(chosen))
     }
 }
 
@@ -158,8 +302,12 @@ impl CityPolicy for RemoteCity {
         if !input.acts {
             return Ok(CityChoice::Table(CityAction::None));
         }
+        if let Some(slots) = self.extras.slots {
+            return self.decide_rich(input, slots);
+        }
         let reward = std::mem::take(&mut self.reward);
-        let Some(a) = self.link.ask(CITY, input.state, reward) else {
+        let steps = self.steps.take(&self.extras);
+        let Some(a) = self.link.ask(CITY, (input.state, None), (reward, steps)) else {
             return Err(Error::input("python", STOPPED));
         };
         CityAction::from_index(a)
@@ -176,13 +324,19 @@ impl CityPolicy for RemoteCity {
         self.reward += r;
     }
 
+    fn record(&mut self, record: &StepRecord) {
+        self.steps.add(&self.extras, record);
+    }
+
     /// The city's last rewards; whether its episode terminated is the run's (the session
     /// decides it from the outcome).
     fn end_run(&mut self) {
+        self.sent.clear();
         self.link.tell(Event::End {
             agent: CITY.to_string(),
             reward: std::mem::take(&mut self.reward),
             terminated: false,
+            steps: self.steps.take(&self.extras),
         });
     }
 }

@@ -1,7 +1,7 @@
 //! [`Session`]: an environment's episodes, each run by the core's own loop on a thread of its
 //! own while Python plays its agents ([`super::remote`]). Python steps it with
 //! [`Session::start`] and [`Session::act`]; each returns the next event as a tuple:
-//! `("ask", agent, state, reward)`, `("end", agent, reward, arrived)` or
+//! `("ask", agent, state, reward, rich, steps)`, `("end", agent, reward, arrived, steps)` or
 //! `("done", summary_json, [(agent, last_reward), ...])`. A failed episode raises
 //! `ValueError` with the core's one-line message.
 
@@ -60,7 +60,9 @@ impl Session {
                 agent,
                 state,
                 reward,
-            } => Ok(("ask", agent, state, reward)
+                rich,
+                steps,
+            } => Ok(("ask", agent, state, reward, rich, steps)
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),
@@ -68,7 +70,8 @@ impl Session {
                 agent,
                 reward,
                 terminated,
-            } => Ok(("end", agent, reward, terminated)
+                steps,
+            } => Ok(("end", agent, reward, terminated, steps)
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),

@@ -81,6 +81,8 @@ impl SumoSpec {
             ));
         }
         let cfg = grid_config_of(&request)?;
+        let mut agents = agents;
+        agents.extras.step_seconds = cfg.road.step_seconds;
         let scratch = match write {
             true => None,
             false => {
@@ -154,12 +156,12 @@ impl SumoSpec {
                         false => id.to_string(),
                     };
                     names.push((id.to_string(), name.clone()));
-                    Box::new(RemoteVehicle::new(&name, link.clone()))
+                    Box::new(RemoteVehicle::new(&name, link.clone(), agents.extras))
                 }
                 _ => vehicle,
             };
             let city: Box<dyn crate::pipeline::CityPolicy + Send> = match agents.city {
-                true => Box::new(RemoteCity::new(link.clone())),
+                true => Box::new(RemoteCity::new(link.clone(), agents.extras)),
                 false => city,
             };
             Ok((vehicle, city))

@@ -1221,6 +1221,14 @@ impl World for SumoWorld {
         self.state
     }
 
+    fn vehicle_view(&self) -> crate::frame::VehicleView<'_> {
+        self.frames.view(self.channel.backlog())
+    }
+
+    fn load(&self) -> u32 {
+        self.channel.backlog()
+    }
+
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let (command, held, change_now) = self.command(action, rules); // m/s
         let scene = &mut self.scene;

@@ -161,6 +161,18 @@ impl<P: Policy + ?Sized> Policy for Lent<'_, P> {
     fn end_run(&mut self) {
         self.0.end_run();
     }
+
+    fn sees(&self) -> bool {
+        self.0.sees()
+    }
+
+    fn see(&mut self, view: &crate::frame::VehicleView) {
+        self.0.see(view);
+    }
+
+    fn record(&mut self, record: &StepRecord) {
+        self.0.record(record);
+    }
 }
 
 /// A controlled vehicle while it drives.
@@ -352,6 +364,7 @@ fn broadcast_choice(
             now,
             seen: &everyone,
             ev: crate::frame::EgoState::default(),
+            load: 0,
         };
         let mut chosen = HashSet::new();
         if let CityChoice::Objects(objects) = city.decide(&input)? {
@@ -376,6 +389,7 @@ fn broadcast_choice(
             now: sight.now,
             seen: m.world.seen(),
             ev: m.world.city_frame().ev,
+            load: m.world.load(),
         };
         match city.decide(&input)? {
             CityChoice::Table(action) => {
