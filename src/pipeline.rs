@@ -293,6 +293,10 @@ pub trait World {
     fn load(&self) -> u32 {
         0
     }
+    /// The objects log's scene as JSON (`objects_<stem>.json`; None: a world without frames).
+    fn scene_json(&self) -> Option<String> {
+        None
+    }
     /// Appends the step's rows of the objects log ([`crate::objects`]); call it after the
     /// step's move (the frames still hold the step). A world without frames logs nothing.
     fn log_objects(&self, _record: &StepRecord, _out: &mut Vec<ObjectRow>) {}
@@ -325,6 +329,12 @@ pub trait CityPolicy {
     fn end_run(&mut self) {}
     /// A step's record once it is judged for good, before its reward is learned.
     fn record(&mut self, _record: &StepRecord) {}
+    /// Whether it wants [`CityPolicy::draw`] (default: no; Python's rendered city).
+    fn draws(&self) -> bool {
+        false
+    }
+    /// A step's objects log rows, with the scene (JSON) at the run's first step.
+    fn draw(&mut self, _rows: &[ObjectRow], _scene: Option<&str>) {}
 }
 
 impl<P: Policy> CityPolicy for P {
@@ -347,6 +357,14 @@ impl<P: Policy> CityPolicy for P {
 
     fn record(&mut self, record: &StepRecord) {
         Policy::record(self, record);
+    }
+
+    fn draws(&self) -> bool {
+        Policy::draws(self)
+    }
+
+    fn draw(&mut self, rows: &[ObjectRow], scene: Option<&str>) {
+        Policy::draw(self, rows, scene);
     }
 }
 
@@ -504,6 +522,8 @@ pub struct Episode {
     last: Option<((VehicleState, VehicleAction, f64), CityPending)>,
     /// The last step's record, given to the policies by [`Episode::conclude`].
     last_record: Option<StepRecord>,
+    /// The step's objects log rows, for policies that draw.
+    rows: Vec<ObjectRow>,
 }
 
 impl Episode {
@@ -569,12 +589,36 @@ impl Episode {
             lane: None,
         };
         self.totals.add(&record);
+        self.draw(world, (&mut *city, &mut *vehicle), &record);
         self.step += 1;
         let done = (state, action, r_vehicle);
         let city_done = acts.then_some((city_state, city_action, r_city));
         self.last = Some((done, city_done));
         self.last_record = Some(record);
         Ok((record, moved.ending))
+    }
+
+    /// Gives the step's objects log rows (and at the first step the scene) to the policies that
+    /// draw ([`Policy::draws`]; none of the core's do).
+    fn draw<W, C, V>(&mut self, world: &W, (city, vehicle): (&mut C, &mut V), record: &StepRecord)
+    where
+        W: World,
+        C: CityPolicy + ?Sized,
+        V: Policy + ?Sized,
+    {
+        let (c, v) = (city.draws(), vehicle.draws());
+        if !(c || v) {
+            return;
+        }
+        self.rows.clear();
+        world.log_objects(record, &mut self.rows);
+        let scene = (self.step == 0).then(|| world.scene_json()).flatten();
+        if v {
+            vehicle.draw(&self.rows, scene.as_deref());
+        }
+        if c {
+            city.draw(&self.rows, scene.as_deref());
+        }
     }
 
     /// Sets the true violation of the last step, `record` (as [`Episode::step`] returned it),

@@ -1,6 +1,7 @@
 //! The Python package (`pyproject.toml`, `python/goalcom/`, `src/py/`): `pip install` of the
 //! checkout into a fresh venv, then `tests/python/check_envs.py` runs Gymnasium's `check_env`
 //! and PettingZoo's `parallel_api_test` and `api_test` on the grid and SUMO environments, and
+//! checks the rich observation, the reward hook and `render_mode="rgb_array"`'s frames, and
 //! drives a policy file's greedy vehicle; its SUMO run must write the very `summary.csv` and
 //! trace that `goalcom sumo --policy FILE` writes for the same request, and its grid run the
 //! row of `goalcom eval grid` at the same seed and P_enter.
@@ -60,7 +61,7 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
         "pip install <checkout>",
         Command::new(venv.join("bin/pip"))
             .args(["install", "--quiet", "--disable-pip-version-check"])
-            .arg(&project)
+            .arg(format!("{}[render]", project.display()))
             .env("CARGO_TARGET_DIR", project.join("target/python-wheel"))
             .env_remove("VIRTUAL_ENV"),
     );
@@ -83,7 +84,8 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
             .arg(&fleet_config)
             .arg(&policy)
             .arg(d.join("py"))
-            .arg(d.join("py_fleet")),
+            .arg(d.join("py_fleet"))
+            .arg(d.join("py_render")),
     );
     // The checks print their own lines ("Passed API test"); the report is the last.
     let stdout = String::from_utf8_lossy(&out.stdout);

@@ -17,7 +17,7 @@ from typing import Any, Callable
 import gymnasium as gym
 import numpy as np
 
-from . import _core
+from . import _core, render
 
 CITY = "city"
 NAMED_CITIES = ("optimal", "full", "silent", "cpm", "periodic")
@@ -85,8 +85,9 @@ class Face:
     def rich(self) -> bool:
         return self.observation == "rich"
 
-    def core_args(self) -> dict:
-        return {"slots": self.slots if self.rich else None, "records": self.reward is not None}
+    def core_args(self, render_mode=None) -> dict:
+        return {"slots": self.slots if self.rich else None, "records": self.reward is not None,
+                "render": render_mode == "rgb_array"}
 
     def spaces(self, names, agent: str):
         """The observation and action spaces of ``agent`` ("city" or a vehicle)."""
@@ -140,11 +141,16 @@ class Face:
         return out
 
 
-def open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face = Face()):
-    """A core session for ``world`` ("grid" or "sumo")."""
+def open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face = Face(),
+                 render_mode=None):
+    """A core session for ``world`` ("grid" or "sumo"); ``render_mode`` checked
+    (``goalcom.render``): "human" runs sumo-gui."""
+    render.check(render_mode, world)
+    if render_mode == "human":
+        kwargs = dict(kwargs, gui=True)
     agents = agents_of(city, vehicle)
     policy, standard_vehicle = policy_of(city, vehicle)
-    extra = face.core_args()
+    extra = face.core_args(render_mode)
     if world == "grid":
         unknown = set(kwargs) - {"config"}
         if unknown:
@@ -171,8 +177,15 @@ class Turn:
     rich: list | None = None  # its rich observation (observation="rich")
     rewards: dict[str, float] = field(default_factory=dict)
     steps: dict[str, list] = field(default_factory=dict)  # agent -> step records (reward hook)
+    drawn: dict[str, list] = field(default_factory=dict)  # agent -> what it drew (rendering)
     ended: dict[str, bool] = field(default_factory=dict)  # agent -> arrived
     summary: dict | None = None  # the summary row, once the episode is over
+
+    def gather(self, agent, steps, drawn):
+        if steps is not None:
+            self.steps.setdefault(agent, []).extend(json.loads(steps))
+        if drawn is not None:
+            self.drawn.setdefault(agent, []).append(drawn)
 
 
 def read(session, event) -> Turn:
@@ -181,17 +194,15 @@ def read(session, event) -> Turn:
     while True:
         kind = event[0]
         if kind == "ask":
-            _, agent, state, reward, rich, steps = event
+            _, agent, state, reward, rich, extras = event
             turn.rewards[agent] = turn.rewards.get(agent, 0.0) + reward
-            if steps is not None:
-                turn.steps.setdefault(agent, []).extend(json.loads(steps))
+            turn.gather(agent, *extras)
             turn.agent, turn.state, turn.rich = agent, int(state), rich
             return turn
         if kind == "end":
-            _, agent, reward, arrived, steps = event
+            _, agent, reward, arrived, extras = event
             turn.rewards[agent] = turn.rewards.get(agent, 0.0) + reward
-            if steps is not None:
-                turn.steps.setdefault(agent, []).extend(json.loads(steps))
+            turn.gather(agent, *extras)
             if agent != CITY:
                 turn.ended[agent] = bool(arrived)
             event = session.next_event()

@@ -25,12 +25,13 @@ import gymnasium as gym
 import numpy as np
 
 from ._session import CITY, OWN, SLOTS, Face, open_session, read
+from .render import Renderer
 
 
 class GoalcomEnv(gym.Env):
     """One agent of goalcom's step in the grid (``world="grid"``) or SUMO (``"sumo"``)."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}
 
     def __init__(
         self,
@@ -50,8 +51,6 @@ class GoalcomEnv(gym.Env):
         if agent not in ("vehicle", CITY):
             raise ValueError(f"agent={agent!r}: not an agent (vehicle, city)")
         self._face = face = Face.of(observation, slots, reward)
-        if render_mode is not None:
-            raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
         if agent == "vehicle":
             if city is None:
                 raise ValueError("agent='vehicle' needs the core's city: city=None is for PettingZoo")
@@ -63,7 +62,9 @@ class GoalcomEnv(gym.Env):
         self.world, self.agent = world, agent
         if world == "sumo":
             kwargs["seed"] = seed
-        self._session = open_session(world, city, vehicle, kwargs, face)
+        self._session = open_session(world, city, vehicle, kwargs, face, render_mode)
+        self.render_mode = render_mode
+        self._renderer = Renderer() if render_mode == "rgb_array" else None
         names = self._session.names()
         self.names = names
         if agent == "vehicle" and len(names["vehicles"]) != 1:
@@ -77,7 +78,6 @@ class GoalcomEnv(gym.Env):
         self._next_seed = seed
         self._stride = seed_stride
         self._obs = self.observation_space.sample() * 0
-        self.render_mode = None
 
     def _me(self) -> str:
         return self._vehicle if self.agent == "vehicle" else CITY
@@ -99,7 +99,7 @@ class GoalcomEnv(gym.Env):
             if self.world == "grid" and p_enter is None:
                 lo, hi = self.names["p_enter_range"]
                 p_enter = float(self.np_random.uniform(lo, hi))
-            turn = read(self._session, self._session.start(ep_seed, p_enter))
+            turn = self._seen(read(self._session, self._session.start(ep_seed, p_enter)))
             if turn.agent is not None:
                 break
             skipped += 1  # the city was never asked in that episode: the next seed
@@ -117,7 +117,7 @@ class GoalcomEnv(gym.Env):
             raise ValueError(f"action {action!r}: not in {self.action_space}")
         me = self._me()
         try:
-            turn = read(self._session, self._session.act(self._face.action(me, action)))
+            turn = self._seen(read(self._session, self._session.act(self._face.action(me, action))))
         except ValueError as e:
             # The run failed under way (SUMO's error, say): this episode ends, the learner
             # goes on; reset starts the next one.
@@ -130,6 +130,19 @@ class GoalcomEnv(gym.Env):
         arrived = bool(turn.summary.get("arrived"))
         info = {"summary": turn.summary}
         return self._obs, reward, arrived, not arrived, info
+
+    def _seen(self, turn):
+        if self._renderer is not None:
+            me = self._me()
+            self._renderer.feed(turn.drawn.get(me, []), turn.steps.get(me, []))
+        return turn
+
+    def render(self):
+        """``rgb_array``: the animation's frame of the last step (``goalcom.render``);
+        ``human``: sumo-gui shows the run itself (None)."""
+        if self._renderer is None:
+            return None
+        return self._renderer.render()
 
     def close(self):
         self._session.stop()

@@ -20,16 +20,18 @@ import numpy as np
 from pettingzoo import AECEnv, ParallelEnv
 
 from ._session import CITY, SLOTS, Face, open_session, read
+from .render import Renderer
 
 
 class _Core:
     """The state both PettingZoo faces share: the session, spaces, seeds and the turn."""
 
-    def __init__(self, world, city, vehicle, p_enter, seed, kwargs, face):
+    def __init__(self, world, city, vehicle, p_enter, seed, kwargs, face, render_mode):
         if world == "sumo":
             kwargs["seed"] = seed
         self.world, self.face = world, face
-        self.session = open_session(world, city, vehicle, kwargs, face)
+        self.session = open_session(world, city, vehicle, kwargs, face, render_mode)
+        self.renderer = Renderer() if render_mode == "rgb_array" else None
         self.names = n = self.session.names()
         vehicles = n["vehicles"]
         self.agents = ([CITY] if city is None else []) + (list(vehicles) if vehicle is None else [])
@@ -37,6 +39,8 @@ class _Core:
             raise ValueError("city and vehicle are both the core's: no agent left to Python")
         self.spaces = {a: face.spaces(n, a) for a in list(vehicles) + [CITY]}
         self.obs = {}
+        # the agent the frames follow: the first vehicle Python plays, else the city
+        self.followed = next((a for a in self.agents if a != CITY), CITY)
         self.p_enter = p_enter
         self.next_seed = seed
         self.rng = np.random.default_rng(seed)
@@ -62,7 +66,13 @@ class _Core:
         if turn.agent is not None:
             self.obs[turn.agent] = self.face.observe(turn, self.spaces[turn.agent][0])
         turn.rewards = self.face.rewards(turn, self.obs)
+        if self.renderer is not None:
+            f = self.followed
+            self.renderer.feed(turn.drawn.get(f, []), turn.steps.get(f, []))
         return turn
+
+    def render(self):
+        return None if self.renderer is None else self.renderer.render()
 
     def observation(self, agent):
         """The last observation of ``agent`` (all zeros before its first)."""
@@ -76,16 +86,15 @@ class _Core:
 class GoalcomAEC(AECEnv):
     """The AEC environment."""
 
-    metadata = {"render_modes": [], "name": "goalcom_v0", "is_parallelizable": False}
+    metadata = {"render_modes": ["rgb_array", "human"], "name": "goalcom_v0",
+                "is_parallelizable": False, "render_fps": 10}
 
     def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
                  observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
         super().__init__()
         face = Face.of(observation, slots, reward)
-        if render_mode is not None:
-            raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
-        self.render_mode = None
-        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face)
+        self.render_mode = render_mode
+        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face, render_mode)
         self.possible_agents = list(self._core.agents)
 
     @functools.lru_cache(maxsize=None)
@@ -143,6 +152,10 @@ class GoalcomAEC(AECEnv):
         self._cumulative_rewards[agent] = 0.0
         self._apply(self._core.act(agent, action))
 
+    def render(self):
+        """``rgb_array``: the animation's frame of the last step (``goalcom.render``)."""
+        return self._core.render()
+
     def close(self):
         self._core.session.stop()
 
@@ -150,15 +163,13 @@ class GoalcomAEC(AECEnv):
 class GoalcomParallel(ParallelEnv):
     """The parallel environment (turn-based: see the module)."""
 
-    metadata = {"render_modes": [], "name": "goalcom_v0"}
+    metadata = {"render_modes": ["rgb_array", "human"], "name": "goalcom_v0", "render_fps": 10}
 
     def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
                  observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
         face = Face.of(observation, slots, reward)
-        if render_mode is not None:
-            raise NotImplementedError(f"render_mode={render_mode!r}: not yet")
-        self.render_mode = None
-        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face)
+        self.render_mode = render_mode
+        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face, render_mode)
         self.possible_agents = list(self._core.agents)
         self.agents = []
 
@@ -210,6 +221,10 @@ class GoalcomParallel(ParallelEnv):
         for a in self.agents:
             infos[a]["active_agent"] = self._active
         return obs, rewards, terms, truncs, infos
+
+    def render(self):
+        """``rgb_array``: the animation's frame of the last step (``goalcom.render``)."""
+        return self._core.render()
 
     def close(self):
         self._core.session.stop()

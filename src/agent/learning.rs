@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::frame::VehicleView;
-use crate::record::StepRecord;
+use crate::record::{ObjectRow, StepRecord};
 use rand::Rng;
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
@@ -109,6 +109,12 @@ pub trait Policy {
     /// A step's record once it is judged for good (after a late rejudge too), before its
     /// reward is learned.
     fn record(&mut self, _record: &StepRecord) {}
+    /// Whether it wants [`Policy::draw`] (default: no; Python's rendered vehicle).
+    fn draws(&self) -> bool {
+        false
+    }
+    /// A step's objects log rows, with the scene (JSON) at the run's first step.
+    fn draw(&mut self, _rows: &[ObjectRow], _scene: Option<&str>) {}
 }
 
 /// A fixed state → action table (a greedy learned policy or a baseline rule).

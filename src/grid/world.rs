@@ -118,6 +118,10 @@ impl World for GridWorld {
         self.channel.backlog()
     }
 
+    fn scene_json(&self) -> Option<String> {
+        serde_json::to_string(&scene(self.env.config())).ok()
+    }
+
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let judgement = self.frames.judge(action, rules);
         let pedestrians_in_range = Some(self.env.pedestrians_in_range());

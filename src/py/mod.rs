@@ -36,7 +36,11 @@ pub struct Agents {
 impl Agents {
     /// From the names `"city"` and `"vehicle"`, `slots` of a rich observation (None: Table 1
     /// only) and whether the step records go to Python (a reward hook).
-    fn of(names: &[String], slots: Option<usize>, records: bool) -> PyResult<Agents> {
+    fn of(
+        names: &[String],
+        slots: Option<usize>,
+        (records, render): (bool, bool),
+    ) -> PyResult<Agents> {
         if let Some(k) = slots.filter(|k| !(1..=crate::rich::MAX_SLOTS).contains(k)) {
             return Err(PyValueError::new_err(format!(
                 "slots={k}: give 1 to {} object slots",
@@ -46,7 +50,8 @@ impl Agents {
         let mut agents = Agents {
             extras: remote::Extras {
                 slots,
-                records,
+                records: records || render,
+                render,
                 step_seconds: 1.0,
             },
             ..Agents::default()
@@ -73,9 +78,10 @@ fn value_error(e: crate::error::Error) -> PyErr {
 /// A grid session: `policy` as `goalcom eval grid --policy` takes it, `vehicle` a policy file
 /// beside a standard city, `config` a grid config TOML; `agents` the ones Python plays.
 /// `slots`: the rich observation's object slots (None: Table 1 only); `records`: the step
-/// records go to Python with each decision (a reward hook).
+/// records go to Python with each decision (a reward hook); `render`: so do the objects log's
+/// rows and scene (`render_mode="rgb_array"`).
 #[pyfunction(name = "grid")]
-#[pyo3(signature = (policy, agents, vehicle=None, config=None, slots=None, records=false))]
+#[pyo3(signature = (policy, agents, vehicle=None, config=None, slots=None, records=false, render=false))]
 fn grid_session(
     policy: &str,
     agents: Vec<String>,
@@ -83,8 +89,9 @@ fn grid_session(
     config: Option<PathBuf>,
     slots: Option<usize>,
     records: bool,
+    render: bool,
 ) -> PyResult<Session> {
-    let agents = Agents::of(&agents, slots, records)?;
+    let agents = Agents::of(&agents, slots, (records, render))?;
     let spec = grid::GridSpec::new(policy, vehicle.as_deref(), config.as_deref(), agents)
         .map_err(value_error)?;
     Ok(Session::new(Spec::Grid(Arc::new(spec))))
@@ -92,17 +99,18 @@ fn grid_session(
 
 /// A SUMO session: `request` the run request's fields as a JSON object (`goalcom sumo`'s flags
 /// by their field names), `agents` the ones Python plays, `site` the site-packages holding
-/// the host's libsumo; `slots`, `records` as for the grid.
+/// the host's libsumo; `slots`, `records`, `render` as for the grid.
 #[pyfunction(name = "sumo")]
-#[pyo3(signature = (request, agents, site, slots=None, records=false))]
+#[pyo3(signature = (request, agents, site, slots=None, records=false, render=false))]
 fn sumo_session(
     request: &str,
     agents: Vec<String>,
     site: PathBuf,
     slots: Option<usize>,
     records: bool,
+    render: bool,
 ) -> PyResult<Session> {
-    let agents = Agents::of(&agents, slots, records)?;
+    let agents = Agents::of(&agents, slots, (records, render))?;
     let (request, write) = sumo::request_of(request).map_err(value_error)?;
     let spec = sumo::SumoSpec::new(request, write, agents, &site).map_err(value_error)?;
     Ok(Session::new(Spec::Sumo(Arc::new(spec))))

@@ -13,6 +13,7 @@ use crate::domain::{CityAction, VehicleAction};
 use crate::error::{Error, Result};
 use crate::frame::{Detection, VehicleView};
 use crate::pipeline::{CityChoice, CityInput, CityPolicy, StepRecord};
+use crate::record::ObjectRow;
 use crate::rich;
 use std::collections::HashMap;
 use std::sync::mpsc::{Receiver, Sender};
@@ -34,6 +35,8 @@ pub enum Event {
         rich: Option<Vec<f32>>,
         /// The step records since it last decided, a JSON array (with a reward hook).
         steps: Option<String>,
+        /// What it drew since it last decided (rendering): JSON `{"scene", "rows"}`.
+        frame: Option<String>,
     },
     /// A vehicle's run ended (`terminated`: it arrived; its last reward came with it).
     End {
@@ -42,6 +45,8 @@ pub enum Event {
         terminated: bool,
         /// The step records since it last decided (with a reward hook).
         steps: Option<String>,
+        /// What it drew since it last decided (rendering).
+        frame: Option<String>,
     },
     /// The episode is over: its outcome, or the one-line error that ended it.
     Done(std::result::Result<Outcome, String>),
@@ -61,29 +66,58 @@ pub struct Outcome {
 pub struct Extras {
     /// The rich observation with this many object slots.
     pub slots: Option<usize>,
-    /// The step records (for a reward hook).
+    /// The step records (for a reward hook, or rendering).
     pub records: bool,
+    /// The objects log rows of each step and the scene (rendering).
+    pub render: bool,
     /// Seconds per step (velocities to m/s).
     pub step_seconds: f64,
 }
 
-/// What an agent gathers between two asks: its steps (with a reward hook).
+/// What an agent gathers between two asks: its steps (with a reward hook) and what it drew
+/// (rendering).
 #[derive(Debug, Default)]
-struct Steps(Vec<serde_json::Value>);
+struct Steps {
+    steps: Vec<serde_json::Value>,
+    scene: Option<String>,
+    rows: Vec<ObjectRow>,
+}
 
 impl Steps {
     fn add(&mut self, extras: &Extras, r: &StepRecord) {
         if extras.records {
-            self.0.push(step_json(r));
+            self.steps.push(step_json(r));
         }
     }
 
-    /// The steps gathered, as a JSON array (None without a reward hook).
-    fn take(&mut self, extras: &Extras) -> Option<String> {
-        let steps = std::mem::take(&mut self.0);
-        extras
+    fn draw(&mut self, rows: &[ObjectRow], scene: Option<&str>) {
+        if let Some(s) = scene {
+            self.scene = Some(s.to_string());
+        }
+        self.rows.extend_from_slice(rows);
+    }
+
+    /// The steps gathered, as a JSON array (None without a reward hook), and what was drawn:
+    /// `{"scene": JSON or null, "rows": the objects log's CSV}` (None without rendering).
+    fn take(&mut self, extras: &Extras) -> (Option<String>, Option<String>) {
+        let steps = std::mem::take(&mut self.steps);
+        let steps = extras
             .records
-            .then(|| serde_json::Value::Array(steps).to_string())
+            .then(|| serde_json::Value::Array(steps).to_string());
+        let frame = extras.render.then(|| {
+            let mut w = csv::Writer::from_writer(Vec::new());
+            for r in self.rows.drain(..) {
+                let _ = w.serialize(r);
+            }
+            let text = w
+                .into_inner()
+                .map(String::from_utf8)
+                .ok()
+                .and_then(|t| t.ok());
+            serde_json::json!({"scene": self.scene.take(), "rows": text.unwrap_or_default()})
+                .to_string()
+        });
+        (steps, frame)
     }
 }
 
@@ -140,7 +174,7 @@ impl Link {
         &self,
         agent: &str,
         (state, rich): (usize, Option<Vec<f32>>),
-        (reward, steps): (f64, Option<String>),
+        (reward, (steps, frame)): (f64, (Option<String>, Option<String>)),
     ) -> Option<usize> {
         let asked = self.tell(Event::Ask {
             agent: agent.to_string(),
@@ -148,6 +182,7 @@ impl Link {
             reward,
             rich,
             steps,
+            frame,
         });
         let replies = self.replies.lock().ok()?;
         match (asked, replies.recv()) {
@@ -214,17 +249,27 @@ impl Policy for RemoteVehicle {
         self.steps.add(&self.extras, record);
     }
 
+    fn draws(&self) -> bool {
+        self.extras.render
+    }
+
+    fn draw(&mut self, rows: &[ObjectRow], scene: Option<&str>) {
+        self.steps.draw(rows, scene);
+    }
+
     fn learn(&mut self, _state: usize, _action: usize, r: f64, next: Option<usize>) {
         self.reward += r;
         self.arrived |= next.is_none();
     }
 
     fn end_run(&mut self) {
+        let (steps, frame) = self.steps.take(&self.extras);
         self.link.tell(Event::End {
             agent: self.id.clone(),
             reward: std::mem::take(&mut self.reward),
             terminated: self.arrived,
-            steps: self.steps.take(&self.extras),
+            steps,
+            frame,
         });
     }
 }
@@ -328,15 +373,25 @@ impl CityPolicy for RemoteCity {
         self.steps.add(&self.extras, record);
     }
 
+    fn draws(&self) -> bool {
+        self.extras.render
+    }
+
+    fn draw(&mut self, rows: &[ObjectRow], scene: Option<&str>) {
+        self.steps.draw(rows, scene);
+    }
+
     /// The city's last rewards; whether its episode terminated is the run's (the session
     /// decides it from the outcome).
     fn end_run(&mut self) {
         self.sent.clear();
+        let (steps, frame) = self.steps.take(&self.extras);
         self.link.tell(Event::End {
             agent: CITY.to_string(),
             reward: std::mem::take(&mut self.reward),
             terminated: false,
-            steps: self.steps.take(&self.extras),
+            steps,
+            frame,
         });
     }
 }

@@ -1,7 +1,8 @@
 //! [`Session`]: an environment's episodes, each run by the core's own loop on a thread of its
 //! own while Python plays its agents ([`super::remote`]). Python steps it with
 //! [`Session::start`] and [`Session::act`]; each returns the next event as a tuple:
-//! `("ask", agent, state, reward, rich, steps)`, `("end", agent, reward, arrived, steps)` or
+//! `("ask", agent, state, reward, rich, (steps, frame))`, `("end", agent, reward, arrived,
+//! (steps, frame))` or
 //! `("done", summary_json, [(agent, last_reward), ...])`. A failed episode raises
 //! `ValueError` with the core's one-line message.
 
@@ -62,7 +63,8 @@ impl Session {
                 reward,
                 rich,
                 steps,
-            } => Ok(("ask", agent, state, reward, rich, steps)
+                frame,
+            } => Ok(("ask", agent, state, reward, rich, (steps, frame))
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),
@@ -71,7 +73,8 @@ impl Session {
                 reward,
                 terminated,
                 steps,
-            } => Ok(("end", agent, reward, terminated, steps)
+                frame,
+            } => Ok(("end", agent, reward, terminated, (steps, frame))
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),

@@ -1229,6 +1229,10 @@ impl World for SumoWorld {
         self.channel.backlog()
     }
 
+    fn scene_json(&self) -> Option<String> {
+        serde_json::to_string(&scene_of(self)).ok()
+    }
+
     fn advance(&mut self, action: VehicleAction, rules: &Rules) -> Result<Advance> {
         let (command, held, change_now) = self.command(action, rules); // m/s
         let scene = &mut self.scene;

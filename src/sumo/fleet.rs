@@ -173,6 +173,14 @@ impl<P: Policy + ?Sized> Policy for Lent<'_, P> {
     fn record(&mut self, record: &StepRecord) {
         self.0.record(record);
     }
+
+    fn draws(&self) -> bool {
+        self.0.draws()
+    }
+
+    fn draw(&mut self, rows: &[ObjectRow], scene: Option<&str>) {
+        self.0.draw(rows, scene);
+    }
 }
 
 /// A controlled vehicle while it drives.

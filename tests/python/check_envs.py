@@ -1,9 +1,11 @@
 """Run by tests/python_envs.rs in a fresh venv with the package installed (``pip install``):
-the API checks of Gymnasium and PettingZoo on the grid and SUMO environments, rewards against
+the API checks of Gymnasium and PettingZoo on the grid and SUMO environments (Table 1 and rich
+observations), the rich observation's slots and the city's send mask, a reward hook, the
+rendered frames against the animation's, rewards against
 the core's summary, the vector env, a SUMO failure under way, and a greedy vehicle from a
 policy file whose runs the test compares with the CLI's.
 
-usage: check_envs.py CONFIG FLEET_CONFIG POLICY_JSON OUT_DIR FLEET_OUT_DIR
+usage: check_envs.py CONFIG FLEET_CONFIG POLICY_JSON OUT_DIR FLEET_OUT_DIR RENDER_OUT_DIR
 Prints one JSON line last: the checks' timings and the greedy vehicle's grid summary row.
 """
 
@@ -32,18 +34,92 @@ def env_id(world):
     return "goalcom/Grid-v0" if world == "grid" else "goalcom/Sumo-v0"
 
 
-def api_checks(worlds):
+def api_checks(worlds, observation="table1"):
     for world, kw in worlds.items():
+        kw = dict(kw, observation=observation)
         for agent in ("vehicle", "city"):
             env = gym.make(env_id(world), agent=agent, **kw)
-            timed(f"check_env {world} {agent}", lambda: check_env(env.unwrapped))
+            timed(f"check_env {world} {agent} {observation}", lambda: check_env(env.unwrapped))
             env.close()
         par = goalcom.parallel_env(world=world, **kw)
-        timed(f"parallel_api_test {world}", lambda: parallel_api_test(par, num_cycles=400))
+        timed(f"parallel_api_test {world} {observation}",
+              lambda: parallel_api_test(par, num_cycles=400))
         par.close()
         aec = goalcom.env(world=world, **kw)
-        timed(f"api_test {world}", lambda: api_test(aec, num_cycles=400))
+        timed(f"api_test {world} {observation}", lambda: api_test(aec, num_cycles=400))
         aec.close()
+
+
+def slots_of(obs, names, slots):
+    """The rich observation's slots as rows (present, s, d, speed, heading, age)."""
+    head, per = names["rich_head"], names["rich_per_slot"]
+    assert obs.shape == (head + per * slots,), obs.shape
+    return obs[head:].reshape(slots, per)
+
+
+def check_slots(obs, names, slots):
+    """Present slots first, nearest first; empty ones all zero."""
+    rows = slots_of(obs, names, slots)
+    present = rows[:, 0]
+    n = int(present.sum())
+    assert set(present.tolist()) <= {0.0, 1.0} and present[:n].all(), present
+    dist = np.hypot(rows[:n, 1], rows[:n, 2])
+    assert (np.diff(dist) >= -1e-3).all(), dist
+    assert not rows[n:].any(), rows
+    return n
+
+
+def rich_vehicle(worlds):
+    """A random vehicle on the rich observation, rewarded by a hook: the hook sees every step's
+    record once (its sum is the summary's), the paper's reward still adds up to the return, and
+    the slots hold what the vehicle knows, nearest first."""
+    def hook(agent, info):
+        calls.append((agent, info["paper_reward"], info["steps"]))
+        steps = info["steps"]
+        return -float(sum(s["tx_bytes"] for s in steps)) - 100.0 * sum(
+            s["true_violation"] for s in steps)
+
+    for world, kw in worlds.items():
+        calls = []
+        env = gym.make(env_id(world), agent="vehicle", observation="rich", slots=5,
+                       reward=hook, **kw)
+        names = env.unwrapped.names
+        env.action_space.seed(3)
+        obs, _ = env.reset(seed=2)
+        total, done, known = 0.0, False, 0
+        while not done:
+            assert env.observation_space.contains(obs), obs
+            known = max(known, check_slots(obs, names, 5))
+            obs, r, term, trunc, info = env.step(env.action_space.sample())
+            total, done = total + r, term or trunc
+        s = info["summary"]
+        assert known > 0, (world, "the vehicle never knew of anyone")
+        assert total == -s["tx_bytes"] - 100 * s["true_violations"], (world, total, s)
+        paper = sum(c[1] for c in calls)
+        assert abs(paper - s["return_vehicle"]) < 1e-9, (world, paper, s["return_vehicle"])
+        steps = [st["step"] for c in calls for st in c[2]]
+        assert steps == list(range(s["steps"])), (world, steps[:5], s["steps"])
+        assert {c[0] for c in calls} == {env.unwrapped.names["vehicle"]}
+        env.close()
+
+
+def rich_city(config):
+    """The rich city's send mask is what is sent: every present slot sent adds up to the
+    summary's tx_objects; a mask of zeros sends nothing."""
+    for ones in (True, False):
+        env = gym.make("goalcom/Sumo-v0", agent="city", observation="rich", config=config)
+        names, slots = env.unwrapped.names, env.unwrapped._face.slots
+        assert env.action_space == gym.spaces.MultiBinary(slots), env.action_space
+        obs, _ = env.reset(seed=2)
+        sent, done = 0, False
+        while not done:
+            sent += check_slots(obs, names, slots) if ones else 0
+            mask = np.full(slots, int(ones), dtype=np.int8)
+            obs, _, term, trunc, info = env.step(mask)
+            done = term or trunc
+        tx = info["summary"]["tx_objects"]
+        assert (tx == sent and sent > 0) if ones else tx == 0, (ones, tx, sent)
+        env.close()
 
 
 def rewards_add_up(worlds):
@@ -142,11 +218,76 @@ def fleet(fleet_config, policy, out):
     aec.close()
 
 
+def render_frames(worlds, config, out):
+    """render_mode="rgb_array": the animation's frame of each step. In SUMO, with the run's
+    objects log written (out, objects=True), the last frame is the one goalcom.animation draws
+    from those files step by step (what `goalcom plot --animate` draws)."""
+    from goalcom.animation import Animation, DPI
+    import csv
+    import glob
+    import os
+
+    for world, kw in worlds.items():
+        extra = {"out": out, "objects": True} if world == "sumo" else {"p_enter": 0.4}
+        env = gym.make(env_id(world), agent="vehicle", render_mode="rgb_array", **kw, **extra)
+        env.reset(seed=2)
+        assert env.render() is None  # before the first step
+        frames, done = [], False
+        while not done:
+            _, _, term, trunc, info = env.step(2)
+            done = term or trunc
+            frames.append(env.render())
+        env.close()
+        f = frames[-1]
+        assert f.dtype == np.uint8 and f.shape == (480, 768, 3), (f.dtype, f.shape)
+        assert len({fr.tobytes() for fr in frames[:20]}) > 1, "the frames do not change"
+        if world != "sumo":
+            continue
+        stem = info["summary"]["trace"][len("trace_"):-len(".csv")]
+        with open(os.path.join(out, f"objects_{stem}.json")) as fh:
+            scene = json.load(fh)
+        with open(os.path.join(out, f"trace_{stem}.csv")) as fh:
+            trace = {int(r["step"]): r for r in csv.DictReader(fh)}
+        steps = {}
+        with open(os.path.join(out, f"objects_{stem}.csv")) as fh:
+            for r in csv.DictReader(fh):
+                steps.setdefault(int(r["step"]), []).append(r)
+        anim = Animation(scene, trace, steps)
+        anim.fig.set_dpi(DPI)
+        for st in sorted(steps):
+            anim.draw([st])
+        anim.fig.canvas.draw()
+        theirs = np.asarray(anim.fig.canvas.buffer_rgba())[..., :3]
+        assert len(steps) == len(frames), (len(steps), len(frames))
+        assert (theirs == f).all(), "the env's last frame is not the animation's"
+        assert glob.glob(os.path.join(out, "objects_*.csv"))
+
+
+def no_display_no_gui(config):
+    """render_mode="human" without a display: one line, and no sumo-gui started."""
+    import os
+
+    saved = {k: os.environ.pop(k) for k in ("DISPLAY", "WAYLAND_DISPLAY") if k in os.environ}
+    try:
+        gym.make("goalcom/Sumo-v0", agent="vehicle", config=config, render_mode="human")
+    except ValueError as e:
+        assert "no display" in str(e) and "\n" not in str(e), e
+    else:
+        raise AssertionError("render_mode='human' started without a display")
+    finally:
+        os.environ.update(saved)
+
+
 def main():
-    config, fleet_config, policy, out, fleet_out = sys.argv[1:6]
+    config, fleet_config, policy, out, fleet_out, render_out = sys.argv[1:7]
     warnings.simplefilter("ignore")  # PettingZoo's naming advice; the checks themselves assert
     worlds = {"grid": {}, "sumo": {"config": config}}
     api_checks(worlds)
+    api_checks(worlds, "rich")
+    timed("rich vehicle", lambda: rich_vehicle(worlds))
+    timed("rich city", lambda: rich_city(config))
+    timed("render", lambda: render_frames(worlds, config, render_out))
+    no_display_no_gui(config)
     rewards_add_up(worlds)
     timed("vector_env", lambda: vector(worlds))
     sumo_fails_under_way(config)
