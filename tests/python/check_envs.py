@@ -166,6 +166,48 @@ def sumo_fails_under_way(config):
     env.close()
 
 
+class CrashAt(gym.Wrapper):
+    """Closes libsumo behind the core's back before the environment's `at`-th step."""
+
+    def __init__(self, env, at):
+        super().__init__(env)
+        self.at, self.n = at, 0
+
+    def step(self, action):
+        self.n += 1
+        if self.n == self.at:
+            import libsumo
+
+            libsumo.close()
+        return self.env.step(action)
+
+
+def crashing(config, at):
+    return CrashAt(goalcom.GoalcomEnv(world="sumo", agent="vehicle", config=config), at)
+
+
+def vector_survives_a_crash(config):
+    """In a vector env's worker process a SUMO failure ends that episode (truncated,
+    info["error"]); the worker resets it and the learner goes on; the other worker is
+    untouched."""
+    import functools
+
+    vec = gym.vector.AsyncVectorEnv(
+        [functools.partial(crashing, config, 5), functools.partial(crashing, config, 10**9)],
+        context="spawn")
+    vec.reset(seed=1)
+    for k in range(1, 5):
+        _, _, te, tr, info = vec.step(np.array([1, 1]))
+        assert not (te.any() or tr.any()) and "error" not in info, (k, info)
+    _, _, te, tr, info = vec.step(np.array([1, 1]))
+    assert list(tr) == [True, False] and not te.any(), (te, tr)
+    assert list(info["_error"]) == [True, False] and "SUMO error" in info["error"][0], info
+    for _ in range(20):  # the next step resets env 0; both drive on
+        _, _, te, tr, info = vec.step(np.array([1, 1]))
+        assert "error" not in info, info
+    vec.close()
+
+
 def greedy_runs(worlds, policy, out):
     """The policy file's greedy vehicle beside its own city: the CLI's runs, from Python."""
     with open(policy) as f:
@@ -291,6 +333,7 @@ def main():
     rewards_add_up(worlds)
     timed("vector_env", lambda: vector(worlds))
     sumo_fails_under_way(config)
+    timed("vector_env survives a crash", lambda: vector_survives_a_crash(config))
     rows = greedy_runs(worlds, policy, out)
     fleet(fleet_config, policy, fleet_out)
     print(json.dumps({"timings": TIMINGS, "grid_row": rows["grid"]}))
