@@ -97,6 +97,7 @@ def dqn(env, steps, seed):
                 target_update_interval=1_000, exploration_fraction=0.3,
                 exploration_final_eps=0.02, policy_kwargs={"net_arch": [64, 64]}, verbose=0)
     model.learn(total_timesteps=steps)
+    model.get_env().close()  # its episode's SUMO (libsumo runs one simulation per process)
     return model
 
 
