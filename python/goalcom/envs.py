@@ -25,7 +25,7 @@ import gymnasium as gym
 import numpy as np
 
 from ._session import CITY, OWN, SLOTS, Face, open_session, read
-from .render import Renderer
+from .render import MODES, Renderer
 
 
 class GoalcomEnv(gym.Env):
@@ -65,6 +65,8 @@ class GoalcomEnv(gym.Env):
         self._session = open_session(world, city, vehicle, kwargs, face, render_mode)
         self.render_mode = render_mode
         self._renderer = Renderer() if render_mode == "rgb_array" else None
+        # sumo-gui is SUMO's; the grid renders frames only
+        self.metadata = dict(self.metadata, render_modes=list(MODES if world == "sumo" else MODES[:1]))
         names = self._session.names()
         self.names = names
         if agent == "vehicle" and len(names["vehicles"]) != 1:

@@ -39,7 +39,12 @@ def api_checks(worlds, observation="table1"):
         kw = dict(kw, observation=observation)
         for agent in ("vehicle", "city"):
             env = gym.make(env_id(world), agent=agent, **kw)
-            timed(f"check_env {world} {agent} {observation}", lambda: check_env(env.unwrapped))
+            # check_env's render check makes and resets a second env of each render mode while
+            # this one's episode runs: libsumo runs one simulation per process, so in SUMO the
+            # frames are checked by render_frames instead.
+            skip = world == "sumo"
+            timed(f"check_env {world} {agent} {observation}",
+                  lambda: check_env(env.unwrapped, skip_render_check=skip))
             env.close()
         par = goalcom.parallel_env(world=world, **kw)
         timed(f"parallel_api_test {world} {observation}",
