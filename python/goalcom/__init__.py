@@ -17,20 +17,32 @@ import gymnasium as _gym
 
 from . import _core
 from .envs import GoalcomEnv
-from .pz import GoalcomAEC, GoalcomParallel
 from .vector import vector_env
 
 __version__ = _core.__version__
 
 
-def env(world: str = "sumo", **kwargs) -> GoalcomAEC:
+def env(world: str = "sumo", **kwargs):
     """The PettingZoo AEC environment (see ``goalcom.pz``)."""
+    from .pz import GoalcomAEC
+
     return GoalcomAEC(world=world, **kwargs)
 
 
-def parallel_env(world: str = "sumo", **kwargs) -> GoalcomParallel:
+def parallel_env(world: str = "sumo", **kwargs):
     """The PettingZoo parallel environment (see ``goalcom.pz``)."""
+    from .pz import GoalcomParallel
+
     return GoalcomParallel(world=world, **kwargs)
+
+
+def __getattr__(name):
+    # PettingZoo is imported only where it is used (a Gymnasium-only process starts faster).
+    if name in ("GoalcomAEC", "GoalcomParallel"):
+        from . import pz
+
+        return getattr(pz, name)
+    raise AttributeError(f"module 'goalcom' has no attribute {name!r}")
 
 
 for _id, _world in (("goalcom/Grid-v0", "grid"), ("goalcom/Sumo-v0", "sumo")):

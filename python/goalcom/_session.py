@@ -9,8 +9,10 @@ message delivered).
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
+import weakref
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -141,8 +143,27 @@ class Face:
         return out
 
 
+# Every open session, stopped at exit: an episode still running when the interpreter
+# finalises would wait for the GIL forever (its SUMO closes under it) and hang the process.
+_OPEN = weakref.WeakSet()
+
+
+@atexit.register
+def _stop_all():
+    for s in list(_OPEN):
+        s.stop()
+
+
 def open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face = Face(),
                  render_mode=None):
+    """A core session (``_open_session``), stopped at the interpreter's exit if still running."""
+    s = _open_session(world, city, vehicle, kwargs, face, render_mode)
+    _OPEN.add(s)
+    return s
+
+
+def _open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face = Face(),
+                  render_mode=None):
     """A core session for ``world`` ("grid" or "sumo"); ``render_mode`` checked
     (``goalcom.render``): "human" runs sumo-gui."""
     render.check(render_mode, world)

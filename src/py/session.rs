@@ -34,7 +34,7 @@ struct Running {
 }
 
 /// An environment's episodes (one at a time).
-#[pyclass(unsendable, module = "goalcom._core")]
+#[pyclass(unsendable, weakref, module = "goalcom._core")]
 pub struct Session {
     pub(crate) spec: Spec,
     running: Option<Running>,

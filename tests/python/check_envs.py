@@ -213,6 +213,17 @@ def vector_survives_a_crash(config):
     vec.close()
 
 
+def exits_with_an_episode_running(config):
+    """A script that never closes its env (a SUMO episode under way) still exits, at once."""
+    import subprocess
+
+    code = ("import gymnasium as gym, goalcom\n"
+            f"env = gym.make('goalcom/Sumo-v0', agent='vehicle', config={config!r})\n"
+            "env.reset(seed=1); env.step(1)\n")
+    done = subprocess.run([sys.executable, "-c", code], timeout=60, capture_output=True)
+    assert done.returncode == 0, done.stderr.decode()
+
+
 def greedy_runs(worlds, policy, out):
     """The policy file's greedy vehicle beside its own city: the CLI's runs, from Python."""
     with open(policy) as f:
@@ -339,6 +350,7 @@ def main():
     timed("vector_env", lambda: vector(worlds))
     sumo_fails_under_way(config)
     timed("vector_env survives a crash", lambda: vector_survives_a_crash(config))
+    timed("exit with an episode running", lambda: exits_with_an_episode_running(config))
     rows = greedy_runs(worlds, policy, out)
     fleet(fleet_config, policy, fleet_out)
     print(json.dumps({"timings": TIMINGS, "grid_row": rows["grid"]}))
