@@ -61,7 +61,7 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
         "pip install <checkout>",
         Command::new(venv.join("bin/pip"))
             .args(["install", "--quiet", "--disable-pip-version-check"])
-            .arg(format!("{}[render]", project.display()))
+            .arg(format!("{}[render,gui]", project.display()))
             .env("CARGO_TARGET_DIR", project.join("target/python-wheel"))
             .env_remove("VIRTUAL_ENV"),
     );

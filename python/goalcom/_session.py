@@ -168,7 +168,10 @@ def _open_session(world: str, city, vehicle, kwargs: dict[str, Any], face: Face 
     (``goalcom.render``): "human" runs sumo-gui."""
     render.check(render_mode, world)
     if render_mode == "human":
-        kwargs = dict(kwargs, gui=True)
+        # sumo-gui that starts by itself and closes at the end (as scripts/gui_screenshot.sh)
+        options = list(kwargs.get("sumo_options") or [])
+        options += [o for o in ("--start", "--quit-on-end") if o not in options]
+        kwargs = dict(kwargs, gui=True, sumo_options=options)
     agents = agents_of(city, vehicle)
     policy, standard_vehicle = policy_of(city, vehicle)
     extra = face.core_args(render_mode)

@@ -336,6 +336,38 @@ def no_display_no_gui(config):
         os.environ.update(saved)
 
 
+HUMAN = """
+import json, sys, gymnasium as gym, goalcom
+mode = None if sys.argv[2] == "None" else sys.argv[2]
+env = gym.make("goalcom/Sumo-v0", agent="vehicle", config=sys.argv[1], render_mode=mode)
+obs, _ = env.reset(seed=2); done = False
+while not done:
+    obs, _, te, tr, info = env.step([1, 0, 1, 2][obs]); done = te or tr
+assert env.render() is None
+env.close()
+print(json.dumps(info["summary"]))
+"""
+
+
+def human_in_sumo_gui(config):
+    """render_mode="human" under Xvfb: sumo-gui drives the same run as libsumo (where Xvfb is
+    installed; said so where not)."""
+    import shutil
+    import subprocess
+
+    if shutil.which("xvfb-run") is None:
+        print("human_in_sumo_gui: skipped: Xvfb is not installed (apt-get install -y xvfb)")
+        return
+    rows = {}
+    for mode, wrap in (("human", ["xvfb-run", "-a"]), ("None", [])):
+        done = subprocess.run(wrap + [sys.executable, "-c", HUMAN, config, mode], timeout=300,
+                              capture_output=True, text=True)
+        assert done.returncode == 0, (mode, done.stderr[-2000:])
+        rows[mode] = json.loads(done.stdout.strip().splitlines()[-1])
+    keys = ("steps", "travel_time", "tx_bytes", "true_violations", "return_vehicle", "arrived")
+    assert all(rows["human"][k] == rows["None"][k] for k in keys), rows
+
+
 def main():
     config, fleet_config, policy, out, fleet_out, render_out = sys.argv[1:7]
     warnings.simplefilter("ignore")  # PettingZoo's naming advice; the checks themselves assert
@@ -346,6 +378,7 @@ def main():
     timed("rich city", lambda: rich_city(config))
     timed("render", lambda: render_frames(worlds, config, render_out))
     no_display_no_gui(config)
+    timed("human in sumo-gui", lambda: human_in_sumo_gui(config))
     rewards_add_up(worlds)
     timed("vector_env", lambda: vector(worlds))
     sumo_fails_under_way(config)
