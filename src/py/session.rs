@@ -1,7 +1,8 @@
 //! [`Session`]: an environment's episodes, each run by the core's own loop on a thread of its
 //! own while Python plays its agents ([`super::remote`]). Python steps it with
 //! [`Session::start`] and [`Session::act`]; each returns the next event as a tuple:
-//! `("ask", agent, state, reward)`, `("end", agent, reward, arrived)` or
+//! `("ask", agent, state, reward, rich, (steps, frame))`, `("end", agent, reward, arrived,
+//! (steps, frame))` or
 //! `("done", summary_json, [(agent, last_reward), ...])`. A failed episode raises
 //! `ValueError` with the core's one-line message.
 
@@ -33,7 +34,7 @@ struct Running {
 }
 
 /// An environment's episodes (one at a time).
-#[pyclass(unsendable, module = "goalcom._core")]
+#[pyclass(unsendable, weakref, module = "goalcom._core")]
 pub struct Session {
     pub(crate) spec: Spec,
     running: Option<Running>,
@@ -60,7 +61,10 @@ impl Session {
                 agent,
                 state,
                 reward,
-            } => Ok(("ask", agent, state, reward)
+                rich,
+                steps,
+                frame,
+            } => Ok(("ask", agent, state, reward, rich, (steps, frame))
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),
@@ -68,7 +72,9 @@ impl Session {
                 agent,
                 reward,
                 terminated,
-            } => Ok(("end", agent, reward, terminated)
+                steps,
+                frame,
+            } => Ok(("end", agent, reward, terminated, (steps, frame))
                 .into_pyobject(py)?
                 .into_any()
                 .unbind()),
