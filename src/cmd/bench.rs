@@ -48,6 +48,17 @@ pub struct BenchArgs {
     /// batch: parallel jobs, for the batch and for bare sumo alike (default: the cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// sumo: control every vehicle of this vType too (a fleet run, as `goalcom sumo --ev-type`).
+    #[arg(long)]
+    pub ev_type: Option<String>,
+    /// sumo: the 20-vehicle city fleet, `-c sumo/city/fleet_dense.sumocfg --ev-type fleetType`
+    /// (unless -c or --ev-type say otherwise).
+    #[arg(long)]
+    pub fleet: bool,
+    /// sumo: also print where the wall time of one run (in this process, profiled) goes:
+    /// SUMO's step, the bridge's libsumo calls and Python, the crossings, goalcom's Rust.
+    #[arg(long)]
+    pub profile: bool,
 }
 
 /// What `goalcom bench` times.
@@ -77,14 +88,21 @@ impl BenchArgs {
                 BenchReport::Batch(super::bench_batch::batch(&plan, jobs, self.reps)?)
             }
             BenchWhat::Sumo => {
-                let config = self
-                    .config
-                    .unwrap_or_else(|| PathBuf::from("sumo/default/dense.sumocfg"));
-                let timing = sumo(&config, self.reps)?;
+                let (default, ev_type) = match self.fleet {
+                    true => (
+                        "sumo/city/fleet_dense.sumocfg",
+                        Some("fleetType".to_string()),
+                    ),
+                    false => ("sumo/default/dense.sumocfg", None),
+                };
+                let config = self.config.unwrap_or_else(|| PathBuf::from(default));
+                let request = bench_request(&config, self.ev_type.or(ev_type));
+                let timing = sumo(&request, self.reps)?;
                 BenchReport::Sumo {
                     config,
                     timing,
                     reps: self.reps,
+                    profile: self.profile,
                 }
             }
         })
@@ -107,6 +125,8 @@ pub enum BenchReport {
         timing: SumoTiming,
         /// Repetitions of each.
         reps: u32,
+        /// Print where the time of one run went (`--profile`).
+        profile: bool,
     },
 }
 
@@ -147,6 +167,7 @@ impl fmt::Display for BenchReport {
                 config,
                 timing: b,
                 reps,
+                profile,
             } => {
                 writeln!(
                     f,
@@ -170,7 +191,18 @@ impl fmt::Display for BenchReport {
                     b.cosim.full / b.bare.full,
                     b.cosim.start / b.bare.start,
                     b.cosim.per_step(b.steps) / b.bare.per_step(b.steps)
-                )
+                )?;
+                writeln!(
+                    f,
+                    "  best of {reps}: bare sumo {:.3} s, goalcom sumo {:.3} s: ratio {:.2}",
+                    b.best.0,
+                    b.best.1,
+                    b.best.1 / b.best.0
+                )?;
+                match profile {
+                    true => write!(f, "\n{}", b.profile),
+                    false => Ok(()),
+                }
             }
         }
     }
@@ -270,9 +302,13 @@ pub struct SumoTiming {
     /// The venv's sumo executable: `sumo -c CFG --seed 1 --collision.check-junctions true
     /// --end T`.
     pub bare: Phases,
-    /// `goalcom sumo -c CFG --policy optimal --seed 1`, its arguments a [`RunRequest`]'s
-    /// ([`RunRequest::to_args`]).
+    /// `goalcom sumo -c CFG --policy optimal --seed 1` (with `--ev-type` for a fleet), its
+    /// arguments a [`RunRequest`]'s ([`RunRequest::to_args`]).
     pub cosim: Phases,
+    /// The fastest whole run of each (bare, goalcom; s).
+    pub best: (f64, f64),
+    /// Where the time of one co-simulation run went (run in this process, profiled).
+    pub profile: super::bench_profile::Profiled,
 }
 
 /// The median (the upper one of an even count).
@@ -353,15 +389,24 @@ pub fn trace_end(trace: &Path) -> Result<(f64, f64)> {
     }
 }
 
-/// Times a whole co-simulation process against bare `sumo -c` on the same config and over the
-/// same simulated time, `reps` times each, alternating, so machine noise hits both alike. The
-/// start-up of each is a run stopped after one step (`--end` = begin + one step; the
+/// The run `bench sumo` times: `goalcom sumo -c CFG --policy optimal --seed 1` (with
+/// `--ev-type TYPE`: a fleet) into a folder of its own.
+pub fn bench_request(config: &Path, ev_type: Option<String>) -> RunRequest {
+    let out = std::env::temp_dir().join(format!("goalcom-bench-{}", std::process::id()));
+    let mut request = RunRequest::plain(config.to_path_buf(), "optimal".into(), 1, out);
+    request.ev_type = ev_type;
+    request
+}
+
+/// Times a whole co-simulation process (`request`) against bare `sumo -c` on the same config and
+/// over the same simulated time, `reps` times each, alternating, so machine noise hits both
+/// alike. The start-up of each is a run stopped after one step (`--end` = begin + one step; the
 /// co-simulation then fails with "never appeared", as its EV departs later).
-pub fn sumo(config: &Path, reps: u32) -> Result<SumoTiming> {
+pub fn sumo(request: &RunRequest, reps: u32) -> Result<SumoTiming> {
     let venv = venv::locate_or_install(&Search::from_env())?;
     let me = std::env::current_exe().map_err(|e| Error::io("goalcom executable", e))?;
-    let out = std::env::temp_dir().join(format!("goalcom-bench-{}", std::process::id()));
-    let request = RunRequest::plain(config.to_path_buf(), "optimal".into(), 1, out.clone());
+    let out = request.out.clone();
+    let config = request.config.as_deref().unwrap_or(Path::new(""));
     let cosim = |end: Option<f64>| {
         let mut r = request.clone();
         if let Some(end) = end {
@@ -378,10 +423,15 @@ pub fn sumo(config: &Path, reps: u32) -> Result<SumoTiming> {
         c.args(["--end", &end.to_string()]);
         c
     };
-    run_quiet("goalcom sumo", &mut cosim(None), None)?;
-    let (end, dt) = trace_end(&summary_trace(&out)?)?;
+    // The profiled run in this process (also the warm-up) says where SUMO stopped: a fleet
+    // with --ev-type steps on to SUMO's end after its last vehicle.
+    let profile = super::bench_profile::profile_run(request)?;
     let begin = config_begin(config);
-    let steps = ((end - begin) / dt).round().max(1.0) as u64;
+    let dt = crate::sumo::demand::config_option(config, "step-length")
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .unwrap_or(1.0);
+    let steps = profile.steps.max(1);
+    let end = begin + steps as f64 * dt;
     let never = Some("never appeared");
     let mut t: [Vec<f64>; 4] = Default::default();
     for _ in 0..reps.max(1) {
@@ -395,12 +445,16 @@ pub fn sumo(config: &Path, reps: u32) -> Result<SumoTiming> {
         t[3].push(timed(|| run_quiet("goalcom sumo", &mut cosim(None), None))?);
     }
     let _ = std::fs::remove_dir_all(&out);
+    let best = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let best = (best(&t[1]), best(&t[3]));
     let [a, b, c, d] = t.map(median);
     Ok(SumoTiming {
         simulated: end - begin,
         steps,
         bare: Phases { start: a, full: b },
         cosim: Phases { start: c, full: d },
+        best,
+        profile,
     })
 }
 

@@ -6,6 +6,7 @@ pub mod args;
 pub mod batch;
 pub mod bench;
 pub mod bench_batch;
+pub mod bench_profile;
 pub mod cli_args;
 pub mod config;
 pub mod demo;

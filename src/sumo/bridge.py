@@ -221,6 +221,116 @@ def port_was_taken(argv):
         return False
 
 
+# Profiling (`goalcom bench sumo --profile`, src/sumo/profile.rs): src/sumo/runtime.rs sets
+# PROFILE before it makes a Session; only then does the Session time anything (nothing is
+# wrapped otherwise). Times are exclusive: a section's time leaves out the sections and the
+# libsumo calls made inside it.
+PROFILE = False
+# The libsumo (traci) domains whose calls are timed one by one.
+DOMAINS = ("vehicle", "lane", "person", "poi", "simulation", "trafficlight", "edge", "gui",
+           "polygon", "junction", "route", "vehicletype")
+# The Session methods the Rust side calls (crossings) and the inner ones timed as sections.
+OUTER = ("start", "close", "version", "time", "end_time", "delta_t", "step", "cameras_found",
+         "subscribe_cameras", "watch_vehicles", "fleet_setup", "fleet_take", "fleet_replan",
+         "fleet_observe", "fleet_step", "gui_setup", "gui_paint", "gui_screenshot")
+INNER = ("observe", "_persons", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
+         "_split_ahead", "_holder", "_lane_vehicles", "_junction_foes", "_watch", "_change_clear",
+         "_upstream", "_leader_gap", "take_ev", "ev_route", "lateral_moves", "_teleported",
+         "commit_change", "_crossing_state", "_entry_link", "_incoming")
+
+
+class Profile:
+    """Calls and exclusive seconds per name; `stack` holds, per open section, the time spent
+    in what was timed inside it."""
+
+    def __init__(self):
+        self.totals, self.stack = {}, [0.0]
+
+    def add(self, name, elapsed, inner):
+        e = self.totals.setdefault(name, [0, 0.0])
+        e[0] += 1
+        e[1] += elapsed - inner
+        self.stack[-1] += elapsed
+
+    def section(self, name, f, outer=False):
+        clock, stack = time.perf_counter, self.stack
+
+        def timed(*a, **k):
+            top = outer and len(stack) == 1
+            stack.append(0.0)
+            t0 = clock()
+            try:
+                return f(*a, **k)
+            finally:
+                elapsed = clock() - t0
+                self.add(name, elapsed, stack.pop())
+                if top:  # the whole Python side of one call from Rust
+                    e = self.totals.setdefault("crossing.python", [0, 0.0])
+                    e[0] += 1
+                    e[1] += elapsed
+        return timed
+
+    def leaf(self, name, f):
+        clock, stack, totals = time.perf_counter, self.stack, self.totals
+
+        def timed(*a, **k):
+            t0 = clock()
+            try:
+                return f(*a, **k)
+            finally:
+                elapsed = clock() - t0
+                e = totals.setdefault(name, [0, 0.0])
+                e[0] += 1
+                e[1] += elapsed
+                stack[-1] += elapsed
+        return timed
+
+    def overheads(self, n=20000):
+        """Seconds a timed leaf call and a timed section add to the time of their caller (the
+        calibration `goalcom bench sumo --profile` subtracts)."""
+        probe = Profile()
+        nothing = lambda: None
+        leaf, sect = probe.leaf("l", nothing), probe.section("s", nothing)
+        out = []
+        for f in (nothing, leaf, sect):
+            t0 = time.perf_counter()
+            for _ in range(n):
+                f()
+            out.append((time.perf_counter() - t0) / n)
+        return out[1] - out[0], out[2] - out[0]
+
+
+class _TimedDomain:
+    """A libsumo domain whose functions are timed (`libsumo.<domain>.<function>`)."""
+
+    def __init__(self, domain, name, prof):
+        self._domain, self._name, self._prof = domain, name, prof
+
+    def __getattr__(self, attr):
+        f = getattr(self._domain, attr)
+        if callable(f):
+            f = self._prof.leaf("libsumo.%s.%s" % (self._name, attr), f)
+        setattr(self, attr, f)
+        return f
+
+
+class _TimedModule:
+    """libsumo (or traci) with every call timed: `sumo.simulationStep`, `sumo.start`, ... for
+    the module's own functions, `libsumo.<domain>.<function>` for its domains'."""
+
+    def __init__(self, module, prof):
+        self._module, self._prof = module, prof
+
+    def __getattr__(self, attr):
+        f = getattr(self._module, attr)
+        if attr in DOMAINS:
+            f = _TimedDomain(f, attr, self._prof)
+        elif callable(f) and not isinstance(f, type):
+            f = self._prof.leaf("sumo." + attr, f)
+        setattr(self, attr, f)
+        return f
+
+
 class Session:
     """One SUMO run. A fresh Session per start: nothing of an earlier run (cameras, the EV)
     survives into the next."""
@@ -254,6 +364,27 @@ class Session:
         self.on_lanes = (None, {})  # (time, lane -> its vehicles in lane coordinates)
         self.waits = {}  # controlled vehicle -> (the controlled vehicle it waits for, since, yields)
         self.flipped = set()  # (a, b): the watchdog let a go before b
+        self.prof = None
+        if PROFILE:
+            self._profiled()
+
+    def _profiled(self):
+        """Times every libsumo call and the methods of OUTER (each call from Rust one crossing)
+        and INNER (see Profile)."""
+        prof = self.prof = Profile()
+        self.S = _TimedModule(self.S, prof)
+        for name in OUTER + INNER:
+            setattr(self, name, prof.section("bridge." + name, getattr(self, name), name in OUTER))
+
+    def profile_totals(self):
+        """[(name, calls, exclusive seconds)] of this session, with the calibration:
+        `overhead.leaf` and `overhead.section`, seconds per call."""
+        if self.prof is None:
+            return []
+        leaf, section = self.prof.overheads()
+        out = [(k, n, t) for k, (n, t) in sorted(self.prof.totals.items())]
+        counts = [("count.cameras", len(self.cameras), 0.0)]
+        return out + counts + [("overhead.leaf", 1, leaf), ("overhead.section", 1, section)]
 
     def start(self, argv):
         """Starts SUMO with argv (argv[0] is the program: "sumo" for libsumo, the sumo or

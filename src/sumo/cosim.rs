@@ -1502,6 +1502,7 @@ pub(crate) struct Started {
 
 /// Starts SUMO for `setup` and watches its cameras.
 pub(crate) fn start(runtime: &Runtime, setup: &Setup) -> Result<Started> {
+    let _p = super::profile::section("rust.start");
     let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let version = bridge.version()?;
     let cameras = watch(&bridge, setup)?;

@@ -255,6 +255,7 @@ impl<'p> Member<'p> {
 
     /// Observes the step (None: it has left the network).
     fn observe(&mut self, bridge: &Bridge) -> Result<Option<Sight>> {
+        let _p = super::profile::section("rust.observe");
         self.world.seen = Some(bridge.fleet_observe(&self.id)?);
         if self.world.off_path() {
             let route = bridge.fleet_replan(&self.id, self.change_speed)?;
@@ -267,6 +268,7 @@ impl<'p> Member<'p> {
     /// the step's broadcast; returns its id, commanded speed and the bytes its own message
     /// put on the air.
     fn step(&mut self, rules: &Rules, sight: &Sight, share: Share) -> Result<(String, f64, u32)> {
+        let _p = super::profile::section("rust.step");
         let mut given;
         let city: &mut dyn CityPolicy = match share {
             Share::Broadcast(names, _) => {
@@ -502,6 +504,7 @@ fn settle<'p>(
     version: &str,
     done: &mut Vec<VehicleRun>,
 ) -> Vec<Member<'p>> {
+    let _p = super::profile::section("rust.settle");
     let mut still = Vec::new();
     for mut m in active {
         let mine: Vec<Collision> = stepped
@@ -614,6 +617,7 @@ impl<'p> Driver<'_, 'p> {
 
     /// Takes vehicle `id`, which just departed, if it is one to control and there is room.
     fn take(&mut self, bridge: &Bridge, id: &str, make: &mut MakeAny<'_, 'p>) -> Result<()> {
+        let _p = super::profile::section("rust.take");
         if !self.fleet.ids.iter().any(|i| i == id) {
             if !self.fleet.room(self.taken.1) {
                 return Ok(()); // SUMO keeps it
@@ -633,6 +637,7 @@ impl<'p> Driver<'_, 'p> {
     /// One step of every vehicle still driving at SUMO time `t` (sumo-gui painted before SUMO
     /// advances); returns their speeds.
     fn serve(&mut self, bridge: &Bridge, t: f64) -> Result<Vec<(String, f64)>> {
+        let _p = super::profile::section("rust.serve");
         let mut seeing = look(&mut self.active, bridge, &self.version, &mut self.done)?;
         let (rules, cap) = (
             &self.rules,
@@ -688,6 +693,7 @@ impl<'p> Driver<'_, 'p> {
 
     /// Ends the run at SUMO time `t`: every vehicle's run, SUMO closed.
     fn finish(mut self, bridge: Bridge, t: f64) -> Result<FleetRun> {
+        let _p = super::profile::section("rust.finish");
         let version = std::mem::take(&mut self.version);
         let active = std::mem::take(&mut self.active);
         self.done
@@ -729,6 +735,7 @@ fn drive<'p>(
         step_length,
         end,
     } = started;
+    let _p = super::profile::section("rust.drive");
     bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
     let shared = match cfg.city.delivery {
         Delivery::Broadcast => Some(make("")?.1),

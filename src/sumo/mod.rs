@@ -11,6 +11,7 @@
 //! - `bridge` (+ `bridge.py`, its Python side): `Bridge`, a `Simulation` plus the EV and the
 //!   cameras, with typed results (`Observation`, `Person`, `EvState`, `Route`, `CameraPoi`;
 //!   `Stepped` and `Collision` from `runtime`).
+//! - `profile`: where a run's time goes (`goalcom bench sumo --profile`); free when off.
 //! - `safety`: the hazard rule and the body distances (pure functions).
 //! - `perception`: what a sensor can see: camera sectors and vehicles hiding persons (pure).
 //! - `demand`: the run's route files and where its EV is defined, checked before SUMO starts.
@@ -28,6 +29,7 @@ pub mod cosim;
 pub mod demand;
 pub mod fleet;
 pub mod perception;
+pub mod profile;
 pub mod runtime;
 pub mod safety;
 pub mod scenario;

@@ -27,6 +27,7 @@
 //! reach a failed start's message through SUMO's own `--error-log` file instead.)
 
 use super::conv;
+use super::profile;
 use super::venv::{self, Search, Venv, PYTHON_VERSION};
 use crate::error::{Error, Result};
 use pyo3::call::PyCallArgs;
@@ -81,6 +82,7 @@ pub struct Runtime {
 impl Runtime {
     /// Finds the venv (installing `.venv` if needed; see `super::venv`) and imports libsumo.
     pub fn locate_or_install() -> Result<Runtime> {
+        let _p = profile::section("start.runtime");
         Runtime::open(venv::locate_or_install(&Search::from_env())?)
     }
 
@@ -226,11 +228,10 @@ impl Simulation {
     pub fn start(runtime: &Runtime, backend: Backend, args: &[String]) -> Result<Simulation> {
         let slot = Slot::claim()?;
         let sim = conv::attach(SUMO, |py| {
-            let session = runtime
-                .bridge
-                .bind(py)
-                .getattr("Session")?
-                .call1((backend.module(),))?;
+            let bridge = runtime.bridge.bind(py);
+            // (read by each new Session: timers only while profiling, src/sumo/profile.rs)
+            bridge.setattr("PROFILE", profile::on())?;
+            let session = bridge.getattr("Session")?.call1((backend.module(),))?;
             let handle = |name: &str| session.getattr(name).map(Bound::unbind);
             Ok(Simulation {
                 backend,
@@ -251,6 +252,7 @@ impl Simulation {
         if self.backend != Backend::Libsumo {
             return self.launch_traci(argv);
         }
+        let _crossing = profile::section("crossing.rust");
         Python::attach(|py| {
             let session = self.session.bind(py);
             let (result, captured) =
@@ -361,6 +363,7 @@ impl Simulation {
         A: for<'py> PyCallArgs<'py>,
         T: for<'a, 'py> FromPyObject<'a, 'py>,
     {
+        let _crossing = profile::section("crossing.rust");
         conv::attach(SUMO, |py| {
             f.bind(py).call1(args)?.extract().map_err(Into::into)
         })
@@ -371,6 +374,7 @@ impl Simulation {
     where
         A: for<'py> PyCallArgs<'py>,
     {
+        let _crossing = profile::section("crossing.rust");
         conv::attach(SUMO, |py| f.bind(py).call1(args).map(drop))
     }
 
@@ -379,6 +383,7 @@ impl Simulation {
     where
         A: for<'py> PyCallArgs<'py>,
     {
+        let _crossing = profile::section("crossing.rust");
         conv::attach(SUMO, |py| {
             self.session.bind(py).call_method1(name, args).map(drop)
         })
@@ -389,6 +394,7 @@ impl Simulation {
     where
         T: for<'a, 'py> FromPyObject<'a, 'py>,
     {
+        let _crossing = profile::section("crossing.rust");
         conv::attach(SUMO, |py| {
             self.session
                 .bind(py)
@@ -408,6 +414,15 @@ impl Simulation {
             return Ok(());
         };
         let result = self.run_handle(&self.close, ());
+        if profile::on() {
+            // (not a crossing of the run: called directly, timed apart)
+            let _p = profile::section("profiler.collect");
+            let totals = conv::attach(SUMO, |py| {
+                let t = self.session.bind(py).call_method0("profile_totals")?;
+                t.extract::<Vec<(String, u64, f64)>>().map_err(Into::into)
+            });
+            profile::add_python(totals.unwrap_or_default());
+        }
         drop(slot);
         result
     }
