@@ -327,6 +327,11 @@ pub fn timed(run: impl FnOnce() -> Result<()>) -> Result<f64> {
 /// Runs `cmd` (output discarded but for stderr); fails unless it succeeds, or unless it
 /// fails with `allowed` on its stderr.
 pub fn run_quiet(what: &str, cmd: &mut Command, allowed: Option<&str>) -> Result<()> {
+    run_quiet_unless(what, cmd, allowed.as_slice())
+}
+
+/// [`run_quiet`], a failure with any of `allowed` on its stderr counting as a success.
+pub fn run_quiet_unless(what: &str, cmd: &mut Command, allowed: &[&str]) -> Result<()> {
     let out = cmd
         .stdin(Stdio::null())
         .stdout(Stdio::null())
@@ -334,7 +339,7 @@ pub fn run_quiet(what: &str, cmd: &mut Command, allowed: Option<&str>) -> Result
         .output()
         .map_err(|e| Error::input(what, e.to_string()))?;
     let stderr = String::from_utf8_lossy(&out.stderr);
-    if out.status.success() || allowed.is_some_and(|a| stderr.contains(a)) {
+    if out.status.success() || allowed.iter().any(|a| stderr.contains(a)) {
         return Ok(());
     }
     let last = stderr.lines().rfind(|l| !l.trim().is_empty()).unwrap_or("");
@@ -401,7 +406,8 @@ pub fn bench_request(config: &Path, ev_type: Option<String>) -> RunRequest {
 /// Times a whole co-simulation process (`request`) against bare `sumo -c` on the same config and
 /// over the same simulated time, `reps` times each, alternating, so machine noise hits both
 /// alike. The start-up of each is a run stopped after one step (`--end` = begin + one step; the
-/// co-simulation then fails with "never appeared", as its EV departs later).
+/// co-simulation then fails with "never appeared", as its EV departs later, and a fleet's flow
+/// that begins later fails both).
 pub fn sumo(request: &RunRequest, reps: u32) -> Result<SumoTiming> {
     let venv = venv::locate_or_install(&Search::from_env())?;
     let me = std::env::current_exe().map_err(|e| Error::io("goalcom executable", e))?;
@@ -432,15 +438,17 @@ pub fn sumo(request: &RunRequest, reps: u32) -> Result<SumoTiming> {
         .unwrap_or(1.0);
     let steps = profile.steps.max(1);
     let end = begin + steps as f64 * dt;
-    let never = Some("never appeared");
+    // A stop after one step: the EV departs later ("never appeared"), or a flow of the route
+    // files begins later (SUMO refuses a flow that ends before its begin).
+    let early = ["never appeared", "ends before its begin"];
     let mut t: [Vec<f64>; 4] = Default::default();
     for _ in 0..reps.max(1) {
         t[0].push(timed(|| {
-            run_quiet("bare sumo", &mut bare(begin + dt), None)
+            run_quiet_unless("bare sumo", &mut bare(begin + dt), &early)
         })?);
         t[1].push(timed(|| run_quiet("bare sumo", &mut bare(end), None))?);
         t[2].push(timed(|| {
-            run_quiet("goalcom sumo", &mut cosim(Some(begin + dt)), never)
+            run_quiet_unless("goalcom sumo", &mut cosim(Some(begin + dt)), &early)
         })?);
         t[3].push(timed(|| run_quiet("goalcom sumo", &mut cosim(None), None))?);
     }

@@ -221,6 +221,50 @@ def port_was_taken(argv):
         return False
 
 
+# The network facts a run never changes, asked of SUMO once per run and argument list
+# (`_Network`): the lanes' and edges' getters that only read the network.
+STATIC = {
+    "lane": ("getIDList", "getLength", "getShape", "getWidth", "getInternalFoes", "getAllowed",
+             "getDisallowed", "getEdgeID", "getChangePermissions"),
+    "edge": ("getLaneNumber",),
+}
+_MISSING = object()
+
+
+def _once(f):
+    """f asked once per argument tuple (f's results are immutable tuples, strings, numbers)."""
+    cache = {}
+
+    def once(*a):
+        r = cache.get(a, _MISSING)
+        if r is _MISSING:
+            r = cache[a] = f(*a)
+        return r
+    return once
+
+
+class _Passing:
+    """An object's attributes, each looked up once (`overrides` first)."""
+
+    def __init__(self, inner, overrides):
+        self._inner = inner
+        self.__dict__.update(overrides)
+
+    def __getattr__(self, attr):
+        f = getattr(self._inner, attr)
+        setattr(self, attr, f)
+        return f
+
+
+def _network(module):
+    """libsumo (or traci) with the getters of STATIC asked once per run and argument list."""
+    domains = {}
+    for name, getters in STATIC.items():
+        domain = getattr(module, name)
+        domains[name] = _Passing(domain, {g: _once(getattr(domain, g)) for g in getters})
+    return _Passing(module, domains)
+
+
 # Profiling (`goalcom bench sumo --profile`, src/sumo/profile.rs): src/sumo/runtime.rs sets
 # PROFILE before it makes a Session; only then does the Session time anything (nothing is
 # wrapped otherwise). Times are exclusive: a section's time leaves out the sections and the
@@ -232,8 +276,8 @@ DOMAINS = ("vehicle", "lane", "person", "poi", "simulation", "trafficlight", "ed
 # The Session methods the Rust side calls (crossings) and the inner ones timed as sections.
 OUTER = ("start", "close", "version", "time", "end_time", "delta_t", "step", "cameras_found",
          "subscribe_cameras", "watch_vehicles", "fleet_setup", "fleet_take", "fleet_replan",
-         "fleet_observe", "fleet_step", "gui_setup", "gui_paint", "gui_screenshot")
-INNER = ("observe", "_persons", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
+         "fleet_observe", "fleet_observe_all", "fleet_step", "gui_setup", "gui_paint", "gui_screenshot")
+INNER = ("observe", "_persons", "_cameras", "_person", "_footprint", "_ids", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
          "_split_ahead", "_holder", "_lane_vehicles", "_junction_foes", "_watch", "_change_clear",
          "_upstream", "_leader_gap", "take_ev", "ev_route", "lateral_moves", "_teleported",
          "commit_change", "_crossing_state", "_entry_link", "_incoming")
@@ -337,7 +381,7 @@ class Session:
 
     def __init__(self, module):
         """module: "libsumo" or "traci"."""
-        self.S = importlib.import_module(module)
+        self.S = _network(importlib.import_module(module))
         self.C = self.S.constants
         self.traci = module == "traci"
         C = self.C
@@ -362,6 +406,8 @@ class Session:
         self.paths = {}  # controlled vehicle id -> its path's lanes and conflict areas
         self.areas = {}  # (internal lane, foe lane) -> their conflict area, once per pair
         self.on_lanes = (None, {})  # (time, lane -> its vehicles in lane coordinates)
+        self.now = (None, {})  # (time, what the fleet's observations share: `_now`)
+        self.crossing_signals = None  # crossing lane -> the signal of a link into it, once per run
         self.waits = {}  # controlled vehicle -> (the controlled vehicle it waits for, since, yields)
         self.flipped = set()  # (a, b): the watchdog let a go before b
         self.prof = None
@@ -463,21 +509,43 @@ class Session:
             self.positions = (t, pos)
         return pos
 
+    def _ids(self, t):
+        """Every vehicle's id at SUMO time t, asked once per step."""
+        cache = self._now(t)
+        ids = cache.get("ids")
+        if ids is None:
+            ids = cache["ids"] = set(self.S.vehicle.getIDList())
+        return ids
+
     def _vehicles(self, t, ex, ey):
         """The bodies (Footprint) of the vehicles near the cameras and the EV: SUMO's front
         bumper position, angle, length and width."""
         if self.vehicle_zones is None:
             return []
-        S, zones, out = self.S, self.vehicle_zones, []
-        for vid, (x, y) in self._positions(t).items():
-            if vid == self.ev:
+        cache = self._now(t)
+        listed = cache.get("zoned")
+        if listed is None:  # each vehicle, whether its front is in a camera's zone: once per step
+            zones = self.vehicle_zones
+            listed = cache["zoned"] = [
+                (vid, x, y, any(math.hypot(x - cx, y - cy) <= r for cx, cy, r in zones))
+                for vid, (x, y) in self._positions(t).items()
+            ]
+        out, ev, reach = [], self.ev, self.ev_reach
+        for vid, x, y, zoned in listed:
+            if vid == ev or not (zoned or math.hypot(x - ex, y - ey) <= reach):
                 continue
-            near = math.hypot(x - ex, y - ey) <= self.ev_reach
-            if not near and not any(math.hypot(x - cx, y - cy) <= r for cx, cy, r in zones):
-                continue
-            size = self._size(vid)
-            out.append({"id": vid, "x": x, "y": y, "angle": S.vehicle.getAngle(vid), "length": size[0], "width": size[1]})
+            out.append(self._footprint(cache, vid, x, y))
         return out
+
+    def _footprint(self, cache, vid, x, y):
+        """Vehicle vid's body (Footprint), once per step."""
+        prints = cache["footprints"]
+        fp = prints.get(vid)
+        if fp is None:
+            size = self._size(vid)
+            fp = prints[vid] = {"id": vid, "x": x, "y": y, "angle": self.S.vehicle.getAngle(vid),
+                                "length": size[0], "width": size[1]}
+        return fp
 
     def subscribe_cameras(self, cams):
         """cams: [(id, range)]; subscribes to the persons within range of each camera."""
@@ -518,12 +586,9 @@ class Session:
         start = (S.vehicle.getLanePosition(ev), S.vehicle.getLength(ev), change_speed * self.dt)
         pieces, internal, crossings, changes = self._path(first, edges, vclass, start)
         self.crossings = set(crossings)
-        self.ped_signals = {}  # crossing lane -> the signal controlling its entry link
-        for tls in S.trafficlight.getIDList():
-            for links in S.trafficlight.getControlledLinks(tls):
-                for frm, to, _ in links:
-                    if to in self.crossings:
-                        self.ped_signals[to] = tls
+        # crossing lane -> the signal controlling its entry link
+        signals = self._crossing_signals()
+        self.ped_signals = {c: signals[c] for c in self.crossings if c in signals}
         self.lane_changes[ev] = {"plan": [c.pop("command") for c in changes], "next": 0, "active": None}
         self.paths[ev] = self._junction_path(pieces, internal)
         crossings = [{"id": c, "shape": S.lane.getShape(c), "width": S.lane.getWidth(c)} for c in crossings]
@@ -541,6 +606,18 @@ class Session:
             "decel": S.vehicle.getDecel(ev),
             "max_speed": S.vehicle.getMaxSpeed(ev),
         }
+
+    def _crossing_signals(self):
+        """Every lane a signal's link enters -> that signal (the last one by
+        `trafficlight.getIDList` order), asked once per run."""
+        if self.crossing_signals is None:
+            T, found = self.S.trafficlight, {}
+            for tls in T.getIDList():
+                for links in T.getControlledLinks(tls):
+                    for frm, to, _ in links:
+                        found[to] = tls
+            self.crossing_signals = found
+        return self.crossing_signals
 
     def _path(self, lane, edges, vclass, start):
         """The path from `lane` along `edges` (lane's edge first): on each edge the lanes the
@@ -719,39 +796,81 @@ class Session:
         pts.append(_point(b, lb, at + plan["steps"] * move))
         return pts
 
-    def _persons(self, results):
-        """Persons (Person) of a context subscription's results. `entering` is the state of
+    def _persons(self, results, t):
+        """Persons (Person) of a context subscription's results at SUMO time t. `entering` is the state of
         the crossing's own link (`_crossing_state`, whichever end the person waits at) when
         the crossing it walks onto next conflicts with the EV's path: G/g green, M major
         (pedestrians have priority), m minor (vehicles have priority), r red, ...; "on" when
         the person is on such a crossing; "" otherwise. A red whose signal switches within the
         next step reads "r+": the person may step out when it turns green at the start of that
         step."""
-        C, person = self.C, self.S.person
-        out = []
+        out, crossings = [], self.crossings
         for pid, v in results.items():
+            base = self._person(t, pid, v)
+            lane = base["lane"]
+            entering = "on" if lane in crossings else ""
+            if crossings and not entering:
+                nxt = self._next_edge(t, pid) + "_0"
+                if nxt in crossings:
+                    entering = self._crossing_now(t, nxt)
+            # (the step's one dict of the person, unless `entering` is this vehicle's own)
+            out.append(base if not entering else dict(base, entering=entering))
+        return out
+
+    def _now(self, t):
+        """The cache of SUMO time t (a fleet's vehicles all observe the same step): what the
+        fleet's observations share, asked once per step."""
+        if self.now[0] != t:
+            self.now = (t, {"persons": {}, "next": {}, "crossing": {}, "footprints": {}})
+        return self.now[1]
+
+    def _person(self, t, pid, v):
+        """Person pid (a Person, `entering` "") from its subscription results `v`, once per step."""
+        persons = self._now(t)["persons"]
+        p = persons.get(pid)
+        if p is None:
+            C = self.C
             x, y = v[C.VAR_POSITION]
             speed = v[C.VAR_SPEED]
             a = math.radians(v[C.VAR_ANGLE])
-            lane = v[C.VAR_LANE_ID]
-            entering = "on" if lane in self.crossings else ""
-            if self.crossings and not entering:
-                nxt = person.getNextEdge(pid) + "_0"
-                if nxt in self.crossings:
-                    entering = self._crossing_state(nxt)
-            out.append(
-                {
-                    "id": pid,
-                    "x": x,
-                    "y": y,
-                    "vx": speed * math.sin(a),
-                    "vy": speed * math.cos(a),
-                    "lane": lane,
-                    "width": self._width(pid),
-                    "entering": entering,
-                }
-            )
-        return out
+            p = persons[pid] = {
+                "id": pid,
+                "x": x,
+                "y": y,
+                "vx": speed * math.sin(a),
+                "vy": speed * math.cos(a),
+                "lane": v[C.VAR_LANE_ID],
+                "width": self._width(pid),
+                "entering": "",
+            }
+        return p
+
+    def _next_edge(self, t, pid):
+        """`person.getNextEdge`, once per person per step."""
+        nxt = self._now(t)["next"]
+        e = nxt.get(pid)
+        if e is None:
+            e = nxt[pid] = self.S.person.getNextEdge(pid)
+        return e
+
+    def _crossing_now(self, t, crossing):
+        """`_crossing_state`, once per crossing per step (its signal is the same for every
+        vehicle whose path it crosses)."""
+        states = self._now(t)["crossing"]
+        state = states.get(crossing)
+        if state is None:
+            state = states[crossing] = self._crossing_state(crossing)
+        return state
+
+    def _cameras(self, t):
+        """Each camera's persons (Person), in camera order: SUMO's subscription results read
+        once per step for the whole fleet, `entering` this vehicle's."""
+        cache = self._now(t)
+        results = cache.get("cameras")
+        if results is None:
+            poi = self.S.poi
+            results = cache["cameras"] = [poi.getContextSubscriptionResults(c) or {} for c in self.cameras]
+        return [self._persons(r, t) for r in results]
 
     def _incoming(self):
         """Every lane's entries, asked once per run: lane -> [(lane, k)] where link k of
@@ -1104,11 +1223,10 @@ class Session:
         those near the EV, and the vehicles that may hide them (see watch_vehicles)."""
         S, C, ev = self.S, self.C, self.ev
         t = S.simulation.getTime()
-        if ev not in S.vehicle.getIDList():
+        if ev not in self._ids(t):
             return {"time": t, "ev": None, "cameras": [], "near_ev": [], "vehicles": []}
         v = S.vehicle.getSubscriptionResults(ev)
         x, y = v[C.VAR_POSITION]
-        poi = S.poi
         return {
             "time": t,
             "ev": {
@@ -1122,8 +1240,8 @@ class Session:
                 "change_clear": self._change_clear(),
                 "signals": [("%s#%d" % (tls, i), d, state) for tls, i, d, state in S.vehicle.getNextTLS(ev)],
             },
-            "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
-            "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
+            "cameras": self._cameras(t),
+            "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}, t),
             "vehicles": self._vehicles(t, x, y),
         }
 
@@ -1229,6 +1347,22 @@ class Session:
         self.ev = ev
         self.crossings, self.ped_signals = self.fleet[ev]
         return self.observe()
+
+    def fleet_observe_all(self, evs):
+        """fleet_observe for each of evs, one after the other, as one crossing
+        (FleetObservation): the cameras' persons once (`entering` ""), and each vehicle's own
+        part with its `entering` of them as [(camera, index, state)]."""
+        t, each, cameras = self.S.simulation.getTime(), [], None
+        for ev in evs:
+            o = self.fleet_observe(ev)
+            del o["time"]
+            mine = o.pop("cameras")
+            o["entering"] = [(k, j, p["entering"]) for k, ps in enumerate(mine) for j, p in enumerate(ps)
+                             if p["entering"]]
+            if cameras is None and o["ev"] is not None:
+                cameras = [[dict(p, entering="") if p["entering"] else p for p in ps] for ps in mine]
+            each.append(o)
+        return {"time": t, "cameras": cameras or [], "each": each}
 
     def fleet_step(self, speeds, changes=()):
         """speeds: [(vehicle id, m/s)] of the controlled vehicles; changes: the vehicles whose

@@ -8,6 +8,7 @@ use super::perception::Footprint;
 use super::runtime::{Runtime, Simulation};
 use crate::error::{Error, Result};
 use pyo3::prelude::*;
+use std::sync::Arc;
 
 pub use super::runtime::{Backend, Collision, Stepped};
 
@@ -65,20 +66,74 @@ pub struct EvState {
 }
 
 /// What SUMO shows the controller before a decision.
-#[derive(Clone, Debug, Default, PartialEq, FromPyObject)]
-#[pyo3(from_item_all)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Observation {
     /// Simulation time (s).
     pub time: f64,
     /// The EV, if it is driving.
     pub ev: Option<EvState>,
-    /// Persons within range of each camera, in camera order.
-    pub cameras: Vec<Vec<Person>>,
+    /// Persons within range of each camera, in camera order (one list for the whole fleet
+    /// unless a person's `entering` is this vehicle's own).
+    pub cameras: Arc<Vec<Vec<Person>>>,
     /// Persons within the EV's sensing radius.
     pub near_ev: Vec<Person>,
     /// The other vehicles near the cameras and the EV (empty unless
     /// [`Bridge::watch_vehicles`] was called): what may hide a person.
     pub vehicles: Vec<Footprint>,
+}
+
+/// What one step shows the whole fleet (`Session.fleet_observe_all` in `bridge.py`): the
+/// cameras' persons once, with `entering` empty, and each vehicle's own part.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+struct FleetObservation {
+    time: f64,
+    cameras: Vec<Vec<Person>>,
+    each: Vec<OwnObservation>,
+}
+
+/// One vehicle's part of a [`FleetObservation`].
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+struct OwnObservation {
+    ev: Option<EvState>,
+    near_ev: Vec<Person>,
+    vehicles: Vec<Footprint>,
+    /// Its own `entering` of camera persons: (camera, index in its list, state).
+    entering: Vec<(usize, usize, String)>,
+}
+
+impl FleetObservation {
+    /// Each vehicle's [`Observation`], in the order asked.
+    fn split(self) -> Vec<Observation> {
+        let cameras = Arc::new(self.cameras);
+        let time = self.time;
+        self.each
+            .into_iter()
+            .map(|own| {
+                let cameras = if own.ev.is_none() {
+                    Arc::default()
+                } else if own.entering.is_empty() {
+                    Arc::clone(&cameras)
+                } else {
+                    let mut mine = (*cameras).clone();
+                    for (k, j, state) in own.entering {
+                        if let Some(p) = mine.get_mut(k).and_then(|c| c.get_mut(j)) {
+                            p.entering = state;
+                        }
+                    }
+                    Arc::new(mine)
+                };
+                Observation {
+                    time,
+                    ev: own.ev,
+                    cameras,
+                    near_ev: own.near_ev,
+                    vehicles: own.vehicles,
+                }
+            })
+            .collect()
+    }
 }
 
 /// What one step of a fleet did (`Session.fleet_step` in `bridge.py`).
@@ -214,7 +269,7 @@ struct Handles {
     cameras: Py<PyAny>,
     subscribe_cameras: Py<PyAny>,
     watch_vehicles: Py<PyAny>,
-    fleet_observe: Py<PyAny>,
+    fleet_observe_all: Py<PyAny>,
     fleet_step: Py<PyAny>,
 }
 
@@ -234,7 +289,7 @@ impl Bridge {
             cameras: sim.handle("cameras_found")?,
             subscribe_cameras: sim.handle("subscribe_cameras")?,
             watch_vehicles: sim.handle("watch_vehicles")?,
-            fleet_observe: sim.handle("fleet_observe")?,
+            fleet_observe_all: sim.handle("fleet_observe_all")?,
             fleet_step: sim.handle("fleet_step")?,
         };
         Ok(Bridge { sim, handles })
@@ -261,7 +316,7 @@ impl Bridge {
             .run_handle(&self.handles.subscribe_cameras, (cams.to_vec(),))
     }
 
-    /// From now on [`Bridge::fleet_observe`] also reports the vehicles other than the EV whose
+    /// From now on [`Bridge::fleet_observe_all`] also reports the vehicles other than the EV whose
     /// front is inside one of `zones` (`(x, y, radius)`, m) or within `ev_reach` m of the EV.
     pub fn watch_vehicles(&self, zones: &[(f64, f64, f64)], ev_reach: f64) -> Result<()> {
         self.sim
@@ -306,9 +361,13 @@ impl Bridge {
         self.sim.call(&f, (ev, change_speed))
     }
 
-    /// What the controller of vehicle `ev` sees now.
-    pub fn fleet_observe(&self, ev: &str) -> Result<Observation> {
-        self.sim.call(&self.handles.fleet_observe, (ev,))
+    /// What the controllers of vehicles `evs` see now, in their order (one crossing for all;
+    /// each observed as if alone, one after the other).
+    pub fn fleet_observe_all(&self, evs: &[&str]) -> Result<Vec<Observation>> {
+        let all: FleetObservation = self
+            .sim
+            .call(&self.handles.fleet_observe_all, (evs.to_vec(),))?;
+        Ok(all.split())
     }
 
     /// Sets each controlled vehicle's speed (m/s), starts the next lane change of each of

@@ -825,6 +825,12 @@ impl SumoWorld {
         }
     }
 
+    /// Does SUMO's own lane-change model drive it (so that its path may be planned afresh
+    /// after an observation, [`Self::replan`])?
+    pub(crate) fn replans(&self) -> bool {
+        self.sumo_lane_changes
+    }
+
     /// With SUMO's own lane changes: has SUMO moved the vehicle (in the observation it was
     /// handed) off its path, to another lane than the path's lane where its front was?
     pub(crate) fn off_path(&self) -> bool {

@@ -47,7 +47,7 @@
 //! ([`CapCounts::lost_violations`]): the judge names no hazard, so any of the vehicle's
 //! reports counts.
 
-use super::bridge::{Bridge, Collision, FleetStepped};
+use super::bridge::{Bridge, Collision, FleetStepped, Observation};
 use super::cosim::{start, world_of, Common, CosimRun, Setup, Started, SumoWorld, GUI_ZOOM};
 use super::runtime::{Backend, Runtime};
 use crate::agent::learning::{Policy, TablePolicy};
@@ -253,10 +253,10 @@ impl<'p> Member<'p> {
         })
     }
 
-    /// Observes the step (None: it has left the network).
-    fn observe(&mut self, bridge: &Bridge) -> Result<Option<Sight>> {
+    /// Observes the step, `seen` (None: it has left the network).
+    fn observe(&mut self, bridge: &Bridge, seen: Observation) -> Result<Option<Sight>> {
         let _p = super::profile::section("rust.observe");
-        self.world.seen = Some(bridge.fleet_observe(&self.id)?);
+        self.world.seen = Some(seen);
         if self.world.off_path() {
             let route = bridge.fleet_replan(&self.id, self.change_speed)?;
             self.world.replan(route, &self.id)?;
@@ -548,8 +548,26 @@ fn look<'p>(
     done: &mut Vec<VehicleRun>,
 ) -> Result<Vec<(Member<'p>, Sight)>> {
     let mut seeing = Vec::new();
+    // One crossing for the whole fleet, unless SUMO's own lane changes may have a vehicle's
+    // path planned afresh, which the next vehicle's observation sees: then one at a time.
+    let one_by_one = active.is_empty() || active.iter().any(|m| m.world.replans());
+    let batch = match one_by_one {
+        true => Vec::new(),
+        false => {
+            let ids: Vec<&str> = active.iter().map(|m| m.id.as_str()).collect();
+            bridge.fleet_observe_all(&ids)?
+        }
+    };
+    let mut batch = batch.into_iter();
     for mut m in active.drain(..) {
-        match m.observe(bridge)? {
+        let seen = match batch.next() {
+            Some(seen) => seen,
+            None => bridge
+                .fleet_observe_all(&[&m.id])?
+                .pop()
+                .unwrap_or_default(),
+        };
+        match m.observe(bridge, seen)? {
             Some(sight) => seeing.push((m, sight)),
             None => done.push(m.finish(version)),
         }
