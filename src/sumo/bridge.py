@@ -228,6 +228,10 @@ STATIC = {
              "getDisallowed", "getEdgeID", "getChangePermissions"),
     "edge": ("getLaneNumber",),
 }
+# The getters whose answers only a SUMO step changes, asked once per step and argument list
+# (`_network`): the links' states (signals switch in a step) and the vehicles of a lane's
+# last step.
+STEPWISE = {"lane": ("getLinks", "getLastStepVehicleIDs")}
 _MISSING = object()
 
 
@@ -257,11 +261,38 @@ class _Passing:
 
 
 def _network(module):
-    """libsumo (or traci) with the getters of STATIC asked once per run and argument list."""
+    """libsumo (or traci) with the getters of STATIC asked once per run and those of STEPWISE
+    once per step (SUMO's step, start, load and close begin a new one)."""
+    clock = [0]
+
+    def stepwise(f):
+        cache, seen = {}, [0]
+
+        def now(*a):
+            if seen[0] != clock[0]:
+                cache.clear()
+                seen[0] = clock[0]
+            r = cache.get(a, _MISSING)
+            if r is _MISSING:
+                r = cache[a] = f(*a)
+            return r
+        return now
+
+    def ticking(f):
+        def tick(*a, **k):
+            clock[0] += 1
+            return f(*a, **k)
+        return tick
+
     domains = {}
-    for name, getters in STATIC.items():
+    for name in set(STATIC) | set(STEPWISE):
         domain = getattr(module, name)
-        domains[name] = _Passing(domain, {g: _once(getattr(domain, g)) for g in getters})
+        over = {g: _once(getattr(domain, g)) for g in STATIC.get(name, ())}
+        over.update({g: stepwise(getattr(domain, g)) for g in STEPWISE.get(name, ())})
+        domains[name] = _Passing(domain, over)
+    for name in ("simulationStep", "start", "init", "load", "close"):
+        if hasattr(module, name):
+            domains[name] = ticking(getattr(module, name))
     return _Passing(module, domains)
 
 
@@ -277,7 +308,7 @@ DOMAINS = ("vehicle", "lane", "person", "poi", "simulation", "trafficlight", "ed
 OUTER = ("start", "close", "version", "time", "end_time", "delta_t", "step", "cameras_found",
          "subscribe_cameras", "watch_vehicles", "fleet_setup", "fleet_take", "fleet_replan",
          "fleet_observe", "fleet_observe_all", "fleet_step", "gui_setup", "gui_paint", "gui_screenshot")
-INNER = ("observe", "_persons", "_cameras", "_person", "_footprint", "_ids", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
+INNER = ("observe", "_persons", "_camera_persons", "_next_lanes", "_entering", "_person", "_footprint", "_ids", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
          "_split_ahead", "_holder", "_lane_vehicles", "_junction_foes", "_watch", "_change_clear",
          "_upstream", "_leader_gap", "take_ev", "ev_route", "lateral_moves", "_teleported",
          "commit_change", "_crossing_state", "_entry_link", "_incoming")
@@ -518,8 +549,9 @@ class Session:
         return ids
 
     def _vehicles(self, t, ex, ey):
-        """The bodies (Footprint) of the vehicles near the cameras and the EV: SUMO's front
-        bumper position, angle, length and width."""
+        """The vehicles near the cameras and the EV (SUMO's front bumper position, angle,
+        length and width: a Footprint), as indices into the step's list of bodies
+        (`_footprint`)."""
         if self.vehicle_zones is None:
             return []
         cache = self._now(t)
@@ -538,14 +570,17 @@ class Session:
         return out
 
     def _footprint(self, cache, vid, x, y):
-        """Vehicle vid's body (Footprint), once per step."""
+        """Vehicle vid's body (Footprint), once per step: its index in the step's list of
+        bodies (`fleet_observe_all`'s `footprints`)."""
         prints = cache["footprints"]
-        fp = prints.get(vid)
-        if fp is None:
+        k = prints.get(vid)
+        if k is None:
             size = self._size(vid)
-            fp = prints[vid] = {"id": vid, "x": x, "y": y, "angle": self.S.vehicle.getAngle(vid),
-                                "length": size[0], "width": size[1]}
-        return fp
+            bodies = cache.setdefault("footprint_list", [])
+            k = prints[vid] = len(bodies)
+            bodies.append({"id": vid, "x": x, "y": y, "angle": self.S.vehicle.getAngle(vid),
+                           "length": size[0], "width": size[1]})
+        return k
 
     def subscribe_cameras(self, cams):
         """cams: [(id, range)]; subscribes to the persons within range of each camera."""
@@ -862,15 +897,52 @@ class Session:
             state = states[crossing] = self._crossing_state(crossing)
         return state
 
-    def _cameras(self, t):
-        """Each camera's persons (Person), in camera order: SUMO's subscription results read
-        once per step for the whole fleet, `entering` this vehicle's."""
+    def _camera_persons(self, t):
+        """Each camera's persons (Person, `entering` ""), in camera order, and where they
+        stand (lane -> [(camera, index)]): SUMO's subscription results read once per step for
+        the whole fleet."""
         cache = self._now(t)
-        results = cache.get("cameras")
-        if results is None:
-            poi = self.S.poi
-            results = cache["cameras"] = [poi.getContextSubscriptionResults(c) or {} for c in self.cameras]
-        return [self._persons(r, t) for r in results]
+        cams = cache.get("cameras")
+        if cams is None:
+            poi, lists, where = self.S.poi, [], {}
+            for k, c in enumerate(self.cameras):
+                results = poi.getContextSubscriptionResults(c) or {}
+                persons = [self._person(t, pid, v) for pid, v in results.items()]
+                for j, p in enumerate(persons):
+                    where.setdefault(p["lane"], []).append((k, j))
+                lists.append(persons)
+            cams = cache["cameras"] = (lists, where)
+        return cams
+
+    def _next_lanes(self, t):
+        """Where the cameras' persons walk next (the first lane of `person.getNextEdge`) ->
+        [(camera, index)], once per step, when a vehicle's path has crossings."""
+        cache = self._now(t)
+        nxt = cache.get("next_lanes")
+        if nxt is None:
+            nxt = cache["next_lanes"] = {}
+            for k, persons in enumerate(self._camera_persons(t)[0]):
+                for j, p in enumerate(persons):
+                    nxt.setdefault(self._next_edge(t, p["id"]) + "_0", []).append((k, j))
+        return nxt
+
+    def _entering(self, t):
+        """The EV's own `entering` of the cameras' persons (as `_persons` has it):
+        [(camera, index, state)] of those on or walking next onto a crossing of its path."""
+        crossings = self.crossings
+        if not crossings:
+            return []
+        where, out, on = self._camera_persons(t)[1], [], set()
+        for c in crossings:
+            for k, j in where.get(c, ()):
+                out.append((k, j, "on"))
+                on.add((k, j))
+        nxt = self._next_lanes(t)
+        for c in crossings:
+            for k, j in nxt.get(c, ()):
+                if (k, j) not in on:
+                    out.append((k, j, self._crossing_now(t, c)))
+        return out
 
     def _incoming(self):
         """Every lane's entries, asked once per run: lane -> [(lane, k)] where link k of
@@ -1224,7 +1296,7 @@ class Session:
         S, C, ev = self.S, self.C, self.ev
         t = S.simulation.getTime()
         if ev not in self._ids(t):
-            return {"time": t, "ev": None, "cameras": [], "near_ev": [], "vehicles": []}
+            return {"time": t, "ev": None, "entering": [], "near_ev": [], "vehicles": []}
         v = S.vehicle.getSubscriptionResults(ev)
         x, y = v[C.VAR_POSITION]
         return {
@@ -1240,7 +1312,7 @@ class Session:
                 "change_clear": self._change_clear(),
                 "signals": [("%s#%d" % (tls, i), d, state) for tls, i, d, state in S.vehicle.getNextTLS(ev)],
             },
-            "cameras": self._cameras(t),
+            "entering": self._entering(t),
             "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}, t),
             "vehicles": self._vehicles(t, x, y),
         }
@@ -1350,19 +1422,19 @@ class Session:
 
     def fleet_observe_all(self, evs):
         """fleet_observe for each of evs, one after the other, as one crossing
-        (FleetObservation): the cameras' persons once (`entering` ""), and each vehicle's own
-        part with its `entering` of them as [(camera, index, state)]."""
-        t, each, cameras = self.S.simulation.getTime(), [], None
+        (FleetObservation): the cameras' persons once (`entering` "") and the bodies of the
+        vehicles that may hide them once (`footprints`); each vehicle's own part, with its
+        `entering` of the cameras' persons as [(camera, index, state)] and its `vehicles` as
+        indices into `footprints`."""
+        t, each, cameras = self.S.simulation.getTime(), [], []
         for ev in evs:
             o = self.fleet_observe(ev)
             del o["time"]
-            mine = o.pop("cameras")
-            o["entering"] = [(k, j, p["entering"]) for k, ps in enumerate(mine) for j, p in enumerate(ps)
-                             if p["entering"]]
-            if cameras is None and o["ev"] is not None:
-                cameras = [[dict(p, entering="") if p["entering"] else p for p in ps] for ps in mine]
+            if o["ev"] is not None:
+                cameras = self._camera_persons(t)[0]
             each.append(o)
-        return {"time": t, "cameras": cameras or [], "each": each}
+        footprints = self._now(t).get("footprint_list", [])
+        return {"time": t, "cameras": cameras, "footprints": footprints, "each": each}
 
     def fleet_step(self, speeds, changes=()):
         """speeds: [(vehicle id, m/s)] of the controlled vehicles; changes: the vehicles whose

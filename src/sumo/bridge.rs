@@ -89,6 +89,8 @@ pub struct Observation {
 struct FleetObservation {
     time: f64,
     cameras: Vec<Vec<Person>>,
+    /// The bodies of the vehicles some vehicle's `vehicles` lists.
+    footprints: Vec<Footprint>,
     each: Vec<OwnObservation>,
 }
 
@@ -98,7 +100,8 @@ struct FleetObservation {
 struct OwnObservation {
     ev: Option<EvState>,
     near_ev: Vec<Person>,
-    vehicles: Vec<Footprint>,
+    /// The vehicles that may hide its persons, as indices into the step's `footprints`.
+    vehicles: Vec<usize>,
     /// Its own `entering` of camera persons: (camera, index in its list, state).
     entering: Vec<(usize, usize, String)>,
 }
@@ -107,7 +110,7 @@ impl FleetObservation {
     /// Each vehicle's [`Observation`], in the order asked.
     fn split(self) -> Vec<Observation> {
         let cameras = Arc::new(self.cameras);
-        let time = self.time;
+        let (time, footprints) = (self.time, self.footprints);
         self.each
             .into_iter()
             .map(|own| {
@@ -129,7 +132,11 @@ impl FleetObservation {
                     ev: own.ev,
                     cameras,
                     near_ev: own.near_ev,
-                    vehicles: own.vehicles,
+                    vehicles: own
+                        .vehicles
+                        .iter()
+                        .filter_map(|&k| footprints.get(k).cloned())
+                        .collect(),
                 }
             })
             .collect()

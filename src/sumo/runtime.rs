@@ -419,7 +419,7 @@ impl Simulation {
             let _p = profile::section("profiler.collect");
             let totals = conv::attach(SUMO, |py| {
                 let t = self.session.bind(py).call_method0("profile_totals")?;
-                t.extract::<Vec<(String, u64, f64)>>().map_err(Into::into)
+                t.extract::<Vec<(String, u64, f64)>>()
             });
             profile::add_python(totals.unwrap_or_default());
         }
