@@ -228,13 +228,198 @@ def port_was_taken(argv):
         return False
 
 
+# The network facts a run never changes, asked of SUMO once per run and argument list
+# (`_Network`): the lanes' and edges' getters that only read the network.
+STATIC = {
+    "lane": ("getIDList", "getLength", "getShape", "getWidth", "getInternalFoes", "getAllowed",
+             "getDisallowed", "getEdgeID", "getChangePermissions"),
+    "edge": ("getLaneNumber",),
+}
+# The getters whose answers only a SUMO step changes, asked once per step and argument list
+# (`_network`): the links' states (signals switch in a step) and the vehicles of a lane's
+# last step.
+STEPWISE = {"lane": ("getLinks", "getLastStepVehicleIDs")}
+_MISSING = object()
+
+
+def _once(f):
+    """f asked once per argument tuple (f's results are immutable tuples, strings, numbers)."""
+    cache = {}
+
+    def once(*a):
+        r = cache.get(a, _MISSING)
+        if r is _MISSING:
+            r = cache[a] = f(*a)
+        return r
+    return once
+
+
+class _Passing:
+    """An object's attributes, each looked up once (`overrides` first)."""
+
+    def __init__(self, inner, overrides):
+        self._inner = inner
+        self.__dict__.update(overrides)
+
+    def __getattr__(self, attr):
+        f = getattr(self._inner, attr)
+        setattr(self, attr, f)
+        return f
+
+
+def _network(module):
+    """libsumo (or traci) with the getters of STATIC asked once per run and those of STEPWISE
+    once per step (SUMO's step, start, load and close begin a new one)."""
+    clock = [0]
+
+    def stepwise(f):
+        cache, seen = {}, [0]
+
+        def now(*a):
+            if seen[0] != clock[0]:
+                cache.clear()
+                seen[0] = clock[0]
+            r = cache.get(a, _MISSING)
+            if r is _MISSING:
+                r = cache[a] = f(*a)
+            return r
+        return now
+
+    def ticking(f):
+        def tick(*a, **k):
+            clock[0] += 1
+            return f(*a, **k)
+        return tick
+
+    domains = {}
+    for name in set(STATIC) | set(STEPWISE):
+        domain = getattr(module, name)
+        over = {g: _once(getattr(domain, g)) for g in STATIC.get(name, ())}
+        over.update({g: stepwise(getattr(domain, g)) for g in STEPWISE.get(name, ())})
+        domains[name] = _Passing(domain, over)
+    for name in ("simulationStep", "start", "init", "load", "close"):
+        if hasattr(module, name):
+            domains[name] = ticking(getattr(module, name))
+    return _Passing(module, domains)
+
+
+# Profiling (`goalcom bench sumo --profile`, src/sumo/profile.rs): src/sumo/runtime.rs sets
+# PROFILE before it makes a Session; only then does the Session time anything (nothing is
+# wrapped otherwise). Times are exclusive: a section's time leaves out the sections and the
+# libsumo calls made inside it.
+PROFILE = False
+# The libsumo (traci) domains whose calls are timed one by one.
+DOMAINS = ("vehicle", "lane", "person", "poi", "simulation", "trafficlight", "edge", "gui",
+           "polygon", "junction", "route", "vehicletype")
+# The Session methods the Rust side calls (crossings) and the inner ones timed as sections.
+OUTER = ("start", "close", "version", "time", "end_time", "delta_t", "step", "cameras_found",
+         "subscribe_cameras", "watch_vehicles", "fleet_setup", "fleet_take", "fleet_replan",
+         "fleet_observe", "fleet_observe_all", "fleet_step", "gui_setup", "gui_paint", "gui_screenshot")
+INNER = ("observe", "_persons", "_camera_persons", "_next_lanes", "_entering", "_person", "_footprint", "_ids", "_vehicles", "_positions", "_junction_gap", "_occupancy_gap",
+         "_split_ahead", "_holder", "_lane_vehicles", "_junction_foes", "_watch", "_change_clear",
+         "_upstream", "_leader_gap", "take_ev", "ev_route", "lateral_moves", "_teleported",
+         "commit_change", "_crossing_state", "_entry_link", "_incoming")
+
+
+class Profile:
+    """Calls and exclusive seconds per name; `stack` holds, per open section, the time spent
+    in what was timed inside it."""
+
+    def __init__(self):
+        self.totals, self.stack = {}, [0.0]
+
+    def add(self, name, elapsed, inner):
+        e = self.totals.setdefault(name, [0, 0.0])
+        e[0] += 1
+        e[1] += elapsed - inner
+        self.stack[-1] += elapsed
+
+    def section(self, name, f, outer=False):
+        clock, stack = time.perf_counter, self.stack
+
+        def timed(*a, **k):
+            top = outer and len(stack) == 1
+            stack.append(0.0)
+            t0 = clock()
+            try:
+                return f(*a, **k)
+            finally:
+                elapsed = clock() - t0
+                self.add(name, elapsed, stack.pop())
+                if top:  # the whole Python side of one call from Rust
+                    e = self.totals.setdefault("crossing.python", [0, 0.0])
+                    e[0] += 1
+                    e[1] += elapsed
+        return timed
+
+    def leaf(self, name, f):
+        clock, stack, totals = time.perf_counter, self.stack, self.totals
+
+        def timed(*a, **k):
+            t0 = clock()
+            try:
+                return f(*a, **k)
+            finally:
+                elapsed = clock() - t0
+                e = totals.setdefault(name, [0, 0.0])
+                e[0] += 1
+                e[1] += elapsed
+                stack[-1] += elapsed
+        return timed
+
+    def overheads(self, n=20000):
+        """Seconds a timed leaf call and a timed section add to the time of their caller (the
+        calibration `goalcom bench sumo --profile` subtracts)."""
+        probe = Profile()
+        nothing = lambda: None
+        leaf, sect = probe.leaf("l", nothing), probe.section("s", nothing)
+        out = []
+        for f in (nothing, leaf, sect):
+            t0 = time.perf_counter()
+            for _ in range(n):
+                f()
+            out.append((time.perf_counter() - t0) / n)
+        return out[1] - out[0], out[2] - out[0]
+
+
+class _TimedDomain:
+    """A libsumo domain whose functions are timed (`libsumo.<domain>.<function>`)."""
+
+    def __init__(self, domain, name, prof):
+        self._domain, self._name, self._prof = domain, name, prof
+
+    def __getattr__(self, attr):
+        f = getattr(self._domain, attr)
+        if callable(f):
+            f = self._prof.leaf("libsumo.%s.%s" % (self._name, attr), f)
+        setattr(self, attr, f)
+        return f
+
+
+class _TimedModule:
+    """libsumo (or traci) with every call timed: `sumo.simulationStep`, `sumo.start`, ... for
+    the module's own functions, `libsumo.<domain>.<function>` for its domains'."""
+
+    def __init__(self, module, prof):
+        self._module, self._prof = module, prof
+
+    def __getattr__(self, attr):
+        f = getattr(self._module, attr)
+        if attr in DOMAINS:
+            f = _TimedDomain(f, attr, self._prof)
+        elif callable(f) and not isinstance(f, type):
+            f = self._prof.leaf("sumo." + attr, f)
+        setattr(self, attr, f)
+        return f
+
+
 class Session:
     """One SUMO run. A fresh Session per start: nothing of an earlier run (cameras, the EV)
     survives into the next."""
 
     def __init__(self, module):
         """module: "libsumo" or "traci"."""
-        self.S = importlib.import_module(module)
+        self.S = _network(importlib.import_module(module))
         self.C = self.S.constants
         self.traci = module == "traci"
         C = self.C
@@ -260,8 +445,31 @@ class Session:
         self.areas = {}  # (internal lane, foe lane) -> their conflict area, once per pair
         self.edge_lanes = {}  # edge -> its lanes, asked once per edge
         self.on_lanes = (None, {})  # (time, lane -> its vehicles in lane coordinates)
+        self.now = (None, {})  # (time, what the fleet's observations share: `_now`)
+        self.crossing_signals = None  # crossing lane -> the signal of a link into it, once per run
         self.waits = {}  # controlled vehicle -> (the controlled vehicle it waits for, since, yields)
         self.flipped = set()  # (a, b): the watchdog let a go before b
+        self.prof = None
+        if PROFILE:
+            self._profiled()
+
+    def _profiled(self):
+        """Times every libsumo call and the methods of OUTER (each call from Rust one crossing)
+        and INNER (see Profile)."""
+        prof = self.prof = Profile()
+        self.S = _TimedModule(self.S, prof)
+        for name in OUTER + INNER:
+            setattr(self, name, prof.section("bridge." + name, getattr(self, name), name in OUTER))
+
+    def profile_totals(self):
+        """[(name, calls, exclusive seconds)] of this session, with the calibration:
+        `overhead.leaf` and `overhead.section`, seconds per call."""
+        if self.prof is None:
+            return []
+        leaf, section = self.prof.overheads()
+        out = [(k, n, t) for k, (n, t) in sorted(self.prof.totals.items())]
+        counts = [("count.cameras", len(self.cameras), 0.0)]
+        return out + counts + [("overhead.leaf", 1, leaf), ("overhead.section", 1, section)]
 
     def start(self, argv):
         """Starts SUMO with argv (argv[0] is the program: "sumo" for libsumo, the sumo or
@@ -340,21 +548,47 @@ class Session:
             self.positions = (t, pos)
         return pos
 
+    def _ids(self, t):
+        """Every vehicle's id at SUMO time t, asked once per step."""
+        cache = self._now(t)
+        ids = cache.get("ids")
+        if ids is None:
+            ids = cache["ids"] = set(self.S.vehicle.getIDList())
+        return ids
+
     def _vehicles(self, t, ex, ey):
-        """The bodies (Footprint) of the vehicles near the cameras and the EV: SUMO's front
-        bumper position, angle, length and width."""
+        """The vehicles near the cameras and the EV (SUMO's front bumper position, angle,
+        length and width: a Footprint), as indices into the step's list of bodies
+        (`_footprint`)."""
         if self.vehicle_zones is None:
             return []
-        S, zones, out = self.S, self.vehicle_zones, []
-        for vid, (x, y) in self._positions(t).items():
-            if vid == self.ev:
+        cache = self._now(t)
+        listed = cache.get("zoned")
+        if listed is None:  # each vehicle, whether its front is in a camera's zone: once per step
+            zones = self.vehicle_zones
+            listed = cache["zoned"] = [
+                (vid, x, y, any(math.hypot(x - cx, y - cy) <= r for cx, cy, r in zones))
+                for vid, (x, y) in self._positions(t).items()
+            ]
+        out, ev, reach = [], self.ev, self.ev_reach
+        for vid, x, y, zoned in listed:
+            if vid == ev or not (zoned or math.hypot(x - ex, y - ey) <= reach):
                 continue
-            near = math.hypot(x - ex, y - ey) <= self.ev_reach
-            if not near and not any(math.hypot(x - cx, y - cy) <= r for cx, cy, r in zones):
-                continue
-            size = self._size(vid)
-            out.append({"id": vid, "x": x, "y": y, "angle": S.vehicle.getAngle(vid), "length": size[0], "width": size[1]})
+            out.append(self._footprint(cache, vid, x, y))
         return out
+
+    def _footprint(self, cache, vid, x, y):
+        """Vehicle vid's body (Footprint), once per step: its index in the step's list of
+        bodies (`fleet_observe_all`'s `footprints`)."""
+        prints = cache["footprints"]
+        k = prints.get(vid)
+        if k is None:
+            size = self._size(vid)
+            bodies = cache.setdefault("footprint_list", [])
+            k = prints[vid] = len(bodies)
+            bodies.append({"id": vid, "x": x, "y": y, "angle": self.S.vehicle.getAngle(vid),
+                           "length": size[0], "width": size[1]})
+        return k
 
     def subscribe_cameras(self, cams):
         """cams: [(id, range)]; subscribes to the persons within range of each camera."""
@@ -395,12 +629,9 @@ class Session:
         start = (S.vehicle.getLanePosition(ev), S.vehicle.getLength(ev), change_speed * self.dt)
         pieces, internal, crossings, changes = self._path(first, edges, vclass, start)
         self.crossings = set(crossings)
-        self.ped_signals = {}  # crossing lane -> the signal controlling its entry link
-        for tls in S.trafficlight.getIDList():
-            for links in S.trafficlight.getControlledLinks(tls):
-                for frm, to, _ in links:
-                    if to in self.crossings:
-                        self.ped_signals[to] = tls
+        # crossing lane -> the signal controlling its entry link
+        signals = self._crossing_signals()
+        self.ped_signals = {c: signals[c] for c in self.crossings if c in signals}
         self.lane_changes[ev] = {"plan": [c.pop("command") for c in changes], "next": 0, "active": None}
         self.paths[ev] = self._junction_path(pieces, internal)
         crossings = [{"id": c, "shape": S.lane.getShape(c), "width": S.lane.getWidth(c)} for c in crossings]
@@ -418,6 +649,18 @@ class Session:
             "decel": S.vehicle.getDecel(ev),
             "max_speed": S.vehicle.getMaxSpeed(ev),
         }
+
+    def _crossing_signals(self):
+        """Every lane a signal's link enters -> that signal (the last one by
+        `trafficlight.getIDList` order), asked once per run."""
+        if self.crossing_signals is None:
+            T, found = self.S.trafficlight, {}
+            for tls in T.getIDList():
+                for links in T.getControlledLinks(tls):
+                    for frm, to, _ in links:
+                        found[to] = tls
+            self.crossing_signals = found
+        return self.crossing_signals
 
     def _path(self, lane, edges, vclass, start):
         """The path from `lane` along `edges` (lane's edge first): on each edge the lanes the
@@ -596,38 +839,117 @@ class Session:
         pts.append(_point(b, lb, at + plan["steps"] * move))
         return pts
 
-    def _persons(self, results):
-        """Persons (Person) of a context subscription's results. `entering` is the state of
+    def _persons(self, results, t):
+        """Persons (Person) of a context subscription's results at SUMO time t. `entering` is the state of
         the crossing's own link (`_crossing_state`, whichever end the person waits at) when
         the crossing it walks onto next conflicts with the EV's path: G/g green, M major
         (pedestrians have priority), m minor (vehicles have priority), r red, ...; "on" when
         the person is on such a crossing; "" otherwise. A red whose signal switches within the
         next step reads "r+": the person may step out when it turns green at the start of that
         step."""
-        C, person = self.C, self.S.person
-        out = []
+        out, crossings = [], self.crossings
         for pid, v in results.items():
+            base = self._person(t, pid, v)
+            lane = base["lane"]
+            entering = "on" if lane in crossings else ""
+            if crossings and not entering:
+                nxt = self._next_edge(t, pid) + "_0"
+                if nxt in crossings:
+                    entering = self._crossing_now(t, nxt)
+            # (the step's one dict of the person, unless `entering` is this vehicle's own)
+            out.append(base if not entering else dict(base, entering=entering))
+        return out
+
+    def _now(self, t):
+        """The cache of SUMO time t (a fleet's vehicles all observe the same step): what the
+        fleet's observations share, asked once per step."""
+        if self.now[0] != t:
+            self.now = (t, {"persons": {}, "next": {}, "crossing": {}, "footprints": {}})
+        return self.now[1]
+
+    def _person(self, t, pid, v):
+        """Person pid (a Person, `entering` "") from its subscription results `v`, once per step."""
+        persons = self._now(t)["persons"]
+        p = persons.get(pid)
+        if p is None:
+            C = self.C
             x, y = v[C.VAR_POSITION]
             speed = v[C.VAR_SPEED]
             a = math.radians(v[C.VAR_ANGLE])
-            lane = v[C.VAR_LANE_ID]
-            entering = "on" if lane in self.crossings else ""
-            if self.crossings and not entering:
-                nxt = person.getNextEdge(pid) + "_0"
-                if nxt in self.crossings:
-                    entering = self._crossing_state(nxt)
-            out.append(
-                {
-                    "id": pid,
-                    "x": x,
-                    "y": y,
-                    "vx": speed * math.sin(a),
-                    "vy": speed * math.cos(a),
-                    "lane": lane,
-                    "width": self._width(pid),
-                    "entering": entering,
-                }
-            )
+            p = persons[pid] = {
+                "id": pid,
+                "x": x,
+                "y": y,
+                "vx": speed * math.sin(a),
+                "vy": speed * math.cos(a),
+                "lane": v[C.VAR_LANE_ID],
+                "width": self._width(pid),
+                "entering": "",
+            }
+        return p
+
+    def _next_edge(self, t, pid):
+        """`person.getNextEdge`, once per person per step."""
+        nxt = self._now(t)["next"]
+        e = nxt.get(pid)
+        if e is None:
+            e = nxt[pid] = self.S.person.getNextEdge(pid)
+        return e
+
+    def _crossing_now(self, t, crossing):
+        """`_crossing_state`, once per crossing per step (its signal is the same for every
+        vehicle whose path it crosses)."""
+        states = self._now(t)["crossing"]
+        state = states.get(crossing)
+        if state is None:
+            state = states[crossing] = self._crossing_state(crossing)
+        return state
+
+    def _camera_persons(self, t):
+        """Each camera's persons (Person, `entering` ""), in camera order, and where they
+        stand (lane -> [(camera, index)]): SUMO's subscription results read once per step for
+        the whole fleet."""
+        cache = self._now(t)
+        cams = cache.get("cameras")
+        if cams is None:
+            poi, lists, where = self.S.poi, [], {}
+            for k, c in enumerate(self.cameras):
+                results = poi.getContextSubscriptionResults(c) or {}
+                persons = [self._person(t, pid, v) for pid, v in results.items()]
+                for j, p in enumerate(persons):
+                    where.setdefault(p["lane"], []).append((k, j))
+                lists.append(persons)
+            cams = cache["cameras"] = (lists, where)
+        return cams
+
+    def _next_lanes(self, t):
+        """Where the cameras' persons walk next (the first lane of `person.getNextEdge`) ->
+        [(camera, index)], once per step, when a vehicle's path has crossings."""
+        cache = self._now(t)
+        nxt = cache.get("next_lanes")
+        if nxt is None:
+            nxt = cache["next_lanes"] = {}
+            for k, persons in enumerate(self._camera_persons(t)[0]):
+                for j, p in enumerate(persons):
+                    nxt.setdefault(self._next_edge(t, p["id"]) + "_0", []).append((k, j))
+        return nxt
+
+    def _entering(self, t):
+        """The EV's own `entering` of the cameras' persons (as `_persons` has it):
+        [(camera, index, state)] of those on or walking next onto a crossing of its path."""
+        crossings = self.crossings
+        if not crossings:
+            return []
+        where, out, on = self._camera_persons(t)[1], [], set()
+        for c in crossings:
+            for k, j in where.get(c, ()):
+                out.append((k, j, "on"))
+                on.add((k, j))
+        nxt = self._next_lanes(t)
+        for c in crossings:
+            for k, j in nxt.get(c, ()):
+                if (k, j) not in on:
+                    out.append((k, j, self._crossing_now(t, c)))
         return out
 
     def _incoming(self):
@@ -1045,11 +1367,10 @@ class Session:
         those near the EV, and the vehicles that may hide them (see watch_vehicles)."""
         S, C, ev = self.S, self.C, self.ev
         t = S.simulation.getTime()
-        if ev not in S.vehicle.getIDList():
-            return {"time": t, "ev": None, "cameras": [], "near_ev": [], "vehicles": []}
+        if ev not in self._ids(t):
+            return {"time": t, "ev": None, "entering": [], "near_ev": [], "vehicles": []}
         v = S.vehicle.getSubscriptionResults(ev)
         x, y = v[C.VAR_POSITION]
-        poi = S.poi
         return {
             "time": t,
             "ev": {
@@ -1063,8 +1384,8 @@ class Session:
                 "change_clear": self._change_clear(),
                 "signals": [("%s#%d" % (tls, i), d, state) for tls, i, d, state in S.vehicle.getNextTLS(ev)],
             },
-            "cameras": [self._persons(poi.getContextSubscriptionResults(c) or {}) for c in self.cameras],
-            "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}),
+            "entering": self._entering(t),
+            "near_ev": self._persons(S.vehicle.getContextSubscriptionResults(ev) or {}, t),
             "vehicles": self._vehicles(t, x, y),
         }
 
@@ -1223,6 +1544,22 @@ class Session:
         self.ev = ev
         self.crossings, self.ped_signals = self.fleet[ev]
         return self.observe()
+
+    def fleet_observe_all(self, evs):
+        """fleet_observe for each of evs, one after the other, as one crossing
+        (FleetObservation): the cameras' persons once (`entering` "") and the bodies of the
+        vehicles that may hide them once (`footprints`); each vehicle's own part, with its
+        `entering` of the cameras' persons as [(camera, index, state)] and its `vehicles` as
+        indices into `footprints`."""
+        t, each, cameras = self.S.simulation.getTime(), [], []
+        for ev in evs:
+            o = self.fleet_observe(ev)
+            del o["time"]
+            if o["ev"] is not None:
+                cameras = self._camera_persons(t)[0]
+            each.append(o)
+        footprints = self._now(t).get("footprint_list", [])
+        return {"time": t, "cameras": cameras, "footprints": footprints, "each": each}
 
     def fleet_step(self, speeds, changes=()):
         """speeds: [(vehicle id, m/s)] of the controlled vehicles; changes: the vehicles whose

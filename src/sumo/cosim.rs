@@ -825,6 +825,12 @@ impl SumoWorld {
         }
     }
 
+    /// Does SUMO's own lane-change model drive it (so that its path may be planned afresh
+    /// after an observation, [`Self::replan`])?
+    pub(crate) fn replans(&self) -> bool {
+        self.sumo_lane_changes
+    }
+
     /// With SUMO's own lane changes: has SUMO moved the vehicle (in the observation it was
     /// handed) off its path, to another lane than the path's lane where its front was?
     pub(crate) fn off_path(&self) -> bool {
@@ -1514,6 +1520,7 @@ pub(crate) struct Started {
 
 /// Starts SUMO for `setup` and watches its cameras.
 pub(crate) fn start(runtime: &Runtime, setup: &Setup) -> Result<Started> {
+    let _p = super::profile::section("rust.start");
     let bridge = Bridge::start(runtime, setup.backend, &setup.sumo_args)?;
     let version = bridge.version()?;
     let cameras = watch(&bridge, setup)?;

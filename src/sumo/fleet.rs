@@ -47,7 +47,7 @@
 //! ([`CapCounts::lost_violations`]): the judge names no hazard, so any of the vehicle's
 //! reports counts.
 
-use super::bridge::{Bridge, Collision, FleetStepped};
+use super::bridge::{Bridge, Collision, FleetStepped, Observation};
 use super::cosim::{start, world_of, Common, CosimRun, Setup, Started, SumoWorld, GUI_ZOOM};
 use super::runtime::{Backend, Runtime};
 use crate::agent::learning::{Policy, TablePolicy};
@@ -273,9 +273,10 @@ impl<'p> Member<'p> {
         })
     }
 
-    /// Observes the step (None: it has left the network).
-    fn observe(&mut self, bridge: &Bridge) -> Result<Option<Sight>> {
-        self.world.seen = Some(bridge.fleet_observe(&self.id)?);
+    /// Observes the step, `seen` (None: it has left the network).
+    fn observe(&mut self, bridge: &Bridge, seen: Observation) -> Result<Option<Sight>> {
+        let _p = super::profile::section("rust.observe");
+        self.world.seen = Some(seen);
         if self.world.off_path() {
             let route = bridge.fleet_replan(&self.id, self.change_speed)?;
             self.world.replan(route, &self.id)?;
@@ -287,6 +288,7 @@ impl<'p> Member<'p> {
     /// the step's broadcast; returns its id, commanded speed and the bytes its own message
     /// put on the air.
     fn step(&mut self, rules: &Rules, sight: &Sight, share: Share) -> Result<(String, f64, u32)> {
+        let _p = super::profile::section("rust.step");
         let mut given;
         let city: &mut dyn CityPolicy = match share {
             Share::Broadcast(names, _) => {
@@ -524,6 +526,7 @@ fn settle<'p>(
     version: &str,
     done: &mut Vec<VehicleRun>,
 ) -> Vec<Member<'p>> {
+    let _p = super::profile::section("rust.settle");
     let mut still = Vec::new();
     for mut m in active {
         let mine: Vec<Collision> = stepped
@@ -567,8 +570,26 @@ fn look<'p>(
     done: &mut Vec<VehicleRun>,
 ) -> Result<Vec<(Member<'p>, Sight)>> {
     let mut seeing = Vec::new();
+    // One crossing for the whole fleet, unless SUMO's own lane changes may have a vehicle's
+    // path planned afresh, which the next vehicle's observation sees: then one at a time.
+    let one_by_one = active.is_empty() || active.iter().any(|m| m.world.replans());
+    let batch = match one_by_one {
+        true => Vec::new(),
+        false => {
+            let ids: Vec<&str> = active.iter().map(|m| m.id.as_str()).collect();
+            bridge.fleet_observe_all(&ids)?
+        }
+    };
+    let mut batch = batch.into_iter();
     for mut m in active.drain(..) {
-        match m.observe(bridge)? {
+        let seen = match batch.next() {
+            Some(seen) => seen,
+            None => bridge
+                .fleet_observe_all(&[&m.id])?
+                .pop()
+                .unwrap_or_default(),
+        };
+        match m.observe(bridge, seen)? {
             Some(sight) => seeing.push((m, sight)),
             None => done.push(m.finish(version)),
         }
@@ -636,6 +657,7 @@ impl<'p> Driver<'_, 'p> {
 
     /// Takes vehicle `id`, which just departed, if it is one to control and there is room.
     fn take(&mut self, bridge: &Bridge, id: &str, make: &mut MakeAny<'_, 'p>) -> Result<()> {
+        let _p = super::profile::section("rust.take");
         if !self.fleet.ids.iter().any(|i| i == id) {
             if !self.fleet.room(self.taken.1) {
                 return Ok(()); // SUMO keeps it
@@ -655,6 +677,7 @@ impl<'p> Driver<'_, 'p> {
     /// One step of every vehicle still driving at SUMO time `t` (sumo-gui painted before SUMO
     /// advances); returns their speeds.
     fn serve(&mut self, bridge: &Bridge, t: f64) -> Result<Vec<(String, f64)>> {
+        let _p = super::profile::section("rust.serve");
         let mut seeing = look(&mut self.active, bridge, &self.version, &mut self.done)?;
         let (rules, cap) = (
             &self.rules,
@@ -710,6 +733,7 @@ impl<'p> Driver<'_, 'p> {
 
     /// Ends the run at SUMO time `t`: every vehicle's run, SUMO closed.
     fn finish(mut self, bridge: Bridge, t: f64) -> Result<FleetRun> {
+        let _p = super::profile::section("rust.finish");
         let version = std::mem::take(&mut self.version);
         let active = std::mem::take(&mut self.active);
         self.done
@@ -751,6 +775,7 @@ fn drive<'p>(
         step_length,
         end,
     } = started;
+    let _p = super::profile::section("rust.drive");
     bridge.fleet_setup(&fleet.ids, &fleet.vtype)?;
     let shared = match cfg.city.delivery {
         Delivery::Broadcast => Some(make("")?.1),
