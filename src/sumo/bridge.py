@@ -1488,7 +1488,8 @@ class Session:
     def _beyond_changing(self, c, lo, hi, reach):
         """Does a vehicle on the lane beyond lane change c's target lane, overlapping [lo, hi]
         (m along it, widened by its reach over the change), signal a change towards the target
-        lane (`vehicle.getSignals`: bit 0 the right blinker, bit 1 the left)?"""
+        lane (`vehicle.getSignals`: bit 0 the right blinker, bit 1 the left) or, moving, need a
+        lane on that side for its route (`_needs_side`)?"""
         edge, to, frm = c["to"].rsplit("_", 1)[0], int(c["to"].rsplit("_", 1)[1]), int(c["from"].rsplit("_", 1)[1])
         beyond = to + (to - frm)
         if beyond < 0 or beyond >= self.S.edge.getLaneNumber(edge):
