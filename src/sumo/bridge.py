@@ -1051,7 +1051,7 @@ class Session:
                     stop = max(0.0, f[2] - JUNCTION_KEEP)
                 elif f[7]:
                     soon = 1.5 * dt
-                    reach = v * soon + 0.5 * self._accel(vid) * soon * soon
+                    reach = self._reach(vid, v, soon)
                     if f[1] > 0.0 and not (v > 0.1 and f[1] <= reach):
                         continue
                     line = self.S.lane.getLength(lane) - V.getLanePosition(ev)
@@ -1076,18 +1076,11 @@ class Session:
         """The next junction's conflict areas on the EV's path when its front has not reached
         them yet: (stop, end), the distances (m) from its front to JUNCTION_GAP m before the
         first and to the end of the last; None if it has none ahead or is in one."""
-        ahead = self._path_ahead(lane)
-        if ahead is None:
-            return None
-        start, inside_seen, first, last = -pos, ahead[1], None, None
-        for _, length, inside, areas in ahead[0]:
-            if start > JUNCTION_NEAR or (inside_seen and not inside):
-                break
-            inside_seen = inside_seen or inside
+        first, last = None, None
+        for _, start, _, areas in self._junction_ahead(lane, pos):
             for _, a, b, _, _ in areas:
                 first = start + a if first is None else min(first, start + a)
                 last = start + b if last is None else max(last, start + b)
-            start += length
         if first is None or first <= 0.0:
             return None
         return max(0.0, first - JUNCTION_GAP), last
@@ -1209,22 +1202,15 @@ class Session:
         no area is held. Only the next junction counts (its internal lanes up to the lane
         after it); an area the EV's front has reached it goes on through and clears, also
         where that foe lane's conflict goes on over the next internal lane."""
-        ahead = self._path_ahead(lane)
-        if ahead is None:
-            return None
-        held, start, inside_seen, entered = None, -pos, ahead[1], set()
+        held, entered = None, set()
         wait = self._split_ahead(lane, pos)
         V = self.S.vehicle
         body, speed = self._size(self.ev)[0], V.getSpeed(self.ev)
         reach = V.getAllowedSpeed(self.ev) * self.dt  # as far as the EV may go in this step
-        for name, length, inside, areas in ahead[0]:
-            if start > JUNCTION_NEAR or (inside_seen and not inside):
-                break
+        for name, start, split, areas in self._junction_ahead(lane, pos):
             # a lane entered at an internal junction (the second half of a left turn): the EV
             # waits for its held areas before its start (`_split_ahead`: SUMO's vehicles yield
             # to one already on it); once on it, it goes on unless the area itself is held
-            split = inside_seen and inside
-            inside_seen = inside_seen or inside
             for foe, a, b, fa, fb in areas:
                 # an area the front has reached, and the same foe lane's area on the next lane
                 # (one conflict split by an internal junction), it goes on through
@@ -1242,8 +1228,23 @@ class Session:
                     stop = min(stop, wait[1])
                 if held is None or stop < held[0]:
                     held = (stop,) + who
-            start += length
         return held
+
+    def _junction_ahead(self, lane, pos):
+        """The entries of the EV's path through the next junction (its internal lanes up to
+        the lane after it, within JUNCTION_NEAR m), from the one it is on (`_path_ahead`):
+        (name, start, split, areas), start the distance (m) from its front to the entry's
+        start, split whether it is entered at an internal junction."""
+        ahead = self._path_ahead(lane)
+        if ahead is None:
+            return
+        start, inside_seen = -pos, ahead[1]
+        for name, length, inside, areas in ahead[0]:
+            if start > JUNCTION_NEAR or (inside_seen and not inside):
+                return
+            yield name, start, inside_seen and inside, areas
+            inside_seen = inside_seen or inside
+            start += length
 
     def _holder(self, t, lane, foe, fa, fb, committed=False, clear=0.0):
         """The vehicle that keeps the EV (on internal lane `lane`) out of the conflict area
@@ -1276,7 +1277,7 @@ class Session:
                     return vid, True
                 if self._first(t, vid, foe, lane) and self.S.vehicle.getAllowedSpeed(vid) * dt >= gap:
                     return vid, True
-            elif (front >= 0.0 or v > 0.1) and v * soon + 0.5 * self._accel(vid) * soon * soon >= gap:
+            elif (front >= 0.0 or v > 0.1) and self._reach(vid, v, soon) >= gap:
                 return vid, True
             elif v > 0.1 and v * clear >= gap and self._cruising(vid):
                 return vid, True
@@ -1347,6 +1348,10 @@ class Session:
         if size is None:
             size = self.vehicle_sizes[vid] = (self.S.vehicle.getLength(vid), self.S.vehicle.getWidth(vid))
         return size
+
+    def _reach(self, vid, v, t):
+        """How far (m) vehicle vid, at v m/s now, may go in t s at its vType's acceleration."""
+        return v * t + 0.5 * self._accel(vid) * t * t
 
     def _accel(self, vid):
         """A vehicle's vType acceleration (m/s²), asked once per vehicle."""
@@ -1464,7 +1469,6 @@ class Session:
         front = V.getLanePosition(ev)
         rear = front - V.getLength(ev)
         span, took = c["steps"] * c["move"], c["steps"] * self.dt + 1.0
-        reach = lambda vid, v: v * took + 0.5 * self._accel(vid) * took * took
         lane = [(vid, V.getLanePosition(vid), V.getSpeed(vid), False) for vid in S.lane.getLastStepVehicleIDs(c["to"])]
         lane += [(vid, V.getLanePosition(vid), V.getSpeed(vid), False) for vid in S.lane.getLastStepVehicleIDs(c["from"])
                  if vid != ev and self._changing_to(vid, c["to"])]
@@ -1475,9 +1479,9 @@ class Session:
             if at > front:
                 if at - V.getLength(vid) - front - V.getMinGap(ev) < span + LC_GAP:
                     return False
-            elif rear - at < max(0.0, (reach(vid, v) if up else v * took) - span) + V.getMinGap(vid) + LC_GAP:
+            elif rear - at < max(0.0, (self._reach(vid, v, took) if up else v * took) - span) + V.getMinGap(vid) + LC_GAP:
                 return False
-        return not self._beyond_changing(c, rear - LC_GAP, front + span + LC_GAP, reach)
+        return not self._beyond_changing(c, rear - LC_GAP, front + span + LC_GAP, took)
 
     def _changing_to(self, vid, lane):
         """Is `lane` the target of controlled vehicle vid's next lane change (it may start in
@@ -1485,9 +1489,9 @@ class Session:
         state = self.lane_changes.get(vid)
         return bool(state) and state["next"] < len(state["plan"]) and state["plan"][state["next"]]["to"] == lane
 
-    def _beyond_changing(self, c, lo, hi, reach):
+    def _beyond_changing(self, c, lo, hi, took):
         """Does a vehicle on the lane beyond lane change c's target lane, overlapping [lo, hi]
-        (m along it, widened by its reach over the change), signal a change towards the target
+        (m along it, widened by its reach over the change's `took` s), signal a change towards the target
         lane (`vehicle.getSignals`: bit 0 the right blinker, bit 1 the left) or, moving, need a
         lane on that side for its route (`_needs_side`)?"""
         edge, to, frm = c["to"].rsplit("_", 1)[0], int(c["to"].rsplit("_", 1)[1]), int(c["from"].rsplit("_", 1)[1])
@@ -1497,7 +1501,7 @@ class Session:
         V, bit = self.S.vehicle, 1 if to > frm else 2  # moving left: they come from the left, blinking right
         for vid in self.S.lane.getLastStepVehicleIDs("%s_%d" % (edge, beyond)):
             at, v = V.getLanePosition(vid), V.getSpeed(vid)
-            if at + reach(vid, v) > lo and at - V.getLength(vid) < hi:
+            if at + self._reach(vid, v, took) > lo and at - V.getLength(vid) < hi:
                 if V.getSignals(vid) & bit or (v > 0.1 and self._needs_side(vid, -1 if to > frm else 1)):
                     return True
         return False
