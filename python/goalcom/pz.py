@@ -83,15 +83,12 @@ class _Core:
         return self.obs[agent]
 
 
-class GoalcomAEC(AECEnv):
-    """The AEC environment."""
+class _OverCore:
+    """What the AEC and the parallel environment share: the core they open, its agents'
+    spaces, rendering and closing."""
 
-    metadata = {"render_modes": ["rgb_array", "human"], "name": "goalcom_v0",
-                "is_parallelizable": False, "render_fps": 10}
-
-    def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
-                 observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
-        super().__init__()
+    def _open(self, world, city, vehicle, p_enter, seed, observation, slots, reward, render_mode,
+              kwargs):
         face = Face.of(observation, slots, reward)
         self.render_mode = render_mode
         self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face, render_mode)
@@ -104,6 +101,26 @@ class GoalcomAEC(AECEnv):
     @functools.lru_cache(maxsize=None)
     def action_space(self, agent):
         return self._core.spaces[agent][1]
+
+    def render(self):
+        """``rgb_array``: the animation's frame of the last step (``goalcom.render``)."""
+        return self._core.render()
+
+    def close(self):
+        self._core.session.stop()
+
+
+class GoalcomAEC(_OverCore, AECEnv):
+    """The AEC environment."""
+
+    metadata = {"render_modes": ["rgb_array", "human"], "name": "goalcom_v0",
+                "is_parallelizable": False, "render_fps": 10}
+
+    def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
+                 observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
+        super().__init__()
+        self._open(world, city, vehicle, p_enter, seed, observation, slots, reward, render_mode,
+                   kwargs)
 
     def observe(self, agent):
         return self._core.observation(agent)
@@ -152,34 +169,18 @@ class GoalcomAEC(AECEnv):
         self._cumulative_rewards[agent] = 0.0
         self._apply(self._core.act(agent, action))
 
-    def render(self):
-        """``rgb_array``: the animation's frame of the last step (``goalcom.render``)."""
-        return self._core.render()
-
-    def close(self):
-        self._core.session.stop()
 
 
-class GoalcomParallel(ParallelEnv):
+class GoalcomParallel(_OverCore, ParallelEnv):
     """The parallel environment (turn-based: see the module)."""
 
     metadata = {"render_modes": ["rgb_array", "human"], "name": "goalcom_v0", "render_fps": 10}
 
     def __init__(self, world="sumo", city=None, vehicle=None, p_enter=None, seed=1,
                  observation="table1", slots=SLOTS, reward=None, render_mode=None, **kwargs):
-        face = Face.of(observation, slots, reward)
-        self.render_mode = render_mode
-        self._core = _Core(world, city, vehicle, p_enter, seed, kwargs, face, render_mode)
-        self.possible_agents = list(self._core.agents)
+        self._open(world, city, vehicle, p_enter, seed, observation, slots, reward, render_mode,
+                   kwargs)
         self.agents = []
-
-    @functools.lru_cache(maxsize=None)
-    def observation_space(self, agent):
-        return self._core.spaces[agent][0]
-
-    @functools.lru_cache(maxsize=None)
-    def action_space(self, agent):
-        return self._core.spaces[agent][1]
 
     def _out(self):
         return {a: self._core.observation(a) for a in self.agents}
@@ -222,9 +223,3 @@ class GoalcomParallel(ParallelEnv):
             infos[a]["active_agent"] = self._active
         return obs, rewards, terms, truncs, infos
 
-    def render(self):
-        """``rgb_array``: the animation's frame of the last step (``goalcom.render``)."""
-        return self._core.render()
-
-    def close(self):
-        self._core.session.stop()
