@@ -1,10 +1,12 @@
-//! A standing EV is judged by SUMO (issue 24): on the dense straight road, seed 1, `optimal`,
-//! the EV stands on the zebra at 150 m at t = 140–141 s while zebra150_sn.19 walks up to its
-//! side and stops there, its predicted disc touching the body (min_true_distance 0) and SUMO
-//! reporting no collision. Such a step used to count as a true violation though standing is
-//! never one; now a standing step is a true violation exactly when SUMO's own collision output
-//! has the EV hit by a person in it (`common::truth::check_standing`, which every SUMO run of
-//! the suite also passes).
+//! A standing EV is judged by SUMO (issue 24). Once, on the dense straight road, seed 1,
+//! `optimal`, the EV stood on the zebra at 150 m at t = 140–141 s while zebra150_sn.19 walked
+//! up to its side and stopped there, its predicted disc touching the body (min_true_distance
+//! 0) and SUMO reporting no collision; such a step counted as a true violation though
+//! standing is never one. Now a standing step is a true violation exactly when SUMO's own
+//! collision output has the EV hit by a person in it (`common::truth::check_standing`, which
+//! every SUMO run of the suite also passes). Since the clearing move is judged by its front's
+//! band (issue 23), that EV clears the zebra instead of standing there; the scene now used is
+//! the dense city, `full`, seed 4, t = 106 s (in camera range, a person's disc at the body).
 
 mod common;
 
@@ -14,7 +16,7 @@ use common::{ok, project, rows};
 #[test]
 fn a_person_stopping_at_a_standing_ev_is_no_true_violation_unless_sumo_says_it_hit() {
     let d = tempfile::tempdir().unwrap();
-    let cfg = project().join("sumo/default/dense.sumocfg");
+    let cfg = project().join("sumo/city/dense.sumocfg");
     let out = d.path().join("o");
     ok(
         d.path(),
@@ -23,9 +25,9 @@ fn a_person_stopping_at_a_standing_ev_is_no_true_violation_unless_sumo_says_it_h
             "-c",
             cfg.to_str().unwrap(),
             "--policy",
-            "optimal",
+            "full",
             "--seed",
-            "1",
+            "4",
             "--out",
             out.to_str().unwrap(),
         ],

@@ -500,12 +500,12 @@ fn another_depart_lane_gives_its_own_path() {
     another_depart_lane(&[1]);
 }
 
-/// Seed 2 of the same: a known deadlock (issue 23, open). From t = 280 s the EV, inside the
-/// junction, waits 1 m before a conflict area that SUMO's left-turner `chaussee_left.7` has
-/// stopped in (its body, by the lane-width areas of `Session._area`), while that car waits for
-/// the EV, which has the right of way, until SUMO ends (t = 1,140 s).
+/// Seed 2 of the same, once a deadlock: from t = 280 s the EV, inside the junction, waited
+/// 1 m before a conflict area (the lanes' widths) that SUMO's left-turner `chaussee_left.7`
+/// stood in at its internal stop, its body 0.6 m off the EV's band, while that car waited for
+/// the EV, which has the right of way, until SUMO ended (t = 1,140 s). Such a car is now
+/// passed (`Session._waits_beside`).
 #[test]
-#[ignore = "known deadlock with a SUMO car standing in a conflict area (issue 23, open)"]
 fn another_depart_lane_gives_its_own_path_seed_2() {
     another_depart_lane(&[2]);
 }

@@ -36,6 +36,9 @@ JUNCTION_KEEP = 3.0
 # yielding to the next.
 AREA_STEP = 0.25
 AREA_MARGIN = 0.5
+# A car standing in a conflict area, waiting for the EV, is passed if its body keeps this
+# far (m) off the band the EV's body sweeps (Session._waits_beside).
+BESIDE_GAP = 0.5
 # A vehicle waiting at an internal junction stops SPLIT_GAP m before the lane after it.
 SPLIT_GAP = 0.1
 WATCHDOG = 3.0
@@ -55,6 +58,18 @@ def segment_distance(x, y, a, b):
     n = dx * dx + dy * dy
     t = 0.0 if n == 0.0 else max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / n))
     return math.hypot(x - ax - t * dx, y - ay - t * dy)
+
+
+def body_distance(x, y, front, angle, length, width):
+    """Distance (m) from (x, y) to a vehicle's body: the rectangle `length` long behind its
+    front bumper's centre `front`, `width` wide, heading `angle` (SUMO's degrees: 0 north,
+    clockwise); 0 inside."""
+    h = math.radians(angle)
+    ux, uy = math.sin(h), math.cos(h)
+    dx, dy = x - front[0], y - front[1]
+    along, side = dx * ux + dy * uy, dx * uy - dy * ux
+    ahead = along if along > 0.0 else max(-length - along, 0.0)
+    return math.hypot(ahead, max(abs(side) - 0.5 * width, 0.0))
 
 
 def near_stretch(p, q, reach):
@@ -1220,7 +1235,7 @@ class Session:
                 clear = 0.0
                 if start + a - JUNCTION_GAP <= reach:
                     clear = (start + b + body + AREA_MARGIN) / max(speed, 1.0)
-                who = self._holder(t, name, foe, fa, fb, split and start <= 0.0, clear)
+                who = self._holder(t, name, foe, (a, b, fa, fb), split and start <= 0.0, clear)
                 if who is None:
                     continue
                 stop = start + a - JUNCTION_GAP
@@ -1246,7 +1261,7 @@ class Session:
             inside_seen = inside_seen or inside
             start += length
 
-    def _holder(self, t, lane, foe, fa, fb, committed=False, clear=0.0):
+    def _holder(self, t, lane, foe, area, committed=False, clear=0.0):
         """The vehicle that keeps the EV (on internal lane `lane`) out of the conflict area
         (fa, fb) of internal lane `foe`, with whether the EV yields to it (else it is in the
         way), None if none:
@@ -1263,12 +1278,15 @@ class Session:
           (on a lane entered at an internal junction, `_split_on`).
         Once the EV is `committed` (on a lane entered at an internal junction), only a body in
         the area keeps it out."""
+        a, b, fa, fb = area
         dt, soon = self.dt, 1.5 * self.dt
         for vid, back, front, v in self._lane_vehicles(t, foe):
             if vid == self.ev or back >= fb + AREA_MARGIN:
                 continue
             gap = fa - AREA_MARGIN - front
             if gap < 0.0:
+                if self._waits_beside(vid, v, lane, foe, a, b):
+                    continue
                 return vid, False
             if committed:
                 continue
@@ -1287,6 +1305,32 @@ class Session:
             if vid != self.ev and vid not in self.paths and v > 0.1 and v * clear >= fa - AREA_MARGIN - front and self._cruising(vid):
                 return vid, True
         return None
+
+    def _waits_beside(self, vid, v, lane, foe, a, b):
+        """Does SUMO's vehicle vid, whose body is in the conflict area (a, b) of the EV's
+        internal lane `lane` with its own lane `foe`, stand waiting for the EV clear of the
+        band the EV's body sweeps through the area? It stands (v ≤ 0.1 m/s), the link into
+        `foe` has no priority over the link into `lane`, and its body (`body_distance`, from
+        its position and angle) keeps BESIDE_GAP m off that band. (The areas are the lanes'
+        widths: a left-turner at its internal stop is in one, and it waits for the EV, which
+        waited for it: `sumo/city` with departLane 2, seed 2, stood 921 s to the end.)"""
+        if vid in self.paths or v > 0.1:
+            return False
+        theirs, mine = self._entry_link(foe), self._entry_link(lane)
+        if not (theirs and mine and mine[1] and not theirs[1]):
+            return False
+        L, V = self.S.lane, self.S.vehicle
+        length, width = self._size(vid)
+        front, angle = V.getPosition(vid), V.getAngle(vid)
+        band = _cut(L.getShape(lane), L.getLength(lane), a - AREA_MARGIN, b + AREA_MARGIN)
+        room = 0.5 * self._size(self.ev)[1] + BESIDE_GAP
+        for p, q in zip(band, band[1:]):
+            n = max(1, math.ceil(math.dist(p, q) / AREA_STEP))
+            for k in range(n + 1):
+                x, y = p[0] + (q[0] - p[0]) * k / n, p[1] + (q[1] - p[1]) * k / n
+                if body_distance(x, y, front, angle, length, width) < room:
+                    return False
+        return True
 
     def _cruising(self, vid):
         """Is SUMO's vehicle vid not braking (`vehicle.getAcceleration` ≥ 0)? One that brakes

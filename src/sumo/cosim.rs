@@ -471,6 +471,18 @@ impl Scene {
         self.closest(truth, moved).map(|(_, g)| g)
     }
 
+    /// The hazard nearest to the band the front sweeps over a move of `moved` metres
+    /// ([`safety::advance_gap`]): its id and the gap.
+    fn closest_ahead(&self, truth: &[Hazard], moved: f64) -> Option<(u64, f64)> {
+        truth
+            .iter()
+            .map(|h| {
+                let g = safety::advance_gap(self.body, self.front, moved, h.next(), h.radius);
+                (h.id, g)
+            })
+            .reduce(|a, b| if b.1 < a.1 { b } else { a })
+    }
+
     /// The hazard of [`Scene::true_gap`]'s smallest gap: its id and the gap (the first of
     /// equal gaps).
     fn closest(&self, truth: &[Hazard], moved: f64) -> Option<(u64, f64)> {
@@ -585,8 +597,9 @@ struct Reports {
     stands: Stands,
 }
 
-/// A clearing move goes ahead unless it would touch a hazard's predicted disc (gap ≤ this,
-/// m). A wider margin lets persons and the EV wait for each other (measured: with 0.5 m, 5 of
+/// A clearing move goes ahead unless the band its front sweeps would touch a hazard's
+/// predicted disc (gap ≤ this, m; [`safety::advance_gap`]: a person touching the body's side
+/// waits for the EV to leave, so holding for them deadlocks both). A wider margin lets persons and the EV wait for each other (measured: with 0.5 m, 5 of
 /// 10 runs on `sumo/default/dense` never arrive).
 const CLEAR_GAP: f64 = 0.0;
 
@@ -994,7 +1007,7 @@ impl SumoWorld {
     /// The speed (m/s) the EV is given for `action`: the policy's, stopped at a red or yellow
     /// stop line and behind the vehicle ahead (its gap less SUMO's minGap is never closed),
     /// before a crossing of its path while a hazard is within D_min of the move, and not
-    /// standing on a keep-clear range unless the slow move would touch a person
+    /// standing on a keep-clear range unless the slow move's front would touch a person
     /// ([`CLEAR_GAP`]) or a vehicle is in the way, and held before its next lane change
     /// until the change can start ([`Self::lane_change`]). Also what bound it: of the limits
     /// that leave the lowest speed, the last in the order policy, person, red light, leader,
@@ -1014,7 +1027,7 @@ impl SumoWorld {
         };
         if v == 0.0 && self.scene.on_keep_clear(self.scene.front.s) {
             let slow = rules.speeds[VehicleAction::Slow.index()];
-            match self.scene.closest(&self.truth, slow) {
+            match self.scene.closest_ahead(&self.truth, slow) {
                 Some((id, g)) if g <= CLEAR_GAP => held = self.person(id),
                 _ => (v, held) = (slow / self.step_seconds, StandReason::None),
             }

@@ -55,6 +55,21 @@ pub fn swept_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius:
     (gs.hypot(gd) - radius).max(0.0)
 }
 
+/// The gap (m, ≥ 0) between the region only the move adds to the body, the band its front
+/// sweeps from `front.s` to `front.s + moved`, and a disc of `radius` around `p`: a person
+/// beside the body, whom a forward move does not bring nearer, is judged by where the front
+/// goes, not by the side it already touches.
+pub fn advance_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius: f64) -> f64 {
+    let (gs, gd) = rect_gap(
+        front.s,
+        front.s + moved.max(0.0),
+        front.d,
+        body.half_width,
+        p,
+    );
+    (gs.hypot(gd) - radius).max(0.0)
+}
+
 /// Is `p` (with `radius`) behind the body's rear, where a forward move cannot reach it?
 pub fn behind(body: Body, front: RoadPoint, p: RoadPoint, radius: f64) -> bool {
     p.s + radius < front.s - body.length
@@ -186,6 +201,25 @@ mod tests {
             half_width: BODY.half_width,
             end: 300.0,
         }
+    }
+
+    #[test]
+    fn the_advance_band_leaves_out_the_side_the_body_already_touches() {
+        let front = rp(100.0, 0.0);
+        // A person touching the body's side 2 m behind the front: the swept body touches it,
+        // the band the front sweeps over 1 m does not.
+        let side = rp(98.0, 0.9 + 0.25);
+        assert_eq!(swept_gap(BODY, front, 1.0, side, 0.25), 0.0);
+        let gap = advance_gap(BODY, front, 1.0, side, 0.25);
+        assert!((gap - (2.0f64.hypot(0.25) - 0.25)).abs() < 1e-12, "{gap}");
+        // One ahead within the move is touched by both.
+        let ahead = rp(100.8, 0.3);
+        assert_eq!(advance_gap(BODY, front, 1.0, ahead, 0.25), 0.0);
+        // One at the front corner, 0.1 m behind the front and 0.1 m off the side: 0.14 m
+        // from the band's rear corner, less its radius.
+        let corner = rp(99.9, 0.9 + 0.1);
+        let g = advance_gap(BODY, front, 1.0, corner, 0.1);
+        assert!((g - (0.1f64.hypot(0.1) - 0.1)).abs() < 1e-12, "{g}");
     }
 
     #[test]
