@@ -24,6 +24,19 @@ pub enum BackendArg {
     Traci,
 }
 
+/// What a `python:MODULE:FUNCTION` policy observes (`--python-observation`), as the Python
+/// environments' `observation=` (docs/python.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PythonObservation {
+    /// Its agent's state index (the vehicle's Table 1 state, the city's state).
+    #[default]
+    Table1,
+    /// Object slots, the EV's speed and the channel's load (a numpy array); the city acts
+    /// with a send mask over its slots.
+    Rich,
+}
+
 /// How the co-simulation's sensors see (`goalcom sumo` and `train sumo`).
 #[derive(clap::Args, Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PerceptionFlags {
@@ -138,7 +151,8 @@ pub struct RunRequest {
     pub demand: Vec<PathBuf>,
     /// A grid policy.json, or one of optimal, full, silent (Table 1 vehicle), or one of the
     /// standard city baselines cpm, periodic, or effective (the goal-oriented city with a model
-    /// of the vehicle's receiver; vehicle from --vehicle).
+    /// of the vehicle's receiver; vehicle from --vehicle), or python:MODULE:FUNCTION (a Python
+    /// callable as the city; see --python-observation).
     #[arg(long, default_value = "optimal")]
     pub policy: String,
     /// SUMO's --seed.
@@ -162,9 +176,18 @@ pub struct RunRequest {
     #[arg(long, value_enum)]
     pub delivery: Option<Delivery>,
     /// With --policy cpm|periodic|effective: the grid policy.json whose vehicle drives (default: the
-    /// Table 1 rule).
+    /// Table 1 rule). With any --policy: python:MODULE:FUNCTION, a Python callable as the
+    /// vehicle (see --python-observation).
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
+    /// What a python:MODULE:FUNCTION policy (--policy, --vehicle) is called with: table1 (its
+    /// state index) or rich (a numpy array of object slots; the city then returns a send mask,
+    /// one 0/1 per slot), as the Python environments' observation= (docs/python.md).
+    #[arg(long, value_enum, value_name = "OBSERVATION", default_value_t = PythonObservation::Table1)]
+    pub python_observation: PythonObservation,
+    /// With --python-observation rich: the number of object slots K, 1 to 32 (default 8).
+    #[arg(long, value_name = "K")]
+    pub python_slots: Option<usize>,
     /// A grid config (TOML, see `goalcom config show grid`) for baseline runs: message
     /// sizes, channel, free-space reports, cpm/periodic parameters.
     #[arg(long)]
@@ -639,6 +662,10 @@ mod tests {
             "broadcast",
             "--vehicle",
             "v.json",
+            "--python-observation",
+            "rich",
+            "--python-slots",
+            "5",
             "--grid-config",
             "g.toml",
             "--loss",

@@ -10,9 +10,10 @@ use crate::pipeline::Rules;
 use crate::policy::load_grid_policy;
 use crate::protocol::pair_of;
 use crate::request::option_value;
+use crate::request::PythonObservation;
 pub use crate::request::RunRequest;
 use crate::sumo::bridge::{display_available, no_display, Backend};
-use crate::sumo::callable::{is_callable, Callable, PyCity, PyVehicle};
+use crate::sumo::callable::{is_callable, Callable, Observation, PyCity, PyVehicle};
 use crate::sumo::cosim::{CosimRun, Setup};
 use crate::sumo::perception::PERCEPTION_STREAM;
 use crate::sumo::scenario::must_exist;
@@ -280,6 +281,39 @@ fn vehicle_callable(a: &RunRequest) -> Option<String> {
     is_callable(&v).then_some(v)
 }
 
+/// The rich observation of the request's Python callables (None: their state index).
+fn python_observation(a: &RunRequest, cfg: &GridConfig) -> Option<Observation> {
+    (a.python_observation == PythonObservation::Rich).then(|| Observation {
+        slots: a.python_slots.unwrap_or(PYTHON_SLOTS),
+        step_seconds: cfg.road.step_seconds,
+    })
+}
+
+/// The rich observation's object slots without `--python-slots` (the environments' `slots=`
+/// default).
+pub const PYTHON_SLOTS: usize = 8;
+
+/// `--python-observation rich` and `--python-slots` apply to a Python callable only, and
+/// `--python-slots` to the rich observation only (1 … [`crate::rich::MAX_SLOTS`]).
+fn check_python_observation(a: &RunRequest) -> Result<()> {
+    let rich = a.python_observation == PythonObservation::Rich;
+    let callable = is_callable(&a.policy) || vehicle_callable(a).is_some();
+    if rich && !callable {
+        return Err(Error::input(
+            "--python-observation rich",
+            "applies to --policy python:MODULE:FUNCTION or --vehicle python:MODULE:FUNCTION only",
+        ));
+    }
+    match a.python_slots {
+        Some(k) if !rich => Err(Error::input(
+            format!("--python-slots {k}"),
+            "applies to --python-observation rich only",
+        )),
+        Some(k) => crate::rich::check_slots("--python-slots", k),
+        None => Ok(()),
+    }
+}
+
 /// Fleets take no `python:MODULE:FUNCTION` policy yet.
 fn refuse_python_fleet(a: &RunRequest) -> Result<()> {
     if is_callable(&a.policy) || vehicle_callable(a).is_some() {
@@ -300,12 +334,15 @@ fn drive_single(
     mut face: Option<&mut Face>,
 ) -> Result<CosimRun> {
     let (mut vehicle, mut city) = pair;
+    let rich = python_observation(a, cfg);
     if is_callable(&a.policy) {
-        city = Box::new(PyCity(Callable::load("--policy", &a.policy)?));
+        let callable = Callable::load("--policy", &a.policy, rich.is_some())?;
+        city = Box::new(PyCity::new(callable, rich));
     }
     let mut failure = None;
     if let Some(v) = vehicle_callable(a) {
-        let (py, slot) = PyVehicle::new(Callable::load("--vehicle", &v)?);
+        let callable = Callable::load("--vehicle", &v, rich.is_some())?;
+        let (py, slot) = PyVehicle::new(callable, rich);
         (vehicle, failure) = (Box::new(py), Some(slot));
     }
     if let Some(face) = face.as_deref_mut() {
@@ -356,6 +393,7 @@ fn check_inputs(a: &RunRequest) -> Result<Vec<PathBuf>> {
             "applies to --policy cpm or periodic (or effective) only (a policy file carries its own vehicle)",
         ));
     }
+    check_python_observation(a)?;
     // A folder the run could not write to fails now, not after the run.
     crate::io::check_writable(&a.out)?;
     Ok(demand)

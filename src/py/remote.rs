@@ -15,7 +15,6 @@ use crate::frame::{Detection, VehicleView};
 use crate::pipeline::{CityChoice, CityInput, CityPolicy, StepRecord};
 use crate::record::ObjectRow;
 use crate::rich;
-use std::collections::HashMap;
 use std::sync::mpsc::{Receiver, Sender};
 use std::sync::{Arc, Mutex};
 
@@ -281,8 +280,8 @@ pub struct RemoteCity {
     reward: f64,
     extras: Extras,
     steps: Steps,
-    /// When it last sent each object (s): a rich slot's age.
-    sent: HashMap<u64, f64>,
+    /// A rich city's slots and what it sent.
+    slots: rich::CitySlots,
 }
 
 impl RemoteCity {
@@ -293,26 +292,14 @@ impl RemoteCity {
             reward: 0.0,
             extras,
             steps: Steps::default(),
-            sent: HashMap::new(),
+            slots: rich::CitySlots::default(),
         }
     }
 
-    /// A rich city's decision: its slots (what its sensors see, each aged by the time since
-    /// it last sent it), and the objects of the mask Python answers.
+    /// A rich city's decision: its slots ([`rich::CitySlots`]), and the objects of the mask
+    /// Python answers.
     fn decide_rich(&mut self, input: &CityInput, slots: usize) -> Result<CityChoice> {
-        let mut objects: Vec<(Detection, f64)> = input
-            .seen
-            .iter()
-            .map(|o| {
-                let age = self
-                    .sent
-                    .get(&o.id)
-                    .map_or(rich::AGE_CAP, |t| input.now - t);
-                (*o, age)
-            })
-            .collect();
-        let at = (slots, input.load, self.extras.step_seconds);
-        let (obs, ids) = rich::observe(&input.ev, &mut objects, at);
+        let obs = self.slots.observe(input, slots, self.extras.step_seconds);
         let reward = std::mem::take(&mut self.reward);
         let steps = self.steps.take(&self.extras);
         let Some(mask) = self
@@ -321,21 +308,7 @@ impl RemoteCity {
         else {
             return Err(Error::input("python", STOPPED));
         };
-        if mask >> slots != 0 {
-            return Err(Error::input(
-                "city send mask",
-                format!("{mask:#b}: more bits than its {slots} slots"),
-            ));
-        }
-        let chosen: Vec<Detection> = (objects.iter().zip(&ids))
-            .enumerate()
-            .filter(|(k, _)| mask >> k & 1 == 1)
-            .map(|(_, ((o, _), _))| *o)
-            .collect();
-        for o in &chosen {
-            self.sent.insert(o.id, input.now);
-        }
-        Ok(CityChoice::Objects(chosen))
+        self.slots.send(mask as u64, slots, input.now)
     }
 }
 
@@ -384,7 +357,7 @@ impl CityPolicy for RemoteCity {
     /// The city's last rewards; whether its episode terminated is the run's (the session
     /// decides it from the outcome).
     fn end_run(&mut self) {
-        self.sent.clear();
+        self.slots.clear();
         let (steps, frame) = self.steps.take(&self.extras);
         self.link.tell(Event::End {
             agent: CITY.to_string(),
