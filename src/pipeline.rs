@@ -598,6 +598,16 @@ impl Episode {
         Ok((record, moved.ending))
     }
 
+    /// Learns the city's pending transition (the last step's, if the city acted in it) with
+    /// `state` as its successor on `city`, now rather than in the next [`Episode::step`]: a
+    /// city that decides for this vehicle elsewhere (a fleet's broadcast) learns before it
+    /// decides, as a city of its own does.
+    pub fn learn_city<C: CityPolicy + ?Sized>(&mut self, city: &mut C, state: usize) {
+        if let Some((s, a, r)) = self.pending_city.take() {
+            city.learn(s, a, r, Some(state));
+        }
+    }
+
     /// Gives the step's objects log rows (and at the first step the scene) to the policies that
     /// draw ([`Policy::draws`]; none of the core's do).
     fn draw<W, C, V>(&mut self, world: &W, (city, vehicle): (&mut C, &mut V), record: &StepRecord)

@@ -73,6 +73,8 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
             .args(["train", "grid", "--seed", "3", "--out", "g"]),
     );
     let policy = d.join("g/policy.json");
+    let example = project.join("python/examples/rich_policy.py");
+    std::fs::copy(&example, d.join("rich_policy.py")).unwrap();
     let config = project.join("sumo/default/normal.sumocfg");
     let fleet_config = project.join("sumo/default/fleet_normal.sumocfg");
     let out = run(
@@ -85,7 +87,8 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
             .arg(&policy)
             .arg(d.join("py"))
             .arg(d.join("py_fleet"))
-            .arg(d.join("py_render")),
+            .arg(d.join("py_render"))
+            .arg(d.join("py_rich")),
     );
     // The checks print their own lines ("Passed API test"); the report is the last.
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -148,6 +151,8 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
         assert_eq!(read(&py.join(t)), read(&cli.join(t)), "{t}");
     }
 
+    rich_callables_run_as_the_env(d, &venv, &config);
+
     // The grid: `eval grid`'s learned row at the same seed and P_enter.
     run(
         "goalcom eval grid",
@@ -185,6 +190,63 @@ fn pip_install_gives_environments_that_pass_the_api_checks_and_run_the_clis_runs
             mine.as_f64(),
             Some(theirs),
             "grid {column}: {mine} vs eval's {theirs}"
+        );
+    }
+}
+
+/// `goalcom sumo` with `rich_policy`'s vehicle and city as `python:` callables on the rich
+/// observation (5 slots, seed 2; run in `d`, which holds the module) drives as the Python env
+/// with `observation="rich"` and the same functions did into `d/py_rich/vehicle` and `city`:
+/// the same summary row (but for the run's key: `trace`, and `policy` for the city) and the
+/// same trace bytes.
+fn rich_callables_run_as_the_env(d: &Path, venv: &Path, config: &Path) {
+    let cases: [(&str, &[&str]); 2] = [
+        (
+            "vehicle",
+            &[
+                "--policy",
+                "optimal",
+                "--vehicle",
+                "python:rich_policy:vehicle",
+            ],
+        ),
+        ("city", &["--policy", "python:rich_policy:city"]),
+    ];
+    for (agent, flags) in cases {
+        let out = format!("cli_rich_{agent}");
+        run(
+            &format!("goalcom sumo (rich {agent})"),
+            Command::new(env!("CARGO_BIN_EXE_goalcom"))
+                .current_dir(d)
+                .env("GOALCOM_VENV", venv)
+                .args(["sumo", "-c"])
+                .arg(config)
+                .args(flags)
+                .args(["--python-observation", "rich", "--python-slots", "5"])
+                .args(["--seed", "2", "--out", &out]),
+        );
+        let (cli, py) = (d.join(&out), d.join("py_rich").join(agent));
+        let (cli_row, py_row) = (
+            rows(&cli.join("summary.csv")).remove(0),
+            rows(&py.join("summary.csv")).remove(0),
+        );
+        for (k, v) in &py_row {
+            if k != "trace" && !(agent == "city" && k == "policy") {
+                assert_eq!(
+                    &cli_row[k], v,
+                    "{agent} {k}: the CLI's rich callable and the env"
+                );
+            }
+        }
+        assert_eq!(
+            cli_row["policy"],
+            if agent == "city" { "python" } else { "optimal" }
+        );
+        let bytes = |p: &Path| std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        assert_eq!(
+            bytes(&cli.join(&cli_row["trace"])),
+            bytes(&py.join(&py_row["trace"])),
+            "{agent}: the same trace, step for step"
         );
     }
 }

@@ -21,6 +21,9 @@ pub struct SumoSpec {
     pub agents: Agents,
     /// Write the CLI's files into the request's `out`.
     write: bool,
+    /// Broadcast delivery in a fleet: one city decides for every vehicle (a single EV's
+    /// messages are its own whatever the delivery).
+    broadcast: bool,
     /// The host interpreter's site-packages with libsumo.
     site: PathBuf,
     /// Where a run writes when nothing is to be kept.
@@ -92,7 +95,10 @@ impl SumoSpec {
                 Some(dir)
             }
         };
+        let broadcast = crate::cmd::sumo::is_fleet(&request)
+            && cfg.city.delivery == crate::grid::config::Delivery::Broadcast;
         Ok(SumoSpec {
+            broadcast,
             rules: Rules::from(&cfg),
             request,
             agents,
@@ -146,6 +152,7 @@ impl SumoSpec {
         let runtime = self.runtime()?;
         let agents = self.agents;
         let by_order = self.request.ev_type.is_some();
+        let broadcast = self.broadcast;
         let mut names: Vec<(String, String)> = Vec::new(); // SUMO id, agent name
         let mut swap = |id: &str, (vehicle, city): DrivenPair| -> Result<DrivenPair> {
             let vehicle: Box<dyn crate::agent::learning::Policy + Send> = match agents.vehicle {
@@ -160,7 +167,10 @@ impl SumoSpec {
                 }
                 _ => vehicle,
             };
-            let city: Box<dyn crate::pipeline::CityPolicy + Send> = match agents.city {
+            // With broadcast the one city (the empty id's) decides, learns and records for
+            // every vehicle (`sumo::fleet`): the vehicles' own cities stay the core's, unused.
+            let played = agents.city && (!broadcast || id.is_empty());
+            let city: Box<dyn crate::pipeline::CityPolicy + Send> = match played {
                 true => Box::new(RemoteCity::new(link.clone(), agents.extras)),
                 false => city,
             };

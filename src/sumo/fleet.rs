@@ -30,7 +30,10 @@
 //! cameras see; the step's one message carries the union of the persons chosen, is priced
 //! once ([`FleetRun::broadcast_bytes`]) and is received, through its own channel, by every
 //! vehicle in the city's range (its front inside a camera's disc), each in its own frame.
-//! Free-space reports are unicast only.
+//! That one city also learns every vehicle's steps (a vehicle's last step just before it
+//! decides for it) and is given their records, as a unicast city is its own vehicle's (the
+//! core's cities do neither; a Python city's rewards and reward hook need them). Free-space
+//! reports are unicast only.
 //!
 //! The city's channel capacity (`channel.bandwidth_bytes_per_step`, `--bandwidth`) is, in a
 //! fleet run, the city's: every message the city sends in a step shares it. With unicast the
@@ -130,12 +133,28 @@ pub struct FleetRun {
     pub peak_step_bytes: u32,
 }
 
-/// A city that sends what it is given (the vehicle's share of a broadcast).
-struct Given(CityChoice);
+/// A city that sends what it is given (the vehicle's share of a broadcast), and passes what
+/// the vehicle's step teaches (its rewards, its record) to the broadcast's one city, which
+/// chose it.
+struct Given<'c>(CityChoice, &'c mut dyn CityPolicy);
 
-impl CityPolicy for Given {
+impl CityPolicy for Given<'_> {
     fn decide(&mut self, _input: &CityInput) -> Result<CityChoice> {
         Ok(self.0.clone())
+    }
+
+    fn learn(
+        &mut self,
+        state: usize,
+        action: crate::domain::CityAction,
+        r: f64,
+        next: Option<usize>,
+    ) {
+        self.1.learn(state, action, r, next);
+    }
+
+    fn record(&mut self, record: &StepRecord) {
+        self.1.record(record);
     }
 }
 
@@ -205,9 +224,9 @@ struct Member<'p> {
 enum Share<'a> {
     /// Unicast: its own city decides; the bytes the city has left this step (None: no cap).
     Own(Option<u32>),
-    /// Broadcast: the persons of the step's message, and how many of the persons chosen for
-    /// this vehicle the cap cut from it.
-    Broadcast(&'a HashSet<String>, u32),
+    /// Broadcast: the persons of the step's message, how many of the persons chosen for this
+    /// vehicle the cap cut from it, and the one city that chose them.
+    Broadcast(&'a HashSet<String>, u32, &'a mut dyn CityPolicy),
 }
 
 impl<'p> Member<'p> {
@@ -290,8 +309,12 @@ impl<'p> Member<'p> {
     fn step(&mut self, rules: &Rules, sight: &Sight, share: Share) -> Result<(String, f64, u32)> {
         let _p = super::profile::section("rust.step");
         let mut given;
+        let cut = match &share {
+            Share::Broadcast(_, cut, _) => Some(*cut),
+            Share::Own(_) => None,
+        };
         let city: &mut dyn CityPolicy = match share {
-            Share::Broadcast(names, _) => {
+            Share::Broadcast(names, _, shared) => {
                 let mine: Vec<Detection> = if sight.zone == crate::domain::Zone::In {
                     let w = &self.world;
                     w.seen()
@@ -302,7 +325,7 @@ impl<'p> Member<'p> {
                 } else {
                     Vec::new()
                 };
-                given = Given(CityChoice::Objects(mine));
+                given = Given(CityChoice::Objects(mine), shared);
                 &mut given
             }
             Share::Own(left) => {
@@ -317,9 +340,9 @@ impl<'p> Member<'p> {
             self.episode
                 .step(&mut self.world, rules, city, vehicle, sight)?;
         record.lane = self.world.lane;
-        let (capped, bytes) = match share {
-            Share::Broadcast(_, cut) => (cut, 0),
-            Share::Own(_) => {
+        let (capped, bytes) = match cut {
+            Some(cut) => (cut, 0),
+            None => {
                 let sent = self.world.channel.sent();
                 (sent.capped, sent.bytes)
             }
@@ -340,13 +363,14 @@ impl<'p> Member<'p> {
 }
 
 /// The persons of a broadcast step chosen for each vehicle (in `members`' order): what `city`
-/// chose for it on its state (a table city), or what the city chose once over every person its
-/// cameras see that this vehicle's frame holds (a standard city; `ids` numbers persons
-/// fleet-wide, as its generation rules need).
+/// chose for it on its state (a table city, which first learns the vehicle's last step as a
+/// city of its own would), or what the city chose once over every person its cameras see that
+/// this vehicle's frame holds (a standard city; `ids` numbers persons fleet-wide, as its
+/// generation rules need).
 fn broadcast_choice(
     city: &mut dyn CityPolicy,
     standard: bool,
-    members: &[(Member, Sight)],
+    members: &mut [(Member, Sight)],
     rules: &Rules,
     ids: &mut HashMap<String, u64>,
 ) -> Result<Vec<Vec<String>>> {
@@ -357,7 +381,7 @@ fn broadcast_choice(
     if standard {
         let mut everyone: Vec<Detection> = Vec::new();
         let mut names = Vec::new();
-        for (m, _) in members {
+        for (m, _) in members.iter() {
             for o in m.world.seen() {
                 let Some(n) = name(m, o) else { continue };
                 let next = ids.len() as u64;
@@ -393,8 +417,10 @@ fn broadcast_choice(
     let mut message = Vec::new();
     let mut each = Vec::new();
     for (m, sight) in members {
+        let state = rules.city_states.index(sight.zone, sight.nearest);
+        m.episode.learn_city(city, state);
         let input = CityInput {
-            state: rules.city_states.index(sight.zone, sight.nearest),
+            state,
             acts: rules.city_acts(sight.zone, sight.nearest),
             now: sight.now,
             seen: m.world.seen(),
@@ -471,27 +497,28 @@ struct Air {
 
 impl Air {
     /// One step of every vehicle that sees it, served in [`urgency`] order under the city's
-    /// cap (`broadcast`: the step's one message); returns the speeds, in `seeing`'s order.
+    /// cap (`broadcast`: the step's one message and the city that chose it); returns the
+    /// speeds, in `seeing`'s order.
     fn serve(
         &mut self,
         seeing: &mut [(Member, Sight)],
         rules: &Rules,
         cap: Option<u32>,
-        broadcast: Option<&Broadcast>,
+        mut broadcast: Option<(&Broadcast, &mut dyn CityPolicy)>,
     ) -> Result<Vec<(String, f64)>> {
         let mut speeds = vec![(String::new(), 0.0); seeing.len()];
         let mut used = 0u32;
-        if let Some((kept, union, _)) = broadcast {
+        if let Some(((kept, union, _), _)) = broadcast.as_ref() {
             used = rules.message.bytes(kept.len() as u32);
             self.chosen.0 += *union as u64;
             self.chosen.1 += rules.message.bytes(*union as u32) as u64;
         }
         for i in urgency(seeing) {
-            let share = match broadcast {
+            let share = match broadcast.as_mut() {
                 // A vehicle out of range receives no broadcast: nothing was cut from it.
-                Some((kept, _, cut)) => {
+                Some(((kept, _, cut), city)) => {
                     let reached = seeing[i].1.zone == crate::domain::Zone::In;
-                    Share::Broadcast(kept, if reached { cut[i] } else { 0 })
+                    Share::Broadcast(kept, if reached { cut[i] } else { 0 }, &mut **city)
                 }
                 None => Share::Own(cap.map(|c| c.saturating_sub(used))),
             };
@@ -519,11 +546,12 @@ fn seeds_of(setup: &Setup, k: u64) -> (u64, u64) {
 
 /// The outcome of the last moves: SUMO's collisions, teleports, arrivals and endings; the
 /// vehicles whose run ended there go to `done`. A vehicle SUMO has teleported never arrives
-/// (its arrival ends its run as a stop).
+/// (its arrival ends its run as a stop). The last step's record and rewards go to its city
+/// (`shared`: the broadcast's one city).
 fn settle<'p>(
     active: Vec<Member<'p>>,
     (stepped, rules): (&FleetStepped, &Rules),
-    version: &str,
+    (version, mut shared): (&str, Option<&mut (dyn CityPolicy + 'p)>),
     done: &mut Vec<VehicleRun>,
 ) -> Vec<Member<'p>> {
     let _p = super::profile::section("rust.settle");
@@ -550,9 +578,11 @@ fn settle<'p>(
             true => Ending::Arrived,
             false => m.ending,
         };
-        if m.episode
-            .conclude(m.city.as_mut(), m.vehicle.as_mut(), ending)
-        {
+        let city: &mut dyn CityPolicy = match shared.as_deref_mut() {
+            Some(shared) => shared,
+            None => m.city.as_mut(),
+        };
+        if m.episode.conclude(city, m.vehicle.as_mut(), ending) {
             done.push(m.finish(version));
         } else {
             still.push(m);
@@ -634,7 +664,7 @@ impl<'p> Driver<'_, 'p> {
         self.active = settle(
             active,
             (stepped, &self.rules),
-            &self.version,
+            (&self.version, self.shared.as_deref_mut()),
             &mut self.done,
         );
         self.loaded.extend(stepped.loaded.iter().cloned());
@@ -685,7 +715,8 @@ impl<'p> Driver<'_, 'p> {
         );
         let message = self.shared.as_mut().map(|city| {
             let standard = self.fleet.standard;
-            let chosen = broadcast_choice(city.as_mut(), standard, &seeing, rules, &mut self.ids)?;
+            let chosen =
+                broadcast_choice(city.as_mut(), standard, &mut seeing, rules, &mut self.ids)?;
             Ok(broadcast_message(
                 &chosen,
                 &urgency(&seeing),
@@ -693,7 +724,11 @@ impl<'p> Driver<'_, 'p> {
             ))
         });
         let message = message.transpose()?;
-        let speeds = self.air.serve(&mut seeing, rules, cap, message.as_ref())?;
+        let shared = self.shared.as_deref_mut();
+        let broadcast = message
+            .as_ref()
+            .zip(shared.map(|c| c as &mut dyn CityPolicy));
+        let speeds = self.air.serve(&mut seeing, rules, cap, broadcast)?;
         for (m, _) in &seeing {
             if m.world.change_now {
                 self.changes.push(m.id.clone());

@@ -5,11 +5,16 @@ rendered frames against the animation's, rewards against
 the core's summary, the vector env, a SUMO failure under way, and a greedy vehicle from a
 policy file whose runs the test compares with the CLI's.
 
-usage: check_envs.py CONFIG FLEET_CONFIG POLICY_JSON OUT_DIR FLEET_OUT_DIR RENDER_OUT_DIR
+usage: check_envs.py CONFIG FLEET_CONFIG POLICY_JSON OUT_DIR FLEET_OUT_DIR RENDER_OUT_DIR RICH_OUT_DIR
+(run in a folder holding python/examples/rich_policy.py, whose acting functions it plays on the
+rich observation into RICH_OUT_DIR/vehicle and RICH_OUT_DIR/city for the test to compare with
+the CLI's callables; a broadcast fleet's city with a reward hook goes to RICH_OUT_DIR/broadcast).
 Prints one JSON line last: the checks' timings and the greedy vehicle's grid summary row.
 """
 
+import csv
 import json
+import os
 import sys
 import time
 import warnings
@@ -276,6 +281,72 @@ def fleet(fleet_config, policy, out):
     aec.close()
 
 
+def rich_callables(config, out):
+    """rich_policy's vehicle (beside the optimal city) and city (beside the Table 1 vehicle) on
+    the rich observation with 5 slots, seed 2, written to OUT/vehicle and OUT/city: the test
+    runs the same functions as the CLI's python: callables and compares."""
+    sys.path.insert(0, os.getcwd())
+    import rich_policy
+
+    for agent, act in (("vehicle", rich_policy.vehicle), ("city", rich_policy.city)):
+        env = gym.make("goalcom/Sumo-v0", agent=agent, city="optimal", observation="rich", slots=5,
+                       config=config, out=os.path.join(out, agent))
+        obs, _ = env.reset(seed=2)
+        done = False
+        while not done:
+            obs, _, term, trunc, info = env.step(act(obs))
+            done = term or trunc
+        env.close()
+
+
+def summary_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def broadcast_hook(fleet_config, out):
+    """A broadcast fleet's one city played from Python with a reward hook: the hook sees every
+    step of every vehicle once, and its rewards add up to what summary.csv reports."""
+    calls = []
+
+    def hook(agent, info):
+        calls.append((agent, info["steps"]))
+        steps = info["steps"]
+        return -float(sum(s["tx_objects"] for s in steps)) - 100.0 * sum(
+            s["true_violation"] for s in steps)
+
+    kw = {"config": fleet_config, "ev_type": "fleetType", "fleet_size": 3, "delivery": "broadcast"}
+    env = gym.make("goalcom/Sumo-v0", agent="city", reward=hook, out=out, **kw)
+    env.action_space.seed(5)
+    env.reset(seed=2)
+    total, done, asked = 0.0, False, 0
+    while not done:
+        _, r, term, trunc, info = env.step(env.action_space.sample())
+        total, done, asked = total + r, term or trunc, asked + 1
+    env.close()
+    rows = summary_rows(os.path.join(out, "summary.csv"))
+    fleet_row = next(r for r in rows if r["vehicle"] == "fleet")
+    vehicles = [r for r in rows if r["vehicle"] != "fleet"]
+    assert len(vehicles) == 3, rows
+    tx = sum(int(r["tx_objects"]) for r in vehicles)
+    violations = int(fleet_row["true_violations"])
+    assert asked > 1 and tx > 0, (asked, tx)
+    assert total == -tx - 100 * violations, (total, tx, violations)
+    steps = [s for _, st in calls for s in st]
+    assert {a for a, _ in calls} == {"city"}, {a for a, _ in calls}
+    assert len(steps) == int(fleet_row["steps"]) == sum(int(r["steps"]) for r in vehicles), (
+        len(steps), fleet_row["steps"])
+    # each vehicle's steps 0 … N-1 once: step k once per vehicle that drove more than k steps
+    per_vehicle = [int(r["steps"]) for r in vehicles]
+    counts = [0] * max(per_vehicle)
+    for s in steps:
+        counts[s["step"]] += 1
+    assert counts == [sum(n > k for n in per_vehicle) for k in range(len(counts))], counts
+    city_return = sum(s["reward_city"] for s in steps)
+    assert abs(city_return - float(fleet_row["return_city"])) < 1e-6, (
+        city_return, fleet_row["return_city"])
+
+
 def render_frames(worlds, config, out):
     """render_mode="rgb_array": the animation's frame of each step. In SUMO, with the run's
     objects log written (out, objects=True), the last frame is the one goalcom.animation draws
@@ -369,7 +440,7 @@ def human_in_sumo_gui(config):
 
 
 def main():
-    config, fleet_config, policy, out, fleet_out, render_out = sys.argv[1:7]
+    config, fleet_config, policy, out, fleet_out, render_out, rich_out = sys.argv[1:8]
     warnings.simplefilter("ignore")  # PettingZoo's naming advice; the checks themselves assert
     worlds = {"grid": {}, "sumo": {"config": config}}
     api_checks(worlds)
@@ -386,6 +457,8 @@ def main():
     timed("exit with an episode running", lambda: exits_with_an_episode_running(config))
     rows = greedy_runs(worlds, policy, out)
     fleet(fleet_config, policy, fleet_out)
+    timed("rich callables", lambda: rich_callables(config, rich_out))
+    timed("broadcast city hook", lambda: broadcast_hook(fleet_config, os.path.join(rich_out, "broadcast")))
     print(json.dumps({"timings": TIMINGS, "grid_row": rows["grid"]}))
 
 
