@@ -2,13 +2,16 @@
 //! `goalcom sumo`'s flags. The CLI parses it (clap `Args`), `batch` builds it for each run and
 //! sends it to its workers serialised (serde), and the run itself reads it. Its key
 //! ([`RunRequest::key_text`], which names the run's trace) is derived from its serialisation,
-//! so a new flag is added in one place: a field of [`RunRequest`]. A flag that does not change
+//! so a new flag is added in one place: a field of [`RunRequest`], or, for a flag that changes
+//! how the vehicles are driven, of [`Driving`] (flattened here; `cosim::Setup` hands it to
+//! the controller whole). A flag that does not change
 //! the run (how SUMO is driven, where and what else is written) is also named in
 //! [`NOT_IN_KEY`]; a flag at its default is never part of the key, so adding one changes no
 //! existing run's key.
 
 use crate::error::{check_probability, Error, Result};
 use crate::grid::config::Delivery;
+use crate::sumo::cosim::Driving;
 use crate::sumo::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::hash::Hasher;
@@ -211,16 +214,12 @@ pub struct RunRequest {
     /// receiver.tracking; default: the paper's memoryless receiver).
     #[arg(long)]
     pub tracking: bool,
-    /// The EV ignores traffic signals (the paper's world); by default it stops at the stop
-    /// line of a red or yellow light.
-    #[arg(long)]
-    pub signal_blind: bool,
-    /// SUMO's own lane-change model drives the EV's lanes (speed gain, keep right,
-    /// cooperative and strategic changes, as SUMO decides; lane-change mode left at its
-    /// default): the judged path is planned afresh from each lane SUMO moves the EV to. By
-    /// default goalcom changes lanes itself only where its route needs it (docs/sumo.md).
-    #[arg(long)]
-    pub sumo_lane_changes: bool,
+    /// How the controller drives (its fields are flags of their own: `--signal-blind`,
+    /// `--sumo-lane-changes`, ...; in the serialisation and the key they stand at this place
+    /// as if they were fields of the request).
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub driving: Driving,
     /// How the sensors see.
     #[command(flatten)]
     pub perception: PerceptionFlags,

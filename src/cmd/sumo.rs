@@ -451,8 +451,7 @@ fn setup_of(a: &RunRequest, routes: &[PathBuf], scratch: &Path) -> Result<Setup>
         ev: a.ev().to_string(),
         sense_radius: 50.0,
         hazard_half_width: None,
-        signal_blind: a.signal_blind,
-        sumo_lane_changes: a.sumo_lane_changes,
+        driving: a.driving.clone(),
         objects: a.objects,
         screenshot: a.screenshot().map(|(p, t)| {
             let p = std::path::absolute(&p).unwrap_or(p);
@@ -685,7 +684,10 @@ mod tests {
                 ..args("sumo/city/normal.sumocfg")
             },
             RunRequest {
-                signal_blind: true,
+                driving: crate::sumo::cosim::Driving {
+                    signal_blind: true,
+                    ..Default::default()
+                },
                 ..args("sumo/city/normal.sumocfg")
             },
             RunRequest {

@@ -58,6 +58,26 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::{HashMap, HashSet};
 
+/// How the controller drives the vehicles it controls: the flags of `goalcom sumo` (and of
+/// every face that takes a [`crate::request::RunRequest`]) that change how a run is driven.
+/// **A new such flag is a field here and nothing else**: clap makes it a flag, serde puts it
+/// in the request's serialisation (so in batch's workers, the Python environments and the run
+/// key, which leaves a flag at its default out), and [`Setup`] hands it to every
+/// [`SumoWorld`]. Defaults are the paper's controller with goalcom's real-road rules.
+#[derive(clap::Args, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Driving {
+    /// The EV ignores traffic signals (the paper's world); by default it stops at the stop
+    /// line of a red or yellow light.
+    #[arg(long)]
+    pub signal_blind: bool,
+    /// SUMO's own lane-change model drives the EV's lanes (speed gain, keep right,
+    /// cooperative and strategic changes, as SUMO decides; lane-change mode left at its
+    /// default): the judged path is planned afresh from each lane SUMO moves the EV to. By
+    /// default goalcom changes lanes itself only where its route needs it (docs/sumo.md).
+    #[arg(long)]
+    pub sumo_lane_changes: bool,
+}
+
 /// What the controller needs besides the policies.
 #[derive(Clone, Debug)]
 pub struct Setup {
@@ -74,8 +94,8 @@ pub struct Setup {
     /// Seed of the City → EV channel's random stream (see `crate::channel`; the channel's
     /// parameters are the grid config's `[channel]`).
     pub channel_seed: u64,
-    /// The EV ignores traffic signals (the paper's world; default false).
-    pub signal_blind: bool,
+    /// How it drives ([`Driving`]: the request's driving flags).
+    pub driving: Driving,
     /// Keep the objects log of the run (`--objects`, [`crate::objects`]).
     pub objects: bool,
     /// sumo-gui only: SUMO's own screenshot of the view into this file at this SUMO time (s).
@@ -85,10 +105,6 @@ pub struct Setup {
     pub perception: Perception,
     /// Seed of the sensors' random stream (used only by an imperfect detector).
     pub perception_seed: u64,
-    /// SUMO's own lane-change model drives the EV's lanes (`--sumo-lane-changes`); the path
-    /// is planned afresh from each lane SUMO moves it to. By default goalcom changes lanes
-    /// itself where its route needs it, and nowhere else.
-    pub sumo_lane_changes: bool,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter and optionally
@@ -736,7 +752,8 @@ pub(crate) struct SumoWorld {
     step_seconds: f64,
     step_length: f64,
     end: f64,
-    signal_blind: bool,
+    /// How it drives ([`Driving`]).
+    driving: Driving,
     /// The stop line of the first red/yellow signal ahead (m from the front).
     stop_line: Option<f64>,
     /// The gap to the vehicle ahead (m, SUMO's minGap kept).
@@ -750,8 +767,6 @@ pub(crate) struct SumoWorld {
     pub(crate) lane: Option<u32>,
     /// Its move of this step starts its next lane change (the driver commands it).
     pub(crate) change_now: bool,
-    /// SUMO's own lane-change model drives its lanes (no change of its own).
-    sumo_lane_changes: bool,
     /// SUMO's time after the last observed step, and its label.
     time: f64,
     label: f64,
@@ -841,14 +856,17 @@ impl SumoWorld {
     /// Does SUMO's own lane-change model drive it (so that its path may be planned afresh
     /// after an observation, [`Self::replan`])?
     pub(crate) fn replans(&self) -> bool {
-        self.sumo_lane_changes
+        self.driving.sumo_lane_changes
     }
 
     /// With SUMO's own lane changes: has SUMO moved the vehicle (in the observation it was
     /// handed) off its path, to another lane than the path's lane where its front was?
     pub(crate) fn off_path(&self) -> bool {
         let ev = self.seen.as_ref().and_then(|o| o.ev.as_ref());
-        let Some(lane) = ev.map(|e| &e.lane).filter(|_| self.sumo_lane_changes) else {
+        let Some(lane) = ev
+            .map(|e| &e.lane)
+            .filter(|_| self.driving.sumo_lane_changes)
+        else {
             return false;
         };
         let s = self.scene.front.s + self.scene.origin;
@@ -1056,7 +1074,7 @@ impl SumoWorld {
                 });
             }
         }
-        if let (Some(line), false) = (self.stop_line, self.signal_blind) {
+        if let (Some(line), false) = (self.stop_line, self.driving.signal_blind) {
             limit(creep(line - 0.05) / self.step_length, &|| {
                 StandReason::RedLight
             });
@@ -1103,7 +1121,7 @@ impl SumoWorld {
     fn lane_change(&self, v: f64, change_speed: f64) -> (f64, bool) {
         let (next, running) = self.scene.change_at;
         let change = self.scene.changes.get(next);
-        let Some(c) = change.filter(|_| running == 0 && !self.sumo_lane_changes) else {
+        let Some(c) = change.filter(|_| running == 0 && !self.driving.sumo_lane_changes) else {
             return (v, false);
         };
         let ahead = c.start - self.scene.front.s;
@@ -1452,14 +1470,13 @@ pub(crate) fn world_of(
         step_seconds: cfg.road.step_seconds,
         step_length: common.step_length,
         end: common.end,
-        signal_blind: setup.signal_blind,
+        driving: setup.driving.clone(),
         stop_line: None,
         leader_gap: None,
         junction_gap: None,
         change_clear: None,
         lane: None,
         change_now: false,
-        sumo_lane_changes: setup.sumo_lane_changes,
         time: 0.0,
         label: 0.0,
         zone: Zone::Before,

@@ -263,7 +263,7 @@ impl<'p> Member<'p> {
         let setup = common.setup;
         let change_speed = common.cfg.vehicle.slow_speed / common.cfg.road.step_seconds;
         let radius = setup.sense_radius;
-        let route = bridge.fleet_take(id, radius, change_speed, setup.sumo_lane_changes)?;
+        let route = bridge.fleet_take(id, radius, change_speed, setup.driving.sumo_lane_changes)?;
         super::cosim::warn_vtype(&route, id, common.cfg);
         if gui {
             let discs: Vec<_> = common
