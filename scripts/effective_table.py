@@ -4,7 +4,8 @@
 Each run is one `goalcom sumo` (single EV, or a fleet with --fleet) into its own folder under
 OUT/<label>/; a run whose summary.csv already exists is not run again, so a stopped script
 resumes. The table pools each (scenario, step, policy) over its seeds: mean travel time, mean
-bytes per simulated second (each run's tx_bytes over its travel time), sums of true violations
+bytes per simulated second (each run's tx_bytes over its travel time, or its controlled seconds if it did not arrive;
+travel time is the mean over the runs that arrived), sums of true violations
 (all, in camera range, and the in-range ones classed unavoidable: the trace's `unavoidable`
 column is not kept, so those come from the traces, see `classify`), SUMO EV-person collisions
 (all, in range) and runs arrived.
@@ -23,6 +24,12 @@ paper's receiver instead (label the folder accordingly). The scenarios `straight
 `cityfleet` are the fleet configs with 20 connected vehicles (`--ev-type fleetType`): their
 line is the fleet's row (bytes/s: the city's air bytes over the fleet's seconds; travel time:
 the mean over the vehicles; violations and collisions: summed over them).
+
+Runs with `--vehicle-model` (e.g. `--goalcom-args "--vehicle-model extended" --tag ext`)
+have their true violations classed by the judge: the column "in range, not unavoidable" is
+`true_violations_in_range - true_unavoidable_in_range` of their summaries, and "unavoidable
+(reasons)" counts the in-range ones of each reason from the traces' `unavoidable` column
+(`–` for runs without the classification).
 """
 
 import argparse
@@ -116,17 +123,36 @@ def classify_trace(trace):
     clearing: the policy said idle but the EV moved (the keep-clear rule on a crossing or
     junction); other: the policy's own move."""
     st = cl = ot = 0
+    reasons = {}
     with open(trace) as f:
         for r in csv.DictReader(f):
             if r["true_violation"] != "true" or r["in_city_range"] != "true":
                 continue
+            if r.get("unavoidable"):
+                reasons[r["unavoidable"]] = reasons.get(r["unavoidable"], 0) + 1
             if float(r["speed"]) == 0.0:
                 st += 1
             elif r["action"] == "idle":
                 cl += 1
             else:
                 ot += 1
-    return st, cl, ot
+    return st, cl, ot, reasons
+
+
+def unavoidable_cells(rs, cls):
+    """The "in range, not unavoidable" and "unavoidable (reasons)" cells of a group."""
+    if not all("true_unavoidable_in_range" in r for r, _ in rs):
+        return "–", "–"
+    avoidable = sum(
+        int(r["true_violations_in_range"]) - int(r["true_unavoidable_in_range"]) for r, _ in rs
+    )
+    total = sum(int(r["true_unavoidable_in_range"]) for r, _ in rs)
+    reasons = {}
+    for c in cls:
+        for k, n in (c[3] if c else {}).items():
+            reasons[k] = reasons.get(k, 0) + n
+    named = ", ".join(f"{k} {n}" for k, n in sorted(reasons.items()))
+    return str(avoidable), f"{total} ({named})" if named else str(total)
 
 
 def rows_of(out):
@@ -157,19 +183,22 @@ def table(args):
     print(
         "| scenario | step (s) | city | runs | bytes/s (± 95 %) | travel time (s, ± 95 %) "
         "| true violations | in range | in range: standing / clearing / policy's move "
+        "| in range, not unavoidable | unavoidable in range (reasons) "
         "| SUMO EV–person collisions (in range) | arrived |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     order = {p: k for k, p in enumerate(POLICIES)}
     for key in sorted(groups, key=lambda k: (k[0], -float(k[1]), order.get(k[2], 99), k[2])):
         rs = groups[key]
-        tt = [float(r["travel_time"]) for r, _ in rs]
+        # a run that did not arrive: its controlled seconds (steps × step length)
+        dur = [float(r["travel_time"] or int(r["steps"]) * float(key[1])) for r, _ in rs]
+        tt = [float(r["travel_time"]) for r, _ in rs if r["travel_time"]] or [float("nan")]
         # a fleet: the bytes the city put on the air per second of the fleet's run
         bps = [
             float(r["air_bytes"]) / float(r["air_seconds"])
             if r.get("vehicle") == "fleet"
-            else float(r["tx_bytes"]) / float(r["travel_time"])
-            for r, _ in rs
+            else float(r["tx_bytes"]) / d
+            for (r, _), d in zip(rs, dur)
         ]
         tv = sum(int(r["true_violations"]) for r, _ in rs)
         tvr = sum(int(r["true_violations_in_range"]) for r, _ in rs)
@@ -179,6 +208,7 @@ def table(args):
             if all(cls)
             else "–"
         )
+        avoidable, unavoidable = unavoidable_cells(rs, cls)
         sc = sum(int(r["sumo_collisions"]) for r, _ in rs)
         scr = sum(int(r["sumo_collisions_in_range"]) for r, _ in rs)
         arr = sum(r["arrived"] == "true" for r, _ in rs)
@@ -186,6 +216,7 @@ def table(args):
             f"| {key[0]} | {key[1]} | {key[2]} | {len(rs)} "
             f"| {statistics.mean(bps):.1f} ± {ci95(bps):.1f} "
             f"| {statistics.mean(tt):.1f} ± {ci95(tt):.1f} | {tv} | {tvr} | {split} "
+            f"| {avoidable} | {unavoidable} "
             f"| {sc} ({scr}) | {arr}/{len(rs)} |"
         )
 

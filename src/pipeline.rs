@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, VehicleView};
 use crate::message::MessageConfig;
 use crate::metrics::severity::{self, Body};
-use crate::record::{min_option, ObjectRow};
+use crate::record::{min_option, ObjectRow, Unavoidable};
 use crate::rewards::Rewards;
 // The step's record and the run's totals live below the pipeline (`record`), where `metrics`
 // reads them; they are the pipeline's output, so they are named from here too.
@@ -647,6 +647,22 @@ impl Episode {
         sign(&mut t.true_violations);
         if let (Some(e), true) = (t.extended.as_mut(), record.in_city_range) {
             sign(&mut e.true_violations_in_range);
+        }
+        // A classifying judge: a standing EV's violation is a person walking into it.
+        if let Some(u) = record.judgement.true_unavoidable.as_mut() {
+            let was = *u != Unavoidable::No && record.judgement.true_violation;
+            *u = if violation {
+                Unavoidable::StandingHit
+            } else {
+                Unavoidable::No
+            };
+            if let Some(e) = t.extended.as_mut() {
+                let n = (violation as u32, was as u32);
+                e.true_unavoidable = e.true_unavoidable + n.0 - n.1;
+                if record.in_city_range {
+                    e.true_unavoidable_in_range = e.true_unavoidable_in_range + n.0 - n.1;
+                }
+            }
         }
         done.2 = r_vehicle;
         if let Some(c) = city_done.as_mut() {

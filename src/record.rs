@@ -35,6 +35,38 @@ pub struct Judgement {
     /// Frame worlds: the age of information of the hazards when the vehicle acted
     /// ([`crate::receiver`]).
     pub aoi: Option<AoiStep>,
+    /// SUMO with `--vehicle-model`: the judge's class of a true violation (None: not
+    /// classified; [`Unavoidable::No`] also for a step without one).
+    pub true_unavoidable: Option<Unavoidable>,
+}
+
+/// Why a true violation could not have been avoided (SUMO's judge with `--vehicle-model`,
+/// `crate::sumo::cosim`; docs/sumo.md): the trace's `unavoidable` column.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Unavoidable {
+    /// No true violation, or one the EV could have avoided.
+    #[default]
+    No,
+    /// The EV stood and SUMO reports that a person walked into it.
+    StandingHit,
+    /// No sensor (camera or onboard) saw the person in this step: nothing could be known.
+    Unseen,
+    /// The EV was on a keep-clear block (it may not stand there) that it entered while the
+    /// person, at its velocity then, was not on course to come within D_min of it before the
+    /// body had cleared the block: it appeared, started, stopped or turned afterwards.
+    Unforeseen,
+}
+
+impl Unavoidable {
+    /// Its name in the trace (empty for [`Unavoidable::No`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Unavoidable::No => "",
+            Unavoidable::StandingHit => "standing_hit",
+            Unavoidable::Unseen => "unseen",
+            Unavoidable::Unforeseen => "unforeseen",
+        }
+    }
 }
 
 /// One step, as every world records it (the trace's source).
@@ -147,6 +179,12 @@ pub struct Extended {
     /// (s), their number, the unknown samples, the sum of the encounters' peaks (s) and the
     /// encounters.
     pub aoi: AoiStep,
+    /// The steps were classified ([`Judgement::true_unavoidable`]).
+    pub classified: bool,
+    /// True violations classed unavoidable.
+    pub true_unavoidable: u32,
+    /// Those while the EV was in the city's range.
+    pub true_unavoidable_in_range: u32,
 }
 
 impl Totals {
@@ -180,6 +218,12 @@ impl Totals {
             e.min_body_distance = min_option(e.min_body_distance, j.min_body_distance);
             if let Some(a) = j.aoi {
                 e.aoi.add(&a);
+            }
+            if let Some(u) = j.true_unavoidable {
+                let counted = (j.true_violation && u != Unavoidable::No) as u32;
+                e.classified = true;
+                e.true_unavoidable += counted;
+                e.true_unavoidable_in_range += counted * r.in_city_range as u32;
             }
         }
     }

@@ -165,6 +165,13 @@ pub struct RunRequest {
     /// Table 1 rule).
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
+    /// The vehicle's rules: table1 (the paper's Table 1, the default) or extended (Table 1
+    /// with a look-ahead over the persons' velocities before a crossing or junction it may
+    /// not stand on, and persons at the body's rear counted; docs/model.md). Either value
+    /// also has the judge class every true violation (the summary's `true_unavoidable*`
+    /// columns, the trace's `unavoidable`).
+    #[arg(long, value_enum)]
+    pub vehicle_model: Option<crate::sumo::safety::VehicleModel>,
     /// A grid config (TOML, see `goalcom config show grid`) for baseline runs: message
     /// sizes, channel, free-space reports, cpm/periodic parameters.
     #[arg(long)]

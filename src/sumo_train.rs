@@ -144,6 +144,7 @@ impl Episodes for SumoRuns<'_> {
             channel_seed: seeds.channel,
             signal_blind: false,
             sumo_lane_changes: false,
+            vehicle_model: t.request.vehicle_model,
             objects: false,
             screenshot: None,
             perception: t.perception,

@@ -415,6 +415,7 @@ fn setup_of(a: &RunRequest, routes: &[PathBuf], scratch: &Path) -> Result<Setup>
         hazard_half_width: None,
         signal_blind: a.signal_blind,
         sumo_lane_changes: a.sumo_lane_changes,
+        vehicle_model: a.vehicle_model,
         objects: a.objects,
         screenshot: a.screenshot().map(|(p, t)| {
             let p = std::path::absolute(&p).unwrap_or(p);

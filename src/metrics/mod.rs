@@ -217,6 +217,13 @@ pub struct SummaryRow {
     /// `person:<id>`, `red_light`, `leader`, `junction_foe`, `lane_change` or `none`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub longest_stand_reason: Option<String>,
+    /// SUMO with `--vehicle-model`: true violations the judge classed unavoidable (the
+    /// trace's `unavoidable` column names why; docs/sumo.md).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub true_unavoidable: Option<u32>,
+    /// SUMO with `--vehicle-model`: those while the EV was in the cameras' range.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub true_unavoidable_in_range: Option<u32>,
 }
 
 /// What SUMO itself reported about a co-simulation run, for its summary row.
@@ -292,6 +299,10 @@ impl SummaryRow {
             aoi_mean: e.and_then(|e| e.aoi.mean()),
             aoi_peak: e.and_then(|e| e.aoi.peak()),
             aoi_unknown: e.and_then(|e| e.aoi.unknown_share()),
+            true_unavoidable: e.filter(|e| e.classified).map(|e| e.true_unavoidable),
+            true_unavoidable_in_range: e
+                .filter(|e| e.classified)
+                .map(|e| e.true_unavoidable_in_range),
             ..SummaryRow::default()
         }
     }
@@ -352,6 +363,7 @@ pub fn trace_row<'a>(names: &'a [String], r: &StepRecord) -> TraceRow<'a> {
         ttc: j.min_ttc,
         conflicts: j.unavoidable.map(|_| j.conflicts),
         lane: r.lane,
+        unavoidable: j.true_unavoidable.map(|u| u.name()),
     }
 }
 
@@ -421,6 +433,10 @@ pub struct TraceRow<'a> {
     /// shows as a new index on the same road.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lane: Option<u32>,
+    /// SUMO with `--vehicle-model` only: why a true violation was unavoidable
+    /// (`standing_hit`, `unseen`, `unforeseen`; empty: none, or an avoidable one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unavoidable: Option<&'a str>,
 }
 
 /// What a group of runs (one policy at one density or demand) adds up to: one table row.

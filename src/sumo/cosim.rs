@@ -42,7 +42,7 @@
 use super::bridge::{Backend, Bridge, CameraPoi, Collision, EvState, Observation, Person, Route};
 use super::perception::{self, Footprint, Miss, Perception, Sector};
 use super::runtime::Runtime;
-use super::safety::{self, Body, Corridor, Kerb};
+use super::safety::{self, Body, Clearing, Corridor, Kerb, VehicleModel};
 use crate::channel::Channel;
 use crate::domain::{VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
@@ -53,6 +53,7 @@ use crate::grid::config::GridConfig;
 use crate::pipeline::{
     Advance, CityChoice, Ending, Judgement, Rules, Sight, StepRecord, Totals, Transmission, World,
 };
+use crate::record::Unavoidable;
 use crate::record::{EndReason, StandReason, Stands};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -89,6 +90,9 @@ pub struct Setup {
     /// is planned afresh from each lane SUMO moves it to. By default goalcom changes lanes
     /// itself where its route needs it, and nowhere else.
     pub sumo_lane_changes: bool,
+    /// The vehicle's rules (`--vehicle-model`; None: Table 1, the judge classifying nothing).
+    /// Given, either value has the judge class every true violation.
+    pub vehicle_model: Option<VehicleModel>,
 }
 
 /// A city camera: a POI of type "camera" with a numeric `range` parameter and optionally
@@ -247,6 +251,8 @@ struct Scene {
     ids: Ids,
     /// The EV's front now (path coordinates).
     front: RoadPoint,
+    /// The extended vehicle's body images ([`safety::body_image_at`]).
+    extended: bool,
 }
 
 /// A lane change of the path: where the front starts and ends it (path coordinates), its
@@ -330,6 +336,7 @@ impl Scene {
             horizon,
             ids: Ids::default(),
             front: RoadPoint { s: 0.0, d: 0.0 },
+            extended: false,
         })
     }
 
@@ -427,7 +434,11 @@ impl Scene {
 
     /// The hazard's detection at its body image (see [`safety::body_image`]).
     fn detection(&self, h: &Hazard, sensor: Sensor) -> Detection {
-        let img = safety::body_image(self.body, self.front, h.at, h.radius);
+        let img = if self.extended {
+            safety::body_image_at(self.body, self.front, (h.at, h.next()), h.radius)
+        } else {
+            safety::body_image(self.body, self.front, h.at, h.radius)
+        };
         Detection {
             id: h.id,
             class: ObjectClass::Pedestrian,
@@ -763,6 +774,16 @@ pub(crate) struct SumoWorld {
     rng: Pcg64Mcg,
     /// The world shapes of its path (the objects log's scene).
     shapes: Shapes,
+    /// `--vehicle-model` (None: Table 1, nothing classified).
+    model: Option<VehicleModel>,
+    /// With a model: every person near the EV this step (SUMO's id, its true state, what
+    /// SUMO says of its next crossing).
+    persons: Vec<(String, Hazard, Kerb)>,
+    /// With a model: the keep-clear block the body last entered and the persons whose course
+    /// then threatened its passage ([`Clearing`]).
+    entry: Option<(usize, Vec<String>)>,
+    /// The slow and fast speeds (m per grid step) and D_min (m): the look-ahead's.
+    look: (f64, f64, f64),
 }
 
 impl SumoWorld {
@@ -859,6 +880,7 @@ impl SumoWorld {
         let mut scene = Scene::new(route, id, Some(self.scene.body.half_width), horizon)?;
         (scene.width, scene.body) = (self.scene.width, self.scene.body);
         scene.ids = std::mem::take(&mut self.scene.ids);
+        scene.extended = self.scene.extended;
         let origin = scene.path.project((ev.x, ev.y)).s - before;
         scene.front = RoadPoint { s: before, d: 0.0 };
         self.spans = coverage(&scene.path, &self.cameras);
@@ -889,6 +911,14 @@ impl SumoWorld {
             label: self.label,
             horizon: self.step_seconds,
         };
+        self.persons.clear();
+        if self.model.is_some() {
+            for p in near_ev {
+                let (h, _) = self.scene.classify(p);
+                let kerb = Kerb::from_link_state(&p.entering);
+                self.persons.push((p.id.clone(), h, kerb));
+            }
+        }
         for p in near_ev {
             if let Some(h) = self.scene.hazard(p) {
                 self.places.0.push((h.id, (p.x, p.y)));
@@ -1116,6 +1146,9 @@ impl SumoWorld {
         let judged = !(rules.standing_is_safe && moved == 0.0);
         j.min_true = min_true;
         j.true_violation = judged && min_true.is_some_and(|g| g < rules.d_min);
+        if self.model.is_some() {
+            j.true_unavoidable = Some(self.unavoidable(j.true_violation && judged, moved));
+        }
         self.severity(j, moved, rules)
     }
 
@@ -1158,6 +1191,156 @@ impl SumoWorld {
     }
 }
 
+/// The extended vehicle's look-ahead and the judge's classes (`--vehicle-model`).
+impl SumoWorld {
+    /// The keep-clear blocks of the path ([`safety::blocks`]).
+    fn blocks(&self) -> Vec<(f64, f64)> {
+        safety::blocks(&self.scene.keep_clear, self.scene.body.length)
+    }
+
+    /// The block the body (front at `s`) overlaps.
+    fn block_at(&self, blocks: &[(f64, f64)], s: f64) -> Option<usize> {
+        let rear = s - self.scene.body.length;
+        blocks
+            .iter()
+            .position(|&(a, b)| rear < b - TOUCH && s > a + TOUCH)
+    }
+
+    /// The passage over the block a move of `moved` m per grid step (`actual` m in this SUMO
+    /// step) enters from off it, on at `pass` m per grid step: None when it enters none, or
+    /// the body is on one already.
+    fn clearing(&self, moved: f64, actual: f64, pass: f64) -> Option<(usize, Clearing)> {
+        let blocks = self.blocks();
+        let front = self.scene.front;
+        if self.block_at(&blocks, front.s).is_some() {
+            return None;
+        }
+        let k = self.block_at(&blocks, front.s + actual)?;
+        let (a, b) = blocks[k];
+        let crossings = self
+            .scene
+            .crossings
+            .iter()
+            .filter(|&&(c0, c1)| c1 > a && c0 < b)
+            .copied()
+            .collect();
+        let clearing = Clearing {
+            body: self.scene.body,
+            front,
+            moved,
+            slow: pass,
+            end: b,
+            crossings,
+            d_min: self.look.2,
+        };
+        Some((k, clearing))
+    }
+
+    /// The names of this step's persons (of those named by `keep`) that threaten `c`: not
+    /// waiting at a red crossing, and on course to come within D_min of the passage.
+    fn threats(&self, c: &Clearing, keep: &dyn Fn(&str) -> bool) -> Vec<String> {
+        self.persons
+            .iter()
+            .filter(|(name, h, kerb)| {
+                *kerb != Kerb::Red && keep(name) && c.threatens(h.at, h.v, h.radius)
+            })
+            .map(|(name, _, _)| name.clone())
+            .collect()
+    }
+
+    /// The extended state's look-ahead: would a move of `moved` m per grid step enter a
+    /// keep-clear block whose passage a person the vehicle knows of (its onboard sensor's
+    /// and what it holds from the city, hazards and bystanders) threatens? The vehicle knows
+    /// of such a person what a perfect sensor measures of it this step.
+    fn foreseen(&self, moved: f64) -> bool {
+        let actual = moved / self.step_seconds * self.step_length;
+        let Some((_, c)) = self.clearing(moved, actual, moved.max(self.look.0)) else {
+            return false;
+        };
+        let f = &self.frames;
+        let known: HashSet<&str> = f
+            .onboard
+            .objects
+            .iter()
+            .chain(&f.known)
+            .filter(|o| o.class != ObjectClass::FreeSpace)
+            .filter_map(|o| self.person_name(o.id))
+            .collect();
+        !self.threats(&c, &|name| known.contains(name)).is_empty()
+    }
+
+    /// Notes the block the move of `command` m/s enters, with every person near the EV
+    /// whose course then threatens its passage (what the judge's `unforeseen` asks).
+    fn note_entry(&mut self, command: f64) {
+        let (moved, actual) = (command * self.step_seconds, command * self.step_length);
+        if let Some((k, c)) = self.clearing(moved, actual, self.look.0) {
+            self.entry = Some((k, self.threats(&c, &|_| true)));
+        }
+    }
+
+    /// The extended hazard rule, for the city's frame: a person its cameras see whose course
+    /// threatens the passage of the block a slow or fast move would enter this step is a
+    /// hazard (a pedestrian, not a bystander), so every city may send it; the judge's truth
+    /// keeps the paper's rule.
+    fn mark_threats(&mut self) {
+        let mut threats = Vec::new();
+        for moved in [self.look.0, self.look.1] {
+            let actual = moved / self.step_seconds * self.step_length;
+            if let Some((_, c)) = self.clearing(moved, actual, moved) {
+                threats.extend(self.threats(&c, &|_| true));
+            }
+        }
+        if threats.is_empty() {
+            return;
+        }
+        let names = &self.scene.ids.1;
+        for o in &mut self.frames.city.objects {
+            let name = names.get(o.id as usize).map(String::as_str);
+            if o.class == ObjectClass::Bystander
+                && name.is_some_and(|n| threats.iter().any(|t| t == n))
+            {
+                o.class = ObjectClass::Pedestrian;
+            }
+        }
+    }
+
+    /// The judge's class of this step's true violation (`violation`) of a move of `moved`
+    /// m per grid step ([`Unavoidable`]; a standing EV's is SUMO's, set after its step).
+    fn unavoidable(&self, violation: bool, moved: f64) -> Unavoidable {
+        if !violation {
+            return Unavoidable::No;
+        }
+        let (f, scene) = (&self.frames, &self.scene);
+        let seen = |id, objs: &[Detection]| objs.iter().any(|o| o.id == id);
+        let on_block = self.block_at(&self.blocks(), scene.front.s);
+        // Every person within D_min of the move: unavoidable only if each one is.
+        let mut classes = self
+            .truth
+            .iter()
+            .filter(|h| !safety::behind(scene.body, scene.front, h.next(), h.radius))
+            .filter(|h| {
+                safety::swept_gap(scene.body, scene.front, moved, h.next(), h.radius) < self.look.2
+            })
+            .map(|h| {
+                let name = self.person_name(h.id).unwrap_or_default();
+                safety::classify_violation(safety::Violator {
+                    seen: seen(h.id, &f.city.objects) || seen(h.id, &f.onboard.objects),
+                    on_block,
+                    entered: self
+                        .entry
+                        .as_ref()
+                        .map(|(k, threats)| (*k, threats.iter().any(|t| t == name))),
+                })
+            });
+        let first = classes.next().unwrap_or_default();
+        if classes.all(|c| c != Unavoidable::No) {
+            first
+        } else {
+            Unavoidable::No
+        }
+    }
+}
+
 impl World for SumoWorld {
     fn observe(&mut self) -> Result<Option<Sight>> {
         let Observation {
@@ -1189,6 +1372,9 @@ impl World for SumoWorld {
         self.lane = ev.lane.rsplit('_').next().and_then(|i| i.parse().ok());
         self.vehicles = vehicles;
         self.fill(ego, (ev.x, ev.y), &near_ev, &cameras);
+        if self.model == Some(VehicleModel::Extended) {
+            self.mark_threats();
+        }
         self.note_misses(&near_ev, &cameras);
         let city = &self.frames.city;
         Ok(Some(Sight {
@@ -1223,7 +1409,14 @@ impl World for SumoWorld {
     }
 
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
-        self.state = self.frames.vehicle_state(rules);
+        let state = self.frames.vehicle_state(rules);
+        let extended = self.model == Some(VehicleModel::Extended);
+        let moved = rules.speeds[state.table1().index()];
+        self.state = if extended && state != VehicleState::S1 && self.foreseen(moved) {
+            VehicleState::S1
+        } else {
+            state
+        };
         self.state
     }
 
@@ -1250,6 +1443,9 @@ impl World for SumoWorld {
         }
         self.change_now = change_now;
         let judgement = self.judge(command * self.step_seconds, rules);
+        if self.model.is_some() {
+            self.note_entry(command);
+        }
         // (the driver sets the speed in SUMO's step, which reports arrivals and collisions)
         self.speed = command;
         if command == 0.0 {
@@ -1425,7 +1621,7 @@ pub(crate) fn world_of(
     let scene = Scene::new(route, ev, setup.hazard_half_width, cfg.road.step_seconds)?;
     let cameras = common.cameras.to_vec();
     let spans = coverage(&scene.path, &cameras);
-    let world = SumoWorld {
+    let mut world = SumoWorld {
         seen: None,
         speed: 0.0,
         scene,
@@ -1462,7 +1658,16 @@ pub(crate) fn world_of(
         missed: setup.objects.then(Vec::new),
         rng: Pcg64Mcg::seed_from_u64(seeds.1),
         shapes,
+        model: setup.vehicle_model,
+        persons: Vec::new(),
+        entry: None,
+        look: (
+            cfg.vehicle.slow_speed,
+            cfg.vehicle.fast_speed,
+            cfg.road.d_min,
+        ),
     };
+    world.scene.extended = setup.vehicle_model == Some(VehicleModel::Extended);
     Ok(world)
 }
 

@@ -21,6 +21,7 @@
 //! point distances become body distances, and persons beside the body count as ahead.
 
 use crate::geometry::RoadPoint;
+use crate::record::Unavoidable;
 
 /// The EV's body: length and half-width (m), behind its front bumper.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,6 +165,187 @@ pub fn is_hazard(
     kerb: Kerb,
 ) -> bool {
     matches!(kerb, Kerb::MayEnter | Kerb::OnCrossing) || corridor.reaches(now, next, radius)
+}
+
+/// The vehicle's rules (`goalcom sumo --vehicle-model`): the paper's Table 1 (the default), or
+/// Table 1 extended by a look-ahead over the persons' velocities and by hazards at the body
+/// (docs/model.md, "An extended vehicle").
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    serde::Serialize,
+    serde::Deserialize,
+    clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum VehicleModel {
+    /// Table 1 over the nearest known hazard ahead of the front.
+    #[default]
+    Table1,
+    /// Table 1, S1 also when its move would enter a keep-clear block that a known person
+    /// will come within D_min of before the body has cleared it ([`Clearing`]), and persons
+    /// at the body's rear corners count as ahead ([`body_image_at`]).
+    Extended,
+}
+
+/// [`body_image`] for the extended vehicle: a person beside or at the rear of the body that a
+/// forward move can still reach (not [`behind`] now or one grid step on, `next`) is put ahead
+/// of the front at its gap, so Table 1 sees it; only one behind the rear stays behind.
+pub fn body_image_at(
+    body: Body,
+    front: RoadPoint,
+    (p, next): (RoadPoint, RoadPoint),
+    radius: f64,
+) -> RoadPoint {
+    let img = body_image(body, front, p, radius);
+    if img.s > front.s || (behind(body, front, p, radius) && behind(body, front, next, radius)) {
+        return img;
+    }
+    let gap = (img.s - front.s).hypot(img.d - front.d);
+    RoadPoint {
+        s: front.s + gap.max(1e-6),
+        d: front.d,
+    }
+}
+
+/// Merges keep-clear ranges (sorted by start or not) into blocks the body cannot stand
+/// between: ranges whose gap is shorter than the body's length are one block.
+pub fn blocks(ranges: &[(f64, f64)], length: f64) -> Vec<(f64, f64)> {
+    let mut sorted = ranges.to_vec();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for (a, b) in sorted {
+        match out.last_mut() {
+            Some(last) if a - last.1 < length => last.1 = last.1.max(b),
+            _ => out.push((a, b)),
+        }
+    }
+    out
+}
+
+/// The EV's passage over a keep-clear block it is about to enter (it may not stand on one):
+/// its front moves from `front` by `moved` within the coming grid step, then on at `slow`
+/// metres per grid step until its rear has passed the block's end. A person *threatens* the
+/// passage if, at constant velocity, at some time of it the person's predicted disc one grid
+/// step on comes within `d_min` of the rectangle the body sweeps in that step, while the
+/// person is on course into the body's band or at one of the block's crossings (where SUMO's
+/// pedestrians wait for a vehicle on their crossing).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Clearing {
+    /// The body.
+    pub body: Body,
+    /// The front now.
+    pub front: RoadPoint,
+    /// The move of the coming grid step (m).
+    pub moved: f64,
+    /// The clearing speed (m per grid step, > 0).
+    pub slow: f64,
+    /// The block's end (`s`, m).
+    pub end: f64,
+    /// The block's crossings (ranges of `s`).
+    pub crossings: Vec<(f64, f64)>,
+    /// D_min (m).
+    pub d_min: f64,
+}
+
+/// How far beyond a crossing's range of `s` a person counts as at it (m): SUMO's walking
+/// areas at the kerb.
+const AT_CROSSING: f64 = 1.5;
+
+/// A person slower than this (m per grid step) stands.
+const STANDING: f64 = 0.1;
+
+/// Time resolution of [`Clearing::threatens`] (grid steps).
+const DT: f64 = 0.1;
+
+impl Clearing {
+    /// The grid steps until the rear has passed the block's end, plus the judge's one-step
+    /// prediction.
+    pub fn horizon(&self) -> f64 {
+        let left = self.end + self.body.length - (self.front.s + self.moved);
+        2.0 + left.max(0.0) / self.slow
+    }
+
+    /// The front at time `t` (grid steps from now).
+    fn front_at(&self, t: f64) -> f64 {
+        self.front.s + self.moved * t.min(1.0) + self.slow * (t - 1.0).max(0.0)
+    }
+
+    /// Is a person at `q` with velocity `v` at one of the block's crossings (within
+    /// [`AT_CROSSING`] of its range of `s`) and not walking away from it: standing (it may step
+    /// out) or heading for the crossing's point on the EV's path?
+    fn bound_for_crossing(&self, q: RoadPoint, v: (f64, f64)) -> bool {
+        self.crossings.iter().any(|&(a, b)| {
+            let (mid, d) = ((a + b) / 2.0 - q.s, self.front.d - q.d);
+            let standing = v.0.hypot(v.1) < STANDING;
+            q.s >= a - AT_CROSSING
+                && q.s <= b + AT_CROSSING
+                && (standing || mid * v.0 + d * v.1 > 0.0)
+        })
+    }
+
+    /// Does a person at `p` with velocity `v` (m per grid step) and `radius` threaten it?
+    pub fn threatens(&self, p: RoadPoint, v: (f64, f64), radius: f64) -> bool {
+        let at = |t: f64| RoadPoint {
+            s: p.s + v.0 * t,
+            d: p.d + v.1 * t,
+        };
+        let steps = (self.horizon() / DT).ceil() as usize;
+        (0..=steps).any(|k| {
+            let t = k as f64 * DT;
+            let f = self.front_at(t);
+            let (q, q1) = (at(t), at(t + 1.0));
+            let f_pt = RoadPoint {
+                s: f,
+                d: self.front.d,
+            };
+            let step = if t < 1.0 { self.moved } else { self.slow };
+            let near = swept_gap(self.body, f_pt, step, q1, radius) < self.d_min
+                && !behind(self.body, f_pt, q1, radius);
+            let band = Corridor {
+                rear: f - self.body.length,
+                d: self.front.d,
+                half_width: self.body.half_width,
+                end: self.end + self.body.length,
+            };
+            near && (self.bound_for_crossing(q, v) || band.reaches(q, q1, radius))
+        })
+    }
+}
+
+/// What the judge knows of the person of a moving EV's true violation
+/// ([`classify_violation`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Violator {
+    /// A sensor (a camera or the onboard sensor) saw it in the step.
+    pub seen: bool,
+    /// The keep-clear block the body is on at the step's start (it may not stand there).
+    pub on_block: Option<usize>,
+    /// The block the body last entered, and whether this person's course threatened its
+    /// passage then ([`Clearing::threatens`]).
+    pub entered: Option<(usize, bool)>,
+}
+
+/// The judge's class of a moving EV's true violation: [`Unavoidable::Unseen`] when no sensor
+/// saw the person; [`Unavoidable::Unforeseen`] when the EV is on a block it entered while the
+/// person's course did not threaten the passage; otherwise avoidable ([`Unavoidable::No`]):
+/// off a block the EV could have stood (standing is safe), and on one it could have waited
+/// before entering. (A standing EV's violation is SUMO's collision,
+/// [`Unavoidable::StandingHit`].)
+pub fn classify_violation(v: Violator) -> Unavoidable {
+    match v {
+        Violator { seen: false, .. } => Unavoidable::Unseen,
+        Violator {
+            on_block: Some(b),
+            entered: Some((k, false)),
+            ..
+        } if b == k => Unavoidable::Unforeseen,
+        _ => Unavoidable::No,
+    }
 }
 
 #[cfg(test)]
