@@ -379,7 +379,62 @@ pub struct ObjectRow {
 
 #[cfg(test)]
 mod tests {
-    use super::{StandReason, Stands};
+    use super::{Judgement, StandReason, Stands, StepRecord, Totals, Unavoidable};
+    use crate::domain::{CityAction, VehicleAction, VehicleState};
+
+    /// A frame world's step, in range or not, with a true violation or not, classed `class`.
+    fn step(in_range: bool, violation: bool, class: Option<Unavoidable>) -> StepRecord {
+        StepRecord {
+            step: 0,
+            time: 0.0,
+            position: 0.0,
+            speed: 1.0,
+            state: VehicleState::S1,
+            action: VehicleAction::Idle,
+            city_state: 0,
+            city_action: CityAction::None,
+            in_city_range: in_range,
+            tx_objects: 0,
+            full_objects: 0,
+            tx_bytes: 0,
+            full_bytes: 0,
+            free_space: None,
+            rx_objects: None,
+            lost_objects: None,
+            pedestrians_in_range: None,
+            judgement: Judgement {
+                true_violation: violation,
+                unavoidable: Some(false),
+                true_unavoidable: class,
+                ..Judgement::default()
+            },
+            reward_vehicle: 0.0,
+            reward_city: 0.0,
+            lane: None,
+        }
+    }
+
+    #[test]
+    fn the_totals_count_the_true_violations_classed_unavoidable() {
+        use Unavoidable::*;
+        let t = Totals::of(&[
+            step(true, true, Some(Unforeseen)),
+            step(true, true, Some(No)),
+            step(false, true, Some(Unseen)),
+            step(true, false, Some(No)),
+            // A class on a step without a violation counts nothing.
+            step(true, false, Some(StandingHit)),
+            step(true, true, Some(StandingHit)),
+        ]);
+        let e = t.extended.unwrap();
+        assert!(e.classified);
+        assert_eq!((e.true_unavoidable, e.true_unavoidable_in_range), (3, 2));
+        assert_eq!(e.true_violations_in_range, 3);
+        // Without a classifying judge: not classified, nothing counted.
+        let e = Totals::of(&[step(true, true, None)]).extended.unwrap();
+        assert!(!e.classified);
+        assert_eq!(e.true_unavoidable, 0);
+    }
 
     #[test]
     fn the_longest_stand_keeps_the_reason_it_began_with() {

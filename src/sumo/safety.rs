@@ -310,7 +310,8 @@ impl Clearing {
                 rear: f - self.body.length,
                 d: self.front.d,
                 half_width: self.body.half_width,
-                end: self.end + self.body.length,
+                // (to the path's end, as the judge's: `near` bounds it)
+                end: f64::INFINITY,
             };
             near && (self.bound_for_crossing(q, v) || band.reaches(q, q1, radius))
         })
@@ -443,5 +444,96 @@ mod tests {
         assert!(c.reaches(rp(97.0, 1.0), rp(97.0, 1.0), 0.25));
         // Crossing the centre line between the two positions.
         assert!(c.reaches(rp(110.0, 3.0), rp(110.0, -3.0), 0.25));
+    }
+    #[test]
+    fn the_extended_body_image_puts_a_person_at_the_rear_corner_ahead_at_its_gap() {
+        let front = rp(100.0, 0.0);
+        // Issue 24's seed 2, t = 193 s: 0.1 m behind the rear bumper, beside it.
+        let corner = rp(95.4, 1.2);
+        let paper = body_image(BODY, front, corner, 0.25);
+        assert!(paper.s < front.s, "Table 1 does not see it: {paper:?}");
+        let img = body_image_at(BODY, front, (corner, rp(95.4, 0.6)), 0.25);
+        assert!(img.s > front.s, "{img:?}");
+        let gap = swept_gap(BODY, front, 0.0, corner, 0.25);
+        assert!(((img.s - front.s) - gap).abs() < 1e-6, "{img:?} vs {gap}");
+        // Beside or ahead: as the paper's image.
+        let ahead = rp(104.0, 1.0);
+        assert_eq!(
+            body_image_at(BODY, front, (ahead, ahead), 0.25),
+            body_image(BODY, front, ahead, 0.25)
+        );
+        // Behind the rear, now and one step on: it stays behind.
+        let back = rp(90.0, 0.0);
+        assert!(body_image_at(BODY, front, (back, rp(90.5, 0.0)), 0.25).s < front.s);
+        // Behind now but within reach one step on: ahead.
+        assert!(body_image_at(BODY, front, (back, rp(95.4, 0.0)), 0.25).s > front.s);
+    }
+
+    #[test]
+    fn keep_clear_ranges_closer_than_the_body_are_one_block() {
+        let b = blocks(
+            &[(120.0, 124.0), (88.0, 92.0), (92.0, 94.0), (98.0, 99.0)],
+            4.5,
+        );
+        assert_eq!(b, vec![(88.0, 99.0), (120.0, 124.0)]);
+        assert!(blocks(&[], 4.5).is_empty());
+    }
+
+    /// The zebra at 90 m ([88, 92]), the EV's front at 87 m about to move fast onto it.
+    fn zebra(moved: f64) -> Clearing {
+        Clearing {
+            body: BODY,
+            front: rp(87.0, 0.0),
+            moved,
+            slow: 1.0,
+            end: 92.0,
+            crossings: vec![(88.0, 92.0)],
+            d_min: 3.0,
+        }
+    }
+
+    #[test]
+    fn a_person_walking_up_to_the_crossing_threatens_the_passage() {
+        let c = zebra(5.0);
+        // Rear past 92 at the slow speed: 4.5 m after the move, plus the move and the
+        // judge's one-step prediction.
+        assert!((c.horizon() - 6.5).abs() < 1e-12);
+        // Issue 24's t = 109 s: zebra090_ns.12, 2 m east of the crossing on the sidewalk,
+        // walking west to it at 0.66 m/s.
+        assert!(c.threatens(rp(94.0, 1.9), (-0.66, 0.0), 0.25));
+        // Standing at the kerb: it may step out.
+        assert!(c.threatens(rp(91.0, 1.9), (0.0, 0.0), 0.25));
+        // Walking away from the crossing, having crossed: no threat.
+        assert!(!c.threatens(rp(93.0, -1.9), (0.8, 0.0), 0.25));
+        // Far up the sidewalk: it cannot arrive before the body has cleared.
+        assert!(!c.threatens(rp(110.0, 1.9), (-0.66, 0.0), 0.25));
+        // A jaywalker 20 m on, walking into the corridor: it reaches the body's band, but
+        // beyond D_min of where the body is while clearing.
+        assert!(!c.threatens(rp(110.0, 3.0), (0.0, -1.0), 0.25));
+        // One walking into the corridor right ahead of the body: a threat.
+        assert!(c.threatens(rp(97.0, 3.0), (0.0, -1.0), 0.25));
+    }
+
+    #[test]
+    fn violations_are_unavoidable_only_when_unseen_or_unforeseen_on_the_block_entered() {
+        let v = |seen, on_block, entered| {
+            classify_violation(Violator {
+                seen,
+                on_block,
+                entered,
+            })
+        };
+        assert_eq!(v(false, None, None), Unavoidable::Unseen);
+        assert_eq!(v(false, Some(1), Some((1, true))), Unavoidable::Unseen);
+        // Off a block the EV could have stood.
+        assert_eq!(v(true, None, Some((1, false))), Unavoidable::No);
+        // On the block it entered: unforeseen unless the person threatened the passage then.
+        assert_eq!(v(true, Some(1), Some((1, false))), Unavoidable::Unforeseen);
+        assert_eq!(v(true, Some(1), Some((1, true))), Unavoidable::No);
+        // On a block whose entry was not noted (another one's was): avoidable.
+        assert_eq!(v(true, Some(2), Some((1, false))), Unavoidable::No);
+        assert_eq!(v(true, Some(2), None), Unavoidable::No);
+        assert_eq!(Unavoidable::Unforeseen.name(), "unforeseen");
+        assert_eq!(Unavoidable::No.name(), "");
     }
 }
