@@ -646,6 +646,8 @@ mod tests {
             "broadcast",
             "--vehicle",
             "v.json",
+            "--vehicle-model",
+            "extended",
             "--grid-config",
             "g.toml",
             "--loss",
