@@ -1248,6 +1248,48 @@ impl SumoWorld {
             .collect()
     }
 
+    /// The extended state from Table 1's `state`: the move Table 1 gives is tested on the
+    /// bodies themselves (a state whose move would come within D_min of a known hazard's
+    /// predicted disc, the judge's swept-body gap, gives way to the next slower state), then
+    /// against the passage of a keep-clear block it would enter ([`Self::foreseen`]).
+    fn extended_state(&self, state: VehicleState) -> VehicleState {
+        let (slow, fast, d_min) = self.look;
+        let breach = |m: f64| self.known_gap(m).is_some_and(|g| g < d_min);
+        let state = match state {
+            VehicleState::S3 if breach(fast) && breach(slow) => VehicleState::S1,
+            VehicleState::S3 if breach(fast) => VehicleState::S2,
+            VehicleState::S0 | VehicleState::S2 if breach(slow) => VehicleState::S1,
+            s => s,
+        };
+        let moved = [0.0, slow, fast][state.table1().index()];
+        if state != VehicleState::S1 && self.foreseen(moved) {
+            VehicleState::S1
+        } else {
+            state
+        }
+    }
+
+    /// The smallest swept-body gap of a move of `moved` m per grid step to a hazard the
+    /// vehicle knows of (its onboard sensor's and what it holds from the city), at what a
+    /// perfect sensor measures of it this step.
+    fn known_gap(&self, moved: f64) -> Option<f64> {
+        let f = &self.frames;
+        let known: HashSet<u64> = f
+            .onboard
+            .objects
+            .iter()
+            .chain(&f.known)
+            .filter(|o| o.class == ObjectClass::Pedestrian)
+            .map(|o| o.id)
+            .collect();
+        let (body, front) = (self.scene.body, self.scene.front);
+        self.truth
+            .iter()
+            .filter(|h| known.contains(&h.id) && !safety::behind(body, front, h.next(), h.radius))
+            .map(|h| safety::swept_gap(body, front, moved, h.next(), h.radius))
+            .reduce(f64::min)
+    }
+
     /// The extended state's look-ahead: would a move of `moved` m per grid step enter a
     /// keep-clear block whose passage a person the vehicle knows of (its onboard sensor's
     /// and what it holds from the city, hazards and bystanders) threatens? The vehicle knows
@@ -1410,10 +1452,8 @@ impl World for SumoWorld {
 
     fn vehicle_state(&mut self, rules: &Rules) -> VehicleState {
         let state = self.frames.vehicle_state(rules);
-        let extended = self.model == Some(VehicleModel::Extended);
-        let moved = rules.speeds[state.table1().index()];
-        self.state = if extended && state != VehicleState::S1 && self.foreseen(moved) {
-            VehicleState::S1
+        self.state = if self.model == Some(VehicleModel::Extended) {
+            self.extended_state(state)
         } else {
             state
         };
