@@ -35,6 +35,11 @@
 //!    discs as the true distance; SUMO's own collision reports (persons and vehicles) are
 //!    counted beside it.
 //!
+//! With `--vehicle-model extended` ([`VehicleModel`]) the vehicle's state is Table 1's
+//! extended by a look-ahead before a keep-clear block ([`Clearing`]) and by persons at the
+//! body's rear; with either value of the flag the judge classes each true violation
+//! ([`Unavoidable`], [`safety::classify_violation`]).
+//!
 //! The EV is "in the city's range" while its front is inside a camera's disc (the union of
 //! the discs: disjoint cameras leave gaps). Trace times are SUMO's own time labels (the state
 //! after the step from t to t + Δt is labelled t), so they line up with `--fcd-output`.
@@ -53,8 +58,7 @@ use crate::grid::config::GridConfig;
 use crate::pipeline::{
     Advance, CityChoice, Ending, Judgement, Rules, Sight, StepRecord, Totals, Transmission, World,
 };
-use crate::record::Unavoidable;
-use crate::record::{EndReason, StandReason, Stands};
+use crate::record::{EndReason, StandReason, Stands, Unavoidable};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::{HashMap, HashSet};
