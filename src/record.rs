@@ -35,6 +35,38 @@ pub struct Judgement {
     /// Frame worlds: the age of information of the hazards when the vehicle acted
     /// ([`crate::receiver`]).
     pub aoi: Option<AoiStep>,
+    /// SUMO with `--vehicle-model`: the judge's class of a true violation (None: not
+    /// classified; [`Unavoidable::No`] also for a step without one).
+    pub true_unavoidable: Option<Unavoidable>,
+}
+
+/// Why a true violation could not have been avoided (SUMO's judge with `--vehicle-model`,
+/// `crate::sumo::cosim`; docs/sumo.md): the trace's `unavoidable` column.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Unavoidable {
+    /// No true violation, or one the EV could have avoided.
+    #[default]
+    No,
+    /// The EV stood and SUMO reports that a person walked into it.
+    StandingHit,
+    /// No sensor (camera or onboard) saw the person in this step: nothing could be known.
+    Unseen,
+    /// The EV was on a keep-clear block (it may not stand there) that it entered while the
+    /// person, at its velocity then, was not on course to come within D_min of it before the
+    /// body had cleared the block: it appeared, started, stopped or turned afterwards.
+    Unforeseen,
+}
+
+impl Unavoidable {
+    /// Its name in the trace (empty for [`Unavoidable::No`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Unavoidable::No => "",
+            Unavoidable::StandingHit => "standing_hit",
+            Unavoidable::Unseen => "unseen",
+            Unavoidable::Unforeseen => "unforeseen",
+        }
+    }
 }
 
 /// One step, as every world records it (the trace's source).
@@ -147,6 +179,12 @@ pub struct Extended {
     /// (s), their number, the unknown samples, the sum of the encounters' peaks (s) and the
     /// encounters.
     pub aoi: AoiStep,
+    /// The steps were classified ([`Judgement::true_unavoidable`]).
+    pub classified: bool,
+    /// True violations classed unavoidable.
+    pub true_unavoidable: u32,
+    /// Those while the EV was in the city's range.
+    pub true_unavoidable_in_range: u32,
 }
 
 impl Totals {
@@ -180,6 +218,12 @@ impl Totals {
             e.min_body_distance = min_option(e.min_body_distance, j.min_body_distance);
             if let Some(a) = j.aoi {
                 e.aoi.add(&a);
+            }
+            if let Some(u) = j.true_unavoidable {
+                let counted = (j.true_violation && u != Unavoidable::No) as u32;
+                e.classified = true;
+                e.true_unavoidable += counted;
+                e.true_unavoidable_in_range += counted * r.in_city_range as u32;
             }
         }
     }
@@ -335,7 +379,62 @@ pub struct ObjectRow {
 
 #[cfg(test)]
 mod tests {
-    use super::{StandReason, Stands};
+    use super::{Judgement, StandReason, Stands, StepRecord, Totals, Unavoidable};
+    use crate::domain::{CityAction, VehicleAction, VehicleState};
+
+    /// A frame world's step, in range or not, with a true violation or not, classed `class`.
+    fn step(in_range: bool, violation: bool, class: Option<Unavoidable>) -> StepRecord {
+        StepRecord {
+            step: 0,
+            time: 0.0,
+            position: 0.0,
+            speed: 1.0,
+            state: VehicleState::S1,
+            action: VehicleAction::Idle,
+            city_state: 0,
+            city_action: CityAction::None,
+            in_city_range: in_range,
+            tx_objects: 0,
+            full_objects: 0,
+            tx_bytes: 0,
+            full_bytes: 0,
+            free_space: None,
+            rx_objects: None,
+            lost_objects: None,
+            pedestrians_in_range: None,
+            judgement: Judgement {
+                true_violation: violation,
+                unavoidable: Some(false),
+                true_unavoidable: class,
+                ..Judgement::default()
+            },
+            reward_vehicle: 0.0,
+            reward_city: 0.0,
+            lane: None,
+        }
+    }
+
+    #[test]
+    fn the_totals_count_the_true_violations_classed_unavoidable() {
+        use Unavoidable::*;
+        let t = Totals::of(&[
+            step(true, true, Some(Unforeseen)),
+            step(true, true, Some(No)),
+            step(false, true, Some(Unseen)),
+            step(true, false, Some(No)),
+            // A class on a step without a violation counts nothing.
+            step(true, false, Some(StandingHit)),
+            step(true, true, Some(StandingHit)),
+        ]);
+        let e = t.extended.unwrap();
+        assert!(e.classified);
+        assert_eq!((e.true_unavoidable, e.true_unavoidable_in_range), (3, 2));
+        assert_eq!(e.true_violations_in_range, 3);
+        // Without a classifying judge: not classified, nothing counted.
+        let e = Totals::of(&[step(true, true, None)]).extended.unwrap();
+        assert!(!e.classified);
+        assert_eq!(e.true_unavoidable, 0);
+    }
 
     #[test]
     fn the_longest_stand_keeps_the_reason_it_began_with() {

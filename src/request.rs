@@ -665,6 +665,8 @@ mod tests {
             "rich",
             "--python-slots",
             "5",
+            "--vehicle-model",
+            "extended",
             "--grid-config",
             "g.toml",
             "--loss",
