@@ -12,6 +12,8 @@
 //! cargo test --release --test every_shipped_scenario -- --ignored --nocapture
 //! GOALCOM_MEASURE_SEEDS=3 GOALCOM_MEASURE_FLEET_SEEDS=1 \
 //!     cargo test --release --test every_shipped_scenario -- --ignored --nocapture
+//! GOALCOM_MEASURE_ONLY=city/fleet \
+//!     cargo test --release --test every_shipped_scenario -- --ignored --nocapture
 //! ```
 //!
 //! It prints one markdown table row per scenario and policy.
@@ -209,8 +211,10 @@ fn every_shipped_scenario_every_seed_every_policy() {
     ok(d.path(), &["train", "grid", "--seed", "1", "--out", "g"]);
     let grid = d.path().join("g/policy.json");
     let mut jobs = Vec::new();
+    // GOALCOM_MEASURE_ONLY=TEXT: only the scenarios whose name contains TEXT.
+    let only = std::env::var("GOALCOM_MEASURE_ONLY").unwrap_or_default();
     for (scenarios, fleet) in [(&SINGLE[..], false), (&FLEETS[..], true)] {
-        for s in scenarios {
+        for s in scenarios.iter().filter(|s| s.contains(only.as_str())) {
             for p in POLICIES {
                 let var = if fleet {
                     "GOALCOM_MEASURE_FLEET_SEEDS"

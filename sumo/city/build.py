@@ -95,7 +95,9 @@ def demand(density):
 
 
 FLEET_SIZE = 20  # connected vehicles of a fleet run: the EV and FLEET_SIZE - 1 of fleetType
-FLEET_PERIOD = 8  # s between the fleet's departures (after the EV's); a fleet run ends at 1800 s
+FLEET_PERIOD = 8  # s between the fleet's departures (after the EV's); a fleet run ends at 3600 s
+# (at 1800 s the last 5 vehicles of a `silent` fleet were still on their way in every seed,
+# docs/fleets.md)
 
 
 def fleet():
@@ -168,7 +170,7 @@ def main():
         write(f"{d}.sumocfg", config(d))
         write(f"fleet_{d}.sumocfg",
               config(d).replace(f"demand_{d}.rou.xml", f"demand_{d}.rou.xml,fleet.rou.xml")
-              .replace('<end value="1200"/>', '<end value="1800"/>'))
+              .replace('<end value="1200"/>', '<end value="3600"/>'))
     write("fleet.rou.xml", fleet())
 
 
