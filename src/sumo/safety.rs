@@ -50,8 +50,13 @@ fn rect_gap(s0: f64, s1: f64, d: f64, w: f64, p: RoadPoint) -> (f64, f64) {
 /// The gap (m, ≥ 0) between the region the body sweeps while its front moves from `front.s`
 /// to `front.s + moved` (at lateral offset `front.d`) and a disc of `radius` around `p`.
 pub fn swept_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius: f64) -> f64 {
-    let s0 = front.s - body.length;
     let s1 = front.s + moved.max(0.0);
+    band_gap(front.s - body.length, s1, front, body, p, radius)
+}
+
+/// The gap (m, ≥ 0) between the band `s ∈ [s0, s1]` of the body's width at `front.d` and a
+/// disc of `radius` around `p`.
+fn band_gap(s0: f64, s1: f64, front: RoadPoint, body: Body, p: RoadPoint, radius: f64) -> f64 {
     let (gs, gd) = rect_gap(s0, s1, front.d, body.half_width, p);
     (gs.hypot(gd) - radius).max(0.0)
 }
@@ -61,14 +66,7 @@ pub fn swept_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius:
 /// beside the body, whom a forward move does not bring nearer, is judged by where the front
 /// goes, not by the side it already touches.
 pub fn advance_gap(body: Body, front: RoadPoint, moved: f64, p: RoadPoint, radius: f64) -> f64 {
-    let (gs, gd) = rect_gap(
-        front.s,
-        front.s + moved.max(0.0),
-        front.d,
-        body.half_width,
-        p,
-    );
-    (gs.hypot(gd) - radius).max(0.0)
+    band_gap(front.s, front.s + moved.max(0.0), front, body, p, radius)
 }
 
 /// Is `p` (with `radius`) behind the body's rear, where a forward move cannot reach it?
