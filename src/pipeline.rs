@@ -12,7 +12,7 @@
 
 use crate::agent::city::CityStates;
 use crate::agent::learning::Policy;
-use crate::agent::standard::{CpmCity, EffectiveCity, PeriodicCity};
+use crate::agent::standard::{CpmCity, EffectiveCity, PeriodicCity, ReceiverModel, VehicleModel};
 use crate::domain::{CityAction, VehicleAction, VehicleState, Zone};
 use crate::error::{Error, Result};
 use crate::frame::{self, Detection, EgoState, ObjectClass, SemanticFrame, VehicleView};
@@ -293,6 +293,11 @@ pub trait World {
     fn load(&self) -> u32 {
         0
     }
+    /// The objects of this step's message (after [`World::transmit`]; default: none, a
+    /// world without detections): what the city's model of the receiver is fed.
+    fn sent(&self) -> &[Detection] {
+        &[]
+    }
     /// The objects log's scene as JSON (`objects_<stem>.json`; None: a world without frames).
     fn scene_json(&self) -> Option<String> {
         None
@@ -421,20 +426,44 @@ struct CityStep {
     sent: Transmission,
 }
 
-/// Step order item 2: the city learns its previous transition, decides and sends.
+/// The city's model of the vehicle's receiver, for the extended (`stale`) city state: made
+/// at a run's first step from `rules` (looking one step ahead), None with the paper's state.
+fn receiver_model<'a>(
+    model: &'a mut Option<ReceiverModel>,
+    rules: &Rules,
+) -> Option<&'a mut ReceiverModel> {
+    if !rules.city_states.has_staleness() {
+        return None;
+    }
+    let vehicle = VehicleModel {
+        near: rules.near,
+        far: rules.far,
+        receiver: rules.receiver.clone(),
+        velocity_step_s: rules.step_seconds,
+    };
+    Some(model.get_or_insert_with(|| ReceiverModel::new(&vehicle, rules.step_seconds)))
+}
+
+/// Step order item 2: the city learns its previous transition, decides and sends (and, with
+/// the stale state, its model of the receiver gets what was sent).
 #[inline(always)]
 fn city_step<W, C>(
     world: &mut W,
     rules: &Rules,
     city: &mut C,
     sight: &Sight,
-    pending: &mut CityPending,
+    (pending, model): (&mut CityPending, &mut Option<ReceiverModel>),
 ) -> Result<CityStep>
 where
     W: World,
     C: CityPolicy + ?Sized,
 {
-    let state = rules.city_states.index(sight.zone, sight.nearest);
+    let mut state = rules.city_states.index(sight.zone, sight.nearest);
+    let mut model = receiver_model(model, rules);
+    if let Some(m) = model.as_deref() {
+        let stale = m.stale((sight.now, &world.seen_ev()), world.seen());
+        state = rules.city_states.with_stale(state, stale);
+    }
     if let Some((s, a, r)) = pending.take() {
         city.learn(s, a, r, Some(state));
     }
@@ -448,6 +477,9 @@ where
         load: world.load(),
     })?;
     let sent = world.transmit(&choice, rules)?;
+    if let Some(m) = model.as_deref_mut() {
+        m.receive((sight.now, &world.seen_ev()), world.sent());
+    }
     Ok(CityStep {
         state,
         acts,
@@ -524,6 +556,8 @@ pub struct Episode {
     last_record: Option<StepRecord>,
     /// The step's objects log rows, for policies that draw.
     rows: Vec<ObjectRow>,
+    /// The city's model of the vehicle's receiver (the stale city state only).
+    model: Option<ReceiverModel>,
 }
 
 impl Episode {
@@ -549,7 +583,13 @@ impl Episode {
             acts,
             action: city_action,
             sent,
-        } = city_step(world, rules, city, sight, &mut self.pending_city)?;
+        } = city_step(
+            world,
+            rules,
+            city,
+            sight,
+            (&mut self.pending_city, &mut self.model),
+        )?;
         // 3. the vehicle acts on what it knows
         let state = world.vehicle_state(rules);
         if vehicle.sees() {

@@ -4,6 +4,11 @@
 //! distance from the EV to the nearest pedestrian the city sees ahead of it ("none" or up to
 //! each configured threshold, or beyond the last). Actions: send nothing, send the nearest
 //! pedestrian ahead, or send every pedestrian seen ahead.
+//!
+//! The extended state (`[city] state = "stale"`, not the paper's) doubles it: each paper state
+//! is `fresh` or `stale`, stale when the vehicle's picture (the city's exact model of its
+//! receiver, [`crate::agent::standard::ReceiverModel`]) would, with nothing sent, give a Table 1
+//! state other than the truth's, now or one step later. Its names end in `:fresh` or `:stale`.
 
 use crate::domain::{CityAction, Zone};
 
@@ -11,12 +16,35 @@ use crate::domain::{CityAction, Zone};
 #[derive(Clone, Debug)]
 pub struct CityStates {
     buckets: Vec<f64>,
+    /// The extended state: × fresh/stale.
+    stale: bool,
 }
 
 impl CityStates {
-    /// States over the given increasing thresholds.
+    /// The paper's states over the given increasing thresholds.
     pub fn new(buckets: Vec<f64>) -> Self {
-        CityStates { buckets }
+        CityStates {
+            buckets,
+            stale: false,
+        }
+    }
+
+    /// The extended states (× fresh/stale) over the given thresholds.
+    pub fn with_staleness(buckets: Vec<f64>) -> Self {
+        CityStates {
+            buckets,
+            stale: true,
+        }
+    }
+
+    /// Whether the states include the staleness of the vehicle's picture.
+    pub fn has_staleness(&self) -> bool {
+        self.stale
+    }
+
+    /// The paper's states per staleness (all of them without it).
+    fn paper_len(&self) -> usize {
+        Zone::COUNT * self.per_zone()
     }
 
     /// Buckets per zone: "none", one per threshold, and "beyond the last".
@@ -26,7 +54,7 @@ impl CityStates {
 
     /// Number of states.
     pub fn len(&self) -> usize {
-        Zone::COUNT * self.per_zone()
+        self.paper_len() * (1 + self.stale as usize)
     }
 
     /// Always false: there is at least one state.
@@ -44,9 +72,19 @@ impl CityStates {
         zone.index() * self.per_zone() + bucket
     }
 
+    /// The extended state of paper state `paper` (an [`CityStates::index`]) when the
+    /// vehicle's picture is `stale`; the paper state itself without staleness.
+    #[inline]
+    pub fn with_stale(&self, paper: usize, stale: bool) -> usize {
+        paper + (self.stale && stale) as usize * self.paper_len()
+    }
+
     /// The zone of a state index.
     pub fn zone_of(&self, state: usize) -> Option<Zone> {
-        Zone::from_index(state / self.per_zone())
+        if state >= self.len() {
+            return None;
+        }
+        Zone::from_index(state % self.paper_len() / self.per_zone())
     }
 
     /// Human-readable state names, e.g. `in:d<=5`, `in:d>5`, `before:none`.
@@ -62,6 +100,11 @@ impl CityStates {
                 Some(last) => names.push(format!("{zone}:d>{}", fmt(*last))),
                 None => names.push(format!("{zone}:d>0")),
             }
+        }
+        if self.stale {
+            let fresh = names.iter().map(|n| format!("{n}:fresh"));
+            let stale = names.iter().map(|n| format!("{n}:stale"));
+            names = fresh.chain(stale).collect();
         }
         names
     }
@@ -95,5 +138,27 @@ mod tests {
         assert_eq!(names[s.index(Zone::In, Some(3.0))], "in:d<=5");
         assert_eq!(names[s.index(Zone::Before, Some(6.0))], "before:d>5");
         assert_eq!(names[s.index(Zone::After, Some(600.0))], "after:d>5");
+        assert!(!s.has_staleness());
+        assert_eq!(
+            s.with_stale(4, true),
+            4,
+            "the paper's states have no staleness"
+        );
+    }
+
+    #[test]
+    fn the_stale_states_double_the_papers() {
+        let s = CityStates::with_staleness(vec![2.0, 4.0, 8.0]);
+        assert_eq!(s.len(), 30);
+        let names = s.names();
+        let i = s.index(Zone::In, Some(3.0));
+        assert_eq!(names[s.with_stale(i, false)], "in:d<=4:fresh");
+        assert_eq!(names[s.with_stale(i, true)], "in:d<=4:stale");
+        assert_eq!(s.zone_of(s.with_stale(i, true)), Some(Zone::In));
+        assert_eq!(s.zone_of(30), None);
+        let rule = s.in_range_rule(CityAction::Nearest);
+        assert_eq!(rule[s.with_stale(i, true)], CityAction::Nearest.index());
+        let before = s.index(Zone::Before, None);
+        assert_eq!(rule[s.with_stale(before, true)], CityAction::None.index());
     }
 }

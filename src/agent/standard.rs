@@ -342,41 +342,42 @@ pub struct VehicleModel {
     pub velocity_step_s: f64,
 }
 
-/// The effective city (module docs).
+/// The vehicle's receiver as the city models it (exactly: it is deterministic given what was
+/// delivered), fed what the city sent, and the question both goal-oriented cities ask of it:
+/// does the vehicle's Table 1 state under what it holds agree with its state under the truth,
+/// now and (tracking receiver) `ahead_s` later with every person and track moved at its
+/// current velocity? [`EffectiveCity`] decides on it; the learned city's `stale` state
+/// ([`crate::agent::city::CityStates`]) is its answer for an empty message.
 #[derive(Clone, Debug)]
-pub struct EffectiveCity {
-    cfg: EffectiveConfig,
+pub struct ReceiverModel {
     vehicle: VehicleModel,
-    /// The vehicle's receiver as the city models it.
+    /// How far ahead (s) the picture must still be right.
+    ahead_s: f64,
     model: Receiver,
-    /// Index of the check period of the last check.
-    last_check: Option<i64>,
 }
 
-impl EffectiveCity {
-    /// An effective city for a vehicle described by `vehicle`.
-    pub fn new(cfg: &EffectiveConfig, vehicle: &VehicleModel) -> Self {
-        EffectiveCity {
-            cfg: cfg.clone(),
+impl ReceiverModel {
+    /// A model of the receiver of `vehicle`, looking `ahead_s` seconds ahead.
+    pub fn new(vehicle: &VehicleModel, ahead_s: f64) -> Self {
+        ReceiverModel {
             model: Receiver::new(&vehicle.receiver, vehicle.velocity_step_s),
             vehicle: vehicle.clone(),
-            last_check: None,
+            ahead_s,
         }
     }
 
     /// Forgets the vehicle's picture (a new run).
     pub fn reset(&mut self) {
         self.model.reset();
-        self.last_check = None;
     }
 
     fn state(&self, ev: &EgoState, known: &[Detection]) -> VehicleState {
         frame::vehicle_state(ev, &[known], self.vehicle.near, self.vehicle.far)
     }
 
-    /// Does the vehicle's picture after `model` received `msg` at `now` give its state under
-    /// `hazards` now, and (tracking) one check period later?
-    fn agrees(
+    /// Does the vehicle's picture after it received `msg` at `now` give its state under
+    /// `hazards` now, and (tracking) `ahead_s` later?
+    pub fn agrees(
         &self,
         (now, ev): (f64, &EgoState),
         msg: &[Detection],
@@ -396,13 +397,70 @@ impl EffectiveCity {
         if !self.vehicle.receiver.tracking {
             return true; // nothing is kept: the next check decides afresh
         }
-        let later = self.cfg.check_period_s;
+        let later = self.ahead_s;
         m.update((now + later, ev), (&[], &[]), &mut known, &mut ages);
         let moved: Vec<Detection> = hazards
             .iter()
             .map(|&h| crate::channel::aged(h, later, self.vehicle.velocity_step_s))
             .collect();
         self.state(ev, &known) == self.state(ev, &moved)
+    }
+
+    /// Is the vehicle's picture stale at `now`: would it, with nothing sent, disagree with the
+    /// truth (the pedestrians of `seen`, the city's frame for the vehicle at `ev`)?
+    pub fn stale(&self, (now, ev): (f64, &EgoState), seen: &[Detection]) -> bool {
+        !self.agrees((now, ev), &[], &hazards_of(seen))
+    }
+
+    /// What the vehicle holds at `now` if nothing is sent.
+    fn held(&self, (now, ev): (f64, &EgoState)) -> Vec<Detection> {
+        let mut m = self.model.clone();
+        let (mut held, mut ages) = (Vec::new(), Vec::new());
+        m.update((now, ev), (&[], &[]), &mut held, &mut ages);
+        held
+    }
+
+    /// The vehicle received `msg` at `now` (at once, as the model assumes).
+    pub fn receive(&mut self, (now, ev): (f64, &EgoState), msg: &[Detection]) {
+        let (mut known, mut ages) = (Vec::new(), Vec::new());
+        let zeros = vec![0.0; msg.len()];
+        self.model
+            .update((now, ev), (msg, &zeros), &mut known, &mut ages);
+    }
+}
+
+/// The pedestrians (hazards) of a city frame.
+fn hazards_of(seen: &[Detection]) -> Vec<Detection> {
+    seen.iter()
+        .filter(|o| o.class == ObjectClass::Pedestrian)
+        .copied()
+        .collect()
+}
+
+/// The effective city (module docs).
+#[derive(Clone, Debug)]
+pub struct EffectiveCity {
+    cfg: EffectiveConfig,
+    /// The vehicle's receiver as the city models it.
+    model: ReceiverModel,
+    /// Index of the check period of the last check.
+    last_check: Option<i64>,
+}
+
+impl EffectiveCity {
+    /// An effective city for a vehicle described by `vehicle`.
+    pub fn new(cfg: &EffectiveConfig, vehicle: &VehicleModel) -> Self {
+        EffectiveCity {
+            cfg: cfg.clone(),
+            model: ReceiverModel::new(vehicle, cfg.check_period_s),
+            last_check: None,
+        }
+    }
+
+    /// Forgets the vehicle's picture (a new run).
+    pub fn reset(&mut self) {
+        self.model.reset();
+        self.last_check = None;
     }
 
     /// The objects of `seen` (the city's frame for the vehicle at `ev`) to send at `now`
@@ -413,15 +471,9 @@ impl EffectiveCity {
             return Vec::new();
         }
         self.last_check = Some(period);
-        let hazards: Vec<Detection> = seen
-            .iter()
-            .filter(|o| o.class == ObjectClass::Pedestrian)
-            .copied()
-            .collect();
+        let hazards = hazards_of(seen);
         // What the vehicle holds as hazards if nothing is sent.
-        let mut m = self.model.clone();
-        let (mut held, mut ages) = (Vec::new(), Vec::new());
-        m.update((now, ev), (&[], &[]), &mut held, &mut ages);
+        let held = self.model.held((now, ev));
         let tracked = |o: &Detection| {
             held.iter()
                 .any(|h| h.id == o.id && h.class == ObjectClass::Pedestrian)
@@ -439,20 +491,18 @@ impl EffectiveCity {
         });
         // Greedy: while the picture is wrong, the first candidate that makes it right with
         // what is already chosen, else the first candidate.
+        let m = &self.model;
         let mut msg: Vec<Detection> = Vec::new();
-        while !candidates.is_empty() && !self.agrees((now, ev), &msg, &hazards) {
+        while !candidates.is_empty() && !m.agrees((now, ev), &msg, &hazards) {
             let fixes = candidates.iter().position(|o| {
                 msg.push(**o);
-                let ok = self.agrees((now, ev), &msg, &hazards);
+                let ok = m.agrees((now, ev), &msg, &hazards);
                 msg.pop();
                 ok
             });
             msg.push(*candidates.remove(fixes.unwrap_or(0)));
         }
-        let (mut known, mut ages) = (Vec::new(), Vec::new());
-        let zeros = vec![0.0; msg.len()];
-        self.model
-            .update((now, ev), (&msg, &zeros), &mut known, &mut ages);
+        self.model.receive((now, ev), &msg);
         msg
     }
 }
@@ -682,6 +732,49 @@ mod tests {
             m.decide(0.5, &ev, &[]).is_empty(),
             "nothing seen: S0 either way"
         );
+    }
+
+    #[test]
+    fn a_picture_is_stale_until_what_changes_the_state_is_received() {
+        let ev = EgoState::default();
+        let vehicle = |tracking| VehicleModel {
+            near: 4.0,
+            far: 8.0,
+            receiver: ReceiverConfig {
+                tracking,
+                ..ReceiverConfig::default()
+            },
+            velocity_step_s: 1.0,
+        };
+        let mut m = ReceiverModel::new(&vehicle(true), 0.1);
+        let p = obj(1, ObjectClass::Pedestrian, 20.0, 0.0);
+        // Nobody seen, nothing held: S0 either way, fresh.
+        assert!(!m.stale((0.0, &ev), &[]));
+        // A hazard the vehicle has not received: stale (S0 against S3), until it is sent.
+        assert!(m.stale((0.0, &ev), &[p]));
+        m.receive((0.0, &ev), &[p]);
+        assert!(!m.stale((0.1, &ev), &[p]));
+        // It steps up to 3 m (S1) while the vehicle tracks it at 20 m (S3): stale again.
+        let near = obj(1, ObjectClass::Pedestrian, 3.0, 0.0);
+        assert!(m.stale((0.2, &ev), &[near]));
+        // It leaves the corridor (a bystander): the track still says S3 against S0.
+        let gone = obj(1, ObjectClass::Bystander, 20.0, 0.0);
+        assert!(m.stale((0.2, &ev), &[gone]));
+        m.receive((0.2, &ev), &[gone]);
+        assert!(!m.stale((0.3, &ev), &[gone]));
+        // A standing person at 8.5 m (S3) whose track is drawn 1.5 m/s × age nearer: fresh
+        // when received, stale once the track would read S2 within the look-ahead.
+        let edge = obj(2, ObjectClass::Pedestrian, 8.5, 0.0);
+        m.receive((1.0, &ev), &[edge]);
+        assert!(!m.stale((1.1, &ev), &[edge]));
+        assert!(m.stale((1.3, &ev), &[edge]));
+        // A new run forgets the picture.
+        m.reset();
+        assert!(m.stale((0.0, &ev), &[p]));
+        // Memoryless: nothing is held, so any hazard is stale at every step.
+        let mut mem = ReceiverModel::new(&vehicle(false), 0.1);
+        mem.receive((0.0, &ev), &[p]);
+        assert!(mem.stale((0.1, &ev), &[p]));
     }
 
     fn cpm_with(r: RedundancyConfig) -> CpmCity {

@@ -187,6 +187,12 @@ pub fn run_report_with(
             "models one vehicle's receiver per city: use --delivery unicast",
         ));
     }
+    if cfg.city.state == crate::grid::config::CityStateKind::Stale && is_fleet(a) {
+        return Err(Error::input(
+            "city.state = \"stale\"",
+            "models one vehicle's receiver: a single vehicle only (no fleet)",
+        ));
+    }
     let rules = Rules::from(&cfg);
     let standard = Some((&cfg.standard, cfg.road.step_seconds));
     // A Python callable's city drives beside the vehicle a standard city would have.

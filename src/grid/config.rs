@@ -189,6 +189,29 @@ pub struct GridCityConfig {
     /// range). Written out only when broadcast.
     #[serde(skip_serializing_if = "Delivery::is_unicast")]
     pub delivery: Delivery,
+    /// The city's state (`[city] state`): "paper" (default: zone × distance bucket) or
+    /// "stale" (× whether the vehicle's picture is stale, [`crate::agent::city`]; single
+    /// vehicles only). Written out only when stale.
+    #[serde(skip_serializing_if = "CityStateKind::is_paper")]
+    pub state: CityStateKind,
+}
+
+/// The city's state space (`city.state`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CityStateKind {
+    /// The paper's: zone × distance bucket.
+    #[default]
+    Paper,
+    /// The paper's × whether the vehicle's picture of the hazards is stale.
+    Stale,
+}
+
+impl CityStateKind {
+    /// The default.
+    pub fn is_paper(&self) -> bool {
+        *self == CityStateKind::Paper
+    }
 }
 
 /// How the city's messages reach a fleet (`city.delivery`, `--delivery`).
@@ -226,6 +249,7 @@ impl Default for GridCityConfig {
             rewards: CityRewards::default(),
             free_space_reports: false,
             delivery: Delivery::Unicast,
+            state: CityStateKind::Paper,
         }
     }
 }

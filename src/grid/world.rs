@@ -1,7 +1,7 @@
 //! The semantic grid as a [`World`]: pedestrians, cameras and the channel, seen through
 //! frames (see [`super::env`] for the step order).
 
-use super::config::{GridConfig, GridRoadConfig};
+use super::config::{CityStateKind, GridConfig, GridRoadConfig};
 use super::env::GridEnv;
 use crate::agent::city::CityStates;
 use crate::agent::standard::StandardCityConfig;
@@ -38,7 +38,10 @@ impl From<&GridConfig> for Rules {
             free_space: cfg.city.free_space_reports,
             message: cfg.message.clone(),
             step_seconds: cfg.road.step_seconds,
-            city_states: CityStates::new(cfg.city.buckets.clone()),
+            city_states: match cfg.city.state {
+                CityStateKind::Paper => CityStates::new(cfg.city.buckets.clone()),
+                CityStateKind::Stale => CityStates::with_staleness(cfg.city.buckets.clone()),
+            },
             body: Body {
                 length: cfg.road.ev_length,
                 width: cfg.road.ev_width,
@@ -116,6 +119,10 @@ impl World for GridWorld {
 
     fn load(&self) -> u32 {
         self.channel.backlog()
+    }
+
+    fn sent(&self) -> &[Detection] {
+        &self.frames.message
     }
 
     fn scene_json(&self) -> Option<String> {

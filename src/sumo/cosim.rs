@@ -1248,6 +1248,10 @@ impl World for SumoWorld {
         self.channel.backlog()
     }
 
+    fn sent(&self) -> &[Detection] {
+        &self.frames.message
+    }
+
     fn scene_json(&self) -> Option<String> {
         serde_json::to_string(&scene_of(self)).ok()
     }
