@@ -459,7 +459,7 @@ where
     C: CityPolicy + ?Sized,
 {
     let mut state = rules.city_states.index(sight.zone, sight.nearest);
-    let mut model = receiver_model(model, rules);
+    let model = receiver_model(model, rules);
     if let Some(m) = model.as_deref() {
         let stale = m.stale((sight.now, &world.seen_ev()), world.seen());
         state = rules.city_states.with_stale(state, stale);
@@ -477,7 +477,7 @@ where
         load: world.load(),
     })?;
     let sent = world.transmit(&choice, rules)?;
-    if let Some(m) = model.as_deref_mut() {
+    if let Some(m) = model {
         m.receive((sight.now, &world.seen_ev()), world.sent());
     }
     Ok(CityStep {

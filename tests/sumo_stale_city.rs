@@ -33,8 +33,8 @@ fn a_city_with_the_stale_state_trains_loads_and_runs_in_sumo() {
     assert_eq!(file["config"]["city"]["state"], "stale");
     let states = file["city"]["states"].as_array().unwrap();
     assert_eq!(states.len(), 30, "{states:?}");
-    assert_eq!(states[6], "in:none:fresh");
-    assert_eq!(states[21], "in:none:stale");
+    assert_eq!(states[5], "in:none:fresh");
+    assert_eq!(states[20], "in:none:stale");
     let policy = d.path().join("t/policy.json");
     let p = policy.to_str().unwrap();
     let run = ["sumo", "-c", c, "--policy", p, "--seed", "1", "--out", "r"];
