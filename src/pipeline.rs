@@ -427,21 +427,20 @@ struct CityStep {
 }
 
 /// The city's model of the vehicle's receiver, for the extended (`stale`) city state: made
-/// at a run's first step from `rules` (looking one step ahead), None with the paper's state.
+/// at a run's first step from `rules` (looking as far ahead as the states say), None with the
+/// paper's state.
 fn receiver_model<'a>(
     model: &'a mut Option<ReceiverModel>,
     rules: &Rules,
 ) -> Option<&'a mut ReceiverModel> {
-    if !rules.city_states.has_staleness() {
-        return None;
-    }
+    let ahead_s = rules.city_states.staleness()?;
     let vehicle = VehicleModel {
         near: rules.near,
         far: rules.far,
         receiver: rules.receiver.clone(),
         velocity_step_s: rules.step_seconds,
     };
-    Some(model.get_or_insert_with(|| ReceiverModel::new(&vehicle, rules.step_seconds)))
+    Some(model.get_or_insert_with(|| ReceiverModel::new(&vehicle, ahead_s)))
 }
 
 /// Step order item 2: the city learns its previous transition, decides and sends (and, with

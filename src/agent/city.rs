@@ -8,7 +8,7 @@
 //! The extended state (`[city] state = "stale"`, not the paper's) doubles it: each paper state
 //! is `fresh` or `stale`, stale when the vehicle's picture (the city's exact model of its
 //! receiver, [`crate::agent::standard::ReceiverModel`]) would, with nothing sent, give a Table 1
-//! state other than the truth's, now or one step later. Its names end in `:fresh` or `:stale`.
+//! state other than the truth's, now or one check period later. Its names end in `:fresh` or `:stale`.
 
 use crate::domain::{CityAction, Zone};
 
@@ -16,8 +16,8 @@ use crate::domain::{CityAction, Zone};
 #[derive(Clone, Debug)]
 pub struct CityStates {
     buckets: Vec<f64>,
-    /// The extended state: × fresh/stale.
-    stale: bool,
+    /// The extended state (× fresh/stale): how far ahead (s) the picture must still be right.
+    stale: Option<f64>,
 }
 
 impl CityStates {
@@ -25,20 +25,21 @@ impl CityStates {
     pub fn new(buckets: Vec<f64>) -> Self {
         CityStates {
             buckets,
-            stale: false,
+            stale: None,
         }
     }
 
-    /// The extended states (× fresh/stale) over the given thresholds.
-    pub fn with_staleness(buckets: Vec<f64>) -> Self {
+    /// The extended states (× fresh/stale) over the given thresholds, a picture being stale
+    /// when it is wrong now or `ahead_s` seconds later.
+    pub fn with_staleness(buckets: Vec<f64>, ahead_s: f64) -> Self {
         CityStates {
             buckets,
-            stale: true,
+            stale: Some(ahead_s),
         }
     }
 
-    /// Whether the states include the staleness of the vehicle's picture.
-    pub fn has_staleness(&self) -> bool {
+    /// The look-ahead (s) of the staleness in the states (None: the paper's states).
+    pub fn staleness(&self) -> Option<f64> {
         self.stale
     }
 
@@ -54,7 +55,7 @@ impl CityStates {
 
     /// Number of states.
     pub fn len(&self) -> usize {
-        self.paper_len() * (1 + self.stale as usize)
+        self.paper_len() * (1 + self.stale.is_some() as usize)
     }
 
     /// Always false: there is at least one state.
@@ -76,7 +77,7 @@ impl CityStates {
     /// vehicle's picture is `stale`; the paper state itself without staleness.
     #[inline]
     pub fn with_stale(&self, paper: usize, stale: bool) -> usize {
-        paper + (self.stale && stale) as usize * self.paper_len()
+        paper + (self.stale.is_some() && stale) as usize * self.paper_len()
     }
 
     /// The zone of a state index.
@@ -101,7 +102,7 @@ impl CityStates {
                 None => names.push(format!("{zone}:d>0")),
             }
         }
-        if self.stale {
+        if self.stale.is_some() {
             let fresh = names.iter().map(|n| format!("{n}:fresh"));
             let stale = names.iter().map(|n| format!("{n}:stale"));
             names = fresh.chain(stale).collect();
@@ -138,7 +139,7 @@ mod tests {
         assert_eq!(names[s.index(Zone::In, Some(3.0))], "in:d<=5");
         assert_eq!(names[s.index(Zone::Before, Some(6.0))], "before:d>5");
         assert_eq!(names[s.index(Zone::After, Some(600.0))], "after:d>5");
-        assert!(!s.has_staleness());
+        assert_eq!(s.staleness(), None);
         assert_eq!(
             s.with_stale(4, true),
             4,
@@ -148,7 +149,7 @@ mod tests {
 
     #[test]
     fn the_stale_states_double_the_papers() {
-        let s = CityStates::with_staleness(vec![2.0, 4.0, 8.0]);
+        let s = CityStates::with_staleness(vec![2.0, 4.0, 8.0], 0.1);
         assert_eq!(s.len(), 30);
         let names = s.names();
         let i = s.index(Zone::In, Some(3.0));

@@ -455,4 +455,24 @@ mod tests {
         let c = GridConfig::from_toml("[city.rewards]\nper_object = -1.0\n", "x").unwrap();
         assert_eq!(c.city.rewards.collision, -50.0);
     }
+
+    #[test]
+    fn the_city_state_is_the_papers_unless_stale_is_asked_for() {
+        let d = GridConfig::default();
+        assert_eq!(d.city.state, CityStateKind::Paper);
+        assert!(
+            !d.to_toml().contains("state"),
+            "the paper's is not written out"
+        );
+        assert_eq!(crate::pipeline::Rules::from(&d).city_states.len(), 15);
+        let c = GridConfig::from_toml("[city]\nstate = \"stale\"\n", "x").unwrap();
+        assert_eq!(c.city.state, CityStateKind::Stale);
+        assert_eq!(crate::pipeline::Rules::from(&c).city_states.len(), 30);
+        assert_eq!(
+            crate::pipeline::Rules::from(&c).city_states.staleness(),
+            Some(0.1)
+        );
+        assert_eq!(GridConfig::from_toml(&c.to_toml(), "t").unwrap(), c);
+        assert!(GridConfig::from_toml("[city]\nstate = \"stal\"\n", "x").is_err());
+    }
 }

@@ -40,7 +40,10 @@ impl From<&GridConfig> for Rules {
             step_seconds: cfg.road.step_seconds,
             city_states: match cfg.city.state {
                 CityStateKind::Paper => CityStates::new(cfg.city.buckets.clone()),
-                CityStateKind::Stale => CityStates::with_staleness(cfg.city.buckets.clone()),
+                CityStateKind::Stale => CityStates::with_staleness(
+                    cfg.city.buckets.clone(),
+                    cfg.standard.effective.check_period_s,
+                ),
             },
             body: Body {
                 length: cfg.road.ev_length,
