@@ -189,6 +189,29 @@ pub struct GridCityConfig {
     /// range). Written out only when broadcast.
     #[serde(skip_serializing_if = "Delivery::is_unicast")]
     pub delivery: Delivery,
+    /// The city's state (`[city] state`): "paper" (default: zone × distance bucket) or
+    /// "stale" (× whether the vehicle's picture is stale, [`crate::agent::city`]; single
+    /// vehicles only). Written out only when stale.
+    #[serde(skip_serializing_if = "CityStateKind::is_paper")]
+    pub state: CityStateKind,
+}
+
+/// The city's state space (`city.state`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CityStateKind {
+    /// The paper's: zone × distance bucket.
+    #[default]
+    Paper,
+    /// The paper's × whether the vehicle's picture of the hazards is stale.
+    Stale,
+}
+
+impl CityStateKind {
+    /// The default.
+    pub fn is_paper(&self) -> bool {
+        *self == CityStateKind::Paper
+    }
 }
 
 /// How the city's messages reach a fleet (`city.delivery`, `--delivery`).
@@ -226,6 +249,7 @@ impl Default for GridCityConfig {
             rewards: CityRewards::default(),
             free_space_reports: false,
             delivery: Delivery::Unicast,
+            state: CityStateKind::Paper,
         }
     }
 }
@@ -430,5 +454,25 @@ mod tests {
         assert_eq!(c.vehicle.rewards.collision, -200.0);
         let c = GridConfig::from_toml("[city.rewards]\nper_object = -1.0\n", "x").unwrap();
         assert_eq!(c.city.rewards.collision, -50.0);
+    }
+
+    #[test]
+    fn the_city_state_is_the_papers_unless_stale_is_asked_for() {
+        let d = GridConfig::default();
+        assert_eq!(d.city.state, CityStateKind::Paper);
+        assert!(
+            !d.to_toml().contains("state"),
+            "the paper's is not written out"
+        );
+        assert_eq!(crate::pipeline::Rules::from(&d).city_states.len(), 15);
+        let c = GridConfig::from_toml("[city]\nstate = \"stale\"\n", "x").unwrap();
+        assert_eq!(c.city.state, CityStateKind::Stale);
+        assert_eq!(crate::pipeline::Rules::from(&c).city_states.len(), 30);
+        assert_eq!(
+            crate::pipeline::Rules::from(&c).city_states.staleness(),
+            Some(0.1)
+        );
+        assert_eq!(GridConfig::from_toml(&c.to_toml(), "t").unwrap(), c);
+        assert!(GridConfig::from_toml("[city]\nstate = \"stal\"\n", "x").is_err());
     }
 }
